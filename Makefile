@@ -1,0 +1,42 @@
+# One entry point for students, instructors and CI. Every target creates the project's virtual
+# environment first if it is missing (or out of date with the requirements).
+PYTHON ?= python3
+VENV   ?= .venv
+BIN    := $(VENV)/bin
+NB     ?= 01
+PORT   ?= 8866
+IP     ?= 127.0.0.1
+
+.PHONY: help venv lab test lint bench present figures clean
+
+help:  ## list the targets
+	@grep -E '^[a-z]+:.*## ' $(MAKEFILE_LIST) | sed 's/:.*## /\t/'
+
+$(BIN)/.installed: requirements.txt requirements-dev.txt pyproject.toml
+	test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
+	$(BIN)/python -m pip install --quiet --upgrade pip
+	$(BIN)/python -m pip install --quiet -r requirements-dev.txt -e .
+	touch $@
+
+venv: $(BIN)/.installed  ## create the virtual environment .venv with everything installed
+
+lab: venv  ## open the notebook collection in JupyterLab
+	$(BIN)/jupyter lab notebooks/
+
+test: venv  ## run the whole test suite: unit tests, doctests, notebooks (nbval), browser tests
+	$(BIN)/python -m pytest
+
+lint: venv  ## ruff over the package, the tests and the notebooks
+	$(BIN)/ruff check .
+
+bench: venv  ## print the benchmark table (slider costs, H on large grids, nbval wall time)
+	$(BIN)/python -m benchmarks
+
+present: venv  ## notebook NB as a classroom app under Voila, e.g. make present NB=03
+	$(BIN)/voila $(firstword $(wildcard notebooks/$(NB)_*.ipynb)) --no-browser --port=$(PORT) --Voila.ip=$(IP)
+
+figures: venv  ## regenerate the README's pictures in docs/
+	$(BIN)/python -m planar3r.figures docs
+
+clean:  ## remove the virtual environment and caches
+	rm -rf $(VENV) .pytest_cache .hypothesis .ruff_cache artifacts

@@ -1,0 +1,40 @@
+"""Angle conventions: radians everywhere in the API, wrapped to the interval (-pi, pi]."""
+
+from __future__ import annotations
+
+import numpy as np
+
+
+def wrap(angle):
+    """Wrap angles to (-pi, pi], elementwise.
+
+    Parameters
+    ----------
+    angle : array_like
+        Angles in rad, any shape.
+
+    Returns
+    -------
+    ndarray or float
+        The same angles shifted by multiples of 2*pi into (-pi, pi]; -pi maps to +pi.
+
+    Examples
+    --------
+    >>> float(wrap(3 * np.pi / 2))
+    -1.5707963267948966
+    >>> float(wrap(-np.pi))
+    3.141592653589793
+    """
+    a = np.asarray(angle, dtype=float)
+    w = np.pi - np.mod(np.pi - a, 2 * np.pi)
+    return w if w.ndim else float(w)
+
+
+def deg(angle):
+    """Radians to degrees (for people to read): ``deg(np.pi / 2) == 90.0``."""
+    return np.degrees(angle)
+
+
+def rad(angle):
+    """Degrees to radians: ``rad(180) == np.pi``."""
+    return np.radians(angle)

@@ -1,0 +1,172 @@
+"""Direct kinematics, Jacobian and inverse kinematics of the planar 3R arm.
+
+Joint variables follow the Denavit-Hartenberg convention of the exam: ``q1`` is measured from the
+base axis ``x0``, ``q2`` and ``q3`` relative to the previous link, so that the orientation of the
+end-effector is ``phi = q1 + q2 + q3``. Shorthands as in the exam: ``c12 = cos(q1 + q2)``,
+``s123 = sin(q1 + q2 + q3)``.
+
+These are the plain functions of the link lengths; :class:`planar3r.Planar3R` wraps them.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from .angles import wrap
+
+
+def fk(l1: float, l2: float, l3: float, q) -> np.ndarray:
+    """End-effector pose ``[x, y, phi]`` of the arm at configuration ``q``.
+
+    Parameters
+    ----------
+    l1, l2, l3 : float
+        Link lengths in m.
+    q : array_like, shape (..., 3)
+        Joint angles ``(q1, q2, q3)`` in rad.
+
+    Returns
+    -------
+    ndarray, shape (..., 3)
+        ``x = l1 c1 + l2 c12 + l3 c123``, ``y = l1 s1 + l2 s12 + l3 s123`` (m) and
+        ``phi = q1 + q2 + q3`` wrapped to (-pi, pi] (rad).
+
+    Examples
+    --------
+    >>> fk(1, 0.5, 0.25, [0, np.pi / 2, -np.pi / 2]).round(12).tolist()
+    [1.25, 0.5, 0.0]
+    """
+    q = np.asarray(q, dtype=float)
+    q1, q12, q123 = np.cumsum(q, axis=-1).swapaxes(0, -1)
+    x = l1 * np.cos(q1) + l2 * np.cos(q12) + l3 * np.cos(q123)
+    y = l1 * np.sin(q1) + l2 * np.sin(q12) + l3 * np.sin(q123)
+    return np.stack([x, y, wrap(q123)], axis=-1)
+
+
+def joint_positions(l1: float, l2: float, l3: float, q) -> np.ndarray:
+    """Positions of the base, the elbow (joint 2), the wrist (joint 3) and the tip.
+
+    Parameters
+    ----------
+    l1, l2, l3 : float
+        Link lengths in m.
+    q : array_like, shape (..., 3)
+        Joint angles in rad.
+
+    Returns
+    -------
+    ndarray, shape (..., 4, 2)
+        Points in m, in the base frame, from the base ``(0, 0)`` to the end-effector.
+
+    Examples
+    --------
+    >>> joint_positions(1, 0.5, 0.25, [0, 0, 0]).tolist()
+    [[0.0, 0.0], [1.0, 0.0], [1.5, 0.0], [1.75, 0.0]]
+    """
+    q = np.asarray(q, dtype=float)
+    angles = np.cumsum(q, axis=-1)  # q1, q1+q2, q1+q2+q3
+    lengths = np.array([l1, l2, l3], dtype=float)
+    steps = lengths[:, None] * np.stack([np.cos(angles), np.sin(angles)], axis=-1)
+    points = np.cumsum(steps, axis=-2)
+    base = np.zeros(points.shape[:-2] + (1, 2))
+    return np.concatenate([base, points], axis=-2)
+
+
+def jacobian(l1: float, l2: float, l3: float, q) -> np.ndarray:
+    """The exam's 2x3 position Jacobian ``J(q)`` with ``(vx, vy) = J(q) qdot``.
+
+    Only the two position rows: the third (orientation) row ``[1, 1, 1]`` is left out, as in the
+    exam, so ``sqrt(det(J J^T))`` is the manipulability for the planar positioning task.
+
+    Parameters
+    ----------
+    l1, l2, l3 : float
+        Link lengths in m.
+    q : array_like, shape (..., 3)
+        Joint angles in rad.
+
+    Returns
+    -------
+    ndarray, shape (..., 2, 3)
+        ``[[-(l1 s1 + l2 s12 + l3 s123), -(l2 s12 + l3 s123), -l3 s123],
+        [l1 c1 + l2 c12 + l3 c123, l2 c12 + l3 c123, l3 c123]]`` in m/rad.
+
+    Examples
+    --------
+    >>> jacobian(1, 0.5, 0.25, [0, 0, 0]).tolist()
+    [[-0.0, -0.0, -0.0], [1.75, 0.75, 0.25]]
+    """
+    q = np.asarray(q, dtype=float)
+    angles = np.cumsum(q, axis=-1)
+    lengths = np.array([l1, l2, l3], dtype=float)
+    # Column i collects the links from i to 3: reverse cumulative sums of l_k c_k and l_k s_k.
+    lc = lengths * np.cos(angles)
+    ls = lengths * np.sin(angles)
+    col_c = np.flip(np.cumsum(np.flip(lc, -1), -1), -1)
+    col_s = np.flip(np.cumsum(np.flip(ls, -1), -1), -1)
+    return np.stack([-col_s, col_c], axis=-2)
+
+
+def ik(l1: float, l2: float, l3: float, x: float, y: float, phi: float) -> np.ndarray:
+    """All joint configurations that put the end-effector at ``(x, y)`` with orientation ``phi``.
+
+    The wrist is at ``w = p - l3 (cos phi, sin phi)``; the two-link sub-arm (l1, l2) reaches it
+    with ``c2 = (|w|^2 - l1^2 - l2^2) / (2 l1 l2)``, ``q2 = +-acos(c2)``,
+    ``q1 = atan2(wy, wx) - atan2(l2 s2, l1 + l2 c2)``, and ``q3 = phi - q1 - q2``.
+
+    Parameters
+    ----------
+    l1, l2, l3 : float
+        Link lengths in m.
+    x, y : float
+        End-effector position in m.
+    phi : float
+        End-effector orientation in rad, measured from ``x0``.
+
+    Returns
+    -------
+    ndarray, shape (n, 3)
+        The ``n`` solutions in rad, each angle wrapped to (-pi, pi], the one with ``q2 >= 0``
+        first: ``n = 2`` inside the sub-arm's annulus, ``n = 1`` on its boundary (sub-arm
+        stretched or folded), ``n = 0`` when the pose is out of reach (not an error).
+
+        When ``l1 = l2`` and the wrist falls on the base, every ``q1`` is a solution (with
+        ``q2 = pi``, ``q3 = phi - q1 - pi``): this continuum is reported by its one member with
+        ``q1 = 0``.
+
+    Raises
+    ------
+    ValueError
+        If ``x``, ``y`` or ``phi`` is not a finite number.
+
+    Examples
+    --------
+    >>> np.degrees(ik(1, 0.5, 0.25, 1.25, 0.5, 0.0)).round(2).tolist()
+    [[0.0, 90.0, -90.0], [53.13, -90.0, 36.87]]
+    >>> ik(1, 0.5, 0.25, 3.0, 0.0, 0.0).shape
+    (0, 3)
+    """
+    from ._checks import finite_array
+
+    x, y, phi = (float(finite_array(n, v, "m" if n != "phi" else "rad"))
+                 for n, v in (("x", x), ("y", y), ("phi", phi)))
+    wx = x - l3 * np.cos(phi)
+    wy = y - l3 * np.sin(phi)
+    r2 = wx * wx + wy * wy
+    c2 = (r2 - l1 * l1 - l2 * l2) / (2 * l1 * l2)
+    # Round-off in c2 is a few ulps of the terms summed; within it, the pose is on the boundary.
+    tol = 64 * np.finfo(float).eps * (r2 + l1 * l1 + l2 * l2) / (2 * l1 * l2)
+    if abs(c2) > 1 + tol:
+        return np.empty((0, 3))
+    if abs(c2) >= 1 - tol:  # sub-arm stretched (q2 = 0) or folded (q2 = pi): one solution
+        q2 = np.array([0.0 if c2 > 0 else np.pi])
+        s2 = np.zeros(1)
+    else:
+        q2 = np.arccos(c2) * np.array([1.0, -1.0])
+        s2 = np.sin(q2)
+    if r2 <= (tol * (l1 + l2)) ** 2:  # wrist on the base (l1 = l2): any q1 works, report q1 = 0
+        q1 = np.zeros_like(q2)
+    else:
+        q1 = np.arctan2(wy, wx) - np.arctan2(l2 * s2, l1 + l2 * np.cos(q2))
+    solutions = np.stack([q1, q2, phi - q1 - q2], axis=-1)
+    return wrap(solutions)

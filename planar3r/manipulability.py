@@ -1,0 +1,169 @@
+"""The manipulability index ``H = sqrt(det(J J^T))`` of the planar 3R arm and its global maximum.
+
+Eq. (1) of the exam writes ``det(J J^T)`` as the sum of the squares of the three 2x2 minors of the
+position Jacobian, each a function of ``q2`` and ``q3`` only:
+
+    H^2 = (l1 (l2 s2 + l3 s23))^2 + (l3 (l1 s23 + l2 s3))^2 + (l2 l3 s3)^2.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from scipy import optimize
+
+from .angles import wrap
+
+
+def manipulability_squared(l1: float, l2: float, l3: float, q2, q3) -> np.ndarray:
+    """``H^2 = det(J J^T)`` by eq. (1) of the exam; ``q2``, ``q3`` in rad, broadcast together.
+
+    ``s23`` is expanded as ``s2 c3 + c2 s3`` so that a grid needs only the sines and cosines of
+    its two 1-D axes: ``manipulability_squared(l1, l2, l3, q2[:, None], q3[None, :])`` evaluates
+    the whole grid at the cost of four trigonometric calls per axis point.
+
+    Returns an array of the broadcast shape, in m^4.
+
+    Examples
+    --------
+    >>> float(manipulability_squared(1, 0.5, 0.25, np.pi / 2, 0.0))
+    0.625
+    """
+    q2 = np.asarray(q2, dtype=float)
+    q3 = np.asarray(q3, dtype=float)
+    s2, c2, s3, c3 = np.sin(q2), np.cos(q2), np.sin(q3), np.cos(q3)
+    s23 = s2 * c3 + c2 * s3
+    return (l1 * (l2 * s2 + l3 * s23)) ** 2 + (l3 * (l1 * s23 + l2 * s3)) ** 2 + (l2 * l3 * s3) ** 2
+
+
+def manipulability(l1: float, l2: float, l3: float, q2, q3) -> np.ndarray:
+    """Manipulability index ``H(q2, q3) = sqrt(det(J J^T))`` in m^2 (eq. (1) of the exam).
+
+    Independent of ``q1``; ``q2``, ``q3`` in rad, broadcast together (pass ``q2[:, None]`` and
+    ``q3[None, :]`` for a grid).
+
+    Examples
+    --------
+    >>> round(float(manipulability(1, 0.5, 0.25, 1.48, 0.24)), 4)
+    0.7955
+    >>> float(manipulability(1, 0.5, 0.25, np.pi, 0.0)) < 1e-15  # folded: singular
+    True
+    """
+    return np.sqrt(manipulability_squared(l1, l2, l3, q2, q3))
+
+
+def _gradient_of_squared(l1: float, l2: float, l3: float, q) -> np.ndarray:
+    """Gradient of ``H^2`` with respect to ``(q2, q3)``, in m^4/rad."""
+    q2, q3 = q
+    s2, c2, s3, c3 = np.sin(q2), np.cos(q2), np.sin(q3), np.cos(q3)
+    s23, c23 = np.sin(q2 + q3), np.cos(q2 + q3)
+    m12 = l1 * (l2 * s2 + l3 * s23)
+    m13 = l3 * (l1 * s23 + l2 * s3)
+    m23 = l2 * l3 * s3
+    d_q2 = 2 * m12 * l1 * (l2 * c2 + l3 * c23) + 2 * m13 * l3 * l1 * c23
+    d_q3 = 2 * m12 * l1 * l3 * c23 + 2 * m13 * l3 * (l1 * c23 + l2 * c3) + 2 * m23 * l2 * l3 * c3
+    return np.array([d_q2, d_q3])
+
+
+@dataclass(frozen=True)
+class ManipulabilityMaximum:
+    """The global maximum of ``H`` over ``(q2, q3)``.
+
+    Attributes
+    ----------
+    value : float
+        ``H*`` in m^2.
+    configurations : ndarray, shape (2, 2)
+        The two symmetric maximisers ``(q2*, q3*)`` and ``(-q2*, -q3*)`` in rad, wrapped to
+        (-pi, pi]; the one with ``q2* > 0`` first.
+    accuracy : float
+        A bound on ``|H* - value|`` in m^2: how much ``H`` still changes under a last Newton
+        step from the reported maximiser (the error of ``value`` is of that order or smaller).
+    grid_value : float
+        The best value found on the starting grid (the exam's method), in m^2.
+    grid_configuration : ndarray, shape (2,)
+        Where on the grid that value was found, in rad.
+    """
+
+    value: float
+    configurations: np.ndarray
+    accuracy: float
+    grid_value: float
+    grid_configuration: np.ndarray
+
+
+def max_manipulability(
+    l1: float, l2: float, l3: float, grid_step: float = 0.02
+) -> ManipulabilityMaximum:
+    """Global maximum of ``H(q2, q3)``: the best point of a grid, refined by ``scipy.optimize``.
+
+    The grid (step ``grid_step`` rad over [-pi, pi]^2, the exam's 0.02 by default) finds the basin
+    of the global maximum; a quasi-Newton ascent on ``H^2`` with its analytic gradient then
+    converges to the maximiser to machine precision. Symmetry ``H(q2, q3) = H(-q2, -q3)`` gives
+    the second maximiser.
+
+    Parameters
+    ----------
+    l1, l2, l3 : float
+        Link lengths in m.
+    grid_step : float
+        Spacing of the starting grid in rad.
+
+    Returns
+    -------
+    ManipulabilityMaximum
+
+    Examples
+    --------
+    >>> best = max_manipulability(1, 0.5, 0.25)
+    >>> round(best.value, 6), round(best.grid_value, 4)
+    (0.795537, 0.7955)
+    >>> best.accuracy < 1e-8
+    True
+    """
+    axis = np.arange(-np.pi, np.pi + grid_step / 2, grid_step)
+    grid = manipulability_squared(l1, l2, l3, axis[:, None], axis[None, :])
+    i, j = np.unravel_index(np.argmax(grid), grid.shape)
+    start = np.array([axis[i], axis[j]])
+    scale = max(float(grid[i, j]), np.finfo(float).tiny)
+
+    def negative(q):
+        return -float(manipulability_squared(l1, l2, l3, q[0], q[1])) / scale
+
+    def negative_gradient(q):
+        return -_gradient_of_squared(l1, l2, l3, q) / scale
+
+    result = optimize.minimize(negative, start, jac=negative_gradient, method="BFGS",
+                               options={"gtol": 1e-14, "maxiter": 500})
+    q_best = result.x if -result.fun >= grid[i, j] / scale else start
+    h_best = float(np.sqrt(manipulability_squared(l1, l2, l3, *q_best)))
+    accuracy = _newton_gain(l1, l2, l3, q_best, h_best)
+    q_best = wrap(q_best)
+    if q_best[0] < 0 or (q_best[0] == 0 and q_best[1] < 0):
+        q_best = -q_best
+    configurations = np.array([q_best, -q_best])
+    grid_best = float(np.sqrt(grid[i, j]))
+    return ManipulabilityMaximum(h_best, configurations, float(accuracy), grid_best, start)
+
+
+def _newton_gain(l1: float, l2: float, l3: float, q: np.ndarray, h: float) -> float:
+    """How much ``H`` would change under one more Newton step from ``q`` (central-difference
+    Hessian of ``H^2``): an estimate of the remaining error in the maximum value, in m^2."""
+    step = 1e-5
+    g = _gradient_of_squared(l1, l2, l3, q)
+    hessian = np.empty((2, 2))
+    for k in range(2):
+        e = np.zeros(2)
+        e[k] = step
+        hessian[:, k] = (_gradient_of_squared(l1, l2, l3, q + e)
+                         - _gradient_of_squared(l1, l2, l3, q - e)) / (2 * step)
+    try:
+        dq = np.linalg.solve(hessian, -g)
+    except np.linalg.LinAlgError:
+        dq = np.zeros(2)
+    f_new = float(manipulability_squared(l1, l2, l3, *(q + dq)))
+    gain = abs(np.sqrt(max(f_new, 0.0)) - h)
+    # Quadratic model of the gain, robust when the step itself is round-off.
+    model = abs(float(g @ dq)) / (2 * max(h, np.finfo(float).tiny))
+    return max(gain, model, 4 * np.finfo(float).eps * max(h, 1.0))

@@ -1,0 +1,313 @@
+"""Minimum-time rest-to-rest joint trajectories under velocity and acceleration bounds.
+
+One joint moving by ``delta`` (rad) with ``|qd| <= V`` and ``|qdd| <= A`` is fastest on a
+bang-coast-bang profile: accelerate at ``A`` for ``Ts``, coast, decelerate at ``A`` for ``Ts``.
+With ``Delta = |delta|``, the exam's cases are
+
+- ``'a'``: ``Delta > V^2 / A``, a coast phase at ``V``: ``Ts = V / A``, ``T = Delta / V + V / A``;
+- ``'b'``: ``Delta = V^2 / A``, bang-bang reaching ``V`` at mid-point: ``T = 2 Ts = 2 V / A``;
+- ``'c'``: ``Delta < V^2 / A``, triangular with peak ``sqrt(Delta A) < V``:
+  ``Ts = sqrt(Delta / A)``, ``T = 2 Ts``;
+- ``'d'``: ``Delta = 0``, no motion: ``T = 0``.
+
+A motion of the arm puts every joint on such a profile: uncoordinated (each joint as fast as it
+can, ``T = max(T_i)``) or coordinated (every joint slowed to end exactly at a common ``T``).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from ._checks import finite_array, positive_bounds
+from .angles import wrap
+
+#: Relative tolerance within which ``Delta = V^2 / A`` counts as the bang-bang case ``'b'``.
+CASE_B_RTOL = 1e-9
+
+#: Joint displacements below this (rad) -- round-off of inverse kinematics -- count as no motion
+#: in the arm's motions (case ``'d'``). :func:`min_time_profile` itself treats only 0 as no motion.
+NO_MOTION_RAD = 1e-12
+
+
+@dataclass(frozen=True)
+class JointProfile:
+    """A rest-to-rest trapezoidal (or triangular) velocity profile of one joint.
+
+    Attributes
+    ----------
+    delta : float
+        Signed displacement in rad: the joint moves from 0 to ``delta``.
+    V, A : float
+        The velocity (rad/s) and acceleration (rad/s^2) bounds.
+    T : float
+        Duration in s.
+    Ts : float
+        Duration of the acceleration phase (and of the deceleration phase) in s.
+    peak_velocity : float
+        The largest ``|qd|`` reached, in rad/s (``<= V``).
+    case : str
+        ``'a'`` (with a coast phase), ``'b'`` (bang-bang reaching ``V``), ``'c'`` (triangular,
+        peak below ``V``) or ``'d'`` (no motion), as the exam names them.
+    """
+
+    delta: float
+    V: float
+    A: float
+    T: float
+    Ts: float
+    peak_velocity: float
+    case: str
+
+    @property
+    def acceleration(self) -> float:
+        """The magnitude of the acceleration in the two bang phases, rad/s^2."""
+        return self.peak_velocity / self.Ts if self.Ts > 0 else 0.0
+
+    def sample(self, t) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Position (from 0 to ``delta``), velocity and acceleration at the times ``t`` (s).
+
+        Before ``t = 0`` the joint rests at 0, after ``T`` at ``delta``.
+
+        Returns
+        -------
+        q, qd, qdd : ndarray
+            Each of the shape of ``t``, in rad, rad/s and rad/s^2.
+
+        Examples
+        --------
+        >>> p = min_time_profile(1.0, V=1.0, A=2.0)
+        >>> [x.tolist() for x in p.sample([0.5, 2.0])]
+        [[0.25, 1.0], [1.0, 0.0], [0.0, 0.0]]
+        """
+        t = np.asarray(t, dtype=float)
+        sign = np.sign(self.delta)
+        a, v, T, Ts = self.acceleration, self.peak_velocity, self.T, self.Ts
+        rising = (t >= 0) & (t < Ts)
+        coasting = (t >= Ts) & (t < T - Ts)
+        falling = (t >= max(T - Ts, 0.0)) & (t <= T)
+        after = t > T
+        tf = T - t
+        q = np.select([rising, coasting, falling, after],
+                      [a * t**2 / 2, v * t - v * Ts / 2, abs(self.delta) - a * tf**2 / 2,
+                       abs(self.delta)], 0.0)
+        qd = np.select([rising, coasting, falling], [a * t, v, a * tf], 0.0)
+        qdd = np.select([rising, coasting, falling], [a, 0.0, -a], 0.0)
+        return sign * q, sign * qd, sign * qdd
+
+
+def _bounds(V, A) -> tuple[float, float]:
+    V = float(positive_bounds("V", V, "rad/s"))
+    A = float(positive_bounds("A", A, "rad/s^2"))
+    return V, A
+
+
+def min_time_profile(delta: float, V: float, A: float) -> JointProfile:
+    """The fastest rest-to-rest motion of one joint over ``delta`` with ``|qd| <= V``,
+    ``|qdd| <= A``.
+
+    Parameters
+    ----------
+    delta : float
+        Signed displacement in rad.
+    V : float
+        Velocity bound in rad/s, positive.
+    A : float
+        Acceleration bound in rad/s^2, positive.
+
+    Returns
+    -------
+    JointProfile
+        Case ``'a'``, ``'b'``, ``'c'`` or ``'d'`` with ``T`` and ``Ts`` by eqs. (2) and (4) of
+        the exam (see the module's docstring).
+
+    Raises
+    ------
+    ValueError
+        If ``delta`` is not finite, or ``V`` or ``A`` is not a positive finite number.
+
+    Examples
+    --------
+    >>> V, A = np.radians(120), np.radians(160)           # joint 2 of the exam
+    >>> p = min_time_profile(np.pi / 2, V, A)
+    >>> p.case, round(p.T, 6), round(p.Ts, 6)
+    ('b', 1.5, 0.75)
+    >>> min_time_profile(-0.1, 1.0, 1.0).case
+    'c'
+    """
+    delta = float(finite_array("delta", delta, "rad"))
+    V, A = _bounds(V, A)
+    Delta = abs(delta)
+    if Delta == 0:
+        return JointProfile(delta, V, A, 0.0, 0.0, 0.0, "d")
+    threshold = V * V / A
+    if Delta >= threshold * (1 - CASE_B_RTOL):
+        case = "b" if Delta <= threshold * (1 + CASE_B_RTOL) else "a"
+        Ts = V / A
+        T = max(Delta / V + V / A, 2 * Ts)
+        return JointProfile(delta, V, A, T, Ts, V, case)
+    Ts = float(np.sqrt(Delta / A))
+    return JointProfile(delta, V, A, 2 * Ts, Ts, float(np.sqrt(Delta * A)), "c")
+
+
+def timed_profile(delta: float, T: float, V: float, A: float) -> JointProfile:
+    """The rest-to-rest profile over ``delta`` that lasts exactly ``T``, at full acceleration ``A``
+    and a lowered coast velocity ``v`` (so it stays within both bounds).
+
+    From ``Delta = v (T - v / A)``: ``v = (A T - sqrt(A^2 T^2 - 4 A Delta)) / 2``, ``Ts = v / A``.
+
+    Parameters
+    ----------
+    delta : float
+        Signed displacement in rad.
+    T : float
+        Duration in s, at least the minimum time of ``min_time_profile(delta, V, A)``.
+    V, A : float
+        Bounds in rad/s and rad/s^2.
+
+    Raises
+    ------
+    ValueError
+        If ``T`` is shorter than the minimum time (or any argument is invalid).
+
+    Examples
+    --------
+    >>> p = timed_profile(1.0, 3.0, V=1.0, A=2.0)
+    >>> round(p.T, 6), round(p.peak_velocity, 6), p.peak_velocity <= 1.0
+    (3.0, 0.354249, True)
+    """
+    fastest = min_time_profile(delta, V, A)
+    T = float(finite_array("T", T, "s"))
+    if T < fastest.T * (1 - 1e-12):
+        raise ValueError(f"T must be at least the minimum time {fastest.T:.6g} s, got {T!r}")
+    if fastest.case == "d":
+        return JointProfile(fastest.delta, fastest.V, fastest.A, T, 0.0, 0.0, "d")
+    V, A, Delta = fastest.V, fastest.A, abs(fastest.delta)
+    v = (A * T - np.sqrt(max(A * A * T * T - 4 * A * Delta, 0.0))) / 2
+    v = min(v, fastest.peak_velocity)
+    Ts = v / A
+    coast = T - 2 * Ts
+    if coast > CASE_B_RTOL * T:
+        case = "a"
+    else:
+        case = "b" if v >= V * (1 - CASE_B_RTOL) else "c"
+    return JointProfile(fastest.delta, V, A, T, Ts, float(v), case)
+
+
+@dataclass(frozen=True)
+class Motion:
+    """A rest-to-rest motion of the three joints, each on its own profile.
+
+    Attributes
+    ----------
+    q_start, q_goal : ndarray, shape (3,)
+        Start and goal configurations in rad, as given. Each joint turns the shorter way round,
+        so it ends at ``q_start + wrap(q_goal - q_start)``, the same angle as ``q_goal``.
+    profiles : tuple of JointProfile
+        One per joint.
+    T : float
+        Duration of the motion in s: the longest of the joints' times.
+    """
+
+    q_start: np.ndarray
+    q_goal: np.ndarray
+    profiles: tuple[JointProfile, ...]
+    T: float
+
+    @property
+    def joint_times(self) -> np.ndarray:
+        """Each joint's duration ``T_i`` in s, shape (3,)."""
+        return np.array([p.T for p in self.profiles])
+
+    @property
+    def cases(self) -> tuple[str, ...]:
+        """Each joint's case letter ('a' to 'd')."""
+        return tuple(p.case for p in self.profiles)
+
+    @property
+    def delta(self) -> np.ndarray:
+        """Signed joint displacements in rad, shape (3,)."""
+        return np.array([p.delta for p in self.profiles])
+
+    def sample(self, t) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Joint positions, velocities and accelerations at the times ``t`` (1-D, in s).
+
+        Returns
+        -------
+        q, qd, qdd : ndarray, each of shape (len(t), 3)
+            In rad, rad/s and rad/s^2; joints at rest before 0 and after their own end time.
+        """
+        t = np.atleast_1d(np.asarray(t, dtype=float))
+        samples = [p.sample(t) for p in self.profiles]  # three joints, each vectorised over t
+        q, qd, qdd = (np.stack([s[k] for s in samples], axis=-1) for k in range(3))
+        return self.q_start + q, qd, qdd
+
+    def within_bounds(self, V, A, rtol: float = 1e-9) -> bool:
+        """Whether every joint's peak velocity and acceleration respect ``V`` and ``A``."""
+        V = positive_bounds("V", V, "rad/s", size=3)
+        A = positive_bounds("A", A, "rad/s^2", size=3)
+        return all(p.peak_velocity <= v * (1 + rtol) and p.acceleration <= a * (1 + rtol)
+                   for p, v, a in zip(self.profiles, V, A, strict=True))
+
+
+def _displacements(q_start, q_goal) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    q_start = finite_array("q_start", q_start, "rad", last=3).reshape(3)
+    q_goal = finite_array("q_goal", q_goal, "rad", last=3).reshape(3)
+    delta = wrap(q_goal - q_start)
+    delta = np.where(np.abs(delta) < NO_MOTION_RAD, 0.0, delta)
+    return q_start, q_goal, delta
+
+
+def min_time_motion(q_start, q_goal, V, A) -> Motion:
+    """Each joint on its own fastest profile (uncoordinated): ``T = max(T_i)``.
+
+    The joints are revolute without limits, so each turns the shorter way round: its
+    displacement is ``q_goal - q_start`` wrapped to (-pi, pi].
+
+    Parameters
+    ----------
+    q_start, q_goal : array_like, shape (3,)
+        Configurations in rad.
+    V, A : float or array_like, shape (3,)
+        Velocity (rad/s) and acceleration (rad/s^2) bounds per joint; a scalar serves all three.
+
+    Examples
+    --------
+    >>> V, A = np.radians([90, 120, 60]), np.radians([150, 160, 240])
+    >>> m = min_time_motion([0, 0, 0], np.radians([0, 90, -90]), V, A)
+    >>> m.joint_times.round(4).tolist(), m.cases, round(m.T, 4)
+    ([0.0, 1.5, 1.75], ('d', 'b', 'a'), 1.75)
+    """
+    q_start, q_goal, delta = _displacements(q_start, q_goal)
+    V = positive_bounds("V", V, "rad/s", size=3)
+    A = positive_bounds("A", A, "rad/s^2", size=3)
+    profiles = tuple(min_time_profile(d, v, a) for d, v, a in zip(delta, V, A, strict=True))
+    return Motion(q_start, q_goal, profiles, max(p.T for p in profiles))
+
+
+def coordinated_motion(q_start, q_goal, V, A, T: float | None = None) -> Motion:
+    """Every joint slowed (see :func:`timed_profile`) to end exactly at the common time ``T``.
+
+    With the default ``T``, the minimum time of :func:`min_time_motion`, this is a second
+    minimum-time trajectory whenever some joint has slack: the minimum-time trajectory is not
+    unique.
+
+    Parameters
+    ----------
+    q_start, q_goal, V, A
+        As in :func:`min_time_motion`.
+    T : float, optional
+        Common duration in s, at least the minimum time.
+
+    Examples
+    --------
+    >>> V, A = np.radians([90, 120, 60]), np.radians([150, 160, 240])
+    >>> m = coordinated_motion([0, 0, 0], np.radians([53.13, -90, 36.87]), V, A)
+    >>> m.joint_times.round(4).tolist(), m.within_bounds(V, A)
+    ([1.5, 1.5, 1.5], True)
+    """
+    fastest = min_time_motion(q_start, q_goal, V, A)
+    T = fastest.T if T is None else float(T)
+    profiles = tuple(timed_profile(p.delta, T, p.V, p.A) for p in fastest.profiles)
+    return Motion(fastest.q_start, fastest.q_goal, profiles, T)

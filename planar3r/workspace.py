@@ -1,0 +1,140 @@
+"""Workspaces of the planar 3R arm as unions of concentric annuli around the base.
+
+Every workspace here is rotationally symmetric (``q1`` turns the whole arm), so it is described by
+the distances ``rho = sqrt(x^2 + y^2)`` it contains: a union of closed intervals
+``[inner, outer]``, each one an annulus in the plane (a disk when ``inner = 0``).
+
+- Primary workspace (any orientation): ``[r1, R1]`` with ``R1 = l1 + l2 + l3`` and
+  ``r1 = max(|l1 - l2| - l3, |l2 - l3| - l1, |l1 - l3| - l2, 0)``.
+- Secondary workspace (every orientation ``phi``): the end-effector at distance ``rho`` can take
+  every orientation iff the whole circle of radius ``l3`` around it -- the wrist positions --
+  lies in the two-link sub-arm's annulus ``[ra, Ra] = [|l1 - l2|, l1 + l2]``. The distances of
+  that circle from the base fill ``[|rho - l3|, rho + l3]``, so the condition is
+  ``rho + l3 <= Ra`` and ``|rho - l3| >= ra``, that is
+
+      rho in [l3 + ra, Ra - l3]            (an annulus: the exam's case)
+      or rho in [0, min(l3 - ra, Ra - l3)]  (a disk, when l3 >= ra).
+
+  Either piece may be empty; when they touch they merge. So the secondary workspace is empty, an
+  annulus, a disk, or a disk plus an annulus, depending on the lengths.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+
+@dataclass(frozen=True)
+class Region:
+    """A rotationally symmetric region of the plane: a union of closed annuli around the base.
+
+    Attributes
+    ----------
+    annuli : tuple of (float, float)
+        Disjoint ``(inner, outer)`` radius pairs in m, sorted outwards; ``inner = 0`` is a disk,
+        ``inner = outer`` a circle (or the single point at the base). Empty: no point at all.
+    """
+
+    annuli: tuple[tuple[float, float], ...]
+
+    @property
+    def is_empty(self) -> bool:
+        """True when the region holds no point."""
+        return not self.annuli
+
+    @property
+    def area(self) -> float:
+        """Area in m^2: the sum of ``pi (outer^2 - inner^2)`` over the annuli."""
+        return float(sum(np.pi * (outer**2 - inner**2) for inner, outer in self.annuli))
+
+    def contains(self, x, y) -> np.ndarray:
+        """Whether the points ``(x, y)`` (m, broadcast together) lie in the region, boundaries
+        included (to a relative tolerance of 1e-12 of the outermost radius).
+
+        Examples
+        --------
+        >>> Region(((0.75, 1.25),)).contains([0.0, 0.75, 1.0, 1.3], 0.0).tolist()
+        [False, True, True, False]
+        """
+        rho = np.hypot(np.asarray(x, dtype=float), np.asarray(y, dtype=float))
+        inside = np.zeros(rho.shape, dtype=bool)
+        if self.annuli:
+            tol = 1e-12 * max(1.0, self.annuli[-1][1])
+            for inner, outer in self.annuli:  # at most two annuli: a loop over pieces, not points
+                inside |= (rho >= inner - tol) & (rho <= outer + tol)
+        return inside
+
+    def describe(self) -> str:
+        """A short name of the region's shape: 'empty', 'disk', 'annulus' or 'disk + annulus'.
+
+        Examples
+        --------
+        >>> Region(((0.0, 0.3), (0.7, 1.3))).describe()
+        'disk + annulus'
+        """
+        names = ["disk" if inner == 0 else ("circle" if inner == outer else "annulus")
+                 for inner, outer in self.annuli]
+        return " + ".join(names) if names else "empty"
+
+
+def _union(intervals) -> Region:
+    """The union of closed intervals ``(inner, outer)``, dropping empty ones (outer < inner)."""
+    merged: list[list[float]] = []
+    for inner, outer in sorted((max(a, 0.0), b) for a, b in intervals if b >= max(a, 0.0)):
+        if merged and inner <= merged[-1][1]:
+            merged[-1][1] = max(merged[-1][1], outer)
+        else:
+            merged.append([inner, outer])
+    return Region(tuple((float(a), float(b)) for a, b in merged))
+
+
+def two_link_workspace(l1: float, l2: float) -> Region:
+    """Workspace of a two-link arm: the annulus ``[|l1 - l2|, l1 + l2]`` (m).
+
+    Examples
+    --------
+    >>> two_link_workspace(1, 0.5).annuli
+    ((0.5, 1.5),)
+    """
+    return _union([(abs(l1 - l2), l1 + l2)])
+
+
+def primary_workspace(l1: float, l2: float, l3: float) -> Region:
+    """Primary workspace: the points the end-effector reaches with at least one orientation.
+
+    ``[r1, R1]`` with ``R1 = l1 + l2 + l3`` and
+    ``r1 = max(|l1 - l2| - l3, |l2 - l3| - l1, |l1 - l3| - l2, 0)`` (the exam's formula; it equals
+    ``max(0, 2 max(l_i) - (l1 + l2 + l3))``: only the longest link can leave a hole).
+
+    Examples
+    --------
+    >>> primary_workspace(1, 0.5, 0.25).annuli
+    ((0.25, 1.75),)
+    """
+    r1 = max(abs(l1 - l2) - l3, abs(l2 - l3) - l1, abs(l1 - l3) - l2, 0.0)
+    return _union([(r1, l1 + l2 + l3)])
+
+
+def secondary_workspace(l1: float, l2: float, l3: float) -> Region:
+    """Secondary (dexterous) workspace: the points reached with every orientation ``phi``.
+
+    Exact for any positive lengths (see the module's docstring for the derivation): the union of
+    ``[l3 + ra, Ra - l3]`` and ``[0, min(l3 - ra, Ra - l3)]``, with ``ra = |l1 - l2|`` and
+    ``Ra = l1 + l2``. The exam's ``[l1 - l2 + l3, l1 + l2 - l3]`` is the first piece when
+    ``l1 >= l2``.
+
+    Examples
+    --------
+    >>> secondary_workspace(1, 0.5, 0.25).annuli        # the exam: an annulus
+    ((0.75, 1.25),)
+    >>> secondary_workspace(1, 1, 0.5).annuli           # equal l1, l2: a disk
+    ((0.0, 1.5),)
+    >>> secondary_workspace(1, 0.8, 0.5).describe()     # a disk and an annulus
+    'disk + annulus'
+    >>> secondary_workspace(0.5, 0.25, 1).is_empty      # the last link is too long
+    True
+    """
+    ra, Ra = abs(l1 - l2), l1 + l2
+    return _union([(l3 + ra, Ra - l3), (0.0, min(l3 - ra, Ra - l3))])
