@@ -66,6 +66,58 @@ def _gradient_of_squared(l1: float, l2: float, l3: float, q) -> np.ndarray:
     return np.array([d_q2, d_q3])
 
 
+def manipulability_grid(
+    l1: float, l2: float, l3: float, step: float = 0.02
+) -> tuple[np.ndarray, np.ndarray]:
+    """``H`` on the exam's grid: ``q = -pi, -pi + step, ...`` up to ``pi`` on both axes.
+
+    Returns
+    -------
+    q : ndarray, shape (n,)
+        The grid axis in rad (the same for ``q2`` and ``q3``).
+    H : ndarray, shape (n, n)
+        ``H[i, j] = H(q2 = q[i], q3 = q[j])`` in m^2.
+
+    Examples
+    --------
+    >>> q, H = manipulability_grid(1, 0.5, 0.25)
+    >>> q.shape, H.shape, round(float(H.max()), 2)
+    ((315,), (315, 315), 0.8)
+    """
+    q = np.arange(-np.pi, np.pi + step / 2, step)
+    q = q[q <= np.pi + 1e-12]
+    return q, manipulability(l1, l2, l3, q[:, None], q[None, :])
+
+
+def velocity_ellipse(J) -> tuple[np.ndarray, np.ndarray]:
+    """Semi-axes and their directions of the velocity manipulability ellipse ``{J qd : |qd| <= 1}``.
+
+    From the singular value decomposition ``J = U S V^T``: the semi-axes are the singular values
+    ``S`` (m/s per rad/s) along the columns of ``U``. Their product is ``H``; at a singularity
+    the smaller one is 0 and the ellipse collapses to a segment.
+
+    Parameters
+    ----------
+    J : array_like, shape (..., 2, 3)
+        Position Jacobians.
+
+    Returns
+    -------
+    semi_axes : ndarray, shape (..., 2)
+        Largest first.
+    directions : ndarray, shape (..., 2, 2)
+        Unit vectors, one per column.
+
+    Examples
+    --------
+    >>> s, U = velocity_ellipse([[0.0, 0.0, 0.0], [1.75, 0.75, 0.25]])   # stretched arm
+    >>> s.round(4).tolist()
+    [1.9203, 0.0]
+    """
+    U, S, _ = np.linalg.svd(np.asarray(J, dtype=float), full_matrices=False)
+    return S, U
+
+
 @dataclass(frozen=True)
 class ManipulabilityMaximum:
     """The global maximum of ``H`` over ``(q2, q3)``.
@@ -122,8 +174,8 @@ def max_manipulability(
     >>> best.accuracy < 1e-8
     True
     """
-    axis = np.arange(-np.pi, np.pi + grid_step / 2, grid_step)
-    grid = manipulability_squared(l1, l2, l3, axis[:, None], axis[None, :])
+    axis, grid = manipulability_grid(l1, l2, l3, grid_step)
+    grid = grid**2
     i, j = np.unravel_index(np.argmax(grid), grid.shape)
     start = np.array([axis[i], axis[j]])
     scale = max(float(grid[i, j]), np.finfo(float).tiny)
