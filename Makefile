@@ -7,7 +7,7 @@ NB     ?= 01
 PORT   ?= 8866
 IP     ?= 127.0.0.1
 
-.PHONY: help venv lab test lint bench present figures clean
+.PHONY: help venv lab test lint bench present figures notebooks clean
 
 help:  ## list the targets
 	@grep -E '^[a-z]+:.*## ' $(MAKEFILE_LIST) | sed 's/:.*## /\t/'
@@ -40,3 +40,6 @@ figures: venv  ## regenerate the README's pictures in docs/
 
 clean:  ## remove the virtual environment and caches
 	rm -rf $(VENV) .pytest_cache .hypothesis .ruff_cache artifacts
+
+notebooks: venv  ## re-execute every notebook in place (refresh the committed outputs)
+	$(BIN)/python tools/execute_notebooks.py
