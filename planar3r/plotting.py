@@ -9,6 +9,8 @@ in a notebook a returned figure is displayed as an image. Angles shown are in de
 
 from __future__ import annotations
 
+from typing import NamedTuple
+
 import numpy as np
 from matplotlib.axes import Axes
 from matplotlib.figure import Figure
@@ -16,6 +18,7 @@ from matplotlib.lines import Line2D
 from matplotlib.patches import PathPatch
 from matplotlib.path import Path
 
+from .angles import wrap
 from .arm import Planar3R
 from .manipulability import manipulability_grid, velocity_ellipse
 from .trajectory import Motion
@@ -114,21 +117,28 @@ def plot_primary_workspace(arm: Planar3R, ax: Axes) -> None:
     region = arm.primary_workspace()
     draw_region(ax, region, label=f"primary workspace {_radius_label(region)}")
     draw_arm(ax, arm, [0.0, 0.0, 0.0], label="stretched: outer rim")
-    draw_arm(ax, arm, _innermost_configuration(arm), color="tab:orange", label="folded: inner rim")
+    draw_arm(ax, arm, innermost_configuration(arm), color="tab:orange", label="folded: inner rim")
     square_axes(ax, sum(arm.lengths), "Primary workspace")
     ax.legend(loc="lower left", fontsize="small")
 
 
-def _innermost_configuration(arm: Planar3R) -> np.ndarray:
-    """A configuration that puts the tip as close to the base as possible, on the ray q1 = pi."""
-    l1, l2, l3 = arm.lengths
+def innermost_configuration(arm: Planar3R) -> np.ndarray:
+    """A configuration (rad) that puts the tip on the inner rim of the primary workspace.
+
+    With a hole (``r1 > 0``) the arm is folded onto the ray ``q1 = pi``; without one, the tip is
+    on the base, the links closing a triangle (found by inverse kinematics).
+
+    Examples
+    --------
+    >>> innermost_configuration(Planar3R(1, 0.5, 0.25)).tolist()   # tip at (-0.25, 0)
+    [3.141592653589793, 3.141592653589793, 0.0]
+    """
     inner = arm.primary_workspace().annuli[0][0]
     for q in ([np.pi, 0.0, np.pi], [np.pi, np.pi, 0.0], [np.pi, np.pi, np.pi],
               [np.pi, 0.0, 0.0]):
         if abs(np.hypot(*arm.fk(q)[:2]) - inner) < 1e-9:
             return np.array(q)
     # The inner rim is the base itself: bend the last links so the tip lands on it.
-    solutions = arm.ik(0.0, 0.0, 0.0)
     for phi in np.linspace(-np.pi, np.pi, 73):
         solutions = arm.ik(0.0, 0.0, phi)
         if len(solutions):
@@ -136,10 +146,71 @@ def _innermost_configuration(arm: Planar3R) -> np.ndarray:
     return np.array([np.pi, np.pi, 0.0])
 
 
-def plot_secondary_workspace(arm: Planar3R, ax: Axes) -> None:
+_innermost_configuration = innermost_configuration  # the former private name
+
+
+class RimPose(NamedTuple):
+    """The arm with its tip on one rim of the secondary workspace.
+
+    Attributes
+    ----------
+    radius : float
+        Distance of the tip from the base, m.
+    angle : float
+        Direction of the ray from the base through the tip, rad.
+    q : ndarray, shape (3,)
+        The configuration, rad.
+    """
+
+    radius: float
+    angle: float
+    q: np.ndarray
+
+
+def secondary_rim_configurations(arm: Planar3R) -> list[RimPose]:
+    """One configuration per rim of the secondary workspace, with the orientation that is only
+    just reachable there: the last link lies along the ray through the tip and the wrist sits
+    on a circle of the sub-arm's annulus ``[|l1 - l2|, l1 + l2]`` (dashed in the figures).
+
+    On a rim at distance ``rho`` the wrist is at ``rho + l3`` from the base (last link pointing
+    back at the base, ``phi = angle + pi``) or at ``|rho - l3|`` (last link pointing outwards,
+    ``phi = angle``); the one that lands on the sub-arm's boundary is chosen. Rims are placed,
+    from the outermost in, on the rays at 0, 180, 90 and -90 deg, so their drawings don't overlap.
+    The base itself (a rim of radius 0) is left out.
+
+    Examples
+    --------
+    >>> [(p.radius, round(float(np.degrees(p.angle)))) for p in
+    ...  secondary_rim_configurations(Planar3R(1, 0.5, 0.25))]
+    [(1.25, 0), (0.75, 180)]
+    >>> arm = Planar3R(1, 0.5, 0.25)
+    >>> [float(np.hypot(*arm.joint_positions(p.q)[2]).round(12))     # the wrists: on ra, Ra
+    ...  for p in secondary_rim_configurations(arm)]
+    [1.5, 0.5]
+    """
+    l3 = arm.l3
+    ra, Ra = arm.auxiliary_workspace().annuli[0]
+    rims = sorted({r for piece in arm.secondary_workspace().annuli for r in piece if r > 0},
+                  reverse=True)
+    poses = []
+    for radius, angle in zip(rims, (0.0, np.pi, np.pi / 2, -np.pi / 2), strict=False):
+        # (distance of the wrist from the base, orientation) for the two last-link directions
+        options = [(radius + l3, angle + np.pi), (abs(radius - l3), angle)]
+        _, phi = min(options, key=lambda o: min(abs(o[0] - ra), abs(o[0] - Ra)))
+        solutions = arm.ik(radius * np.cos(angle), radius * np.sin(angle), wrap(phi))
+        if len(solutions):
+            poses.append(RimPose(float(radius), float(angle), solutions[0]))
+    return poses
+
+
+def plot_secondary_workspace(arm: Planar3R, ax: Axes, wrist_circles: bool = False) -> None:
     """The secondary workspace over the primary, with the auxiliary two-link annulus dashed and
-    the arm in the configurations that reach the secondary workspace's rims with the last link
-    folded back (``q3 = pi``)."""
+    the arm on each rim of the secondary workspace, its last link along the ray (see
+    :func:`secondary_rim_configurations`).
+
+    With ``wrist_circles``, the circle of radius ``l3`` around each rim point is drawn dotted:
+    the wrist positions for all orientations there, touching a dashed circle from inside.
+    """
     primary, secondary = arm.primary_workspace(), arm.secondary_workspace()
     draw_region(ax, primary, alpha=0.5, label="primary")
     draw_region(ax, secondary, facecolor=SECONDARY_COLOR,
@@ -147,15 +218,14 @@ def plot_secondary_workspace(arm: Planar3R, ax: Axes) -> None:
     for k, radius in enumerate(sorted(set(arm.auxiliary_workspace().annuli[0]))):
         ax.plot(*circle_xy(radius), "k--", linewidth=1,
                 label="two-link sub-arm $(\\ell_1, \\ell_2)$" if k == 0 else None)
-    colors = iter(["tab:blue", "tab:orange", "tab:green", "tab:red"])
-    for inner, outer in secondary.annuli:
-        for radius, angle in ((outer, 0.0), (inner, np.pi)):
-            if radius <= 0:
-                continue
-            sol = arm.ik(radius * np.cos(angle), radius * np.sin(angle), angle + np.pi)
-            if len(sol):
-                draw_arm(ax, arm, sol[0], color=next(colors, "tab:purple"), linewidth=2,
-                         label=f"rim at {radius:.3g} m")
+    colors = ["tab:blue", "tab:orange", "tab:green", "tab:red"]
+    for k, pose in enumerate(secondary_rim_configurations(arm)):
+        color = colors[k % len(colors)]
+        draw_arm(ax, arm, pose.q, color=color, linewidth=2, label=f"rim at {pose.radius:.3g} m")
+        if wrist_circles:
+            tip = arm.fk(pose.q)[:2]
+            ax.plot(*circle_xy(arm.l3, tip), ":", color=color, linewidth=1.2,
+                    label="wrist for every $\\phi$" if k == 0 else None)
     square_axes(ax, sum(arm.lengths), f"Secondary workspace: {secondary.describe()}")
     ax.legend(loc="lower left", fontsize="small")
 
@@ -225,31 +295,196 @@ def plot_configurations(arm: Planar3R, qs, labels, colors=None, title: str = "")
     return fig
 
 
+# -- trajectories: building blocks ---------------------------------------------------------
+BOUND_STYLE = {"color": "tab:red", "linestyle": "--", "linewidth": 0.8}
+
+
+def profile_grid(fig: Figure, subplot_spec=None) -> np.ndarray:
+    """A 2x3 grid of axes sharing the time axis: velocity (top row) and acceleration (bottom
+    row), one column per joint, labelled in deg/s, deg/s^2 and s. Shape (2, 3).
+
+    ``subplot_spec`` (e.g. ``gridspec[:, 1:]``) puts the grid inside part of a larger figure."""
+    grid = subplot_spec.subgridspec(2, 3) if subplot_spec is not None else fig.add_gridspec(2, 3)
+    axes = grid.subplots(sharex=True, squeeze=False)
+    for i in range(3):
+        for row, name, unit in ((0, "\\dot q", "deg/s"), (1, "\\ddot q", "deg/s$^2$")):
+            axes[row, i].grid(True, linewidth=0.3)
+            axes[row, i].set_ylabel(f"${name}_{i + 1}$ [{unit}]")
+        axes[1, i].set_xlabel("t [s]")
+    return axes
+
+
+def profile_times(motion: Motion, n: int = 601) -> np.ndarray:
+    """``n`` sample times (s) over ``[0, 1.05 T]``: the motion and a little rest after it."""
+    return np.linspace(0, max(motion.T, 1e-9) * 1.05, n)
+
+
+def draw_profiles(axes: np.ndarray, motion: Motion, t, **style) -> np.ndarray:
+    """Add each joint's velocity and acceleration (deg/s, deg/s^2) at the times ``t`` (s) to a
+    :func:`profile_grid`; return the lines, shape (2, 3), for :func:`set_profiles`."""
+    style = {"color": "tab:blue"} | style
+    lines = np.empty((2, 3), dtype=object)
+    for row in range(2):
+        for i in range(3):
+            (lines[row, i],) = axes[row, i].plot([], [], **style)
+    set_profiles(lines, motion, t)
+    return lines
+
+
+def set_profiles(lines: np.ndarray, motion: Motion | None, t) -> None:
+    """Move lines drawn by :func:`draw_profiles` to ``motion`` (``None``: empty lines)."""
+    if motion is None:
+        for line in lines.flat:
+            line.set_data([], [])
+        return
+    t = np.asarray(t, dtype=float)
+    _, qd, qdd = motion.sample(t)
+    for row, values in enumerate((qd, qdd)):
+        for i in range(3):
+            lines[row, i].set_data(t, np.degrees(values[:, i]))
+
+
+def draw_bounds(axes: np.ndarray, V, A, **style) -> np.ndarray:
+    """Add the bounds ``+-V_i`` and ``+-A_i`` (rad/s, rad/s^2; drawn in degrees) as dashed lines
+    across a :func:`profile_grid`, and fit the y-limits; return the lines, shape (2, 3, 2)."""
+    style = BOUND_STYLE | style
+    lines = np.empty((2, 3, 2), dtype=object)
+    for row in range(2):
+        for i in range(3):
+            for k in range(2):
+                lines[row, i, k] = axes[row, i].axhline(0.0, **style)
+    set_bounds(lines, V, A)
+    return lines
+
+
+def set_bounds(lines: np.ndarray, V, A) -> None:
+    """Move the bound lines of :func:`draw_bounds` to new ``V``, ``A`` (rad/s, rad/s^2) and set
+    each axes' y-limits to 1.15 times its bound."""
+    bounds = np.degrees([np.broadcast_to(V, (3,)), np.broadcast_to(A, (3,))])
+    for row in range(2):
+        for i in range(3):
+            b = float(bounds[row, i])
+            lines[row, i, 0].set_ydata([b, b])
+            lines[row, i, 1].set_ydata([-b, -b])
+            lines[row, i, 0].axes.set_ylim(-1.15 * b, 1.15 * b)
+
+
+def joint_title(motion: Motion, i: int) -> str:
+    """``'joint 1: case c, $T_1$ = 1.19 s'``: joint ``i`` (0-based) of a motion."""
+    return f"joint {i + 1}: case {motion.cases[i]}, $T_{i + 1}$ = {motion.profiles[i].T:.4g} s"
+
+
+# -- trajectories: whole figures ------------------------------------------------------------
 def plot_profiles(motion: Motion, V, A, n: int = 601, title: str = "") -> Figure:
     """Velocity (top row) and acceleration (bottom row) of each joint, one column per joint,
     in deg/s and deg/s^2, with the bounds dashed."""
-    V = np.degrees(np.broadcast_to(V, (3,)))
-    A = np.degrees(np.broadcast_to(A, (3,)))
-    T = max(motion.T, 1e-9)
-    t = np.linspace(0, T * 1.05, n)
-    _, qd, qdd = motion.sample(t)
     fig = Figure(figsize=(12, 5.5), layout="constrained")
-    axes = fig.subplots(2, 3, sharex=True)
+    axes = profile_grid(fig)
+    draw_profiles(axes, motion, profile_times(motion, n))
+    draw_bounds(axes, V, A)
     for i in range(3):
-        case = motion.cases[i]
-        for row, values, bound, unit in ((0, qd, V[i], "deg/s"), (1, qdd, A[i], "deg/s$^2$")):
-            ax = axes[row, i]
-            ax.plot(t, np.degrees(values[:, i]), color="tab:blue")
-            ax.axhline(bound, color="tab:red", linestyle="--", linewidth=0.8)
-            ax.axhline(-bound, color="tab:red", linestyle="--", linewidth=0.8)
-            ax.set_ylim(-1.15 * bound, 1.15 * bound)
-            ax.grid(True, linewidth=0.3)
-            name = "\\dot q" if row == 0 else "\\ddot q"
-            ax.set_ylabel(f"${name}_{i + 1}$ [{unit}]")
-            if row == 0:
-                T_i = motion.profiles[i].T
-                ax.set_title(f"joint {i + 1}: case {case}, $T_{i + 1}$ = {T_i:.4g} s")
-            else:
-                ax.set_xlabel("t [s]")
+        axes[0, i].set_title(joint_title(motion, i))
     fig.suptitle(title or f"Minimum-time motion, T = {motion.T:.4g} s (bounds dashed)")
     return fig
+
+
+def plot_profiles_compared(motions, labels, V, A, n: int = 601, title: str = "") -> Figure:
+    """The profiles of several motions overlaid on one :func:`profile_grid` (the first solid,
+    the others dashed), each joint's case and time per motion in its column's title."""
+    motions, labels = list(motions), list(labels)
+    fig = Figure(figsize=(12, 5.8), layout="constrained")
+    axes = profile_grid(fig)
+    t = profile_times(max(motions, key=lambda m: m.T), n)
+    styles = [{"linewidth": 2.2}, {"linestyle": "--", "linewidth": 1.6}, {"linestyle": ":"}]
+    for k, (motion, label) in enumerate(zip(motions, labels, strict=True)):
+        lines = draw_profiles(axes, motion, t, color=f"C{k}", **styles[min(k, 2)])
+        lines[0, 0].set_label(label)
+    draw_bounds(axes, V, A)
+    for i in range(3):
+        parts = [f"{m.cases[i]}, {m.profiles[i].T:.4g} s" for m in motions]
+        axes[0, i].set_title(f"joint {i + 1}: " + " | ".join(parts), fontsize="small")
+    fig.legend(loc="outside lower center", ncols=len(motions), fontsize="small")
+    fig.suptitle(title or "Profiles compared (bounds dashed); titles: case, $T_i$ per motion")
+    return fig
+
+
+def plot_joint_positions(motion: Motion, n: int = 301, title: str = "") -> Figure:
+    """Each joint's position over time (deg), with its goal dotted and its end time marked."""
+    fig = Figure(figsize=(7, 3.8), layout="constrained")
+    ax = fig.subplots()
+    t = profile_times(motion, n)
+    q, _, _ = motion.sample(t)
+    end = motion.q_start + motion.delta
+    for i in range(3):
+        color = f"C{i}"
+        ax.plot(t, np.degrees(q[:, i]), color=color, label=f"$q_{i + 1}$")
+        ax.axhline(np.degrees(end[i]), color=color, linestyle=":", linewidth=0.8)
+        T_i = motion.profiles[i].T
+        ax.plot([T_i], [np.degrees(end[i])], "o", color=color, markersize=5)
+    ax.set_xlabel("t [s]")
+    ax.set_ylabel("joint angle [deg]")
+    ax.grid(True, linewidth=0.3)
+    ax.legend(loc="best", fontsize="small")
+    ax.set_title(title or "Joint positions (dots: each joint's end time $T_i$)")
+    return fig
+
+
+def plot_tip_path(arm: Planar3R, motion: Motion, n: int = 301, ghosts: int = 6) -> Figure:
+    """Where the motion takes the end-effector: its path in the plane (with the arm at a few
+    instants) and its orientation ``phi(t)`` in degrees."""
+    fig = Figure(figsize=(10, 4.2), layout="constrained")
+    plane, orient = fig.subplots(1, 2)
+    t = profile_times(motion, n)
+    q, _, _ = motion.sample(t)
+    pose = arm.fk(q)
+    for k, tk in enumerate(np.linspace(0, motion.T, ghosts)):
+        qk = motion.sample([tk])[0][0]
+        draw_arm(plane, arm, qk, color="0.6", linewidth=1.5, markersize=3,
+                 alpha=0.35 + 0.65 * k / max(ghosts - 1, 1),
+                 label="arm at evenly spaced instants" if k == 0 else None)
+    plane.plot(pose[:, 0], pose[:, 1], color="tab:orange", linewidth=2, label="end-effector path")
+    plane.plot(*pose[0, :2], "o", color="tab:green", label="start $p_A$")
+    plane.plot(*pose[-1, :2], "s", color="tab:red", label="goal $p_B$")
+    square_axes(plane, sum(arm.lengths), "End-effector path")
+    plane.legend(loc="lower left", fontsize="small")
+    phi = np.degrees(np.unwrap(pose[:, 2]))
+    orient.plot(t, phi, color="tab:purple", label="$\\phi(t) = q_1 + q_2 + q_3$")
+    orient.axhline(np.degrees(pose[0, 2]), color="0.4", linestyle=":", label="$\\phi_A$")
+    k = int(np.argmax(np.abs(phi - phi[0])))
+    orient.plot(t[k], phi[k], "o", color="tab:purple",
+                label=f"largest deviation {phi[k] - phi[0]:.1f}° at t = {t[k]:.2f} s")
+    orient.set_xlabel("t [s]")
+    orient.set_ylabel("$\\phi$ [deg]")
+    orient.grid(True, linewidth=0.3)
+    orient.legend(loc="best", fontsize="small")
+    orient.set_title("End-effector orientation")
+    return fig
+
+
+def motion_animation(arm: Planar3R, motion: Motion, frames: int = 40, dpi: float = 60,
+                     size: float = 4.0):
+    """A :class:`~matplotlib.animation.FuncAnimation` of the arm moving (``frames`` instants over
+    ``[0, T]``), on a figure without pyplot; in a notebook show ``HTML(anim.to_jshtml())``.
+
+    The end-effector's path so far is traced; the title gives the time."""
+    from matplotlib.animation import FuncAnimation
+
+    fig = Figure(figsize=(size, size), dpi=dpi, layout="constrained")
+    ax = fig.subplots()
+    times = np.linspace(0, motion.T, frames)
+    q, _, _ = motion.sample(times)
+    tip = arm.fk(q)[:, :2]
+    square_axes(ax, sum(arm.lengths))
+    draw_arm(ax, arm, q[-1], color="0.75", linewidth=1.5, label="goal")
+    line = draw_arm(ax, arm, q[0], label="arm")
+    (trace,) = ax.plot([], [], color="tab:orange", linewidth=1.5, label="end-effector path")
+    title = ax.set_title("")
+    ax.legend(loc="lower left", fontsize="x-small")
+
+    def frame(k: int):
+        set_arm(line, arm, q[k])
+        trace.set_data(tip[: k + 1, 0], tip[: k + 1, 1])
+        title.set_text(f"t = {times[k]:.2f} s of T = {motion.T:.3g} s")
+        return line, trace, title
+
+    return FuncAnimation(fig, frame, frames=frames, interval=1000 * motion.T / max(frames - 1, 1))
