@@ -1,0 +1,167 @@
+"""Notebook 02, live: joint sliders move the arm and its velocity manipulability ellipse.
+
+Left panel: the arm in the plane ``(x0, y0)``, the ellipse ``{J qd : |qd| <= 1 rad/s}`` drawn
+around the tip (scaled to fit) and the ray from the base through the tip, dashed. Right panel:
+``H(q2, q3)`` as a colour map with the singular configurations marked and a marker at the current
+``(q2, q3)``. The pose sliders only move animated artists (blitted); the link-length sliders
+recompute the map and redraw the figure. The readout prints ``H``, the semi-axes and, at a
+singularity, which one it is.
+
+>>> from planar3r.explorers.singularities import SingularityExplorer
+>>> explorer = SingularityExplorer(q=(30, 0, 0))
+>>> "singular" in explorer.readout.value
+True
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from matplotlib import colormaps
+
+from .. import exam, live, plotting
+from ..arm import Planar3R
+from ..manipulability import manipulability_grid, velocity_ellipse
+
+#: Below this H (m^2) a configuration is reported as singular.
+SINGULAR_H = 1e-9
+
+#: Default drawing scale of the ellipse, in m of plot per m/s of tip speed (i.e. the tip's
+#: displacement in 0.3 s): the stretched exam arm's 1.92 m/s long axis becomes 0.58 m.
+ELLIPSE_SCALE = 0.3
+
+#: Step of the H map in the right panel, in rad (2 deg: 181 x 181 cells, cheap to recompute).
+MAP_STEP = np.radians(2.0)
+
+#: The four singular (q2, q3) pairs by the signs of (c2, c3), with what the arm looks like.
+SINGULAR_KINDS = {
+    (1, 1): "stretched: all three links along one ray from the base",
+    (1, -1): "folded: link 3 folded back onto link 2, along a ray from the base",
+    (-1, 1): "folded: links 2 and 3 folded back onto link 1, along a ray from the base",
+    (-1, -1): "folded: link 2 back onto link 1 and link 3 forward again, along a ray from "
+              "the base",
+}
+
+
+def singular_kind(q2: float, q3: float) -> str:
+    """Which of the four singular configurations ``(q2, q3)`` (rad) is, from the signs of
+    ``c2`` and ``c3`` (meaningful only where ``s2 = s3 = 0``).
+
+    >>> singular_kind(np.pi, 0.0)
+    'folded: links 2 and 3 folded back onto link 1, along a ray from the base'
+    """
+    return SINGULAR_KINDS[(1 if np.cos(q2) > 0 else -1, 1 if np.cos(q3) > 0 else -1)]
+
+
+class SingularityExplorer(live.Explorer):
+    """Sliders ``q1, q2, q3`` (deg) and ``l1, l2, l3`` (m): the arm, its velocity ellipse and
+    ``H``, live.
+
+    Parameters
+    ----------
+    q : (float, float, float)
+        Initial joint angles in deg (the sliders' unit).
+    lengths : (float, float, float)
+        Initial link lengths in m; the exam's by default.
+    ellipse_scale : float
+        Drawing scale of the ellipse, m of plot per m/s of tip speed.
+    """
+
+    fast_controls = frozenset({"q1", "q2", "q3"})
+
+    def __init__(self, q=(30.0, 90.0, 0.0), lengths=exam.LENGTHS,
+                 ellipse_scale: float = ELLIPSE_SCALE) -> None:
+        self.ellipse_scale = float(ellipse_scale)
+        self._lengths = None
+        controls = {f"q{i + 1}": live.angle_slider(f"q{i + 1}", float(v))
+                    for i, v in enumerate(q)}
+        controls |= {f"l{i + 1}": live.length_slider(f"l{i + 1}", float(v))
+                     for i, v in enumerate(lengths)}
+        super().__init__(controls, width=8.0, height=4.0, dpi=80)
+        # The first draw laid the panels out; keep that layout, so that a redraw after a length
+        # change does not pay for the constrained-layout solver again.
+        self.fig.set_layout_engine("none")
+
+    # -- figure ------------------------------------------------------------------------------
+    def build(self) -> None:
+        self.ax_arm, self.ax_map = self.fig.subplots(1, 2, width_ratios=[1, 1.1])
+        ax = self.ax_arm
+        (self.ray,) = ax.plot([], [], "k--", linewidth=1, label="ray from the base")
+        (self.ellipse,) = ax.plot([], [], color="tab:red", linewidth=1.5,
+                                  label=f"velocity ellipse (x{self.ellipse_scale:g})")
+        self.arm_line = plotting.draw_arm(ax, exam.ARM, [0.0, 0.0, 0.0], label="arm",
+                                          markersize=5)
+        ax.legend(loc="lower left", fontsize="x-small", framealpha=0.8)
+        plotting.square_axes(ax, 1.0, "Arm and velocity ellipse")
+
+        # Ten flat colour bands, drawn cell by cell: they read as level sets, and a flat-coloured
+        # figure is quicker to encode as PNG (the canvas sends one on every change).
+        ax = self.ax_map
+        self.image = ax.imshow(np.zeros((2, 2)), origin="lower", extent=(-180, 180, -180, 180),
+                               cmap=colormaps["viridis"].resampled(10), interpolation="nearest")
+        self.fig.colorbar(self.image, ax=ax, label="$H$ [m$^2$]", shrink=0.9)
+        corners = np.degrees([0.0, np.pi, -np.pi])
+        q2s, q3s = np.meshgrid(corners, corners)
+        ax.plot(q2s.ravel(), q3s.ravel(), "wx", markersize=7, markeredgewidth=2, clip_on=False,
+                label="singular: $H = 0$", zorder=3)
+        (self.marker,) = ax.plot([], [], "o", color="tab:red", markeredgecolor="white",
+                                 markersize=8, label="current $(q_2, q_3)$")
+        ax.set_xlabel("$q_2$ [deg]")
+        ax.set_ylabel("$q_3$ [deg]")
+        ax.set_xticks(np.arange(-180, 181, 90))
+        ax.set_yticks(np.arange(-180, 181, 90))
+        ax.set_title("$H(q_2, q_3)$, the same for every $q_1$")
+        ax.legend(loc="center left", bbox_to_anchor=(0.0, 0.75), fontsize="x-small",
+                  framealpha=0.8)
+        self.animate(self.ray, self.ellipse, self.arm_line, self.marker)
+
+    def _set_lengths(self, lengths: tuple[float, float, float]) -> None:
+        """Work done only when a link length changed: limits of the arm panel and the H map."""
+        self._lengths = lengths
+        self.arm = Planar3R(*lengths)
+        reach = sum(lengths)
+        self.ax_arm.set_xlim(-1.1 * reach, 1.1 * reach)
+        self.ax_arm.set_ylim(-1.1 * reach, 1.1 * reach)
+        _, H = manipulability_grid(*lengths, MAP_STEP)
+        self.image.set_data(H.T)  # rows are q3, columns q2
+        self.image.set_clim(0.0, float(H.max()))
+
+    def update(self, q1, q2, q3, l1, l2, l3) -> str:
+        lengths = (float(l1), float(l2), float(l3))
+        if lengths != self._lengths:
+            self._set_lengths(lengths)
+        arm = self.arm
+        q = live.degrees_to_radians(q1, q2, q3)
+        points = arm.joint_positions(q)
+        tip = points[-1]
+        self.arm_line.set_data(points[:, 0], points[:, 1])
+        reach = 1.1 * sum(lengths)
+        distance = float(np.hypot(*tip))
+        direction = tip / distance if distance > 1e-12 else np.array(
+            [np.cos(q[0]), np.sin(q[0])])
+        self.ray.set_data([0.0, reach * direction[0]], [0.0, reach * direction[1]])
+        semi_axes, _ = velocity_ellipse(arm.jacobian(q))
+        outline = plotting.ellipse_xy(arm, q, scale=self.ellipse_scale)
+        self.ellipse.set_data(outline[:, 0], outline[:, 1])
+        self.marker.set_data([float(q2)], [float(q3)])
+        return self._readout(q, tip, float(arm.manipulability(q[1], q[2])), semi_axes)
+
+    def _readout(self, q, tip, H: float, semi_axes) -> str:
+        s1, s2 = (float(s) for s in semi_axes)
+        rows = [
+            ("q", "(" + ", ".join(f"{a:.0f}°" for a in np.degrees(q)) + ")"),
+            ("tip (x, y)", f"({tip[0]:.3f}, {tip[1]:.3f}) m"),
+            ("H = √det(J Jᵀ)", f"{H:.4f} m²"),
+            ("", "independent of q1"),
+            ("semi-axes σ1, σ2 (|q̇| ≤ 1 rad/s)", f"{s1:.4f}, {s2:.4f} m/s"),
+            ("σ1 · σ2", f"{s1 * s2:.4f} m² (= H)"),
+        ]
+        table = live.html_table(rows)
+        if H < SINGULAR_H:
+            kind = singular_kind(q[1], q[2])
+            note = (f"<p><b style='color:#c00'>singular</b> ({kind}).<br>"
+                    "The ellipse collapses to a segment across the ray: the tip cannot move "
+                    "along the ray, whatever the joint velocities.</p>")
+        else:
+            note = ("<p>regular: J has rank 2, the tip can move in every direction.<br>"
+                    f"Ellipse drawn x{self.ellipse_scale:g} (semi-axes in m/s per rad/s).</p>")
+        return table + note
