@@ -1,0 +1,264 @@
+"""The instructors' command line: ``planar3r solve`` and ``planar3r variant``.
+
+``planar3r solve`` solves the exam for any numbers (the exam's own by default) and prints the
+solution sheet as Markdown, or as JSON with ``--json``; ``planar3r variant --seed N`` draws a new
+variant with a good exam in it and prints its statement (and, with ``--solution``, its solution).
+``--figures DIR`` adds the solution's figures as PNG files. All the computing is done by
+:mod:`planar3r.solution` and :mod:`planar3r.variant`; this module parses and prints.
+
+Bad input (a non-number, a non-positive length or bound, a pose out of reach) ends the command
+with a one-line message on stderr and exit status 2.
+
+Examples
+--------
+In a shell (``python -m planar3r`` is the same command)::
+
+    planar3r solve                                    # the exam's solution, Markdown
+    planar3r solve --lengths 1 0.8 0.5 --goal 1.2 0.3 30 --json
+    planar3r solve --figures figs/                    # also figs/*.png
+    planar3r variant --seed 7 --solution              # a new exam and its solution
+    planar3r variant --seed 7 --json > variant7.json
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import re
+import sys
+from collections.abc import Sequence
+from pathlib import Path
+from typing import NoReturn
+
+import numpy as np
+
+from . import __version__, exam
+from .solution import DataError, ExamData, build_solution, solution_markdown
+from .variant import draw_variant, statement_markdown
+
+#: Exit status for bad input (as argparse uses for usage errors).
+EXIT_BAD_INPUT = 2
+
+#: Negative numbers in any float notation (``-1``, ``-.5``, ``-1e-3``, ``-inf``) are values, not
+#: options: argparse's own pattern misses exponents and infinities.
+_NEGATIVE_NUMBER = re.compile(r"^-(\d+\.?\d*|\.\d+)([eE][-+]?\d+)?$|^-(inf|infinity|nan)$",
+                              re.IGNORECASE)
+
+
+def _exam_defaults() -> ExamData:
+    """The exam's data in the statement's units (from :mod:`planar3r.exam`)."""
+
+    def deg(values) -> list[float]:
+        return [round(float(v), 9) + 0.0 for v in np.degrees(values)]
+
+    def pose(r) -> list[float]:
+        return [float(r[0]), float(r[1]), deg([r[2]])[0]]
+
+    return ExamData(exam.LENGTHS, pose(exam.R_A), pose(exam.R_B), deg(exam.V), deg(exam.A))
+
+
+class _Parser(argparse.ArgumentParser):
+    """An argument parser whose errors are one line on stderr and exit status 2."""
+
+    def __init__(self, *args, **kwargs) -> None:
+        super().__init__(*args, **kwargs)
+        if hasattr(self, "_negative_number_matcher"):
+            self._negative_number_matcher = _NEGATIVE_NUMBER
+
+    def error(self, message: str) -> NoReturn:
+        self.exit(EXIT_BAD_INPUT, f"{self.prog}: error: {message} (see {self.prog} --help)\n")
+
+
+def _fmt_default(values: Sequence[float]) -> str:
+    return " ".join(f"{v:g}" for v in values)
+
+
+def _add_data_options(parser: argparse.ArgumentParser, defaults: ExamData) -> None:
+    group = parser.add_argument_group("exam data (defaults: the exam of January 11, 2012)")
+    group.add_argument(
+        "--lengths", nargs=3, metavar=("L1", "L2", "L3"),
+        default=[str(v) for v in defaults.lengths_m],
+        help=f"link lengths l1, l2, l3 in m, positive (default: "
+             f"{_fmt_default(defaults.lengths_m)})")
+    group.add_argument(
+        "--start", nargs=3, metavar=("X", "Y", "PHI"),
+        default=[str(v) for v in defaults.start],
+        help=f"start pose r_A: position x, y in m and orientation phi in deg from the x0 axis "
+             f"(default: {_fmt_default(defaults.start)})")
+    group.add_argument(
+        "--goal", nargs=3, metavar=("X", "Y", "PHI"),
+        default=[str(v) for v in defaults.goal],
+        help=f"goal pose r_B: x, y in m, phi in deg (default: {_fmt_default(defaults.goal)})")
+    group.add_argument(
+        "--vmax", nargs=3, metavar=("V1", "V2", "V3"),
+        default=[str(v) for v in defaults.vmax_deg_s],
+        help=f"joint velocity bounds V1, V2, V3 in deg/s, positive (default: "
+             f"{_fmt_default(defaults.vmax_deg_s)})")
+    group.add_argument(
+        "--amax", nargs=3, metavar=("A1", "A2", "A3"),
+        default=[str(v) for v in defaults.amax_deg_s2],
+        help=f"joint acceleration bounds A1, A2, A3 in deg/s^2, positive (default: "
+             f"{_fmt_default(defaults.amax_deg_s2)})")
+
+
+def _add_output_options(parser: argparse.ArgumentParser, what: str) -> None:
+    group = parser.add_argument_group("output")
+    group.add_argument("--json", action="store_true",
+                       help=f"print {what} as JSON (units in the key names, angles in deg, full "
+                            f"precision) instead of Markdown")
+    group.add_argument("--figures", metavar="DIR", type=Path,
+                       help="also write the solution's figures to DIR (created if missing) as "
+                            "PNG files: workspaces.png, manipulability.png, profiles.png")
+
+
+def build_parser() -> argparse.ArgumentParser:
+    """The ``planar3r`` argument parser with its subcommands ``solve`` and ``variant``."""
+    parser = _Parser(
+        prog="planar3r",
+        description="Solve any variant of the planar 3R exam (Robotics I, January 11, 2012), "
+                    "or draw a new one. Lengths in m, angles in deg, times in s.")
+    parser.add_argument("--version", action="version", version=f"planar3r {__version__}")
+    commands = parser.add_subparsers(dest="command", metavar="COMMAND", required=True,
+                                     parser_class=_Parser)
+    solve = commands.add_parser(
+        "solve", help="print the full solution of the exam for the given numbers",
+        description="Print the full solution of the exam for the given numbers, in the exam's "
+                    "order: workspaces, singular configurations, maximum manipulability, "
+                    "inverse kinematics, candidate minimum-time motions, T, uniqueness.")
+    _add_data_options(solve, _exam_defaults())
+    _add_output_options(solve, "the solution")
+    variant = commands.add_parser(
+        "variant", help="draw a new variant of the exam from a seed",
+        description="Draw new numbers (lengths, poses, bounds) that make a good exam -- both "
+                    "poses reachable, two goal solutions, distinct candidate times, several "
+                    "cases among the joints -- and print the statement. Same seed, same variant.")
+    variant.add_argument("--seed", required=True, metavar="N",
+                         help="seed of the draw, a non-negative integer")
+    variant.add_argument("--solution", action="store_true",
+                         help="print the solution after the statement (as 'planar3r solve' would)")
+    _add_output_options(variant, '{"seed", "data", "solution"}')
+    return parser
+
+
+def _fail(prog: str, message: str) -> NoReturn:
+    sys.stderr.write(f"{prog}: error: {message}\n")
+    raise SystemExit(EXIT_BAD_INPUT)
+
+
+def _seed(prog: str, text: str) -> int:
+    try:
+        seed = int(text)
+    except ValueError:
+        seed = -1
+    if seed < 0:
+        _fail(prog, f"--seed: N must be a non-negative integer, got {text}")
+    return seed
+
+
+def write_figures(data: ExamData, directory: Path) -> list[Path]:
+    """Write the solution's figures for ``data`` to ``directory`` as PNG files.
+
+    The figures are drawn by :mod:`planar3r.plotting` (workspaces, the manipulability surface
+    and level curves with its maxima, the chosen motion's velocity and acceleration profiles) as
+    pyplot-free :class:`~matplotlib.figure.Figure` objects, rendered by the Agg canvas.
+
+    Parameters
+    ----------
+    data : ExamData
+        A variant whose poses are reachable.
+    directory : Path
+        Where to write; created (with its parents) if missing.
+
+    Returns
+    -------
+    list of Path
+        The files written: ``workspaces.png``, ``manipulability.png``, ``profiles.png``.
+    """
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+
+    from . import plotting
+
+    directory.mkdir(parents=True, exist_ok=True)
+    arm = data.arm
+    best = data.plan().best
+    figures = {
+        "workspaces.png": lambda: plotting.plot_workspaces(arm),
+        "manipulability.png": lambda: plotting.plot_manipulability(arm),
+        "profiles.png": lambda: plotting.plot_profiles(best, data.V, data.A),
+    }
+    written = []
+    for name, draw in figures.items():
+        figure = draw()
+        FigureCanvasAgg(figure)  # the Agg canvas, whatever the default backend
+        path = directory / name
+        figure.savefig(path, dpi=100, metadata={"Software": None})
+        written.append(path)
+    return written
+
+
+def _figures_markdown(paths: list[Path]) -> str:
+    lines = ["", "## Figures", ""]
+    lines += [f"![{p.stem}]({p.as_posix()})" for p in paths]
+    return "\n".join(lines) + "\n"
+
+
+def _solve(prog: str, data: ExamData, figures: Path | None) -> tuple[dict, list[Path]]:
+    """The solution of ``data`` (and its figures): bad data end the command, exit status 2."""
+    try:
+        solution = build_solution(data)
+    except DataError as error:
+        _fail(prog, f"--{error.option}: {error.detail}")
+    paths: list[Path] = []
+    if figures is not None:
+        try:
+            paths = write_figures(data, figures)
+        except OSError as error:
+            _fail(prog, f"--figures: cannot write PNG files to {figures}: {error.strerror}")
+    return solution, paths
+
+
+def _print_json(value: object) -> None:
+    sys.stdout.write(json.dumps(value, indent=2, allow_nan=False) + "\n")
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """Run the command line with ``argv`` (default: ``sys.argv[1:]``); return the exit status.
+
+    Parameters
+    ----------
+    argv : sequence of str, optional
+        The arguments after the program name, e.g. ``["solve", "--json"]``.
+
+    Returns
+    -------
+    int
+        0 on success. Bad input raises ``SystemExit(2)`` after a one-line message on stderr.
+    """
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    prog = f"{parser.prog} {args.command}"
+    if args.command == "solve":
+        try:
+            data = ExamData(args.lengths, args.start, args.goal, args.vmax, args.amax)
+        except DataError as error:
+            _fail(prog, f"--{error.option}: {error.detail}")
+        solution, paths = _solve(prog, data, args.figures)
+        if args.json:
+            _print_json(solution)
+        else:
+            sys.stdout.write(solution_markdown(solution))
+            if paths:
+                sys.stdout.write(_figures_markdown(paths))
+        return 0
+    seed = _seed(prog, args.seed)
+    data = draw_variant(seed)
+    solution, paths = _solve(prog, data, args.figures)
+    if args.json:
+        _print_json({"seed": seed, "data": data.as_dict(), "solution": solution})
+        return 0
+    sys.stdout.write(statement_markdown(data, seed))
+    if args.solution:
+        sys.stdout.write("\n" + solution_markdown(solution))
+    if paths:
+        sys.stdout.write(_figures_markdown(paths))
+    return 0

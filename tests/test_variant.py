@@ -1,0 +1,97 @@
+"""Drawing exam variants (in-process, many seeds): every variant is a good exam by checks that do
+not use the drawing code, and the same seed always gives the same variant."""
+
+from __future__ import annotations
+
+import json
+
+import numpy as np
+import pytest
+from test_cli import fk, ik_count, min_time, wrap_deg
+
+from planar3r.solution import DataError, ExamData, build_solution
+from planar3r.variant import draw_variant, good_exam_problems, statement_markdown
+
+SEEDS = range(40)
+
+
+@pytest.fixture(scope="module")
+def drawn() -> dict[int, ExamData]:
+    return {seed: draw_variant(seed) for seed in SEEDS}
+
+
+def test_the_same_seed_gives_the_same_variant_and_seeds_differ(drawn):
+    assert all(draw_variant(seed) == drawn[seed] for seed in (0, 17, 39))
+    assert len({data for data in drawn.values()}) == len(drawn)
+
+
+@pytest.mark.parametrize("seed", SEEDS)
+def test_every_variant_is_a_good_exam_by_independent_checks(drawn, seed):
+    data = drawn[seed]
+    lengths, V, A = data.lengths_m, data.vmax_deg_s, data.amax_deg_s2
+    # Round numbers: lengths to 0.05 m, bounds to 10, poses to 0.05 m and 5 deg.
+    for value, step in [(v, 0.05) for v in lengths + data.start[:2] + data.goal[:2]] + [
+            (v, 10.0) for v in V + A] + [(data.start[2], 5.0), (data.goal[2], 5.0)]:
+        assert abs(value / step - round(value / step)) < 1e-9, (value, step)
+    assert min(lengths) > 0 and min(V + A) > 0
+    # Reachable, the start with one solution (like the exam's), the goal with two.
+    assert ik_count(lengths, data.start) == 1
+    assert ik_count(lengths, data.goal, tol=1e-6) == 2
+    # The two candidate motions, from the solutions the package reports -- each checked by the
+    # direct kinematics written out in the test -- timed by eqs. (2)-(4) written out too.
+    solution = build_solution(data)
+    for pose, key in ((data.start, "ik_start_deg"), (data.goal, "ik_goal_deg")):
+        for q in solution[key]:
+            x, y, phi = fk(lengths, q)
+            assert (x, y) == pytest.approx(pose[:2], abs=1e-9)
+            assert abs(wrap_deg(phi - pose[2])) < 1e-9
+    (qa,) = solution["ik_start_deg"]
+    totals, cases = [], []
+    for qb in solution["ik_goal_deg"]:
+        delta = wrap_deg(np.subtract(qb, qa))
+        by_hand = [min_time(d, v, a) for d, v, a in zip(delta, V, A, strict=True)]
+        totals.append(max(t for t, _ in by_hand))
+        cases.append({case for _, case in by_hand})
+    assert abs(totals[0] - totals[1]) >= 0.05
+    assert len(cases[int(np.argmin(totals))]) >= 2
+    assert solution["T_s"] == pytest.approx(min(totals), abs=1e-12)
+
+
+def test_good_exam_problems_names_what_is_wrong():
+    exam = ExamData((1, 0.5, 0.25), (1.75, 0, 0), (1.25, 0.5, 0), (90, 120, 60), (150, 160, 240))
+    assert good_exam_problems(exam) == []
+    equal_times = ExamData((1, 0.5, 0.25), (1.75, 0, 0), (1.25, 0.5, 0), (90, 120, 200),
+                           (150, 160, 1000))  # joint 3 faster: both candidates take 1.5 s
+    assert any("differ by less than" in p for p in good_exam_problems(equal_times))
+    two_start_solutions = ExamData((1, 0.5, 0.25), (1.25, 0.5, 0), (1.75, 0, 0), (90, 120, 60),
+                                   (150, 160, 240))
+    assert good_exam_problems(two_start_solutions)[0].startswith("the start has 2")
+
+
+def test_variant_data_round_trip_through_json_unchanged(drawn):
+    for data in drawn.values():
+        text = json.dumps(data.as_dict())
+        assert ExamData.from_dict(json.loads(text)) == data
+        assert build_solution(ExamData.from_dict(json.loads(text))) == build_solution(data)
+
+
+def test_statement_names_every_number_of_the_variant(drawn):
+    data = drawn[3]
+    text = statement_markdown(data, seed=3)
+    assert text.startswith("# Robotics I -- planar 3R arm (variant 3)")
+    for value in data.lengths_m + data.vmax_deg_s + data.amax_deg_s2:
+        assert f"{value:g}" in text
+
+
+@pytest.mark.parametrize("seed", [-1, 1.5, "3", True])
+def test_draw_variant_rejects_a_seed_that_is_not_a_non_negative_integer(seed):
+    with pytest.raises(ValueError, match="non-negative integer"):
+        draw_variant(seed)
+
+
+def test_exam_data_errors_name_the_field_and_the_allowed_values():
+    with pytest.raises(DataError, match="vmax: V1 must be a positive velocity bound") as error:
+        ExamData((1, 1, 1), (1, 0, 0), (1, 0, 0), (-90, 1, 1), (1, 1, 1))
+    assert error.value.option == "vmax"
+    with pytest.raises(DataError, match="start: expected 3 values X Y PHI, got 2"):
+        ExamData((1, 1, 1), (1, 0), (1, 0, 0), (1, 1, 1), (1, 1, 1))
