@@ -24,6 +24,7 @@ import numpy as np
 
 from .angles import wrap
 from .arm import Planar3R
+from .exam import GRID_STEP
 from .planning import RestToRestPlan, plan_rest_to_rest
 from .trajectory import Motion
 
@@ -314,7 +315,7 @@ def build_solution(data: ExamData) -> dict[str, Any]:
     arm = data.arm
     primary, secondary = arm.primary_workspace(), arm.secondary_workspace()
     auxiliary = arm.auxiliary_workspace()
-    best_h = arm.max_manipulability()
+    best_h = arm.max_manipulability(grid_step=GRID_STEP)  # the exam's grid, then refined
     plan = data.plan()
     n_goal = len(plan.q_goal_solutions)
     start_names = _primes(len(plan.q_start_solutions))
@@ -339,7 +340,7 @@ def build_solution(data: ExamData) -> dict[str, Any]:
             "H": best_h.value,
             "q2_q3_deg": _deg(best_h.configurations),
             "accuracy": best_h.accuracy,
-            "grid_step_rad": 0.02,
+            "grid_step_rad": GRID_STEP,
             "grid_H": best_h.grid_value,
             "grid_q2_q3_deg": _deg(wrap(best_h.grid_configuration)),
         },
