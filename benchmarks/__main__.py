@@ -1,0 +1,47 @@
+"""``python -m benchmarks [--quick]``: the benchmark table in Markdown (``make bench``).
+
+It measures, and asserts nothing about time: a row over its budget is reported, not failed.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+import time
+
+from . import grid, machine, notebooks, sliders
+from .timing import markdown_table
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(prog="python -m benchmarks", description=__doc__)
+    parser.add_argument("--quick", action="store_true",
+                        help="fewer repeats, no 2000 x 2000 grid and no nbval run (a smoke test)")
+    parser.add_argument("--only", choices=["grid", "sliders", "notebooks"], action="append",
+                        help="measure only these groups of rows (repeatable)")
+    parser.add_argument("--nbval-repeats", type=int, default=1, metavar="N",
+                        help="how many times to re-execute the notebooks (default 1)")
+    args = parser.parse_args(argv)
+    groups = args.only or ["grid", "sliders"] + ([] if args.quick else ["notebooks"])
+
+    command = "python -m benchmarks" + "".join(f" {a}" for a in (argv or sys.argv[1:]))
+    header = ["## planar3r benchmark", "", f"`{command}`", "", *machine.describe(), ""]
+    print("\n".join(header), flush=True)
+    start = time.perf_counter()
+    rows = []
+    if "grid" in groups:
+        rows += grid.rows(quick=args.quick)
+    if "sliders" in groups:
+        rows += sliders.rows(quick=args.quick)
+    if "notebooks" in groups:
+        rows += notebooks.rows(repeats=args.nbval_repeats)
+    print(markdown_table(rows))
+    print(f"\nload average at the end: {machine.load_average()}; "
+          f"benchmark wall time {time.perf_counter() - start:.0f} s. Times are medians of the "
+          "n samples; slider rows: the callback a slider change triggers, recomputation, "
+          "Agg render and ipympl's PNG encode + send included (see benchmarks/sliders.py).")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

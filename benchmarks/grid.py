@@ -1,0 +1,74 @@
+"""Rows 1: H on the exam's grid and on larger ones, against the exam's double loop in Python.
+
+The baseline is the exam's Matlab program written literally in Python, as a student would: two
+``for`` loops over the grid's indices and ``math.sin`` for every point (and ``sin(q2 + q3)``
+twice, as in the exam). ``planar3r.manipulability_grid`` computes the same grid from the sines
+and cosines of its two 1-D axes. Both are timed in the same run, interleaved, and their ratio is
+taken repeat by repeat.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from planar3r import exam
+from planar3r.manipulability import manipulability_grid
+
+from .timing import Budget, Row, repeat
+
+#: The exam's grid step (rad) and the steps that give 1000 x 1000 and 2000 x 2000 grids.
+STEPS = {315: exam.GRID_STEP, 1000: 2 * math.pi / 999, 2000: 2 * math.pi / 1999}
+
+
+def literal_double_loop(l1: float, l2: float, l3: float, q2: np.ndarray, q3: np.ndarray):
+    """The exam's Matlab double loop, line by line, in Python."""
+    H = np.zeros((len(q2), len(q3)))
+    for J in range(len(q2)):
+        for K in range(len(q3)):
+            H[J, K] = math.sqrt((l1 * (l2 * math.sin(q2[J]) + l3 * math.sin(q2[J] + q3[K]))) ** 2
+                                + (l3 * (l1 * math.sin(q2[J] + q3[K]) + l2 * math.sin(q3[K]))) ** 2
+                                + (l2 * l3 * math.sin(q3[K])) ** 2)
+    return H
+
+
+def rows(quick: bool = False) -> list[Row]:
+    """The H rows: the loop and planar3r on 315^2, their ratio, planar3r on 1000^2 and 2000^2
+    (not in ``quick`` mode), and the cost per grid point of each."""
+    l1, l2, l3 = exam.LENGTHS
+    sizes = [315, 1000] if quick else [315, 1000, 2000]
+    repeats = {315: 7 if quick else 41, 1000: 7 if quick else 41, 2000: 15}
+    loops = 1 if quick else 5
+
+    q, H = manipulability_grid(l1, l2, l3, STEPS[315])
+    if not np.allclose(literal_double_loop(l1, l2, l3, q, q), H, rtol=1e-12, atol=1e-15):
+        raise RuntimeError("the literal double loop and planar3r disagree: nothing to compare")
+
+    # The ratio, repeat by repeat: one loop, then planar3r's median of a few calls.
+    loop_ms, loop_cpu, ratios, ratios_cpu = [], [], [], []
+    for _ in range(loops):
+        wall, cpu = repeat(lambda: literal_double_loop(l1, l2, l3, q, q), 1, warmup=0)
+        fast, fast_cpu = repeat(lambda: manipulability_grid(l1, l2, l3, STEPS[315]), 5)
+        loop_ms += wall
+        loop_cpu += cpu
+        ratios.append(wall[0] / float(np.median(fast)))
+        ratios_cpu.append(cpu[0] / max(float(np.median(fast_cpu)), 1e-3))
+
+    out = [Row("H, exam's double loop in Python (`math.sin`), 315 × 315", loop_ms, "ms",
+               note="the baseline a student would write", cpu=loop_cpu)]
+    per_point = []
+    for n in sizes:
+        wall, cpu = repeat(lambda n=n: manipulability_grid(l1, l2, l3, STEPS[n]), repeats[n])
+        assert manipulability_grid(l1, l2, l3, STEPS[n])[1].shape == (n, n)
+        budget = Budget(10.0) if n == 1000 else None
+        out.append(Row(f"H, `planar3r.manipulability_grid`, {n} × {n}", wall, "ms", budget,
+                       note="float64, axis included", cpu=cpu))
+        per_point.append(Row(f"H per grid point, {n} × {n}", [1e6 * t / n**2 for t in wall],
+                             "ns", note="flat as the grid grows",
+                             cpu=[1e6 * t / n**2 for t in cpu]))
+        if n == 315:
+            out.append(Row("H, speed-up of planar3r over the double loop, 315 × 315", ratios,
+                           "×", Budget(100.0, at_most=False),
+                           note="loop / planar3r, repeat by repeat, same run", cpu=ratios_cpu))
+    return out + per_point

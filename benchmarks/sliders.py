@@ -1,0 +1,166 @@
+"""Rows 2: what a slider step costs in each notebook's explorer, from the new value to the frame.
+
+For every explorer in :mod:`planar3r.explorers` and every kind of slider it has (pose, link
+lengths, bounds, ...), the benchmark sets ``explorer.controls[name].value`` -- exactly what the
+browser does when the slider moves -- and times the call with ``time.perf_counter``. That call
+runs the whole callback: the explorer's recomputation, the readout, and the canvas draw, i.e.
+
+- the Agg render (the whole figure, or, for sliders in ``fast_controls``, the cached background
+  and the animated artists, blitted), and
+- ipympl's ``manager.refresh_all()``: ``canvas.get_diff_image()`` compares the new frame with the
+  last one and encodes the difference as a PNG, and ``canvas.send_binary()`` ships it over the
+  widget's comm. The benchmark counts these calls (one per step) and reports their time apart.
+
+Before timing, each canvas is put in the state a connected browser puts it in (the front end's
+``initialized`` message): from then on ipympl no longer re-encodes the whole frame as a second,
+full PNG for the widget's saved snapshot (``_data_url``) on every draw -- a cost that exists only
+while no browser shows the figure (headless, e.g. under nbval), not in a lecture. What is not
+included: the comm's trip to the browser and the browser decoding and painting the PNG.
+
+A step alternates values around the initial one, as a drag does (one slider step at a time, out
+and back), cycling through the sliders of the kind.
+"""
+
+from __future__ import annotations
+
+import importlib
+import re
+import time
+from dataclasses import dataclass
+
+import ipywidgets as widgets
+
+from .timing import Budget, Row
+
+#: (notebook, module in planar3r.explorers, class, {kind: budget in ms}); kinds without a budget
+#: in the issue are measured and reported all the same.
+EXPLORERS = [
+    ("01", "workspaces", "WorkspaceExplorer", {"link lengths": 100.0}),
+    ("02", "singularities", "SingularityExplorer", {"pose": 50.0}),
+    ("03", "surface", "SurfaceExplorer", {"pose": 50.0, "link lengths": 250.0}),
+    ("04", "trajectory", "TrajectoryExplorer", {"bounds": 150.0}),
+]
+
+#: Kinds of slider, by the controls' names.
+KINDS = {
+    "pose": re.compile(r"q\d"),
+    "link lengths": re.compile(r"l\d"),
+    "bounds": re.compile(r"[VA]\d"),
+    "goal pose": re.compile(r"x_B|y_B|phi_B"),
+    "candidate shown": re.compile(r"show"),
+}
+
+#: Slider steps away from the initial value, in the order a drag goes out and back.
+DRAG = (1, 2, 3, 2, 1, 0, -1, -2, -3, -2, -1, 0)
+
+
+@dataclass
+class _Transfer:
+    """Time spent in ipympl's PNG encode (``get_diff_image``) and send (``send_binary``)."""
+
+    calls: int = 0
+    ms: float = 0.0
+
+
+def _instrument(canvas) -> _Transfer:
+    """Wrap the canvas's PNG encode and send (instance attributes: ``manager.refresh_all`` looks
+    them up on the canvas) so that their calls and time are counted."""
+    transfer = _Transfer()
+    for name in ("get_diff_image", "send_binary"):
+        method = getattr(canvas, name)
+
+        def timed(*args, _method=method, _name=name, **kwargs):
+            start = time.perf_counter()
+            try:
+                return _method(*args, **kwargs)
+            finally:
+                transfer.ms += 1e3 * (time.perf_counter() - start)
+                transfer.calls += _name == "get_diff_image"
+
+        setattr(canvas, name, timed)
+    return transfer
+
+
+def connect_as_browser(canvas) -> None:
+    """Send the canvas the message a browser sends once it shows the figure."""
+    canvas._handle_message(canvas, {"type": "initialized"}, [])
+
+
+def _values(control: widgets.ValueWidget) -> list:
+    """The values a drag of ``control`` visits, each different from the one before."""
+    if isinstance(control, widgets.Dropdown):
+        options = [value for _, value in control.options] if isinstance(
+            control.options[0], tuple) else list(control.options)
+        return options[1:] + options[:1]
+    start, step = control.value, control.step
+    values, previous = [], start
+    for k in DRAG:
+        value = start + k * step
+        if not control.min <= value <= control.max:
+            value = start - k * step  # at an end of the range: drag the other way
+        value = min(max(value, control.min), control.max)
+        if value != previous:
+            values.append(value)
+            previous = value
+    return values or [start]
+
+
+def measure(explorer, names: list[str], steps: int,
+            warmup: int = 3) -> tuple[list[float], list[float], float, float]:
+    """Time ``steps`` slider changes cycling over ``names``; return the wall and CPU times (ms),
+    the median PNG encode + send time per step (ms) and the PNG frames per step."""
+    transfer = _instrument(explorer.fig.canvas)
+    plans = {name: _values(explorer.controls[name]) for name in names}
+    samples, cpu, png_ms, frames = [], [], [], 0
+    for i in range(warmup + steps):
+        name = names[i % len(names)]
+        values = plans[name]
+        value = values[(i // len(names)) % len(values)]
+        control = explorer.controls[name]
+        if control.value == value:
+            value = values[(i // len(names) + 1) % len(values)]
+        transfer.calls, transfer.ms = 0, 0.0
+        start, start_cpu = time.perf_counter(), time.process_time()
+        control.value = value
+        elapsed = 1e3 * (time.perf_counter() - start)
+        elapsed_cpu = 1e3 * (time.process_time() - start_cpu)
+        if i >= warmup:
+            samples.append(elapsed)
+            cpu.append(elapsed_cpu)
+            png_ms.append(transfer.ms)
+            frames += transfer.calls
+    png_ms.sort()
+    return samples, cpu, png_ms[len(png_ms) // 2], frames / max(steps, 1)
+
+
+def rows(quick: bool = False) -> list[Row]:
+    """One row per explorer and kind of slider."""
+    steps, warmup = (3, 1) if quick else (30, 3)
+    out = []
+    for notebook, module, cls, budgets in EXPLORERS:
+        label = f"{notebook} `{cls}`"
+        try:
+            explorer_class = getattr(importlib.import_module(f"planar3r.explorers.{module}"), cls)
+        except (ImportError, AttributeError) as error:
+            out.append(Row(f"{label}: sliders", [], "ms", note=f"not measured: {error}"))
+            continue
+        start, start_cpu = time.perf_counter(), time.process_time()
+        explorer = explorer_class()
+        built = 1e3 * (time.perf_counter() - start)
+        built_cpu = 1e3 * (time.process_time() - start_cpu)
+        connect_as_browser(explorer.fig.canvas)
+        explorer.refresh()  # one full frame in the connected state before the steps
+        for kind, pattern in KINDS.items():
+            names = [n for n in explorer.controls if pattern.fullmatch(n)]
+            if not names:
+                continue
+            fast = all(n in explorer.fast_controls for n in names)
+            samples, cpu, png, frames = measure(explorer, names, steps * (2 if fast else 1), warmup)
+            budget = Budget(budgets[kind]) if kind in budgets else None
+            note = (f"{'blit' if fast else 'full draw'}; PNG encode + send {png:.1f} ms, "
+                    f"{frames:g} frame/step")
+            out.append(Row(f"{label}: {kind} ({', '.join(names)})", samples, "ms", budget, note,
+                           cpu=cpu))
+        out.append(Row(f"{label}: construction and first draw", [built], "ms",
+                       note="once per notebook run", cpu=[built_cpu]))
+    return out

@@ -1,0 +1,34 @@
+"""The benchmark (``make bench``) runs and prints its whole table; it asserts nothing about time,
+and neither does this test."""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+@pytest.mark.slow
+def test_quick_benchmark_prints_a_markdown_row_for_every_measurement():
+    result = subprocess.run([sys.executable, "-m", "benchmarks", "--quick"], cwd=ROOT,
+                            capture_output=True, text=True, timeout=600)
+    assert result.returncode == 0, result.stderr
+    out = result.stdout
+    assert "- CPU: " in out and "- BLAS: " in out and "- Python " in out
+    assert "| row | median | spread (p25–p75) |" in out
+    rows = [line for line in out.splitlines() if line.startswith("| ") and "---" not in line]
+    names = " ".join(line.split(" | ")[0] for line in rows)
+    for expected in ["double loop", "manipulability_grid`, 315", "manipulability_grid`, 1000",
+                     "speed-up", "per grid point, 1000"]:
+        assert expected in names
+    for notebook, kind in [("01", "link lengths"), ("02", "pose"), ("03", "pose"),
+                           ("03", "link lengths"), ("04", "bounds")]:
+        assert any(line.startswith(f"| {notebook} ") and f": {kind} (" in line for line in rows), \
+            f"no row for the {kind} sliders of notebook {notebook}"
+    measured = [line for line in rows[1:] if " | — | — | — | 0 | " not in line]
+    assert len(measured) == len(rows) - 1, "a row was not measured"
+    assert result.stderr == "", result.stderr
