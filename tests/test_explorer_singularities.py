@@ -76,16 +76,16 @@ def test_singular_pose_is_reported_with_its_kind_and_a_collapsed_ellipse(explore
     text = explorer.readout.value
     assert "singular" in text and kind in text
     assert readout_number(explorer, "H =") == "0.0000 m²"
-    # The ellipse is a segment across the ray from the base: every point of it lies on the line
-    # through the tip perpendicular to the tip's direction.
+    # The ellipse is a segment across the line through the base and the tip: every point of it
+    # lies on the line through the tip perpendicular to the tip's direction.
     points = np.column_stack(explorer.arm_line.get_data())
     tip = points[-1]
     outline = np.column_stack(explorer.ellipse.get_data())
     radial = (outline - tip) @ (tip / np.linalg.norm(tip))
     assert np.abs(radial).max() < 1e-9
-    ray = np.column_stack(explorer.ray.get_data())[-1]
-    cross = ray[0] * points[1:, 1] - ray[1] * points[1:, 0]
-    assert np.abs(cross).max() < 1e-12  # every joint lies on the dashed ray
+    line_end = np.column_stack(explorer.radial_line.get_data())[-1]
+    cross = line_end[0] * points[1:, 1] - line_end[1] * points[1:, 0]
+    assert np.abs(cross).max() < 1e-12  # every joint lies on the dashed line
 
 
 def test_pose_change_blits_and_length_change_redraws_the_same_figure(explorer):
@@ -124,7 +124,7 @@ def test_length_sliders_update_map_limits_and_readout(explorer):
 def test_extreme_slider_values_do_not_raise(explorer, values):
     explorer.set(**({"l1": 1.0, "l2": 0.5, "l3": 0.25, "q1": 0, "q2": 30, "q3": 30} | values))
     assert "H =" in explorer.readout.value
-    assert np.isfinite(np.column_stack(explorer.ray.get_data())).all()
+    assert np.isfinite(np.column_stack(explorer.radial_line.get_data())).all()
 
 
 def test_initial_pose_and_lengths_come_from_keywords():

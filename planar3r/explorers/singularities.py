@@ -1,11 +1,11 @@
 """Notebook 02, live: joint sliders move the arm and its velocity manipulability ellipse.
 
 Left panel: the arm in the plane ``(x0, y0)``, the ellipse ``{J qd : |qd| <= 1 rad/s}`` drawn
-around the tip (scaled to fit) and the ray from the base through the tip, dashed. Right panel:
+around the tip (scaled to fit) and the line through the base and the tip, dashed. Right panel:
 ``H(q2, q3)`` as a colour map with the singular configurations marked and a marker at the current
-``(q2, q3)``. The pose sliders only move animated artists (blitted); the link-length sliders
-recompute the map and redraw the figure. The readout prints ``H``, the semi-axes and, at a
-singularity, which one it is.
+``(q2, q3)``. At a singularity every joint lies on the dashed line. The pose sliders only move
+animated artists (blitted); the link-length sliders recompute the map and redraw the figure.
+The readout prints ``H``, the semi-axes and, at a singularity, which one it is.
 
 >>> from planar3r.explorers.singularities import SingularityExplorer
 >>> explorer = SingularityExplorer(q=(30, 0, 0))
@@ -35,9 +35,9 @@ MAP_STEP = np.radians(2.0)
 #: The four singular (q2, q3) pairs by the signs of (c2, c3), with what the arm looks like.
 SINGULAR_KINDS = {
     (1, 1): "stretched: all three links along one ray from the base",
-    (1, -1): "folded: link 3 folded back onto link 2, along a ray from the base",
-    (-1, 1): "folded: links 2 and 3 folded back onto link 1, along a ray from the base",
-    (-1, -1): "folded: link 2 back onto link 1 and link 3 forward again, along a ray from "
+    (1, -1): "folded: link 3 folded back onto link 2, on a line through the base",
+    (-1, 1): "folded: links 2 and 3 folded back onto link 1, on a line through the base",
+    (-1, -1): "folded: link 2 back onto link 1 and link 3 forward again, on a line through "
               "the base",
 }
 
@@ -47,7 +47,7 @@ def singular_kind(q2: float, q3: float) -> str:
     ``c2`` and ``c3`` (meaningful only where ``s2 = s3 = 0``).
 
     >>> singular_kind(np.pi, 0.0)
-    'folded: links 2 and 3 folded back onto link 1, along a ray from the base'
+    'folded: links 2 and 3 folded back onto link 1, on a line through the base'
     """
     return SINGULAR_KINDS[(1 if np.cos(q2) > 0 else -1, 1 if np.cos(q3) > 0 else -1)]
 
@@ -85,7 +85,8 @@ class SingularityExplorer(live.Explorer):
     def build(self) -> None:
         self.ax_arm, self.ax_map = self.fig.subplots(1, 2, width_ratios=[1, 1.1])
         ax = self.ax_arm
-        (self.ray,) = ax.plot([], [], "k--", linewidth=1, label="ray from the base")
+        (self.radial_line,) = ax.plot([], [], "k--", linewidth=1,
+                                      label="line through base and tip")
         (self.ellipse,) = ax.plot([], [], color="tab:red", linewidth=1.5,
                                   label=f"velocity ellipse (x{self.ellipse_scale:g})")
         self.arm_line = plotting.draw_arm(ax, exam.ARM, [0.0, 0.0, 0.0], label="arm",
@@ -99,20 +100,15 @@ class SingularityExplorer(live.Explorer):
         self.image = ax.imshow(np.zeros((2, 2)), origin="lower", extent=(-180, 180, -180, 180),
                                cmap=colormaps["viridis"].resampled(10), interpolation="nearest")
         self.fig.colorbar(self.image, ax=ax, label="$H$ [m$^2$]", shrink=0.9)
-        corners = np.degrees([0.0, np.pi, -np.pi])
-        q2s, q3s = np.meshgrid(corners, corners)
-        ax.plot(q2s.ravel(), q3s.ravel(), "wx", markersize=7, markeredgewidth=2, clip_on=False,
-                label="singular: $H = 0$", zorder=3)
+        singular = plotting.singular_points(exam.ARM)  # the same for every set of lengths
+        ax.plot(*singular.T, "wx", markersize=7, markeredgewidth=2, clip_on=False, zorder=3,
+                label="singular: $H = 0$")
         (self.marker,) = ax.plot([], [], "o", color="tab:red", markeredgecolor="white",
                                  markersize=8, label="current $(q_2, q_3)$")
-        ax.set_xlabel("$q_2$ [deg]")
-        ax.set_ylabel("$q_3$ [deg]")
-        ax.set_xticks(np.arange(-180, 181, 90))
-        ax.set_yticks(np.arange(-180, 181, 90))
-        ax.set_title("$H(q_2, q_3)$, the same for every $q_1$")
+        plotting.manipulability_axes(ax, "$H(q_2, q_3)$, the same for every $q_1$")
         ax.legend(loc="center left", bbox_to_anchor=(0.0, 0.75), fontsize="x-small",
                   framealpha=0.8)
-        self.animate(self.ray, self.ellipse, self.arm_line, self.marker)
+        self.animate(self.radial_line, self.ellipse, self.arm_line, self.marker)
 
     def _set_lengths(self, lengths: tuple[float, float, float]) -> None:
         """Work done only when a link length changed: limits of the arm panel and the H map."""
@@ -138,7 +134,8 @@ class SingularityExplorer(live.Explorer):
         distance = float(np.hypot(*tip))
         direction = tip / distance if distance > 1e-12 else np.array(
             [np.cos(q[0]), np.sin(q[0])])
-        self.ray.set_data([0.0, reach * direction[0]], [0.0, reach * direction[1]])
+        self.radial_line.set_data([-reach * direction[0], reach * direction[0]],
+                          [-reach * direction[1], reach * direction[1]])
         semi_axes, _ = velocity_ellipse(arm.jacobian(q))
         outline = plotting.ellipse_xy(arm, q, scale=self.ellipse_scale)
         self.ellipse.set_data(outline[:, 0], outline[:, 1])
@@ -159,8 +156,8 @@ class SingularityExplorer(live.Explorer):
         if H < SINGULAR_H:
             kind = singular_kind(q[1], q[2])
             note = (f"<p><b style='color:#c00'>singular</b> ({kind}).<br>"
-                    "The ellipse collapses to a segment across the ray: the tip cannot move "
-                    "along the ray, whatever the joint velocities.</p>")
+                    "The ellipse collapses to a segment across the dashed line: the tip cannot "
+                    "move along the line through the base, whatever the joint velocities.</p>")
         else:
             note = ("<p>regular: J has rank 2, the tip can move in every direction.<br>"
                     f"Ellipse drawn x{self.ellipse_scale:g} (semi-axes in m/s per rad/s).</p>")
