@@ -11,6 +11,7 @@ from __future__ import annotations
 
 from typing import NamedTuple
 
+import matplotlib
 import numpy as np
 from matplotlib.axes import Axes
 from matplotlib.figure import Figure
@@ -328,6 +329,9 @@ def draw_profiles(axes: np.ndarray, motion: Motion, t, **style) -> np.ndarray:
         for i in range(3):
             (lines[row, i],) = axes[row, i].plot([], [], **style)
     set_profiles(lines, motion, t)
+    for ax in axes.flat:
+        ax.relim()
+        ax.autoscale_view()
     return lines
 
 
@@ -401,7 +405,7 @@ def plot_profiles_compared(motions, labels, V, A, n: int = 601, title: str = "")
         lines[0, 0].set_label(label)
     draw_bounds(axes, V, A)
     for i in range(3):
-        parts = [f"{m.cases[i]}, {m.profiles[i].T:.4g} s" for m in motions]
+        parts = [f"case {m.cases[i]}, {m.profiles[i].T:.4g} s" for m in motions]
         axes[0, i].set_title(f"joint {i + 1}: " + " | ".join(parts), fontsize="small")
     fig.legend(loc="outside lower center", ncols=len(motions), fontsize="small")
     fig.suptitle(title or "Profiles compared (bounds dashed); titles: case, $T_i$ per motion")
@@ -437,15 +441,23 @@ def plot_tip_path(arm: Planar3R, motion: Motion, n: int = 301, ghosts: int = 6) 
     t = profile_times(motion, n)
     q, _, _ = motion.sample(t)
     pose = arm.fk(q)
-    for k, tk in enumerate(np.linspace(0, motion.T, ghosts)):
+    instants = np.linspace(0, motion.T, ghosts)
+    colors = matplotlib.colormaps["viridis"](np.linspace(0, 0.9, ghosts))
+    for tk, color in zip(instants, colors, strict=True):
         qk = motion.sample([tk])[0][0]
-        draw_arm(plane, arm, qk, color="0.6", linewidth=1.5, markersize=3,
-                 alpha=0.35 + 0.65 * k / max(ghosts - 1, 1),
-                 label="arm at evenly spaced instants" if k == 0 else None)
-    plane.plot(pose[:, 0], pose[:, 1], color="tab:orange", linewidth=2, label="end-effector path")
+        draw_arm(plane, arm, qk, color=color, linewidth=1.5, markersize=3, alpha=0.8,
+                 label=f"arm at t = {tk:.2f} s" if tk in (instants[0], instants[-1]) else None)
+    plane.plot(pose[:, 0], pose[:, 1], color="tab:orange", linewidth=2.5,
+               label="end-effector path")
     plane.plot(*pose[0, :2], "o", color="tab:green", label="start $p_A$")
     plane.plot(*pose[-1, :2], "s", color="tab:red", label="goal $p_B$")
     square_axes(plane, sum(arm.lengths), "End-effector path")
+    # Zoom on the region the arm sweeps (with the base), keeping equal scales.
+    points = arm.joint_positions(q).reshape(-1, 2)
+    low, high = points.min(axis=0), points.max(axis=0)
+    center, half = (low + high) / 2, (high - low).max() / 2 + 0.1 * sum(arm.lengths)
+    plane.set_xlim(center[0] - half, center[0] + half)
+    plane.set_ylim(center[1] - half, center[1] + half)
     plane.legend(loc="lower left", fontsize="small")
     phi = np.degrees(np.unwrap(pose[:, 2]))
     orient.plot(t, phi, color="tab:purple", label="$\\phi(t) = q_1 + q_2 + q_3$")
