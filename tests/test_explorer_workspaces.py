@@ -191,3 +191,29 @@ def test_the_static_picture_shows_the_moving_artists(explorer):
     image = np.asarray(Image.open(BytesIO(explorer.png())).convert("RGB")).astype(int)
     dark = np.all(np.abs(image - 115) < 6, axis=-1)   # SECONDARY_COLOR "0.45" = grey 115
     assert dark.sum() > 1000
+
+
+def test_length_changes_are_blitted_without_a_full_redraw(explorer):
+    # The axes never change, so a length change must not redraw them: that keeps it in budget.
+    draws = []
+    cid = explorer.fig.canvas.mpl_connect("draw_event", draws.append)
+    try:
+        explorer.set(l1=0.9)
+        explorer.controls["l2"].value = 0.4
+    finally:
+        explorer.fig.canvas.mpl_disconnect(cid)
+    assert draws == []
+    assert "0.90, 0.40" in explorer.readout.value
+
+
+def test_widget_has_sliders_preset_buttons_figure_and_readout(explorer):
+    import ipywidgets as widgets
+
+    box = explorer.widget
+    sliders, presets, view = box.children
+    assert [s.description for s in sliders.children] == ["l1 [m]", "l2 [m]", "l3 [m]"]
+    assert view.children == (explorer.fig.canvas, explorer.readout)
+    buttons = {b.description: b for b in presets.children if isinstance(b, widgets.Button)}
+    assert set(buttons) == set(PRESETS)
+    buttons["disk + annulus"].click()
+    assert explorer.secondary.describe() == "disk + annulus"
