@@ -127,7 +127,7 @@ class TrajectoryExplorer(Explorer):
     def build(self) -> None:
         fig, arm = self.fig, self.arm
         fig.get_layout_engine().set(w_pad=0.06, h_pad=0.04)
-        grid = fig.add_gridspec(1, 2, width_ratios=[1.2, 2.6])
+        grid = fig.add_gridspec(1, 2, width_ratios=[1.35, 2.6])
         left = grid[0, 0].subgridspec(2, 1, height_ratios=[3.6, 1.0])
         ax = self.ax_arm = fig.add_subplot(left[0])
         key = fig.add_subplot(left[1])  # holds the arm panel's legend, below it
