@@ -37,7 +37,7 @@ def fk(l1: float, l2: float, l3: float, q) -> np.ndarray:
     [1.25, 0.5, 0.0]
     """
     q = np.asarray(q, dtype=float)
-    q1, q12, q123 = np.cumsum(q, axis=-1).swapaxes(0, -1)
+    q1, q12, q123 = np.moveaxis(np.cumsum(q, axis=-1), -1, 0)  # keeps the leading axes' order
     x = l1 * np.cos(q1) + l2 * np.cos(q12) + l3 * np.cos(q123)
     y = l1 * np.sin(q1) + l2 * np.sin(q12) + l3 * np.sin(q123)
     return np.stack([x, y, wrap(q123)], axis=-1)
@@ -155,7 +155,9 @@ def ik(l1: float, l2: float, l3: float, x: float, y: float, phi: float) -> np.nd
     r2 = wx * wx + wy * wy
     c2 = (r2 - l1 * l1 - l2 * l2) / (2 * l1 * l2)
     # Round-off in c2 is a few ulps of the terms summed; within it, the pose is on the boundary.
-    tol = 64 * np.finfo(float).eps * (r2 + l1 * l1 + l2 * l2) / (2 * l1 * l2)
+    # The wrist also inherits l3 times the rounding of phi (an ulp, ~eps pi) and of the l3 terms
+    # that cancel in x, y; r2 moves by 2 |w| as much: dominant when the last link is long.
+    tol = 64 * np.finfo(float).eps * (r2 + l1 * l1 + l2 * l2 + 2 * l3 * np.sqrt(r2)) / (2 * l1 * l2)
     if abs(c2) > 1 + tol:
         return np.empty((0, 3))
     if abs(c2) >= 1 - tol:  # sub-arm stretched (q2 = 0) or folded (q2 = pi): one solution

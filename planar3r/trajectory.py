@@ -16,7 +16,7 @@ can, ``T = max(T_i)``) or coordinated (every joint slowed to end exactly at a co
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
@@ -183,6 +183,10 @@ def timed_profile(delta: float, T: float, V: float, A: float) -> JointProfile:
         raise ValueError(f"T must be at least the minimum time {fastest.T:.6g} s, got {T!r}")
     if fastest.case == "d":
         return JointProfile(fastest.delta, fastest.V, fastest.A, T, 0.0, 0.0, "d")
+    if T <= fastest.T * (1 + 1e-12):
+        # At the minimum time the fastest profile is the only one; the formula below would lose
+        # half the digits there (sqrt of a difference that cancels) and invent a tiny coast.
+        return replace(fastest, T=T)
     V, A, Delta = fastest.V, fastest.A, abs(fastest.delta)
     v = (A * T - np.sqrt(max(A * A * T * T - 4 * A * Delta, 0.0))) / 2
     v = min(v, fastest.peak_velocity)

@@ -1,0 +1,31 @@
+"""The angle convention of the package: radians wrapped to (-pi, pi]."""
+
+from __future__ import annotations
+
+import numpy as np
+from hypothesis import given
+from hypothesis import strategies as st
+
+from planar3r import wrap
+from planar3r.angles import deg, rad
+
+
+@given(st.floats(min_value=-1e4, max_value=1e4, allow_nan=False))
+def test_wrap_lands_in_minus_pi_exclusive_pi_inclusive_on_the_same_angle(a):
+    w = wrap(a)
+    assert -np.pi < w <= np.pi
+    turns = (a - w) / (2 * np.pi)
+    assert abs(turns - round(turns)) < 1e-9
+    assert abs(wrap(w) - w) <= 4 * np.finfo(float).eps  # idempotent, to round-off
+
+
+def test_wrap_maps_minus_pi_to_pi_and_keeps_the_shape_of_arrays():
+    assert wrap(-np.pi) == np.pi and wrap(np.pi) == np.pi and wrap(3 * np.pi) == np.pi
+    a = np.array([[0.0, 2 * np.pi], [-np.pi / 2, 5 * np.pi / 2]])
+    np.testing.assert_allclose(wrap(a), [[0, 0], [-np.pi / 2, np.pi / 2]], atol=1e-15)
+    assert isinstance(wrap(1.0), float)
+
+
+def test_degrees_and_radians_convert_both_ways():
+    assert deg(np.pi / 2) == 90.0 and rad(180) == np.pi
+    np.testing.assert_allclose(rad(deg(np.linspace(-7, 7, 15))), np.linspace(-7, 7, 15))
