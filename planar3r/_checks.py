@@ -52,3 +52,19 @@ def finite_array(name: str, value, unit: str, last: int | None = None) -> np.nda
         message = f"{name} must be finite numbers in {unit} (no NaN or infinity), got {value!r}"
         raise ValueError(message)
     return x
+
+
+def finite_scalar(name: str, value, unit: str) -> float:
+    """Return ``value`` as a float if it is one finite number (in ``unit``)."""
+    x = finite_array(name, value, unit)
+    if x.size != 1:
+        raise ValueError(f"{name} must be a single finite number in {unit}, got shape {x.shape}")
+    return float(x.reshape(()))
+
+
+def positive_scalar(name: str, value, unit: str) -> float:
+    """Return ``value`` as a float if it is one positive finite number (in ``unit``)."""
+    x = positive_bounds(name, value, unit)
+    if x.size != 1:
+        raise ValueError(f"{name} must be a single positive number in {unit}, got shape {x.shape}")
+    return float(x.reshape(()))

@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from ._checks import finite_scalar
 from .angles import wrap
 
 
@@ -146,10 +147,8 @@ def ik(l1: float, l2: float, l3: float, x: float, y: float, phi: float) -> np.nd
     >>> ik(1, 0.5, 0.25, 3.0, 0.0, 0.0).shape
     (0, 3)
     """
-    from ._checks import finite_array
-
-    x, y, phi = (float(finite_array(n, v, "m" if n != "phi" else "rad"))
-                 for n, v in (("x", x), ("y", y), ("phi", phi)))
+    x, y = finite_scalar("x", x, "m"), finite_scalar("y", y, "m")
+    phi = finite_scalar("phi", phi, "rad")
     wx = x - l3 * np.cos(phi)
     wy = y - l3 * np.sin(phi)
     r2 = wx * wx + wy * wy

@@ -20,7 +20,7 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
-from ._checks import finite_array, positive_bounds
+from ._checks import finite_array, finite_scalar, positive_bounds, positive_scalar
 from .angles import wrap
 
 #: Relative tolerance within which ``Delta = V^2 / A`` counts as the bang-bang case ``'b'``.
@@ -98,9 +98,7 @@ class JointProfile:
 
 
 def _bounds(V, A) -> tuple[float, float]:
-    V = float(positive_bounds("V", V, "rad/s"))
-    A = float(positive_bounds("A", A, "rad/s^2"))
-    return V, A
+    return positive_scalar("V", V, "rad/s"), positive_scalar("A", A, "rad/s^2")
 
 
 def min_time_profile(delta: float, V: float, A: float) -> JointProfile:
@@ -136,7 +134,7 @@ def min_time_profile(delta: float, V: float, A: float) -> JointProfile:
     >>> min_time_profile(-0.1, 1.0, 1.0).case
     'c'
     """
-    delta = float(finite_array("delta", delta, "rad"))
+    delta = finite_scalar("delta", delta, "rad")
     V, A = _bounds(V, A)
     Delta = abs(delta)
     if Delta == 0:
@@ -178,7 +176,7 @@ def timed_profile(delta: float, T: float, V: float, A: float) -> JointProfile:
     (3.0, 0.354249, True)
     """
     fastest = min_time_profile(delta, V, A)
-    T = float(finite_array("T", T, "s"))
+    T = finite_scalar("T", T, "s")
     if T < fastest.T * (1 - 1e-12):
         raise ValueError(f"T must be at least the minimum time {fastest.T:.6g} s, got {T!r}")
     if fastest.case == "d":

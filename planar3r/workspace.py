@@ -67,14 +67,19 @@ class Region:
         return inside
 
     def describe(self) -> str:
-        """A short name of the region's shape: 'empty', 'disk', 'annulus' or 'disk + annulus'.
+        """A short name of the region's shape, e.g. 'empty', 'disk', 'annulus' or 'disk + annulus'.
+
+        Each piece is a 'disk' (inner radius 0), an 'annulus', or, for exactly balanced lengths
+        only, a 'circle' (inner = outer > 0) or a 'point' (the base alone): e.g.
+        ``secondary_workspace(1, 0.5, 0.5)`` is 'point + circle'.
 
         Examples
         --------
         >>> Region(((0.0, 0.3), (0.7, 1.3))).describe()
         'disk + annulus'
         """
-        names = ["disk" if inner == 0 else ("circle" if inner == outer else "annulus")
+        names = ["point" if outer == 0 else "disk" if inner == 0
+                 else "circle" if inner == outer else "annulus"
                  for inner, outer in self.annuli]
         return " + ".join(names) if names else "empty"
 
