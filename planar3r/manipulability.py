@@ -8,7 +8,6 @@ position Jacobian, each a function of ``q2`` and ``q3`` only:
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -16,8 +15,8 @@ from scipy import optimize
 
 from .angles import wrap
 
-#: Grids larger than this many points are evaluated in blocks of about this size, which stay in the
-#: processor's cache while the three minors are combined (a 1000 x 1000 grid: ~5x faster).
+#: Grids of more points than this are evaluated by :func:`_grid_squared`, in blocks of rows of
+#: about this many points (small enough to stay in the processor's cache).
 _BLOCK = 1 << 14
 
 
@@ -55,46 +54,51 @@ def manipulability(l1: float, l2: float, l3: float, q2, q3) -> np.ndarray:
 
 
 def _squared_or_root(l1: float, l2: float, l3: float, q2, q3, root: bool) -> np.ndarray:
-    """``H^2`` (or ``H`` if ``root``) as the sum of the squared minors ``m12, m13, m23`` of J.
-
-    The sines and cosines, and every product with a length, are taken on the inputs' own
-    (1-D for a grid) shapes; only the minors themselves are formed at the broadcast shape.
-    """
+    """``H^2`` (or ``H`` if ``root``) by eq. (1); a large grid by :func:`_grid_squared`."""
     q2 = np.asarray(q2, dtype=float)
     q3 = np.asarray(q3, dtype=float)
+    if q2.size * q3.size > _BLOCK:
+        if q2.shape == (q2.size, 1) and q3.shape in ((1, q3.size), (q3.size,)):
+            return _grid_squared(l1, l2, l3, q2[:, 0], q3.ravel(), root)
+        if q3.shape == (q3.size, 1) and q2.shape in ((1, q2.size), (q2.size,)):
+            return _grid_squared(l1, l2, l3, q2.ravel(), q3[:, 0], root).T
     s2, c2, s3, c3 = np.sin(q2), np.cos(q2), np.sin(q3), np.cos(q3)
-    shape = np.broadcast_shapes(q2.shape, q3.shape)
-    if math.prod(shape) <= _BLOCK:
-        s23 = s2 * c3 + c2 * s3
-        H2 = (l1 * (l2 * s2 + l3 * s23)) ** 2 + (l3 * (l1 * s23 + l2 * s3)) ** 2 \
-            + (l2 * l3 * s3) ** 2
-        return np.sqrt(H2) if root else H2
-    # A large grid: m12 = l1 l2 s2 + l1 l3 s23 and m13 = l1 l3 s23 + l2 l3 s3, with
-    # l1 l3 s23 = (l1 l3 s2) c3 + (l1 l3 c2) s3, one block of rows at a time, in place.
-    ndim = len(shape)
-    l1l2_s2, l1l3_s2, l1l3_c2 = ((l1 * l2) * s2, (l1 * l3) * s2, (l1 * l3) * c2)
-    l2l3_s3 = (l2 * l3) * s3
-    m23_squared = l2l3_s3 * l2l3_s3
-    factors = [np.reshape(f, (1,) * (ndim - f.ndim) + f.shape)
-               for f in (l1l2_s2, l1l3_s2, l1l3_c2, c3, s3, l2l3_s3, m23_squared)]
-    rows = max(1, _BLOCK // math.prod(shape[1:]))
-    H2 = np.empty(shape)
-    l1l3_s23 = np.empty((min(rows, shape[0]), *shape[1:]))
-    work = np.empty_like(l1l3_s23)
-    for start in range(0, shape[0], rows):
-        block = slice(start, start + rows)
-        a12, b2, d2, c3_, s3_, a13, m23_2 = (f[block] if f.shape[0] > 1 else f for f in factors)
-        out = H2[block]
-        u, w = l1l3_s23[: out.shape[0]], work[: out.shape[0]]
-        np.multiply(b2, c3_, out=u)
-        np.multiply(d2, s3_, out=w)
-        u += w                        # l1 l3 s23
-        np.add(u, a12, out=w)         # m12
-        np.multiply(w, w, out=out)
-        u += a13                      # m13
-        u *= u
-        out += u
-        out += m23_2                  # m12^2 + m13^2 + m23^2
+    s23 = s2 * c3 + c2 * s3
+    H2 = (l1 * (l2 * s2 + l3 * s23)) ** 2 + (l3 * (l1 * s23 + l2 * s3)) ** 2 + (l2 * l3 * s3) ** 2
+    return np.sqrt(H2) if root else H2
+
+
+def _grid_squared(l1: float, l2: float, l3: float, q2: np.ndarray, q3: np.ndarray,
+                  root: bool) -> np.ndarray:
+    """``H^2[i, j]`` (or ``H``) at ``q2[i], q3[j]`` (1-D axes, rad), by matrix products.
+
+    With ``s23 = s2 c3 + c2 s3`` each minor is linear in ``(1, c3, s3)``, with coefficients
+    that depend on ``q2`` only:
+
+        m12 = (l1 l2 s2) + (l1 l3 s2) c3 + (l1 l3 c2) s3
+        m13 =              (l1 l3 s2) c3 + (l1 l3 c2 + l2 l3) s3
+        m23 = l2 l3 s3
+
+    so both minors of a block of rows are one matrix product of shape ``(2, rows, 3) @ (3, n3)``;
+    they are then squared and summed in place, while the block is in the cache.
+    """
+    s2, c2, s3, c3 = np.sin(q2), np.cos(q2), np.sin(q3), np.cos(q3)
+    n2, n3 = len(q2), len(q3)
+    coefficients = np.zeros((2, n2, 3))
+    coefficients[0] = np.column_stack([(l1 * l2) * s2, (l1 * l3) * s2, (l1 * l3) * c2])
+    coefficients[1, :, 1:] = np.column_stack([(l1 * l3) * s2, (l1 * l3) * c2 + l2 * l3])
+    basis = np.stack([np.ones(n3), c3, s3])
+    m23_squared = ((l2 * l3) * s3) ** 2
+    H2 = np.empty((n2, n3))
+    rows = max(1, _BLOCK // n3)
+    minors = np.empty((2, min(rows, n2), n3))
+    for start in range(0, n2, rows):
+        out = H2[start:start + rows]
+        m12_m13 = minors[:, : out.shape[0]]
+        np.matmul(coefficients[:, start:start + rows], basis, out=m12_m13)
+        np.multiply(m12_m13, m12_m13, out=m12_m13)
+        np.add(m12_m13[0], m12_m13[1], out=out)
+        out += m23_squared  # m12^2 + m13^2 + m23^2
         if root:
             np.sqrt(out, out=out)
     return H2
