@@ -88,31 +88,48 @@ def test_singular_pose_is_reported_with_its_kind_and_a_collapsed_ellipse(explore
     assert np.abs(cross).max() < 1e-12  # every joint lies on the dashed line
 
 
-def test_pose_change_blits_and_length_change_redraws_the_same_figure(explorer):
+def test_changes_are_blitted_unless_the_view_of_the_arm_must_change(explorer):
     fig = explorer.fig
     explorer.set(q1=10, q2=20, q3=30, l1=1.0, l2=0.5, l3=0.25)
-    background = explorer._background
-    explorer.set(q2=25)
-    assert explorer._background is background  # blitted over the cached background
-    explorer.set(l2=0.8)
-    assert explorer._background is not background  # a full redraw cached a new one
+    full_draws = []
+    connection = fig.canvas.mpl_connect("draw_event", full_draws.append)
+    try:
+        explorer.set(q2=25)
+        explorer.set(l2=0.4)  # reach 1.65 m: still fits the 2 m view
+        assert full_draws == []  # both blitted over a cached background
+        explorer.set(l2=0.8)  # reach 2.05 m: a wider view, so one full redraw
+        assert len(full_draws) == 1
+    finally:
+        fig.canvas.mpl_disconnect(connection)
     assert explorer.fig is fig and explorer.fig.canvas.figure is fig
+    assert explorer.ax_arm.get_xlim() == (-2.5, 2.5)
 
 
-def test_length_sliders_update_map_limits_and_readout(explorer):
+def brute_force_H_max(lengths, n: int = 721) -> float:
+    """The largest H of eq. (1) on an n x n grid over [-pi, pi]^2."""
+    axis = np.linspace(-np.pi, np.pi, n)
+    return float(exam_H(*lengths, axis[:, None], axis[None, :]).max())
+
+
+def test_length_sliders_update_view_map_and_readout(explorer):
     lengths = (0.6, 1.2, 0.9)
     explorer.set(q1=45, q2=60, q3=-30, l1=lengths[0], l2=lengths[1], l3=lengths[2])
     reach = sum(lengths)
-    assert explorer.ax_arm.get_xlim() == pytest.approx((-1.1 * reach, 1.1 * reach))
+    low, high = explorer.ax_arm.get_xlim()
+    assert low == -high and 1.1 * reach <= high <= 1.5 * reach  # the arm fits, not too small
     q = np.radians([45, 60, -30])
-    assert readout_number(explorer, "H =") == f"{exam_H(*lengths, q[1], q[2]):.4f} m²"
+    H = exam_H(*lengths, q[1], q[2])
+    assert readout_number(explorer, "H =") == f"{H:.4f} m²"
     np.testing.assert_allclose(np.column_stack(explorer.arm_line.get_data()),
                                joint_points(*lengths, q), atol=1e-12)
+    H_star = float(readout_number(explorer, "H* =").split()[0])
+    assert H_star == pytest.approx(brute_force_H_max(lengths), abs=1e-3)
+    assert readout_number(explorer, "H / H*") == f"{H / H_star:.3f}"
     image = np.asarray(explorer.image.get_array())
     axis = np.radians(np.arange(-180, 181, 2.0))
     expected = exam_H(*lengths, axis[None, :], axis[:, None])  # rows q3, columns q2
-    np.testing.assert_allclose(image, expected, atol=1e-12)
-    assert explorer.image.get_clim() == pytest.approx((0.0, expected.max()))
+    np.testing.assert_allclose(image * H_star, expected, atol=1e-3)  # H* printed to 4 decimals
+    assert 0.99 < image.max() <= 1.0 + 1e-12
 
 
 @pytest.mark.parametrize("values", [

@@ -2,10 +2,14 @@
 
 Left panel: the arm in the plane ``(x0, y0)``, the ellipse ``{J qd : |qd| <= 1 rad/s}`` drawn
 around the tip (scaled to fit) and the line through the base and the tip, dashed. Right panel:
-``H(q2, q3)`` as a colour map with the singular configurations marked and a marker at the current
-``(q2, q3)``. At a singularity every joint lies on the dashed line. The pose sliders only move
-animated artists (blitted); the link-length sliders recompute the map and redraw the figure.
-The readout prints ``H``, the semi-axes and, at a singularity, which one it is.
+``H(q2, q3) / H*`` (``H*`` its maximum) as a colour map with the singular configurations marked
+and a marker at the current ``(q2, q3)``. At a singularity every joint lies on the dashed line.
+The readout prints ``H``, ``H*``, the semi-axes and, at a singularity, which one it is.
+
+Every slider change is blitted (only animated artists are redrawn over a cached background),
+except a length change that needs a wider or narrower view of the arm: the view's half-width
+snaps to a few round values (:func:`view_half_width`), so that happens rarely, and the map is
+normalised by ``H*`` so that its colour bar never changes.
 
 >>> from planar3r.explorers.singularities import SingularityExplorer
 >>> explorer = SingularityExplorer(q=(30, 0, 0))
@@ -32,6 +36,12 @@ ELLIPSE_SCALE = 0.3
 #: Step of the H map in the right panel, in rad (2 deg: 181 x 181 cells, cheap to recompute).
 MAP_STEP = np.radians(2.0)
 
+#: Half-widths of the arm panel's view, in m: the smallest one >= 1.1 * reach is used.
+VIEW_HALF_WIDTHS = (0.25, 0.5, 0.75, 1.0, 1.25, 1.5, 2.0, 2.5, 3.0, 3.5, 4.0, 5.0, 6.0, 7.0)
+
+POSE = frozenset({"q1", "q2", "q3"})
+LENGTHS = frozenset({"l1", "l2", "l3"})
+
 #: The four singular (q2, q3) pairs by the signs of (c2, c3), with what the arm looks like.
 SINGULAR_KINDS = {
     (1, 1): "stretched: all three links along one ray from the base",
@@ -52,6 +62,17 @@ def singular_kind(q2: float, q3: float) -> str:
     return SINGULAR_KINDS[(1 if np.cos(q2) > 0 else -1, 1 if np.cos(q3) > 0 else -1)]
 
 
+def view_half_width(lengths) -> float:
+    """Half-width (m) of the arm panel for link lengths ``lengths``: the smallest value of
+    :data:`VIEW_HALF_WIDTHS` that leaves a 10 % margin around the reach ``l1 + l2 + l3``.
+
+    >>> view_half_width((1, 0.5, 0.25))
+    2.0
+    """
+    needed = 1.1 * float(sum(lengths))
+    return next((w for w in VIEW_HALF_WIDTHS if w >= needed), needed)
+
+
 class SingularityExplorer(live.Explorer):
     """Sliders ``q1, q2, q3`` (deg) and ``l1, l2, l3`` (m): the arm, its velocity ellipse and
     ``H``, live.
@@ -66,19 +87,20 @@ class SingularityExplorer(live.Explorer):
         Drawing scale of the ellipse, m of plot per m/s of tip speed.
     """
 
-    fast_controls = frozenset({"q1", "q2", "q3"})
+    fast_controls = POSE
 
     def __init__(self, q=(30.0, 90.0, 0.0), lengths=exam.LENGTHS,
                  ellipse_scale: float = ELLIPSE_SCALE) -> None:
         self.ellipse_scale = float(ellipse_scale)
         self._lengths = None
+        self._view = None
         controls = {f"q{i + 1}": live.angle_slider(f"q{i + 1}", float(v))
                     for i, v in enumerate(q)}
         controls |= {f"l{i + 1}": live.length_slider(f"l{i + 1}", float(v))
                      for i, v in enumerate(lengths)}
         super().__init__(controls, width=8.0, height=4.0, dpi=80)
-        # The first draw laid the panels out; keep that layout, so that a redraw after a length
-        # change does not pay for the constrained-layout solver again.
+        # The first draw laid the panels out; keep that layout, so that a redraw after a change
+        # of view does not pay for the constrained-layout solver again.
         self.fig.set_layout_engine("none")
 
     # -- figure ------------------------------------------------------------------------------
@@ -98,28 +120,66 @@ class SingularityExplorer(live.Explorer):
         # figure is quicker to encode as PNG (the canvas sends one on every change).
         ax = self.ax_map
         self.image = ax.imshow(np.zeros((2, 2)), origin="lower", extent=(-180, 180, -180, 180),
-                               cmap=colormaps["viridis"].resampled(10), interpolation="nearest")
-        self.fig.colorbar(self.image, ax=ax, label="$H$ [m$^2$]", shrink=0.9)
+                               cmap=colormaps["viridis"].resampled(10), interpolation="nearest",
+                               vmin=0.0, vmax=1.0)
+        self.fig.colorbar(self.image, ax=ax, label="$H / H^*$", shrink=0.9)
         singular = plotting.singular_points(exam.ARM)  # the same for every set of lengths
-        ax.plot(*singular.T, "wx", markersize=7, markeredgewidth=2, clip_on=False, zorder=3,
-                label="singular: $H = 0$")
+        (self.singular,) = ax.plot(*singular.T, "wx", markersize=7, markeredgewidth=2,
+                                   clip_on=False, label="singular: $H = 0$")
         (self.marker,) = ax.plot([], [], "o", color="tab:red", markeredgecolor="white",
-                                 markersize=8, label="current $(q_2, q_3)$")
-        plotting.manipulability_axes(ax, "$H(q_2, q_3)$, the same for every $q_1$")
-        ax.legend(loc="center left", bbox_to_anchor=(0.0, 0.75), fontsize="x-small",
-                  framealpha=0.8)
-        self.animate(self.radial_line, self.ellipse, self.arm_line, self.marker)
+                                 markersize=8, clip_on=False, label="current $(q_2, q_3)$")
+        plotting.manipulability_axes(ax, "$H / H^*$ over $(q_2, q_3)$, any $q_1$")
+        legend = ax.legend(loc="center left", bbox_to_anchor=(0.0, 0.75), fontsize="x-small",
+                           framealpha=0.8)
+        # The map layer changes only with the lengths; the pose artists with every slider. Both
+        # are left out of a full draw (animated) and drawn over cached backgrounds instead.
+        self._map_layer = [self.image, self.singular, legend]
+        for artist in self._map_layer:
+            artist.set_animated(True)
+        self.animate(self.marker, self.radial_line, self.ellipse, self.arm_line)
+
+    def _on_draw(self, event) -> None:
+        """After a full draw: cache the figure without the map layer, draw the layer and cache
+        again (the background of pose changes), then draw the pose artists."""
+        self._bare_background = self.fig.canvas.copy_from_bbox(self.fig.bbox)
+        self._draw_map_layer()
+        for artist in self._animated:
+            self.fig.draw_artist(artist)
+
+    def _draw_map_layer(self) -> None:
+        for artist in self._map_layer:
+            self.fig.draw_artist(artist)
+        self._background = self.fig.canvas.copy_from_bbox(self.fig.bbox)
+
+    def refresh(self, changed=None) -> None:
+        """As :meth:`Explorer.refresh` (pose changes are blitted); a length change that keeps
+        the view of the arm redraws only the map layer and the pose artists, and blits too."""
+        changed = set(self.controls) if changed is None else set(changed)
+        lengths = tuple(float(self.controls[n].value) for n in ("l1", "l2", "l3"))
+        if (not changed & LENGTHS or self._background is None
+                or view_half_width(lengths) != self._view):
+            super().refresh(changed)  # blit for a pose, full draw for a new view
+            return
+        self.readout.value = self.update(**self.values())
+        canvas = self.fig.canvas
+        canvas.restore_region(self._bare_background)
+        self._draw_map_layer()
+        for artist in self._animated:
+            self.fig.draw_artist(artist)
+        canvas.blit(self.fig.bbox)
 
     def _set_lengths(self, lengths: tuple[float, float, float]) -> None:
-        """Work done only when a link length changed: limits of the arm panel and the H map."""
+        """Work done only when a link length changed: the arm, the view and the H map."""
         self._lengths = lengths
         self.arm = Planar3R(*lengths)
-        reach = sum(lengths)
-        self.ax_arm.set_xlim(-1.1 * reach, 1.1 * reach)
-        self.ax_arm.set_ylim(-1.1 * reach, 1.1 * reach)
+        view = view_half_width(lengths)
+        if view != self._view:
+            self._view = view
+            self.ax_arm.set_xlim(-view, view)
+            self.ax_arm.set_ylim(-view, view)
+        self.H_max = self.arm.max_manipulability().value
         _, H = manipulability_grid(*lengths, MAP_STEP)
-        self.image.set_data(H.T)  # rows are q3, columns q2
-        self.image.set_clim(0.0, float(H.max()))
+        self.image.set_data(H.T / self.H_max)  # rows are q3, columns q2
 
     def update(self, q1, q2, q3, l1, l2, l3) -> str:
         lengths = (float(l1), float(l2), float(l3))
@@ -130,12 +190,11 @@ class SingularityExplorer(live.Explorer):
         points = arm.joint_positions(q)
         tip = points[-1]
         self.arm_line.set_data(points[:, 0], points[:, 1])
-        reach = 1.1 * sum(lengths)
         distance = float(np.hypot(*tip))
         direction = tip / distance if distance > 1e-12 else np.array(
             [np.cos(q[0]), np.sin(q[0])])
-        self.radial_line.set_data([-reach * direction[0], reach * direction[0]],
-                          [-reach * direction[1], reach * direction[1]])
+        end = 1.1 * sum(lengths) * direction
+        self.radial_line.set_data([-end[0], end[0]], [-end[1], end[1]])
         semi_axes, _ = velocity_ellipse(arm.jacobian(q))
         outline = plotting.ellipse_xy(arm, q, scale=self.ellipse_scale)
         self.ellipse.set_data(outline[:, 0], outline[:, 1])
@@ -149,6 +208,8 @@ class SingularityExplorer(live.Explorer):
             ("tip (x, y)", f"({tip[0]:.3f}, {tip[1]:.3f}) m"),
             ("H = √det(J Jᵀ)", f"{H:.4f} m²"),
             ("", "independent of q1"),
+            ("H* = max of H", f"{self.H_max:.4f} m²"),
+            ("H / H*", f"{H / self.H_max:.3f}"),
             ("semi-axes σ1, σ2 (|q̇| ≤ 1 rad/s)", f"{s1:.4f}, {s2:.4f} m/s"),
             ("σ1 · σ2", f"{s1 * s2:.4f} m² (= H)"),
         ]
