@@ -44,6 +44,12 @@ def live_figure(width: float = 8.0, height: float = 4.0, dpi: float = 80) -> Fig
 
     fig = Figure(figsize=(width, height), dpi=dpi, layout="constrained")
     canvas = Canvas(fig)
+    # ipympl 0.10, until a browser view says "initialized", sends raw RGBA pixels labelled as PNG
+    # and stores a base64 string without its "data:" prefix. An explorer draws its figure before
+    # any view exists and shows it inside a box, so a browser got a broken image and a blank
+    # canvas (found by tests/browser). Send real PNGs from the start: the view asks for a full
+    # picture when it appears, and the explorer's own PNG covers static renderings (GitHub).
+    canvas.syncing_data_url = False
     FigureManager(canvas, 0)
     canvas.header_visible = False
     canvas.footer_visible = False
