@@ -1,0 +1,357 @@
+"""Notebook 03, live: the manipulability surface ``H(q2, q3)``, its level curves and its maximum.
+
+Left panel: ``H`` as a 3D surface on a coarse grid (41 x 41 nodes, every 9 deg: what the eye
+needs), with the two maximisers dotted and the current ``(q2, q3)`` marked. Middle panel: the
+level curves of ``H`` on the exam's grid (step 0.02 rad, 315 x 315 points), 30 levels evenly
+spaced between 0 and ``H*``, coloured by ``H / H*``, the singular pairs crossed. Right panel: the
+arm at ``q1 = 0`` in the current configuration, over the optimal one (dashed).
+
+A link-length slider recomputes ``H`` on both grids from their 1-D axes
+(:func:`planar3r.manipulability.manipulability_grid`), re-runs
+:func:`planar3r.manipulability.max_manipulability` and updates the level curves and the surface
+in place (:func:`planar3r.plotting.set_level_curves`, :func:`planar3r.plotting.set_surface`).
+
+Drawing is done in three layers, so that a change redraws only what it changed:
+
+1. the decorations (axes, ticks, labels, legends, colour bar, singular crosses): drawn by a full
+   draw of the figure, and only when they change -- the colours and levels are fractions of
+   ``H*``, and the ``H`` axis and the arm's plane have limits rounded up to a few round values,
+   so most length changes leave every decoration as it is;
+2. what the lengths change (surface, level curves, maxima, optimal arm, ``H*`` in the title):
+   drawn over a copy of layer 1 after a length change;
+3. what the pose changes (markers, arm, ``H`` in the title): drawn over a copy of layer 2 after
+   a pose change (the blit path of :class:`planar3r.live.Explorer`).
+
+The layout is computed once, at the first draw, and then frozen: the constrained layout would
+otherwise cost more than the whole recomputation at every full draw.
+
+>>> from planar3r.explorers.surface import SurfaceExplorer
+>>> explorer = SurfaceExplorer(q=(0, 180))
+>>> "singular" in explorer.readout.value
+True
+"""
+
+from __future__ import annotations
+
+import time
+
+import numpy as np
+from matplotlib.cm import ScalarMappable
+from matplotlib.colors import Normalize
+from matplotlib.patches import Rectangle
+from matplotlib.transforms import Bbox, IdentityTransform
+
+from .. import exam, live, plotting
+from ..arm import Planar3R
+from ..manipulability import manipulability, manipulability_grid, max_manipulability
+
+#: Nodes per axis of the 3D surface: 41 covers [-180, 180] deg every 9 deg, with 0 and +-180
+#: among the nodes, so the surface touches 0 at every singular pair. 40 x 40 = 1600 polygons.
+SURFACE_POINTS = 41
+
+#: Step of the grid of the level curves, in rad: the exam's 0.02 (315 x 315 points).
+MAP_STEP = exam.GRID_STEP
+
+#: Number of level curves, as in the exam's contour plot.
+LEVELS = 30
+
+#: Below this fraction of ``H*`` a configuration is reported as singular (at the sliders'
+#: 1-degree steps a regular configuration has ``H / H*`` above 1e-3).
+SINGULAR_FRACTION = 1e-9
+
+#: The four singular ``(q2, q3)`` pairs by the signs of ``(c2, c3)``, with what the arm does.
+SINGULAR_KINDS = {
+    (1, 1): "stretched: the three links along one ray",
+    (1, -1): "link 3 folded back onto link 2",
+    (-1, 1): "links 2 and 3 folded back onto link 1",
+    (-1, -1): "link 2 folded back onto link 1, link 3 forward again",
+}
+
+
+#: Round values (times a power of 10) to which the limits of the H axis and of the arm's plane
+#: are rounded up: consecutive ones differ by at most a third, so the drawing fills at least
+#: three quarters of its axes, and a limit changes only every few slider steps.
+ROUND_LIMITS = (1.0, 1.25, 1.5, 2.0, 2.5, 3.0, 4.0, 5.0, 6.0, 8.0, 10.0)
+
+
+def round_up(x: float) -> float:
+    """The smallest ``v * 10**k`` (``v`` in :data:`ROUND_LIMITS`) not below ``x > 0``.
+
+    >>> round_up(0.835), round_up(1.925), round_up(0.0041)
+    (1.0, 2.0, 0.005)
+    """
+    power = 10.0 ** np.floor(np.log10(x))
+    return float(next(v for v in ROUND_LIMITS if v * power >= x * (1 - 1e-12)) * power)
+
+
+def _equal(lengths) -> bool:
+    return max(lengths) - min(lengths) <= 1e-9 * max(lengths)
+
+
+class SurfaceExplorer(live.Explorer):
+    """Sliders ``q2, q3`` (deg) and ``l1, l2, l3`` (m): ``H`` at the current configuration, the
+    surface, its level curves and its maximum, live.
+
+    Parameters
+    ----------
+    q : (float, float)
+        Initial ``(q2, q3)`` in deg (the sliders' unit).
+    lengths : (float, float, float)
+        Initial link lengths in m; the exam's by default.
+    surface_points : int
+        Nodes per axis of the 3D surface (odd, so that 0 is a node).
+    map_step : float
+        Step of the level curves' grid in rad.
+    levels : int
+        Number of level curves.
+
+    Attributes
+    ----------
+    best : ManipulabilityMaximum
+        The maximum of ``H`` for the current lengths.
+    timings : dict of str to float
+        Wall time (ms) of each piece of the last recomputation after a length change: ``grid``
+        (both grids of ``H``), ``maximum``, ``level_curves``, ``surface``.
+    """
+
+    fast_controls = frozenset({"q2", "q3"})
+
+    def __init__(self, q=(60.0, 45.0), lengths=exam.LENGTHS,
+                 surface_points: int = SURFACE_POINTS, map_step: float = MAP_STEP,
+                 levels: int = LEVELS) -> None:
+        self.surface_axis = np.linspace(-np.pi, np.pi, int(surface_points))
+        self.map_step = float(map_step)
+        self.levels = int(levels)
+        self.timings: dict[str, float] = {}
+        self._lengths = None
+        self._limits = None
+        self._layers: list = []  # layer 2, drawn over the decorations after a length change
+        self._layer_background = None  # a copy of layers 1 + 2
+        self._redraw_layer = False
+        self._stale_panels: list = []  # axes whose decorations must be redrawn
+        self._panel_regions = None
+        controls = {"q2": live.angle_slider("q2", float(q[0])),
+                    "q3": live.angle_slider("q3", float(q[1]))}
+        controls |= {f"l{i + 1}": live.length_slider(f"l{i + 1}", float(v))
+                     for i, v in enumerate(lengths)}
+        super().__init__(controls, width=9.6, height=3.4, dpi=80)
+        # The first draw (in super().__init__) ran the constrained layout; keep its positions.
+        self.fig.set_layout_engine("none")
+
+    # -- figure ------------------------------------------------------------------------------
+    def build(self) -> None:
+        fig = self.fig
+        self._canvas = fig.canvas
+        fig.get_layout_engine().set(wspace=0.12)  # room for the 3D axes' labels
+        grid = fig.add_gridspec(1, 3, width_ratios=[1.25, 1.1, 0.85])
+        self.ax_surface = fig.add_subplot(grid[0], projection="3d", computed_zorder=False)
+        self.ax_map = fig.add_subplot(grid[1])
+        self.ax_arm = fig.add_subplot(grid[2])
+        self.norm = Normalize(0.0, 1.0)  # colours show H / H*, whatever the lengths
+        d = np.degrees
+        sing = plotting.singular_points(exam.ARM)  # the same pairs for every set of lengths
+        qs = d(self.surface_axis)
+        optimum = {"marker": "o", "markeredgecolor": "white", "linestyle": "none"}
+        current = {"marker": "D", "color": "black", "markerfacecolor": "white",
+                   "markeredgewidth": 2, "markersize": 7, "linestyle": "none"}
+
+        # Changing texts are plain Unicode (mathtext would be parsed anew at every change) and
+        # titles sit at a fixed height (finding it costs a pass over the axes at every draw).
+        ax = self.ax_surface
+        # zorders as the layers are drawn, so that a saved picture (png()) looks the same.
+        ax.plot(sing[:, 0], sing[:, 1], np.zeros(len(sing)), "kx", markersize=6,
+                markeredgewidth=2, zorder=1)  # under the surface: seen where nothing hides it
+        self.surface = plotting.draw_surface(ax, qs, qs, np.zeros((len(qs), len(qs))),
+                                             norm=self.norm, zorder=2)
+        self.surface_optima = [ax.plot([0.0], [0.0], [0.0], color=c, zorder=3, **optimum)[0]
+                               for c in plotting.OPTIMUM_COLORS]
+        (self.surface_marker,) = ax.plot([0.0], [0.0], [0.0], zorder=4, **current)
+        plotting.surface_axes(ax, 1.0)
+        self.surface_title = ax.set_title("H(q2, q3)", y=1.0)
+        ax.tick_params(labelsize="x-small", pad=0)
+        for axis in (ax.xaxis, ax.yaxis, ax.zaxis):
+            axis.labelpad = 0
+
+        ax = self.ax_map
+        self.curves = plotting.draw_level_curves(ax, [0, 1], [0, 1], np.zeros((2, 2)), [],
+                                                 norm=self.norm, zorder=2.6)  # over the frame
+        colorbar = fig.colorbar(ScalarMappable(self.norm, plotting.MANIPULABILITY_CMAP),
+                                cax=ax.inset_axes([1.04, 0.0, 0.05, 1.0]), label="$H / H^*$")
+        colorbar.set_ticks([0, 0.25, 0.5, 0.75, 1])
+        (self.map_singular,) = ax.plot(sing[:, 0], sing[:, 1], "kx", markersize=7,
+                                       markeredgewidth=2, clip_on=False, zorder=3,
+                                       label="singular: $H = 0$")
+        self.map_optima = [ax.plot([], [], color=c, markersize=7, zorder=3, **optimum,
+                                   label="maxima $\\pm(q_2^*, q_3^*)$" if k == 0 else None)[0]
+                           for k, c in enumerate(plotting.OPTIMUM_COLORS)]
+        (self.map_marker,) = ax.plot([], [], label="current $(q_2, q_3)$", zorder=4, **current)
+        plotting.manipulability_axes(ax)
+        ax.set_title(f"Level curves ({self.levels}) of $H$", y=1.0, pad=9)
+
+        ax = self.ax_arm
+        self.optimal_arm = plotting.draw_arm(ax, exam.ARM, [0.0, 0.0, 0.0],
+                                             color=plotting.OPTIMUM_COLORS[0], linestyle="--",
+                                             linewidth=1.5, markersize=3, label="optimal arm")
+        self.arm_line = plotting.draw_arm(ax, exam.ARM, [0.0, 0.0, 0.0], markersize=5,
+                                          label="arm at $(0, q_2, q_3)$")
+        plotting.square_axes(ax, 1.0)
+        self.h_text = ax.set_title("arm at q1 = 0\nH", fontsize="small", y=1.0)
+        # One legend for the three panels, under them, where no moving artist goes.
+        self.legend = fig.legend(loc="outside lower center", ncols=5, fontsize="x-small",
+                                 frameon=False, columnspacing=1.5)
+
+        # Layer 2, in drawing order (the surface under its markers), then layer 3.
+        self._layers = [self.surface, *self.surface_optima, self.surface_title, self.curves,
+                        self.map_singular, *self.map_optima, self.optimal_arm]
+        for artist in self._layers:
+            artist.set_animated(True)
+        self.animate(self.surface_marker, self.map_marker, self.arm_line, self.h_text)
+
+    def _set_lengths(self, lengths: tuple[float, float, float]) -> None:
+        """Work done only when a link length changed: both grids of H, the maximum, the level
+        curves, the surface, the optimal arm and, if they must change, the limits."""
+        self._lengths = lengths
+        self.arm = Planar3R(*lengths)
+        t0 = time.perf_counter()
+        q_map, H = manipulability_grid(*lengths, self.map_step)
+        qs = self.surface_axis
+        H_surface = manipulability(*lengths, qs[:, None], qs[None, :])
+        t1 = time.perf_counter()
+        self.best = best = max_manipulability(*lengths, grid_step=self.map_step)
+        t2 = time.perf_counter()
+        h_star = best.value
+        d = np.degrees
+        plotting.set_level_curves(self.curves, d(q_map), d(q_map), H.T / h_star,
+                                  plotting.manipulability_levels(1.0, self.levels))
+        t3 = time.perf_counter()
+        limits = (round_up(1.05 * h_star), round_up(1.1 * sum(lengths)))
+        old = self._limits or (None, None)
+        self._limits = limits
+        if limits[0] != old[0]:  # the decorations of a panel change: redrawn (layer 1)
+            self.ax_surface.set_zlim(0.0, limits[0])
+            self._stale_panels.append(self.ax_surface)
+        if limits[1] != old[1]:
+            self.ax_arm.set_xlim(-limits[1], limits[1])
+            self.ax_arm.set_ylim(-limits[1], limits[1])
+            self._stale_panels.append(self.ax_arm)
+        plotting.set_surface(self.surface, d(qs), d(qs), H_surface.T)
+        self.surface.set_array(self.surface.get_array() / h_star)  # colour: H / H*
+        t4 = time.perf_counter()
+        self.timings = {"grid": 1e3 * (t1 - t0), "maximum": 1e3 * (t2 - t1),
+                        "level_curves": 1e3 * (t3 - t2), "surface": 1e3 * (t4 - t3)}
+        for k, (q2, q3) in enumerate(d(best.configurations)):
+            self.surface_optima[k].set_data_3d([q2], [q3], [h_star])
+            self.map_optima[k].set_data([q2], [q3])
+        plotting.set_arm(self.optimal_arm, self.arm, [0.0, *best.configurations[0]])
+        self.surface_title.set_text(f"H(q2, q3), H* = {h_star:.4g} m²")
+        self._redraw_layer = True
+
+    def update(self, q2, q3, l1, l2, l3) -> str:
+        lengths = (float(l1), float(l2), float(l3))
+        if lengths != self._lengths:
+            self._set_lengths(lengths)
+        q = live.degrees_to_radians(0.0, q2, q3)
+        H = float(self.arm.manipulability(q[1], q[2]))
+        plotting.set_arm(self.arm_line, self.arm, q)
+        self.map_marker.set_data([float(q2)], [float(q3)])
+        self.surface_marker.set_data_3d([float(q2)], [float(q3)], [H])
+        fraction = H / self.best.value
+        self.h_text.set_text(f"arm at q1 = 0\nH = {H:.4g} m² = {100 * fraction:.1f}% of H*")
+        return self._readout(q, H, fraction)
+
+    # -- drawing in layers -----------------------------------------------------------------
+    def refresh(self, changed=None) -> None:
+        """Recompute, update the artists and draw only the layers that changed."""
+        self._redraw_layer = False
+        self._stale_panels = []
+        self.readout.value = self.update(**self.values())
+        canvas = self.fig.canvas
+        if self._background is None or self._layer_background is None:
+            canvas.draw()  # nothing cached yet: everything is drawn (see _on_draw)
+            return
+        if self._stale_panels:
+            self._redraw_panels(self._stale_panels)
+        if self._redraw_layer:
+            canvas.restore_region(self._background)
+            self._draw_layer()
+        else:
+            canvas.restore_region(self._layer_background)
+        for artist in self._animated:
+            self.fig.draw_artist(artist)
+        canvas.blit(self.fig.bbox)
+
+    def _draw_layer(self) -> None:
+        # Project the surface with the current view (a full draw, or the redraw of its panel,
+        # has just computed it).
+        self.surface.do_3d_projection()
+        for artist in self._layers:
+            self.fig.draw_artist(artist)
+        self._layer_background = self.fig.canvas.copy_from_bbox(self.fig.bbox)
+
+    def _redraw_panels(self, panels) -> None:
+        """Redraw the decorations of some panels (the surface's, the arm's) into layer 1: blank
+        the figure's column that holds the panel, above the legend, and draw the axes again."""
+        canvas = self.fig.canvas
+        if self._panel_regions is None:
+            renderer = canvas.get_renderer()
+            width, height = self.fig.bbox.width, self.fig.bbox.height
+            middle = Bbox.union([self.ax_map.get_tightbbox(renderer),
+                                 *(a.get_tightbbox(renderer) for a in self.ax_map.child_axes)])
+            bottom = self.legend.get_window_extent(renderer).y1
+            self._panel_regions = {
+                self.ax_surface: (0.0, bottom, middle.x0 - 1.0, height),
+                self.ax_arm: (middle.x1 + 1.0, bottom, width, height),
+            }
+        canvas.restore_region(self._background)
+        for ax in panels:
+            x0, y0, x1, y1 = self._panel_regions[ax]
+            blank = Rectangle((x0, y0), x1 - x0, y1 - y0, transform=IdentityTransform(),
+                              facecolor=self.fig.get_facecolor(), edgecolor="none")
+            blank.set_figure(self.fig)
+            self.fig.draw_artist(blank)
+            self.fig.draw_artist(ax)
+        self._background = canvas.copy_from_bbox(self.fig.bbox)
+
+    def _on_draw(self, event) -> None:
+        if self._canvas.is_saving():
+            # savefig (png()) draws every artist, animated ones included, into the same
+            # renderer: not a background to keep, and nothing to add to it.
+            return
+        self._background = self._canvas.copy_from_bbox(self.fig.bbox)
+        self._draw_layer()
+        for artist in self._animated:
+            self.fig.draw_artist(artist)
+
+    def _readout(self, q, H: float, fraction: float) -> str:
+        best, lengths = self.best, self._lengths
+        (q2s, q3s), _ = np.degrees(best.configurations)
+        g2, g3 = best.grid_configuration
+        rows = [
+            ("(q2, q3)", f"({np.degrees(q[1]):.0f}°, {np.degrees(q[2]):.0f}°)"),
+            ("H = √det(J Jᵀ)", f"{H:.4f} m²"),
+            ("H / H*", f"{100 * fraction:.1f} %"),
+            ("H* (refined)", f"{best.value:.6f} m²"),
+            ("", f"± {best.accuracy:.1e} m²"),
+            ("maximisers (q2*, q3*)", f"({q2s:.2f}°, {q3s:.2f}°)"),
+            ("", f"({-q2s:.2f}°, {-q3s:.2f}°)"),
+            (f"grid max ({self.map_step:g} rad)",
+             f"{best.grid_value:.4f} m² at ({g2:.2f}, {g3:.2f}) rad"),
+            ("ℓ", "(" + ", ".join(f"{v:.2f}" for v in lengths) + ") m"),
+        ]
+        if _equal(lengths):
+            rows.append(("equal links: H*/ℓ²", f"{best.value / lengths[0] ** 2:.4f}"))
+        table = live.html_table(rows)
+        if fraction < SINGULAR_FRACTION:
+            kind = SINGULAR_KINDS[(1 if np.cos(q[1]) > 0 else -1, 1 if np.cos(q[2]) > 0 else -1)]
+            note = (f"<p><b style='color:#c00'>singular</b>: H = 0 ({kind}).<br>"
+                    "All links lie on one line through the base: the tip cannot move along "
+                    "it, whatever the joint velocities.</p>")
+        elif fraction >= 0.999:
+            note = "<p><b>at the maximum</b>, to the sliders' 1° resolution.</p>"
+        else:
+            note = ("<p>regular: J has rank 2. Colours and level curves show H / H*; "
+                    "H is the same for every q1.</p>")
+        if _equal(lengths):
+            note += ("<p>Equal links: the maximisers do not depend on ℓ and H* = "
+                     f"{best.value / lengths[0] ** 2:.4f} ℓ².</p>")
+        return table + note
