@@ -81,8 +81,31 @@ def test_bound_slider_replans_and_readout_shows_closed_form_times(V1):
     # The bound lines and the y-limits follow the sliders.
     upper, lower = ex.bound_lines[0, 0]
     assert np.allclose(upper.get_ydata(), V1) and np.allclose(lower.get_ydata(), -V1)
-    assert np.allclose(ex.axes[0, 0].get_ylim(), (-1.15 * V1, 1.15 * V1))
-    assert ex.axes[1, 0].get_xlim() == pytest.approx((0.0, 1.05 * T))
+    low, high = ex.axes[0, 0].get_ylim()
+    assert low == -high and 1.15 * V1 <= high <= 1.25 * 1.15 * V1
+    start, end = ex.axes[1, 0].get_xlim()
+    assert start == 0 and 1.05 * T <= end <= 1.3 * 1.05 * T
+
+
+def test_blitted_canvas_equals_a_full_redraw():
+    ex = TrajectoryExplorer()
+    ex.png()  # saving the still picture must not spoil the background of later blits
+    for change in (dict(V1=85), dict(V1=80), dict(x_B=1.9), dict(x_B=1.25, V3=100), dict(show=1)):
+        ex.set(**change)
+        shown = np.asarray(ex.fig.canvas.get_renderer().buffer_rgba()).copy()
+        ex.fig.canvas.draw()
+        full = np.asarray(ex.fig.canvas.get_renderer().buffer_rgba())
+        assert np.array_equal(shown, full), change
+
+
+def test_small_bound_changes_keep_the_axes_and_blit():
+    ex = TrajectoryExplorer()
+    ex.set(V1=80)
+    ylim = ex.axes[0, 0].get_ylim()
+    ex.set(V1=75)  # within the same step of the limit ladder: nothing but curves moves
+    assert ex.axes[0, 0].get_ylim() == ylim and "V1" in ex.fast_controls
+    ex.set(V1=30)  # a new limit: the next change redraws everything once
+    assert ex.axes[0, 0].get_ylim() != ylim and not ex.fast_controls
 
 
 def test_acceleration_slider_moves_bounds_and_acceleration_lines():

@@ -61,6 +61,22 @@ def _coordinate_slider(name: str, value: float, reach: float) -> widgets.FloatSl
                                continuous_update=True, style={"description_width": "initial"})
 
 
+#: Axis limits snap up to these values (times a power of ten): while a slider moves within a
+#: step of the ladder, the axes stay put and only the curves and the bound lines move.
+LIMIT_LADDER = (1.0, 1.25, 1.5, 2.0, 2.5, 3.0, 4.0, 5.0, 6.0, 8.0, 10.0)
+
+
+def snap_up(x: float) -> float:
+    """The smallest value of :data:`LIMIT_LADDER` times a power of ten that is ``>= x > 0``.
+
+    >>> snap_up(103.5), snap_up(1.575), snap_up(0.3)
+    (125.0, 2.0, 0.3)
+    """
+    exponent = int(np.floor(np.log10(x)))
+    step = next(v for v in LIMIT_LADDER if v * 10.0**exponent >= x * (1 - 1e-12))
+    return round(step * 10.0**exponent, 12 - exponent)
+
+
 def _index(candidates, motion) -> int:
     """1-based position of ``motion`` among ``candidates`` (by identity: motions hold arrays)."""
     return next(k for k, m in enumerate(candidates, start=1) if m is motion)
@@ -118,6 +134,7 @@ class TrajectoryExplorer(Explorer):
             layout=widgets.Layout(width="14em"))
         self.plan: RestToRestPlan | None = None
         self.shown: Motion | None = None
+        self._relimited = True
         super().__init__(controls, width=width, height=height, dpi=dpi)
         # The layout is computed once, at the first draw: later tick labels have the same
         # widths, and skipping the layout engine halves the cost of every redraw.
@@ -150,10 +167,12 @@ class TrajectoryExplorer(Explorer):
         (self.goal_heading,) = ax.plot([], [], color="tab:green", linewidth=2)
         (self.goal_marker,) = ax.plot([], [], "o", color="tab:green", markersize=7,
                                       label="goal $p_B$, $\\phi_B$")
-        self.unreachable_text = ax.text(0.5, 0.93, "unreachable goal", transform=ax.transAxes,
+        self.unreachable_text = ax.text(0.5, 0.96, "unreachable goal", transform=ax.transAxes,
                                         ha="center", va="top", color=_RED, fontweight="bold",
                                         visible=False)
+        self.time_text = ax.text(0.5, 0.96, "", transform=ax.transAxes, ha="center", va="top")
         plotting.square_axes(ax, reach, "Task in the plane")
+        ax.set_axisbelow(True)  # grid under the shaded region, as in the blitted background
         view = max(1.1 * reach, self.controls["x_B"].max, self.controls["y_B"].max) + 0.1
         ax.set_xlim(-view, view)
         ax.set_ylim(-view, view)
@@ -176,7 +195,17 @@ class TrajectoryExplorer(Explorer):
         self.end_lines = [axis.axvline(0.0, color="0.4", linestyle=":", linewidth=0.8)
                           for axis in self.axes.flat]
         self.titles = [self.axes[0, i].set_title("", fontsize="small") for i in range(3)]
-        self.suptitle = fig.suptitle("", fontsize="medium")
+        fig.suptitle("Velocity (top) and acceleration (bottom) of each joint: bounds dashed, "
+                     "T dotted", fontsize="medium")
+        # Everything a slider moves is animated: drawn over a cached background that holds the
+        # axes, their ticks and the legend. Only when axis limits change is all redrawn.
+        self.animate(self.reachable_patch, self.other_line, self.start_line, self.path_line,
+                     self.goal_line, self.goal_heading, self.goal_marker, self.time_text,
+                     self.unreachable_text)
+        for (row, i), _ in np.ndenumerate(self.axes):
+            self.animate(*self.bound_lines[row, i], self.end_lines[3 * row + i],
+                         self.profile_lines[row, i])
+        self.animate(*self.titles)
 
     def update(self, V1, V2, V3, A1, A2, A3, x_B, y_B, phi_B, show) -> str:
         V = np.radians([V1, V2, V3])
@@ -236,12 +265,19 @@ class TrajectoryExplorer(Explorer):
         self.path_line.set_data(tip[:, 0], tip[:, 1])
 
     def _draw_profiles(self, shown: Motion | None, V, A) -> None:
+        before = [axis.get_ylim() for axis in self.axes.flat] + [self.axes[0, 0].get_xlim()]
         plotting.set_bounds(self.bound_lines, V, A)
+        bounds = np.degrees(np.concatenate([V, A]))
+        for axis, b in zip(self.axes.flat, bounds, strict=True):
+            top = snap_up(1.15 * b)
+            axis.set_ylim(-top, top)
         T = shown.T if shown is not None else 0.0
-        span = 1.05 * T if T > 0 else 1.0
+        span = snap_up(1.05 * T) if T > 0 else 1.0
+        self.axes[0, 0].set_xlim(0, span)
+        after = [axis.get_ylim() for axis in self.axes.flat] + [self.axes[0, 0].get_xlim()]
+        self._relimited = after != before
         self.t = np.linspace(0, span, self.samples)
         plotting.set_profiles(self.profile_lines, shown, self.t)
-        self.axes[0, 0].set_xlim(0, span)
         for line in self.end_lines:
             line.set_xdata([T, T])
             line.set_visible(shown is not None)
@@ -251,11 +287,8 @@ class TrajectoryExplorer(Explorer):
             else:
                 p = shown.profiles[i]
                 title.set_text(f"joint {i + 1}: case {p.case}, $T_{i + 1}$ = {p.T:.3g} s")
-        if shown is None:
-            self.suptitle.set_text("No motion: the task is out of reach")
-        else:
-            self.suptitle.set_text(f"Velocity and acceleration, T = {T:.4g} s "
-                                   "(bounds dashed, T dotted)")
+        self.time_text.set_visible(shown is not None)
+        self.time_text.set_text(f"T = {T:.4g} s")
 
     # -- readout -----------------------------------------------------------------------------
     def _readout(self, plan: RestToRestPlan, shown: Motion | None, note: str, V, A) -> str:
@@ -334,6 +367,18 @@ class TrajectoryExplorer(Explorer):
                 "solution, so no motion to plan"
                 + (": move the goal into the shaded region or change φ<sub>B</sub>."
                    if which == "goal" else "."))
+
+    @property
+    def fast_controls(self) -> frozenset[str]:
+        """All sliders blit, except when the last update changed axis limits (ticks): then the
+        whole figure is drawn once and becomes the new background."""
+        return frozenset() if self._relimited else frozenset(self.controls)
+
+    def _on_draw(self, event) -> None:
+        # Saving the figure (png(), for the notebook's still picture) draws the animated artists
+        # too and fires a draw event: its picture must not become the background of later blits.
+        if not self.fig.canvas.is_saving():
+            super()._on_draw(event)
 
     # -- layout ------------------------------------------------------------------------------
     @property
