@@ -6,6 +6,9 @@ BIN    := $(VENV)/bin
 NB     ?= 01
 PORT   ?= 8866
 IP     ?= 127.0.0.1
+# Voila runs in notebooks/ so that notebooks/voila.json applies: it leaves out the cells tagged
+# hide-in-app (the worked solution), keeping the exercise and the interactive section.
+PRESENTED = $(firstword $(wildcard notebooks/$(NB)_*.ipynb))
 
 .PHONY: help venv lab test lint bench present figures notebooks clean
 
@@ -32,8 +35,9 @@ lint: venv  ## ruff over the package, the tests and the notebooks
 bench: venv  ## print the benchmark table (slider costs, H on large grids, nbval wall time)
 	$(BIN)/python -m benchmarks
 
-present: venv  ## notebook NB as a classroom app under Voila, e.g. make present NB=03
-	$(BIN)/voila $(firstword $(wildcard notebooks/$(NB)_*.ipynb)) --no-browser --port=$(PORT) --Voila.ip=$(IP)
+present: venv  ## notebook NB as a classroom app under Voila, e.g. make present NB=03 (IP=0.0.0.0 to expose)
+	@test -n "$(PRESENTED)" || { echo "no notebook notebooks/$(NB)_*.ipynb (NB=01..04)"; exit 1; }
+	cd notebooks && $(abspath $(BIN))/voila $(notdir $(PRESENTED)) --no-browser --port=$(PORT) --Voila.ip=$(IP)
 
 figures: venv  ## regenerate the README's pictures in docs/
 	$(BIN)/python -m planar3r.figures docs

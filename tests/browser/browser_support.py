@@ -1,0 +1,412 @@
+"""What the browser tests share: finding Chromium, starting Voila and JupyterLab on 127.0.0.1 in an
+isolated Jupyter environment, and reading an explorer (sliders, live figure, readout) on a page.
+
+The fixtures in ``conftest.py`` are thin wrappers around these functions, so the servers can also
+be started by hand when a test needs debugging::
+
+    from browser_support import isolated_env, start_voila
+    server = start_voila(NOTEBOOKS, isolated_env(Path("/tmp/x")), Path("/tmp/x"))
+    print(server.url("voila/render/01_workspaces.ipynb")); ...; server.stop()
+"""
+
+from __future__ import annotations
+
+import io
+import json
+import os
+import re
+import secrets
+import shutil
+import signal
+import socket
+import subprocess
+import sys
+import time
+import urllib.error
+import urllib.request
+from dataclasses import dataclass
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[2]
+NOTEBOOKS = ROOT / "notebooks"
+#: Screenshots of every notebook's interactive section, kept for people to look at (git-ignored).
+SCREENSHOTS = ROOT / "artifacts" / "screenshots"
+
+#: Debian's Chromium, driven by Playwright; browser downloads (``playwright install``) are never
+#: needed. The flags keep a headless browser quiet and offline in a container.
+CHROMIUM_ARGS = [
+    "--no-sandbox", "--disable-gpu", "--disable-background-networking",
+    "--disable-component-update", "--disable-sync", "--no-first-run", "--disable-quic",
+    "--disable-dev-shm-usage",
+]
+HOW_TO_GET_CHROMIUM = (
+    "Chromium not found: sudo apt-get install chromium (Debian/Ubuntu; the package is "
+    "chromium-browser on older Ubuntu), or point PLANAR3R_CHROMIUM at a Chrome/Chromium "
+    "executable. The browser tests never download a browser (no `playwright install`)."
+)
+
+#: Generous limits: a loaded 2-core machine takes several times longer than a quiet one.
+SERVER_START_TIMEOUT = 120.0
+PAGE_TIMEOUT_MS = int(os.environ.get("PLANAR3R_PAGE_TIMEOUT_MS", 120_000))
+CHANGE_TIMEOUT_MS = 30_000
+
+
+LAB_SETTINGS = {
+    "@jupyterlab/notebook-extension/tracker": {"autoStartDefaultKernel": True},
+    "@jupyterlab/apputils-extension/notification": {"fetchNews": "false",
+                                                    "checkForUpdates": False},
+}
+
+
+def browser_required() -> bool:
+    """CI (``.ci/run``) sets PLANAR3R_REQUIRE_BROWSER=1: a missing browser fails, never skips."""
+    return os.environ.get("PLANAR3R_REQUIRE_BROWSER", "") not in ("", "0")
+
+
+def chromium_executable() -> str | None:
+    """The Chromium to drive: $PLANAR3R_CHROMIUM, Debian's /usr/bin/chromium, or one on PATH."""
+    candidates = [os.environ.get("PLANAR3R_CHROMIUM"), "/usr/bin/chromium",
+                  shutil.which("chromium"), shutil.which("chromium-browser")]
+    for candidate in candidates:
+        if candidate and os.path.isfile(candidate) and os.access(candidate, os.X_OK):
+            return candidate
+    return None
+
+
+def isolated_env(base: Path) -> dict[str, str]:
+    """The environment for the servers: the project's venv, but Jupyter's per-user config, data,
+    runtime and JupyterLab settings/workspaces in fresh folders under ``base``, so nothing the
+    machine's user configured (themes, extensions settings, open tabs) changes what is tested."""
+    env = dict(os.environ)
+    # The root conftest sets a non-interactive backend for nbval; a kernel started by a server
+    # must see what a student's kernel sees (the notebooks choose their own backend).
+    env.pop("MPLBACKEND", None)
+    env.pop("JUPYTER_TOKEN", None)
+    folders = {
+        "JUPYTER_CONFIG_DIR": "config", "JUPYTER_DATA_DIR": "data",
+        "JUPYTER_RUNTIME_DIR": "runtime", "IPYTHONDIR": "ipython",
+        "JUPYTERLAB_SETTINGS_DIR": "lab-settings", "JUPYTERLAB_WORKSPACES_DIR": "lab-workspaces",
+    }
+    for variable, name in folders.items():
+        path = base / name
+        path.mkdir(parents=True, exist_ok=True)
+        env[variable] = str(path)
+    # JupyterLab as a student's first start would be, minus what blocks a robot: the kernel
+    # starts without asking, and no news or update pop-ups cover the notebook.
+    for plugin, settings in LAB_SETTINGS.items():
+        path = base / "lab-settings" / f"{plugin}.jupyterlab-settings"
+        path.parent.mkdir(parents=True, exist_ok=True)
+        path.write_text(json.dumps(settings))
+    env["JUPYTER_PLATFORM_DIRS"] = "1"
+    env["PYTHONUNBUFFERED"] = "1"
+    return env
+
+
+def free_port() -> int:
+    """A TCP port on 127.0.0.1 that nothing listens on right now."""
+    with socket.socket(socket.AF_INET, socket.SOCK_STREAM) as sock:
+        sock.bind(("127.0.0.1", 0))
+        return sock.getsockname()[1]
+
+
+@dataclass
+class Server:
+    """A Jupyter server process on 127.0.0.1, in its own process group, with a token."""
+
+    name: str
+    port: int
+    token: str
+    process: subprocess.Popen
+    log: Path
+    #: A path in the command line of every kernel this server starts (its connection files'
+    #: folder): what is left of them when the server is gone is killed by :meth:`stop`.
+    kernel_marker: str = ""
+
+    def url(self, path: str = "", query: str = "") -> str:
+        """The address of ``path`` on this server, token included."""
+        query = f"{query}&" if query else ""
+        return f"http://127.0.0.1:{self.port}/{path.lstrip('/')}?{query}token={self.token}"
+
+    def log_tail(self, lines: int = 40) -> str:
+        try:
+            return "\n".join(self.log.read_text(errors="replace").splitlines()[-lines:])
+        except OSError:
+            return "(no log)"
+
+    def wait_ready(self, path: str, timeout: float = SERVER_START_TIMEOUT) -> None:
+        deadline = time.monotonic() + timeout
+        while time.monotonic() < deadline:
+            if self.process.poll() is not None:
+                raise RuntimeError(f"{self.name} exited with {self.process.returncode}:\n"
+                                   f"{self.log_tail()}")
+            try:
+                with urllib.request.urlopen(self.url(path), timeout=5) as response:
+                    if response.status == 200:
+                        return
+            except (urllib.error.URLError, ConnectionError, TimeoutError, OSError):
+                pass
+            time.sleep(0.2)
+        self.stop()
+        raise RuntimeError(f"{self.name} not ready after {timeout:.0f} s:\n{self.log_tail()}")
+
+    def stop(self, timeout: float = 20.0) -> None:
+        """SIGTERM to the server's process group (the server shuts its kernels down), then
+        SIGKILL to whatever is left of the group."""
+        if self.process.poll() is None:
+            try:
+                os.killpg(self.process.pid, signal.SIGTERM)
+            except ProcessLookupError:
+                pass
+            try:
+                self.process.wait(timeout)
+            except subprocess.TimeoutExpired:
+                pass
+        try:
+            os.killpg(self.process.pid, signal.SIGKILL)
+        except (ProcessLookupError, PermissionError):
+            pass
+        self.process.wait(5)
+        if self.kernel_marker:
+            kill_processes_mentioning(self.kernel_marker)
+
+
+def kill_processes_mentioning(marker: str, grace: float = 5.0) -> None:
+    """SIGTERM, then SIGKILL, the processes whose command line contains ``marker`` (Linux; kernels
+    run in sessions of their own, so the server's process group does not hold them)."""
+    proc = Path("/proc")
+    if not proc.is_dir():
+        return
+
+    def matching() -> list[int]:
+        pids = []
+        for entry in proc.iterdir():
+            if entry.name.isdigit() and int(entry.name) != os.getpid():
+                try:
+                    if marker in (entry / "cmdline").read_bytes().decode(errors="replace"):
+                        pids.append(int(entry.name))
+                except OSError:
+                    pass
+        return pids
+
+    deadline = time.monotonic() + grace
+    for sig in (signal.SIGTERM, signal.SIGKILL):
+        for pid in matching():
+            try:
+                os.kill(pid, sig)
+            except ProcessLookupError:
+                pass
+        while matching() and time.monotonic() < deadline:
+            time.sleep(0.1)
+
+
+def start_server(name: str, argv: list[str], *, cwd: Path, env: dict[str, str], logdir: Path,
+                 port: int, token: str, ready_path: str, kernel_marker: str = "") -> Server:
+    """Start ``argv`` (a server listening on ``port``) and wait until ``ready_path`` answers."""
+    log = logdir / f"{name}.log"
+    with open(log, "wb") as out:
+        process = subprocess.Popen(argv, cwd=cwd, env=env, stdout=out, stderr=subprocess.STDOUT,
+                                   stdin=subprocess.DEVNULL, start_new_session=True)
+    server = Server(name, port, token, process, log, kernel_marker)
+    server.wait_ready(ready_path)
+    return server
+
+
+def start_voila(root: Path, env: dict[str, str], logdir: Path, *options: str) -> Server:
+    """Voila serving the folder ``root`` (its ``voila.json`` applies: it runs there)."""
+    port, token = free_port(), secrets.token_hex(16)
+    kernels = logdir / "voila-kernels"  # kernels' connection files: all ours, all in one place
+    kernels.mkdir(exist_ok=True)
+    argv = [sys.executable, "-m", "voila", str(root), "--no-browser", f"--port={port}",
+            "--Voila.ip=127.0.0.1", f"--token={token}",
+            f"--Voila.connection_dir_root={kernels}", *options]
+    return start_server("voila", argv, cwd=root, env=env, logdir=logdir, port=port, token=token,
+                        ready_path="", kernel_marker=str(kernels))
+
+
+def start_lab(root: Path, env: dict[str, str], logdir: Path) -> Server:
+    """JupyterLab serving ``root``, no browser, no update or news checks."""
+    port, token = free_port(), secrets.token_hex(16)
+    argv = [sys.executable, "-m", "jupyter", "lab", "--no-browser", f"--port={port}",
+            "--ServerApp.port_retries=0", "--ServerApp.ip=127.0.0.1",
+            f"--IdentityProvider.token={token}", f"--ServerApp.root_dir={root}",
+            "--LabApp.news_url=None",
+            "--LabApp.check_for_updates_class=jupyterlab.NeverCheckForUpdate"]
+    if hasattr(os, "geteuid") and os.geteuid() == 0:
+        argv.append("--allow-root")
+    return start_server("jupyterlab", argv, cwd=root, env=env, logdir=logdir, port=port,
+                        token=token, ready_path="api/status",
+                        kernel_marker=env["JUPYTER_RUNTIME_DIR"])
+
+
+class PageWatch:
+    """A page that may only talk to 127.0.0.1, with its uncaught JavaScript errors collected.
+
+    Voila's template links Font Awesome from a CDN: blocked here, that is a failed network
+    request (a console message), not a JavaScript error.
+    """
+
+    def __init__(self, browser, width: int = 1280, height: int = 900):
+        self.context = browser.new_context(viewport={"width": width, "height": height},
+                                           device_scale_factor=1)
+        self.context.route(re.compile(r"^(?!https?://127\.0\.0\.1[:/]).*"),
+                           lambda route: route.abort())
+        self.page = self.context.new_page()
+        self.page.set_default_timeout(PAGE_TIMEOUT_MS)
+        self.js_errors: list[str] = []
+        self.page.on("pageerror", lambda error: self.js_errors.append(str(error)))
+
+    def close(self) -> None:
+        self.context.close()
+
+
+def assert_no_errors_on_page(watch: PageWatch, scope) -> None:
+    """No uncaught JavaScript error, no Python traceback and no stderr output in ``scope``."""
+    assert not watch.js_errors, f"JavaScript errors: {watch.js_errors}"
+    text = scope.inner_text()
+    assert "Traceback" not in text, f"a Python traceback on the page:\n{text[-3000:]}"
+    assert "There was an error when executing cell" not in text, \
+        f"Voila reports a failed cell:\n{text[-3000:]}"
+    for name in ("Error", "Exception"):
+        assert not re.search(rf"^\w*{name}: ", text, re.MULTILINE), \
+            f"a Python error on the page:\n{text[-3000:]}"
+    stderr = scope.locator('[data-mime-type="application/vnd.jupyter.stderr"]')
+    assert stderr.count() == 0, f"stderr output on the page: {stderr.all_inner_texts()}"
+
+
+def png_pixels(png: bytes):
+    """Decoded RGB pixels of a PNG (PIL, which matplotlib depends on)."""
+    from PIL import Image
+
+    return Image.open(io.BytesIO(png)).convert("RGB")
+
+
+def images_differ(a: bytes, b: bytes) -> bool:
+    """Whether two PNG screenshots show different pixels (not only different encodings)."""
+    from PIL import ImageChops
+
+    pa, pb = png_pixels(a), png_pixels(b)
+    return pa.size != pb.size or ImageChops.difference(pa, pb).getbbox() is not None
+
+
+class ExplorerView:
+    """One explorer (planar3r.live.Explorer) as it is shown in a page: sliders labelled like
+    ``"l3 [m]"``, an ipympl canvas, and an HTML readout.
+
+    ``scope`` is a Playwright locator of the element that holds the explorer's output.
+    """
+
+    def __init__(self, page, scope):
+        self.page = page
+        self.scope = scope
+        self.canvas = scope.locator(".jupyter-matplotlib-canvas-div").first
+        self.readout = scope.locator(".widget-html-content").last
+
+    def wait_shown(self) -> None:
+        """Until the sliders, a drawn canvas and a readout are there."""
+        self.scope.locator(".widget-slider .noUi-handle").first.wait_for(state="visible")
+        self.canvas.locator("canvas").first.wait_for(state="visible")
+        self.page.wait_for_function(
+            "el => el.querySelector('canvas') && el.querySelector('canvas').width > 0",
+            arg=self.canvas.element_handle())
+        self.readout.wait_for(state="visible")
+        self.page.wait_for_function("el => el.innerText.trim().length > 0",
+                                    arg=self.readout.element_handle())
+
+    def slider(self, description: str):
+        """The slider whose label reads ``description`` exactly, e.g. ``"l3 [m]"``."""
+        label = self.page.locator(".widget-label").filter(
+            has_text=re.compile(rf"^{re.escape(description)}$"))
+        return self.scope.locator(".widget-slider").filter(has=label)
+
+    def slider_values(self) -> dict[str, float]:
+        """Every slider's value as its readout shows it, by label."""
+        values = {}
+        for slider in self.scope.locator(".widget-slider").all():
+            label = slider.locator(".widget-label").inner_text().strip()
+            values[label] = float(slider.locator(".widget-readout").inner_text().strip())
+        return values
+
+    def press(self, description: str, key: str = "ArrowRight", times: int = 1) -> None:
+        """Focus a slider's handle and press ``key`` (a real keyboard event) ``times`` times."""
+        handle = self.slider(description).locator(".noUi-handle")
+        handle.focus()
+        for _ in range(times):
+            self.page.keyboard.press(key)
+
+    def canvas_png(self) -> bytes:
+        return self.canvas.screenshot()
+
+    def readout_text(self) -> str:
+        return self.readout.inner_text()
+
+    def wait_for_change(self, before_png: bytes, before_text: str,
+                        timeout_ms: int = CHANGE_TIMEOUT_MS) -> tuple[bytes, str, float]:
+        """Until both the figure's pixels and the readout differ from before; returns the new
+        picture, the new readout and the seconds it took."""
+        start = time.monotonic()
+        deadline = start + timeout_ms / 1000
+        png, text = before_png, before_text
+        while time.monotonic() < deadline:
+            text = self.readout_text()
+            if text != before_text:
+                png = self.canvas_png()
+                if images_differ(png, before_png):
+                    # the readout and the picture may arrive in separate messages: settle
+                    time.sleep(0.3)
+                    return self.canvas_png(), self.readout_text(), time.monotonic() - start
+            time.sleep(0.05)
+        raise AssertionError(
+            f"after {timeout_ms / 1000:.0f} s: readout changed: {text != before_text}, "
+            f"figure changed: {images_differ(png, before_png)}\nreadout now:\n{text}")
+
+
+def numbers_in(text: str) -> list[float]:
+    """The decimal numbers printed in ``text`` (minus signs of any kind)."""
+    text = text.replace("\u2212", "-")
+    return [float(x) for x in re.findall(r"-?\d+(?:\.\d+)?", text)]
+
+
+def readout_row(text: str, label: str) -> str:
+    """What the readout prints after ``label``: the row of its table whose first cell is
+    ``label``, or else the first line that starts with it."""
+    lines = [line.strip() for line in text.splitlines()]
+    for line in lines:
+        if "\t" in line and line.split("\t")[0].strip() == label:
+            return line.split("\t", 1)[1].strip()
+    for line in lines:
+        if line.startswith(label):
+            return line[len(label):].strip()
+    raise AssertionError(f"no row {label!r} in the readout:\n{text}")
+
+
+# -- JupyterLab -----------------------------------------------------------------------------------
+KERNEL_IDLE = re.compile(r"^(?!No Kernel).*\|\s*Idle$")
+
+
+def lab_notebook(page, server: Server, name: str):
+    """Open notebook ``name`` (relative to the server's root) in a reset JupyterLab workspace;
+    return the visible notebook panel once its kernel is started and idle."""
+    page.goto(server.url(f"lab/tree/{name}", "reset"))
+    panel = page.locator(".jp-NotebookPanel:not(.lm-mod-hidden)")
+    panel.wait_for()
+    wait_kernel_idle(page)
+    return panel
+
+
+def wait_kernel_idle(page) -> None:
+    """Until the status bar shows a started kernel that is idle (the toolbar's execution
+    indicator reads "idle" even before a kernel exists)."""
+    page.locator(".jp-StatusBar-TextItem").filter(has_text=KERNEL_IDLE).first.wait_for()
+    page.locator(".jp-Notebook-ExecutionIndicator[data-status='idle']").first.wait_for()
+
+
+def lab_run_all(page, panel) -> None:
+    """Run → Run All Cells, through the menu as a person would; until every code cell ran."""
+    page.locator(".lm-MenuBar-itemLabel").filter(has_text=re.compile(r"^Run$")).click()
+    page.locator("li.lm-Menu-item[data-command='runmenu:run-all']").click()
+    page.wait_for_function(
+        """panel => {
+            const prompts = [...panel.querySelectorAll('.jp-CodeCell .jp-InputPrompt')];
+            return prompts.length > 0 && prompts.every(p => /\\[\\d+\\]/.test(p.textContent));
+        }""", arg=panel.element_handle())
+    wait_kernel_idle(page)

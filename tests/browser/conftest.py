@@ -1,0 +1,97 @@
+"""Session fixtures of the browser tests: one headless Chromium (Debian's, driven by Playwright
+through an explicit ``executable_path``), one Voila and one JupyterLab server, each on a free
+127.0.0.1 port with a random token and an isolated Jupyter environment, stopped at the end.
+
+Without Chromium the tests skip, saying how to get it; with PLANAR3R_REQUIRE_BROWSER=1 (set by
+``.ci/run``) they fail instead, so CI never silently skips them.
+"""
+
+from __future__ import annotations
+
+import pytest
+from browser_support import (
+    CHROMIUM_ARGS,
+    HOW_TO_GET_CHROMIUM,
+    NOTEBOOKS,
+    SCREENSHOTS,
+    PageWatch,
+    browser_required,
+    chromium_executable,
+    isolated_env,
+    start_lab,
+    start_voila,
+)
+
+
+def _unavailable(reason: str) -> None:
+    if browser_required():
+        pytest.fail(f"{reason}\n(PLANAR3R_REQUIRE_BROWSER=1: the browser tests must run here)",
+                    pytrace=False)
+    pytest.skip(reason)
+
+
+@pytest.fixture(scope="session")
+def chromium_path() -> str:
+    try:
+        import playwright.sync_api  # noqa: F401
+    except ImportError:
+        _unavailable("Playwright is not installed: .venv/bin/pip install -r requirements-dev.txt "
+                     "(the Python package only; never `playwright install`)")
+    path = chromium_executable()
+    if path is None:
+        _unavailable(HOW_TO_GET_CHROMIUM)
+    return path
+
+
+@pytest.fixture(scope="session")
+def browser(chromium_path):
+    from playwright.sync_api import sync_playwright
+
+    with sync_playwright() as playwright:
+        chromium = playwright.chromium.launch(executable_path=chromium_path, headless=True,
+                                              args=CHROMIUM_ARGS)
+        yield chromium
+        chromium.close()
+
+
+@pytest.fixture(scope="session")
+def jupyter_dirs(tmp_path_factory):
+    """A folder for the servers' logs, kernels' connection files and Jupyter's per-user dirs,
+    with the environment that points Jupyter at it."""
+    base = tmp_path_factory.mktemp("jupyter")
+    return base, isolated_env(base)
+
+
+@pytest.fixture(scope="session")
+def voila(chromium_path, jupyter_dirs):
+    """Voila serving notebooks/ (its voila.json, which leaves out the cells tagged
+    ``hide-in-app``, applies), tracebacks shown so that a failing cell is seen on the page."""
+    base, env = jupyter_dirs
+    server = start_voila(NOTEBOOKS, env, base, "--show_tracebacks=True")
+    yield server
+    server.stop()
+
+
+@pytest.fixture(scope="session")
+def lab(chromium_path, jupyter_dirs):
+    """JupyterLab serving notebooks/, in a workspace of its own."""
+    base, env = jupyter_dirs
+    server = start_lab(NOTEBOOKS, env, base)
+    yield server
+    server.stop()
+
+
+@pytest.fixture
+def page_watch(browser):
+    """A fresh browser context and page (offline but for 127.0.0.1), JavaScript errors
+    collected."""
+    watch = PageWatch(browser)
+    yield watch
+    watch.close()
+
+
+@pytest.fixture(scope="session")
+def screenshots():
+    """Where the tests leave a picture of each notebook's interactive section."""
+    SCREENSHOTS.mkdir(parents=True, exist_ok=True)
+    return SCREENSHOTS
