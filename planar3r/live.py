@@ -11,6 +11,9 @@ Two redraw paths keep a slider within its time budget:
   cached background and blitted when only the sliders in ``fast_controls`` changed;
 - any other change redraws the whole figure once (and caches the new background).
 
+Each frame reaches the browser as a PNG of the pixels that changed (ipympl's diff frames); the
+canvas encodes it with :func:`png_bytes`, in half the time ipympl takes.
+
 The figures work with any pyplot backend active (the notebooks keep ``inline`` for their static
 figures) because the canvas is created directly, not through pyplot. The widget also carries a
 PNG of its figure, so a saved notebook shows a picture where widgets are not rendered (GitHub).
@@ -22,6 +25,9 @@ Sliders take only valid values: lengths and bounds have positive minimums, angle
 from __future__ import annotations
 
 import base64
+import functools
+import struct
+import zlib
 from collections.abc import Iterable
 
 import ipywidgets as widgets
@@ -40,10 +46,10 @@ def live_figure(width: float = 8.0, height: float = 4.0, dpi: float = 80) -> Fig
     dpi : float
         Resolution in dots per inch: pixel cost (draw and transfer) grows with ``dpi**2``.
     """
-    from ipympl.backend_nbagg import Canvas, FigureManager
+    from ipympl.backend_nbagg import FigureManager
 
     fig = Figure(figsize=(width, height), dpi=dpi, layout="constrained")
-    canvas = Canvas(fig)
+    canvas = _canvas_class()(fig)
     # ipympl 0.10, until a browser view says "initialized", sends raw RGBA pixels labelled as PNG
     # and stores a base64 string without its "data:" prefix. An explorer draws its figure before
     # any view exists and shows it inside a box, so a browser got a broken image and a blank
@@ -57,6 +63,61 @@ def live_figure(width: float = 8.0, height: float = 4.0, dpi: float = 80) -> Fig
     canvas.resizable = False
     canvas.capture_scroll = False
     return fig
+
+
+def png_bytes(pixels: np.ndarray, level: int = 1) -> bytes:
+    """RGBA pixels, shape (height, width, 4) of uint8, as a PNG file's bytes.
+
+    Every row is stored unfiltered and compressed by zlib at ``level``. Pillow (which ipympl
+    uses) tries a filter per row, which costs three to four times the rest for a live frame and
+    barely shrinks it: a figure is mostly flat colour, and a diff frame mostly zeros.
+
+    >>> import io
+    >>> from PIL import Image
+    >>> pixels = np.arange(24, dtype=np.uint8).reshape(2, 3, 4)
+    >>> image = Image.open(io.BytesIO(png_bytes(pixels)))
+    >>> image.mode, image.size, bool((np.asarray(image) == pixels).all())
+    ('RGBA', (3, 2), True)
+    """
+    height, width, _ = pixels.shape
+    rows = np.zeros((height, 1 + 4 * width), dtype=np.uint8)  # a 0 byte per row: no filter
+    rows[:, 1:] = pixels.reshape(height, 4 * width)
+
+    def chunk(kind: bytes, data: bytes) -> bytes:
+        return (struct.pack(">I", len(data)) + kind + data
+                + struct.pack(">I", zlib.crc32(kind + data)))
+
+    header = struct.pack(">IIBBBBB", width, height, 8, 6, 0, 0, 0)  # 8-bit RGBA
+    return (b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", header)
+            + chunk(b"IDAT", zlib.compress(rows.tobytes(), level)) + chunk(b"IEND", b""))
+
+
+@functools.cache
+def _canvas_class() -> type:
+    """ipympl's canvas widget, sending its frames encoded by :func:`png_bytes`."""
+    from ipympl.backend_nbagg import Canvas
+
+    class LiveCanvas(Canvas):
+        def get_diff_image(self):
+            # matplotlib's FigureCanvasWebAggCore.get_diff_image, but for the PNG encoder: a
+            # full frame at first, after a resize or with transparency; else only what changed.
+            if not self._png_is_old:
+                return None
+            pixels = np.asarray(self.get_renderer().buffer_rgba())
+            buff = pixels.view(np.uint32).squeeze(2)
+            if (self._force_full or buff.shape != self._last_buff.shape
+                    or (pixels[:, :, 3] != 255).any()):
+                self.set_image_mode("full")
+                output = buff
+            else:
+                self.set_image_mode("diff")
+                output = np.where(buff != self._last_buff, buff, 0)
+            self._last_buff = buff.copy()
+            self._force_full = False
+            self._png_is_old = False
+            return png_bytes(output.view(np.uint8).reshape(*output.shape, 4))
+
+    return LiveCanvas
 
 
 def length_slider(name: str, value: float, low: float = 0.05, high: float = 2.0,
