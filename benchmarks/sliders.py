@@ -11,11 +11,12 @@ runs the whole callback: the explorer's recomputation, the readout, and the canv
   last one and encodes the difference as a PNG, and ``canvas.send_binary()`` ships it over the
   widget's comm. The benchmark counts these calls (one per step) and reports their time apart.
 
-Before timing, each canvas is put in the state a connected browser puts it in (the front end's
-``initialized`` message): from then on ipympl no longer re-encodes the whole frame as a second,
-full PNG for the widget's saved snapshot (``_data_url``) on every draw -- a cost that exists only
-while no browser shows the figure (headless, e.g. under nbval), not in a lecture. What is not
-included: the comm's trip to the browser and the browser decoding and painting the PNG.
+Before timing, each canvas gets the message a browser sends once it shows the figure
+(``initialized``). Until then ipympl 0.10 would also re-encode every frame as a second, full PNG
+for the widget's saved snapshot (``_data_url``); :func:`planar3r.live.live_figure` turns that off
+from the start, so headless and in a browser a step costs the same. The PNG encoder is
+:func:`planar3r.live.png_bytes`. Not included: the comm's trip to the browser and the browser
+decoding and painting the PNG.
 
 A step alternates values around the initial one, as a drag does (one slider step at a time, out
 and back), cycling through the sliders of the kind.
@@ -29,6 +30,7 @@ import time
 from dataclasses import dataclass
 
 import ipywidgets as widgets
+import numpy as np
 
 from .timing import Budget, Row
 
@@ -60,6 +62,7 @@ class _Transfer:
 
     calls: int = 0
     ms: float = 0.0
+    cpu_ms: float = 0.0
 
 
 def _instrument(canvas) -> _Transfer:
@@ -70,11 +73,12 @@ def _instrument(canvas) -> _Transfer:
         method = getattr(canvas, name)
 
         def timed(*args, _method=method, _name=name, **kwargs):
-            start = time.perf_counter()
+            start, start_cpu = time.perf_counter(), time.process_time()
             try:
                 return _method(*args, **kwargs)
             finally:
                 transfer.ms += 1e3 * (time.perf_counter() - start)
+                transfer.cpu_ms += 1e3 * (time.process_time() - start_cpu)
                 transfer.calls += _name == "get_diff_image"
 
         setattr(canvas, name, timed)
@@ -106,12 +110,12 @@ def _values(control: widgets.ValueWidget) -> list:
 
 
 def measure(explorer, names: list[str], steps: int,
-            warmup: int = 3) -> tuple[list[float], list[float], float, float]:
+            warmup: int = 3) -> tuple[list[float], list[float], tuple[float, float], float]:
     """Time ``steps`` slider changes cycling over ``names``; return the wall and CPU times (ms),
-    the median PNG encode + send time per step (ms) and the PNG frames per step."""
+    the median PNG encode + send time per step (wall and CPU, ms) and the frames per step."""
     transfer = _instrument(explorer.fig.canvas)
     plans = {name: _values(explorer.controls[name]) for name in names}
-    samples, cpu, png_ms, frames = [], [], [], 0
+    samples, cpu, png_ms, png_cpu, frames = [], [], [], [], 0
     for i in range(warmup + steps):
         name = names[i % len(names)]
         values = plans[name]
@@ -119,7 +123,7 @@ def measure(explorer, names: list[str], steps: int,
         control = explorer.controls[name]
         if control.value == value:
             value = values[(i // len(names) + 1) % len(values)]
-        transfer.calls, transfer.ms = 0, 0.0
+        transfer.calls, transfer.ms, transfer.cpu_ms = 0, 0.0, 0.0
         start, start_cpu = time.perf_counter(), time.process_time()
         control.value = value
         elapsed = 1e3 * (time.perf_counter() - start)
@@ -128,9 +132,10 @@ def measure(explorer, names: list[str], steps: int,
             samples.append(elapsed)
             cpu.append(elapsed_cpu)
             png_ms.append(transfer.ms)
+            png_cpu.append(transfer.cpu_ms)
             frames += transfer.calls
-    png_ms.sort()
-    return samples, cpu, png_ms[len(png_ms) // 2], frames / max(steps, 1)
+    png = (float(np.median(png_ms)), float(np.median(png_cpu)))
+    return samples, cpu, png, frames / max(steps, 1)
 
 
 def rows(quick: bool = False) -> list[Row]:
@@ -157,8 +162,8 @@ def rows(quick: bool = False) -> list[Row]:
             fast = all(n in explorer.fast_controls for n in names)
             samples, cpu, png, frames = measure(explorer, names, steps * (2 if fast else 1), warmup)
             budget = Budget(budgets[kind]) if kind in budgets else None
-            note = (f"{'blit' if fast else 'full draw'}; PNG encode + send {png:.1f} ms, "
-                    f"{frames:g} frame/step")
+            note = (f"{'blit' if fast else 'full draw'}; of which PNG encode + send "
+                    f"{png[0]:.1f} ms (CPU {png[1]:.1f} ms), {frames:g} frame/step")
             out.append(Row(f"{label}: {kind} ({', '.join(names)})", samples, "ms", budget, note,
                            cpu=cpu))
         out.append(Row(f"{label}: construction and first draw", [built], "ms",
