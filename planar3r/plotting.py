@@ -604,12 +604,7 @@ def plot_tip_path(arm: Planar3R, motion: Motion, n: int = 301, ghosts: int = 6) 
     plane.plot(*pose[0, :2], "o", color="tab:green", label="start $p_A$")
     plane.plot(*pose[-1, :2], "s", color="tab:red", label="goal $p_B$")
     square_axes(plane, sum(arm.lengths), "End-effector path")
-    # Zoom on the region the arm sweeps (with the base), keeping equal scales.
-    points = arm.joint_positions(q).reshape(-1, 2)
-    low, high = points.min(axis=0), points.max(axis=0)
-    center, half = (low + high) / 2, (high - low).max() / 2 + 0.1 * sum(arm.lengths)
-    plane.set_xlim(center[0] - half, center[0] + half)
-    plane.set_ylim(center[1] - half, center[1] + half)
+    zoom_on_motion(plane, arm, q)
     plane.legend(loc="lower left", fontsize="small")
     phi = np.degrees(np.unwrap(pose[:, 2]))
     orient.plot(t, phi, color="tab:purple", label="$\\phi(t) = q_1 + q_2 + q_3$")
@@ -623,6 +618,16 @@ def plot_tip_path(arm: Planar3R, motion: Motion, n: int = 301, ghosts: int = 6) 
     orient.legend(loc="best", fontsize="small")
     orient.set_title("End-effector orientation")
     return fig
+
+
+def zoom_on_motion(ax: Axes, arm: Planar3R, q, margin: float = 0.1) -> None:
+    """Square limits around everything the arm touches at the configurations ``q`` (rad,
+    shape (n, 3)), base included, plus ``margin`` times its reach."""
+    points = arm.joint_positions(q).reshape(-1, 2)
+    low, high = points.min(axis=0), points.max(axis=0)
+    center, half = (low + high) / 2, (high - low).max() / 2 + margin * sum(arm.lengths)
+    ax.set_xlim(center[0] - half, center[0] + half)
+    ax.set_ylim(center[1] - half, center[1] + half)
 
 
 def motion_animation(arm: Planar3R, motion: Motion, frames: int = 40, dpi: float = 60,
@@ -639,11 +644,12 @@ def motion_animation(arm: Planar3R, motion: Motion, frames: int = 40, dpi: float
     q, _, _ = motion.sample(times)
     tip = arm.fk(q)[:, :2]
     square_axes(ax, sum(arm.lengths))
+    zoom_on_motion(ax, arm, q)
     draw_arm(ax, arm, q[-1], color="0.75", linewidth=1.5, label="goal")
     line = draw_arm(ax, arm, q[0], label="arm")
     (trace,) = ax.plot([], [], color="tab:orange", linewidth=1.5, label="end-effector path")
     title = ax.set_title("")
-    ax.legend(loc="lower left", fontsize="x-small")
+    ax.legend(loc="upper left", fontsize="x-small")
 
     def frame(k: int):
         set_arm(line, arm, q[k])
