@@ -63,6 +63,8 @@ class _Transfer:
     calls: int = 0
     ms: float = 0.0
     cpu_ms: float = 0.0
+    draws: int = 0  # full Agg renders of the figure (canvas.draw)
+    blits: int = 0  # blitted frames (canvas.blit)
 
 
 def _instrument(canvas) -> _Transfer:
@@ -82,6 +84,14 @@ def _instrument(canvas) -> _Transfer:
                 transfer.calls += _name == "get_diff_image"
 
         setattr(canvas, name, timed)
+    for name in ("draw", "blit"):
+        method = getattr(canvas, name)
+
+        def counted(*args, _method=method, _name=name, **kwargs):
+            setattr(transfer, f"{_name}s", getattr(transfer, f"{_name}s") + 1)
+            return _method(*args, **kwargs)
+
+        setattr(canvas, name, counted)
     return transfer
 
 
@@ -110,12 +120,12 @@ def _values(control: widgets.ValueWidget) -> list:
 
 
 def measure(explorer, names: list[str], steps: int,
-            warmup: int = 3) -> tuple[list[float], list[float], tuple[float, float], float]:
+            warmup: int = 3) -> tuple[list[float], list[float], tuple[float, float], str]:
     """Time ``steps`` slider changes cycling over ``names``; return the wall and CPU times (ms),
-    the median PNG encode + send time per step (wall and CPU, ms) and the frames per step."""
+    the median PNG encode + send time per step (wall and CPU, ms) and how the steps drew."""
     transfer = _instrument(explorer.fig.canvas)
     plans = {name: _values(explorer.controls[name]) for name in names}
-    samples, cpu, png_ms, png_cpu, frames = [], [], [], [], 0
+    samples, cpu, png_ms, png_cpu, frames, draws, blits = [], [], [], [], 0, 0, 0
     for i in range(warmup + steps):
         name = names[i % len(names)]
         values = plans[name]
@@ -123,7 +133,7 @@ def measure(explorer, names: list[str], steps: int,
         control = explorer.controls[name]
         if control.value == value:
             value = values[(i // len(names) + 1) % len(values)]
-        transfer.calls, transfer.ms, transfer.cpu_ms = 0, 0.0, 0.0
+        transfer.calls, transfer.ms, transfer.cpu_ms, transfer.draws, transfer.blits = 0, 0, 0, 0, 0
         start, start_cpu = time.perf_counter(), time.process_time()
         control.value = value
         elapsed = 1e3 * (time.perf_counter() - start)
@@ -134,8 +144,17 @@ def measure(explorer, names: list[str], steps: int,
             png_ms.append(transfer.ms)
             png_cpu.append(transfer.cpu_ms)
             frames += transfer.calls
+            draws += transfer.draws
+            blits += transfer.blits
     png = (float(np.median(png_ms)), float(np.median(png_cpu)))
-    return samples, cpu, png, frames / max(steps, 1)
+    steps = max(steps, 1)
+    if draws == 0:
+        how = "blit"
+    elif blits == 0:
+        how = "full draw"
+    else:
+        how = f"blit, {100 * draws / steps:.0f}% of the steps a full draw"
+    return samples, cpu, png, f"{how}; {frames / steps:g} frame/step"
 
 
 def rows(quick: bool = False) -> list[Row]:
@@ -160,10 +179,10 @@ def rows(quick: bool = False) -> list[Row]:
             if not names:
                 continue
             fast = all(n in explorer.fast_controls for n in names)
-            samples, cpu, png, frames = measure(explorer, names, steps * (2 if fast else 1), warmup)
+            samples, cpu, png, how = measure(explorer, names, steps * (2 if fast else 1), warmup)
             budget = Budget(budgets[kind]) if kind in budgets else None
-            note = (f"{'blit' if fast else 'full draw'}; of which PNG encode + send "
-                    f"{png[0]:.1f} ms (CPU {png[1]:.1f} ms), {frames:g} frame/step")
+            note = (f"{how}; of which PNG encode + send {png[0]:.1f} ms "
+                    f"(CPU {png[1]:.1f} ms)")
             out.append(Row(f"{label}: {kind} ({', '.join(names)})", samples, "ms", budget, note,
                            cpu=cpu))
         out.append(Row(f"{label}: construction and first draw", [built], "ms",
