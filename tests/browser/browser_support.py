@@ -41,8 +41,9 @@ CHROMIUM_ARGS = [
 ]
 HOW_TO_GET_CHROMIUM = (
     "Chromium not found: sudo apt-get install chromium (Debian/Ubuntu; the package is "
-    "chromium-browser on older Ubuntu), or point PLANAR3R_CHROMIUM at a Chrome/Chromium "
-    "executable. The browser tests never download a browser (no `playwright install`)."
+    "chromium-browser on older Ubuntu; brew install --cask chromium on macOS), or point "
+    "PLANAR3R_CHROMIUM at a Chrome or Chromium executable. The browser tests never download a "
+    "browser (no `playwright install`)."
 )
 
 #: Generous limits: a loaded 2-core machine takes several times longer than a quiet one.
@@ -71,6 +72,27 @@ def chromium_executable() -> str | None:
         if candidate and os.path.isfile(candidate) and os.access(candidate, os.X_OK):
             return candidate
     return None
+
+
+def chromium_or_skip() -> str:
+    """The Chromium to drive, or a skip saying how to get it (a failure when required)."""
+    import pytest
+
+    def unavailable(reason: str) -> None:
+        if browser_required():
+            pytest.fail(f"{reason}\n(PLANAR3R_REQUIRE_BROWSER=1: the browser tests must run "
+                        "here)", pytrace=False)
+        pytest.skip(reason)
+
+    try:
+        import playwright.sync_api  # noqa: F401
+    except ImportError:
+        unavailable("Playwright is not installed: .venv/bin/pip install -r requirements-dev.txt "
+                    "(the Python package only; never `playwright install`)")
+    path = chromium_executable()
+    if path is None:
+        unavailable(HOW_TO_GET_CHROMIUM)
+    return path
 
 
 def isolated_env(base: Path) -> dict[str, str]:
@@ -238,6 +260,14 @@ def start_lab(root: Path, env: dict[str, str], logdir: Path) -> Server:
                         kernel_marker=env["JUPYTER_RUNTIME_DIR"])
 
 
+#: An iopub message of a Python error (a cell's, or a slider callback's), and output on stderr.
+KERNEL_ERROR = re.compile(r'"msg_type"\s*:\s*"error"')
+KERNEL_STDERR = re.compile(r'"name"\s*:\s*"stderr"\s*,\s*"text"\s*:\s*"((?:[^"\\]|\\.)*)"')
+#: What JupyterLab's widget manager provokes on a fresh kernel, before ipywidgets is imported
+#: ("No such comm target registered: jupyter.widget.control"): not the notebook's doing.
+BENIGN_STDERR = ("No such comm",)
+
+
 class PageWatch:
     """A page that may only talk to 127.0.0.1, with its uncaught JavaScript errors collected.
 
@@ -254,6 +284,23 @@ class PageWatch:
         self.page.set_default_timeout(PAGE_TIMEOUT_MS)
         self.js_errors: list[str] = []
         self.page.on("pageerror", lambda error: self.js_errors.append(str(error)))
+        #: What the kernels sent that a person may never see: errors and stderr output, also
+        #: from slider callbacks (Voila drops those; JupyterLab puts them in its log console).
+        self.kernel_errors: list[str] = []
+        self.page.on("websocket", self._watch_kernel)
+
+    def _watch_kernel(self, websocket) -> None:
+        if "/api/kernels/" in websocket.url:
+            websocket.on("framereceived", self._kernel_frame)
+
+    def _kernel_frame(self, payload) -> None:
+        text = payload.decode("utf-8", errors="replace") if isinstance(payload, bytes) \
+            else payload
+        if KERNEL_ERROR.search(text):
+            self.kernel_errors.append(text[-4000:])
+        for match in KERNEL_STDERR.finditer(text):
+            if not match.group(1).startswith(BENIGN_STDERR):
+                self.kernel_errors.append(f"stderr: {match.group(1)}")
 
     def close(self) -> None:
         self.context.close()
@@ -262,6 +309,8 @@ class PageWatch:
 def assert_no_errors_on_page(watch: PageWatch, scope) -> None:
     """No uncaught JavaScript error, no Python traceback and no stderr output in ``scope``."""
     assert not watch.js_errors, f"JavaScript errors: {watch.js_errors}"
+    assert not watch.kernel_errors, "the kernel sent an error or stderr output:\n" + \
+        "\n".join(watch.kernel_errors)
     text = scope.inner_text()
     assert "Traceback" not in text, f"a Python traceback on the page:\n{text[-3000:]}"
     assert "There was an error when executing cell" not in text, \

@@ -11,36 +11,19 @@ from __future__ import annotations
 import pytest
 from browser_support import (
     CHROMIUM_ARGS,
-    HOW_TO_GET_CHROMIUM,
     NOTEBOOKS,
     SCREENSHOTS,
     PageWatch,
-    browser_required,
-    chromium_executable,
+    chromium_or_skip,
     isolated_env,
     start_lab,
     start_voila,
 )
 
 
-def _unavailable(reason: str) -> None:
-    if browser_required():
-        pytest.fail(f"{reason}\n(PLANAR3R_REQUIRE_BROWSER=1: the browser tests must run here)",
-                    pytrace=False)
-    pytest.skip(reason)
-
-
 @pytest.fixture(scope="session")
 def chromium_path() -> str:
-    try:
-        import playwright.sync_api  # noqa: F401
-    except ImportError:
-        _unavailable("Playwright is not installed: .venv/bin/pip install -r requirements-dev.txt "
-                     "(the Python package only; never `playwright install`)")
-    path = chromium_executable()
-    if path is None:
-        _unavailable(HOW_TO_GET_CHROMIUM)
-    return path
+    return chromium_or_skip()
 
 
 @pytest.fixture(scope="session")

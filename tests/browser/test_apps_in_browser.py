@@ -204,6 +204,7 @@ def test_notebook_works_as_a_voila_app(case, voila, page_watch, screenshots):
 @pytest.mark.parametrize("case", CASES[:1], ids=lambda case: case.name)
 def test_notebook_runs_and_responds_in_jupyterlab(case, lab, page_watch, screenshots):
     page = page_watch.page
+    page.set_viewport_size({"width": 1280, "height": 1400})  # room for the whole explorer
     panel = lab_notebook(page, lab, case.notebook)
     lab_run_all(page, panel)
     explorer = explorer_of(page, panel, case.slider)
