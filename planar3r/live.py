@@ -226,6 +226,8 @@ class Explorer:
             self.refresh(changed=[name])
 
     def _on_draw(self, event) -> None:
+        if self.fig.canvas.is_saving():
+            return  # savefig (png()) draws animated artists itself; its picture is not cached
         self._background = self.fig.canvas.copy_from_bbox(self.fig.bbox)
         for artist in self._animated:
             self.fig.draw_artist(artist)
