@@ -13,10 +13,11 @@ in place (:func:`planar3r.plotting.set_level_curves`, :func:`planar3r.plotting.s
 
 Drawing is done in three layers, so that a change redraws only what it changed:
 
-1. the decorations (axes, ticks, labels, legends, colour bar, singular crosses): drawn by a full
-   draw of the figure, and only when they change -- the colours and levels are fractions of
-   ``H*``, and the ``H`` axis and the arm's plane have limits rounded up to a few round values,
-   so most length changes leave every decoration as it is;
+1. the decorations (axes, ticks, labels, the legend, the colour bar, the crosses on the
+   surface): drawn by the first, full draw of the figure. They rarely change: colours and levels
+   are fractions of ``H*``, and the limits of the ``H`` axis and of the arm's plane are round
+   values kept while they are filled enough (:func:`snap_limit`). When one does change, only
+   that panel's column of the figure is blanked and its axes drawn again;
 2. what the lengths change (surface, level curves, maxima, optimal arm, ``H*`` in the title):
    drawn over a copy of layer 1 after a length change;
 3. what the pose changes (markers, arm, ``H`` in the title): drawn over a copy of layer 2 after
@@ -69,8 +70,8 @@ SINGULAR_KINDS = {
 
 
 #: Round values (times a power of 10) to which the limits of the H axis and of the arm's plane
-#: are rounded up: consecutive ones differ by at most a third, so the drawing fills at least
-#: three quarters of its axes, and a limit changes only every few slider steps.
+#: are rounded up: consecutive ones differ by at most a third, so a new limit is filled to at
+#: least three quarters, and it changes only every few slider steps.
 ROUND_LIMITS = (1.0, 1.25, 1.5, 2.0, 2.5, 3.0, 4.0, 5.0, 6.0, 8.0, 10.0)
 
 
@@ -82,6 +83,23 @@ def round_up(x: float) -> float:
     """
     power = 10.0 ** np.floor(np.log10(x))
     return float(next(v for v in ROUND_LIMITS if v * power >= x * (1 - 1e-12)) * power)
+
+
+#: A limit is kept while what it holds fills at least this fraction of it (hysteresis: a drag
+#: back and forth across a round value does not redraw the panel at every step).
+MIN_FILL = 0.6
+
+
+def snap_limit(needed: float, current: float | None) -> float:
+    """The limit of an axis that must hold ``needed``: ``current`` while ``needed`` is between
+    :data:`MIN_FILL` times it and it, else :func:`round_up` of ``needed``.
+
+    >>> snap_limit(0.835, None), snap_limit(0.9, 1.0), snap_limit(1.1, 1.0), snap_limit(0.5, 1.0)
+    (1.0, 1.0, 1.25, 0.5)
+    """
+    if current is not None and MIN_FILL * current <= needed <= current:
+        return current
+    return round_up(needed)
 
 
 def _equal(lengths) -> bool:
@@ -224,8 +242,8 @@ class SurfaceExplorer(live.Explorer):
         plotting.set_level_curves(self.curves, d(q_map), d(q_map), H.T / h_star,
                                   plotting.manipulability_levels(1.0, self.levels))
         t3 = time.perf_counter()
-        limits = (round_up(1.05 * h_star), round_up(1.1 * sum(lengths)))
         old = self._limits or (None, None)
+        limits = (snap_limit(1.05 * h_star, old[0]), snap_limit(1.1 * sum(lengths), old[1]))
         self._limits = limits
         if limits[0] != old[0]:  # the decorations of a panel change: redrawn (layer 1)
             self.ax_surface.set_zlim(0.0, limits[0])
