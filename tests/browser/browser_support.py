@@ -100,9 +100,10 @@ def isolated_env(base: Path) -> dict[str, str]:
     runtime and JupyterLab settings/workspaces in fresh folders under ``base``, so nothing the
     machine's user configured (themes, extensions settings, open tabs) changes what is tested."""
     env = dict(os.environ)
-    # The root conftest sets a non-interactive backend for nbval; a kernel started by a server
-    # must see what a student's kernel sees (the notebooks choose their own backend).
+    # The root conftest sets a non-interactive backend and "under test" for nbval; a kernel
+    # started by a server must see what a student's kernel sees.
     env.pop("MPLBACKEND", None)
+    env.pop("PLANAR3R_UNDER_TEST", None)
     env.pop("JUPYTER_TOKEN", None)
     folders = {
         "JUPYTER_CONFIG_DIR": "config", "JUPYTER_DATA_DIR": "data",

@@ -64,12 +64,27 @@ def lab(chromium_path, jupyter_dirs):
     server.stop()
 
 
+@pytest.hookimpl(wrapper=True, tryfirst=True)
+def pytest_runtest_makereport(item, call):
+    report = yield
+    if report.when == "call":
+        item.browser_test_failed = report.failed
+    return report
+
+
 @pytest.fixture
-def page_watch(browser):
-    """A fresh browser context and page (offline but for 127.0.0.1), JavaScript errors
-    collected."""
+def page_watch(browser, request):
+    """A fresh browser context and page (offline but for 127.0.0.1), JavaScript and kernel
+    errors collected; when the test fails, a picture of the whole page is kept."""
     watch = PageWatch(browser)
     yield watch
+    if getattr(request.node, "browser_test_failed", False):
+        SCREENSHOTS.mkdir(parents=True, exist_ok=True)
+        name = "".join(c if c.isalnum() or c in "-_" else "_" for c in request.node.name)
+        try:
+            watch.page.screenshot(path=SCREENSHOTS / f"FAILED-{name}.png", full_page=True)
+        except Exception as error:  # the page may be gone: the failure itself matters more
+            print(f"no screenshot of the failed page: {error}")
     watch.close()
 
 
