@@ -2,9 +2,10 @@
 isolated Jupyter environment, and reading an explorer (sliders, live figure, readout) on a page.
 
 The fixtures in ``conftest.py`` are thin wrappers around these functions, so the servers can also
-be started by hand when a test needs debugging::
+be started by hand when a test needs debugging (from ``tests/``)::
 
-    from browser_support import isolated_env, start_voila
+    from pathlib import Path
+    from browser.browser_support import NOTEBOOKS, isolated_env, start_voila
     server = start_voila(NOTEBOOKS, isolated_env(Path("/tmp/x")), Path("/tmp/x"))
     print(server.url("voila/render/01_workspaces.ipynb")); ...; server.stop()
 """

@@ -9,7 +9,8 @@ Without Chromium the tests skip, saying how to get it; with PLANAR3R_REQUIRE_BRO
 from __future__ import annotations
 
 import pytest
-from browser_support import (
+
+from .browser_support import (
     CHROMIUM_ARGS,
     NOTEBOOKS,
     SCREENSHOTS,

@@ -16,7 +16,12 @@ from dataclasses import dataclass
 import nbformat
 import numpy as np
 import pytest
-from browser_support import (
+from support import exam_H
+
+import planar3r
+from planar3r import exam
+
+from .browser_support import (
     CHANGE_TIMEOUT_MS,
     NOTEBOOKS,
     ExplorerView,
@@ -27,10 +32,6 @@ from browser_support import (
     numbers_in,
     readout_row,
 )
-from support import exam_H
-
-import planar3r
-from planar3r import exam
 
 pytestmark = pytest.mark.browser
 

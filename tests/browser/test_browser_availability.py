@@ -3,9 +3,10 @@ PLANAR3R_REQUIRE_BROWSER=1 (CI): there they fail. No browser is needed to check 
 
 from __future__ import annotations
 
-import browser_support
 import pytest
 from _pytest.outcomes import Failed, Skipped
+
+from . import browser_support
 
 
 @pytest.fixture

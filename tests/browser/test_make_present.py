@@ -11,7 +11,8 @@ import urllib.request
 
 import nbformat
 import pytest
-from browser_support import NOTEBOOKS, ROOT, Server, free_port
+
+from .browser_support import NOTEBOOKS, ROOT, Server, free_port
 
 pytestmark = pytest.mark.slow
 

@@ -1,0 +1,1 @@
+"""Browser tests: the notebooks driven in Chromium, as Voila apps and in JupyterLab."""
