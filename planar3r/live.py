@@ -234,10 +234,14 @@ class Explorer:
 
     @property
     def widget(self) -> widgets.Widget:
-        """Sliders above, the figure and the readout side by side."""
+        """Sliders above, the figure and the readout side by side, the readout below the figure
+        where the page is too narrow for both (it never covers the figure nor is cut off)."""
         sliders = widgets.HBox(list(self.controls.values()),
                                layout=widgets.Layout(flex_flow="row wrap"))
-        return widgets.VBox([sliders, widgets.HBox([self.fig.canvas, self.readout])])
+        self.fig.canvas.layout.flex = "0 0 auto"  # the figure keeps its size
+        body = widgets.HBox([self.fig.canvas, self.readout],
+                            layout=widgets.Layout(flex_flow="row wrap"))
+        return widgets.VBox([sliders, body])
 
     def png(self) -> bytes:
         """The figure as it is now, as PNG bytes."""

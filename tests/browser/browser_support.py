@@ -363,6 +363,18 @@ class ExplorerView:
         self.page.wait_for_function("el => el.innerText.trim().length > 0",
                                     arg=self.readout.element_handle())
 
+    def assert_laid_out(self) -> None:
+        """The readout neither covers the figure nor runs out of the explorer's box (where
+        people would not see it)."""
+        canvas = self.canvas.bounding_box()
+        readout = self.readout.bounding_box()
+        box = self.scope.bounding_box()
+        apart = (readout["x"] >= canvas["x"] + canvas["width"] - 1
+                 or readout["y"] >= canvas["y"] + canvas["height"] - 1)
+        assert apart, f"the readout {readout} covers the figure {canvas}"
+        inside = readout["x"] + readout["width"] <= box["x"] + box["width"] + 1
+        assert inside, f"the readout {readout} runs out of the explorer's box {box}"
+
     def slider(self, description: str):
         """The slider whose label reads ``description`` exactly, e.g. ``"l3 [m]"``."""
         label = self.page.locator(".widget-label").filter(

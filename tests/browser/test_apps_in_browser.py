@@ -138,6 +138,7 @@ def move_slider_and_check(case: Case, explorer: ExplorerView) -> tuple[bytes, fl
     """Press the case's key on its slider; check the slider, the readout and the picture.
     Returns the new picture and the seconds from the last key press to changed pixels."""
     explorer.wait_shown()
+    explorer.assert_laid_out()
     before = explorer.slider_values()
     before_png, before_text = explorer.canvas_png(), explorer.readout_text()
     assert readout_matches(before_text, case.expected(before)), \
