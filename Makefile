@@ -9,6 +9,8 @@ IP     ?= 127.0.0.1
 # Voila runs in notebooks/ so that notebooks/voila.json applies: it leaves out the cells tagged
 # hide-in-app (the worked solution), keeping the exercise and the interactive section.
 PRESENTED = $(firstword $(wildcard notebooks/$(NB)_*.ipynb))
+# More options for Voila, e.g. VOILA_ARGS=--token=s3cret when exposing it with IP=0.0.0.0.
+VOILA_ARGS ?=
 
 .PHONY: help venv lab test lint bench present figures notebooks clean
 
@@ -37,7 +39,7 @@ bench: venv  ## print the benchmark table (slider costs, H on large grids, nbval
 
 present: venv  ## notebook NB as a classroom app under Voila, e.g. make present NB=03 (IP=0.0.0.0 to expose)
 	@test -n "$(PRESENTED)" || { echo "no notebook notebooks/$(NB)_*.ipynb (NB=01..04)"; exit 1; }
-	cd notebooks && $(abspath $(BIN))/voila $(notdir $(PRESENTED)) --no-browser --port=$(PORT) --Voila.ip=$(IP)
+	cd notebooks && $(abspath $(BIN))/voila $(notdir $(PRESENTED)) --no-browser --port=$(PORT) --Voila.ip=$(IP) $(VOILA_ARGS)
 
 figures: venv  ## regenerate the README's pictures in docs/
 	$(BIN)/python -m planar3r.figures docs
