@@ -30,8 +30,6 @@ from collections.abc import Sequence
 from pathlib import Path
 from typing import NoReturn
 
-import numpy as np
-
 from . import __version__, exam
 from .solution import DataError, ExamData, build_solution, solution_markdown
 from .variant import draw_variant, statement_markdown
@@ -47,14 +45,7 @@ _NEGATIVE_NUMBER = re.compile(r"^-(\d+\.?\d*|\.\d+)([eE][-+]?\d+)?$|^-(inf|infin
 
 def _exam_defaults() -> ExamData:
     """The exam's data in the statement's units (from :mod:`planar3r.exam`)."""
-
-    def deg(values) -> list[float]:
-        return [round(float(v), 9) + 0.0 for v in np.degrees(values)]
-
-    def pose(r) -> list[float]:
-        return [float(r[0]), float(r[1]), deg([r[2]])[0]]
-
-    return ExamData(exam.LENGTHS, pose(exam.R_A), pose(exam.R_B), deg(exam.V), deg(exam.A))
+    return ExamData(exam.LENGTHS, exam.START, exam.GOAL, exam.V_DEG_S, exam.A_DEG_S2)
 
 
 class _Parser(argparse.ArgumentParser):

@@ -1,7 +1,7 @@
-"""The data of the Robotics I exam of January 11, 2012, in SI units (radians).
+"""The data of the Robotics I exam of January 11, 2012.
 
-The statement gives the bounds in degrees; they are converted here once, so that the rest of the
-package works in rad, rad/s and rad/s^2.
+Given once in the statement's units (m, deg, deg/s, deg/s^2), as a person reads them, and once in
+the package's SI units (radians), which the rest of the package works in.
 """
 
 from __future__ import annotations
@@ -16,17 +16,27 @@ LENGTHS = (1.0, 0.5, 0.25)
 #: The exam's arm.
 ARM = Planar3R(*LENGTHS)
 
-#: Start task vector ``(x, y, phi)`` of Exercise 2, in m, m, rad.
-R_A = np.array([1.75, 0.0, 0.0])
+#: Start and goal poses of Exercise 2 as stated: ``(x, y, phi)`` in m, m, deg.
+START = (1.75, 0.0, 0.0)
+GOAL = (1.25, 0.5, 0.0)
 
-#: Goal task vector ``(x, y, phi)`` of Exercise 2, in m, m, rad.
-R_B = np.array([1.25, 0.5, 0.0])
+#: Joint velocity bounds as stated, deg/s.
+V_DEG_S = (90.0, 120.0, 60.0)
 
-#: Joint velocity bounds, 90, 120, 60 deg/s, in rad/s.
-V = np.radians([90.0, 120.0, 60.0])
+#: Joint acceleration bounds as stated, deg/s^2.
+A_DEG_S2 = (150.0, 160.0, 240.0)
 
-#: Joint acceleration bounds, 150, 160, 240 deg/s^2, in rad/s^2.
-A = np.radians([150.0, 160.0, 240.0])
+#: Start task vector ``(x, y, phi)`` in m, m, rad.
+R_A = np.array([START[0], START[1], np.radians(START[2])])
+
+#: Goal task vector ``(x, y, phi)`` in m, m, rad.
+R_B = np.array([GOAL[0], GOAL[1], np.radians(GOAL[2])])
+
+#: Joint velocity bounds in rad/s.
+V = np.radians(V_DEG_S)
+
+#: Joint acceleration bounds in rad/s^2.
+A = np.radians(A_DEG_S2)
 
 #: Step of the exam's grid for the bonus exercise, in rad.
 GRID_STEP = 0.02

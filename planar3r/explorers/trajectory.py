@@ -31,14 +31,6 @@ from ..live import Explorer, angle_slider, bound_slider
 from ..planning import RestToRestPlan, plan_rest_to_rest
 from ..trajectory import Motion
 
-#: The exam's bounds in the sliders' units: deg/s and deg/s^2.
-EXAM_V_DEG = (90.0, 120.0, 60.0)
-EXAM_A_DEG = (150.0, 160.0, 240.0)
-
-#: The exam's start and goal poses in the sliders' units: (m, m, deg).
-EXAM_START = (1.75, 0.0, 0.0)
-EXAM_GOAL = (1.25, 0.5, 0.0)
-
 #: Two candidate times closer than this (s) are a tie.
 TIE_S = 1e-9
 
@@ -113,7 +105,7 @@ class TrajectoryExplorer(Explorer):
     (('d', 'b', 'a'), 1.75)
     """
 
-    def __init__(self, V=EXAM_V_DEG, A=EXAM_A_DEG, goal=EXAM_GOAL, start=EXAM_START,
+    def __init__(self, V=exam.V_DEG_S, A=exam.A_DEG_S2, goal=exam.GOAL, start=exam.START,
                  lengths=exam.LENGTHS, show: int = 0, samples: int = 241, width: float = 10.0,
                  height: float = 4.4, dpi: float = 80) -> None:
         self.arm = Planar3R(*lengths)
@@ -190,8 +182,7 @@ class TrajectoryExplorer(Explorer):
             axis.xaxis.label.set_size("small")
         self.t = np.linspace(0, 1, self.samples)
         self.profile_lines = plotting.draw_profiles(self.axes, None, self.t, linewidth=1.5)
-        self.bound_lines = plotting.draw_bounds(self.axes, np.radians(EXAM_V_DEG),
-                                                np.radians(EXAM_A_DEG))
+        self.bound_lines = plotting.draw_bounds(self.axes, exam.V, exam.A)
         self.end_lines = [axis.axvline(0.0, color="0.4", linestyle=":", linewidth=0.8)
                           for axis in self.axes.flat]
         self.titles = [self.axes[0, i].set_title("", fontsize="small") for i in range(3)]
