@@ -64,7 +64,10 @@ def finite_scalar(name: str, value, unit: str) -> float:
 
 def positive_scalar(name: str, value, unit: str) -> float:
     """Return ``value`` as a float if it is one positive finite number (in ``unit``)."""
-    x = positive_bounds(name, value, unit)
-    if x.size != 1:
-        raise ValueError(f"{name} must be a single positive number in {unit}, got shape {x.shape}")
+    try:
+        x = np.asarray(value, dtype=float)
+    except (TypeError, ValueError):
+        x = np.array(np.nan)
+    if x.size != 1 or not (np.isfinite(x) and x > 0).all():
+        raise ValueError(f"{name} must be a positive finite number in {unit}, got {value!r}")
     return float(x.reshape(()))

@@ -11,8 +11,8 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-from scipy import optimize
 
+from ._checks import positive_scalar
 from .angles import wrap
 
 #: Grids of more points than this are evaluated by :func:`_grid_squared`, in blocks of rows of
@@ -211,11 +211,16 @@ def max_manipulability(
     l1, l2, l3 : float
         Link lengths in m.
     grid_step : float
-        Spacing of the starting grid in rad.
+        Spacing of the starting grid in rad, positive and at most pi.
 
     Returns
     -------
     ManipulabilityMaximum
+
+    Raises
+    ------
+    ValueError
+        If ``grid_step`` is not in (0, pi].
 
     Examples
     --------
@@ -225,6 +230,11 @@ def max_manipulability(
     >>> best.accuracy < 1e-8
     True
     """
+    from scipy import optimize  # here, not at import: it is most of a command's start-up time
+
+    grid_step = positive_scalar("grid_step", grid_step, "rad")
+    if grid_step > np.pi:
+        raise ValueError(f"grid_step must be in (0, pi] rad, got {grid_step!r}")
     axis, grid = manipulability_grid(l1, l2, l3, grid_step)
     grid = grid**2
     i, j = np.unravel_index(np.argmax(grid), grid.shape)

@@ -140,9 +140,9 @@ def test_min_time_profile_of_zero_displacement_takes_no_time():
 
 @pytest.mark.parametrize("bad", [0.0, -1.0, np.nan, np.inf, -np.inf])
 def test_min_time_profile_rejects_bounds_that_are_not_positive_and_finite(bad):
-    with pytest.raises(ValueError, match=r"^V must be positive finite numbers in rad/s"):
+    with pytest.raises(ValueError, match=r"^V must be a positive finite number in rad/s"):
         min_time_profile(1.0, bad, 1.0)
-    with pytest.raises(ValueError, match=r"^A must be positive finite numbers in rad/s\^2"):
+    with pytest.raises(ValueError, match=r"^A must be a positive finite number in rad/s\^2"):
         min_time_profile(1.0, 1.0, bad)
 
 
