@@ -25,8 +25,11 @@ $(BIN)/.installed: requirements.txt requirements-dev.txt pyproject.toml
 
 venv: $(BIN)/.installed  ## create the virtual environment .venv with everything installed
 
+# JupyterLab refuses to run as root (containers, CI machines) unless told to.
+LAB_ARGS ?= $(if $(filter 0,$(shell id -u)),--allow-root)
+
 lab: venv  ## open the notebook collection in JupyterLab
-	$(BIN)/jupyter lab notebooks/
+	$(BIN)/jupyter lab notebooks/ $(LAB_ARGS)
 
 test: venv  ## run the whole test suite: unit tests, doctests, notebooks (nbval), browser tests
 	$(BIN)/python -m pytest
