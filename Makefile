@@ -29,7 +29,7 @@ venv: $(BIN)/.installed  ## create the virtual environment .venv with everything
 LAB_ARGS ?= $(if $(filter 0,$(shell id -u)),--allow-root)
 
 lab: venv  ## open the notebook collection in JupyterLab
-	$(BIN)/jupyter lab notebooks/ $(LAB_ARGS)
+	$(BIN)/jupyter lab --ServerApp.root_dir=$(CURDIR) --LabApp.default_url=/lab/tree/notebooks $(LAB_ARGS)
 
 test: venv  ## run the whole test suite: unit tests, doctests, notebooks (nbval), browser tests
 	$(BIN)/python -m pytest
