@@ -5,11 +5,21 @@ readout. A subclass builds its artists once (:meth:`Explorer.build`) and, on eve
 change, moves them in place (:meth:`Explorer.update`), returning the readout's text. The figure
 is never rebuilt, so nothing flickers and no new figure piles up.
 
-Two redraw paths keep a slider within its time budget:
+A slider change redraws only what it can have changed. The figure is drawn in numbered layers:
 
-- artists registered with :meth:`Explorer.animate` (an arm, an ellipse, a marker) are drawn over a
-  cached background and blitted when only the sliders in ``fast_controls`` changed;
-- any other change redraws the whole figure once (and caches the new background).
+- layer 0, the static picture: axes, ticks, labels, legends -- every artist not registered with
+  :meth:`Explorer.animate`, drawn by a full draw of the figure;
+- layers 1, 2, ...: the artists registered with ``animate(..., layer=k)``, drawn in that order
+  over the layers below; e.g. an H map that only the link lengths change (layer 1) under an arm
+  that every joint slider moves (layer 2). One layer is enough for most explorers.
+
+After each full draw the picture below every layer is cached. :attr:`Explorer.layers` names, for
+each slider, the lowest layer its change redraws: the cached picture below that layer is
+restored, that layer and the ones above are drawn over it, and the result is blitted. A slider not
+in :attr:`Explorer.layers` (or in layer 0) redraws the whole figure, and so does a change whose
+:meth:`~Explorer.update` calls :meth:`~Explorer.request_full_redraw` (axis limits that moved, for
+instance); :meth:`~Explorer.redraw_background` redraws a few static artists only (one panel).
+While the figure is saved (:meth:`~Explorer.png`), which draws every artist, nothing is cached.
 
 Each frame reaches the browser as a PNG of the pixels that changed (ipympl's diff frames); the
 canvas encodes it with :func:`png_bytes`, in half the time ipympl takes.
@@ -28,7 +38,7 @@ import base64
 import functools
 import struct
 import zlib
-from collections.abc import Iterable
+from collections.abc import Iterable, Mapping
 
 import ipywidgets as widgets
 import numpy as np
@@ -148,8 +158,9 @@ class Explorer:
     """Sliders, one live figure updated in place, and a readout of numbers.
 
     Subclasses set ``controls`` (a dict of slider name to widget) before calling
-    ``super().__init__``, implement :meth:`build` and :meth:`update`, and may name in
-    ``fast_controls`` the sliders whose changes only move animated artists.
+    ``super().__init__``, implement :meth:`build` and :meth:`update`, register in :meth:`build`
+    the artists the sliders move (:meth:`animate`, one or more layers) and say in
+    :attr:`layers` which layer each slider changes (see the module's docstring).
 
     Attributes
     ----------
@@ -159,17 +170,53 @@ class Explorer:
         The sliders, by the keyword :meth:`update` receives.
     readout : ipywidgets.HTML
         The numbers printed beside the figure.
+    layers : dict of str to int
+        Class attribute: for a slider's name, the lowest layer of animated artists its change
+        can alter; that layer and those above are redrawn over a cached picture of the ones
+        below. A slider not listed (or listed with 0) redraws the whole figure.
+        E.g. ``{"q1": 2, "l1": 1}``: ``q1`` moves only layer 2, ``l1`` layers 1 and 2.
+
+    Examples
+    --------
+    An explorer whose slider moves a line over static axes (layer 1), blitted:
+
+    >>> class Line(Explorer):
+    ...     layers = {"slope": 1}
+    ...     def __init__(self):
+    ...         super().__init__({"slope": widgets.FloatSlider(value=1.0)}, 3, 2)
+    ...     def build(self):
+    ...         ax = self.fig.subplots()
+    ...         (self.line,) = ax.plot([0, 1], [0, 1])
+    ...         self.animate(self.line)
+    ...     def update(self, slope):
+    ...         self.line.set_ydata([0, slope])
+    ...         return f"slope {slope:.1f}"
+    >>> explorer = Line()
+    >>> explorer.set(slope=0.5)
+    >>> explorer.readout.value, sorted(explorer.fast_controls)
+    ('slope 0.5', ['slope'])
     """
 
-    fast_controls: frozenset[str] = frozenset()
+    layers: Mapping[str, int] = {}
+
+    def __init_subclass__(cls, **kwargs) -> None:
+        super().__init_subclass__(**kwargs)
+        fast = cls.__dict__.get("fast_controls")
+        if isinstance(fast, (set, frozenset)):
+            # The older spelling (``fast_controls = frozenset({...})``, sliders that only move
+            # animated artists), kept working: those sliders change layer 1.
+            cls.layers = {**dict.fromkeys(fast, 1), **cls.layers}
+            del cls.fast_controls
 
     def __init__(self, controls: dict[str, widgets.ValueWidget], width: float = 8.0,
                  height: float = 4.0, dpi: float = 80) -> None:
         self.controls = controls
         self.fig = live_figure(width, height, dpi)
         self.readout = widgets.HTML(layout=widgets.Layout(min_width="16em"))
-        self._animated: list[Artist] = []
-        self._background = None
+        self._layers: dict[int, list[Artist]] = {}  # the animated artists, by layer
+        self._backgrounds: dict[int, object] = {}  # the picture below each layer
+        self._full_redraw = False
+        self._background_patch: list[Artist] = []
         self._holding = False
         self.build()
         self.fig.canvas.mpl_connect("draw_event", self._on_draw)
@@ -187,13 +234,43 @@ class Explorer:
         """Move the artists to the slider ``values``; return the readout as HTML (subclasses)."""
         raise NotImplementedError
 
-    # -- plumbing ----------------------------------------------------------------------------
-    def animate(self, *artists: Artist) -> None:
-        """Register artists that fast slider changes move: drawn over a cached background."""
+    # -- what subclasses call ----------------------------------------------------------------
+    def animate(self, *artists: Artist, layer: int = 1) -> None:
+        """Register artists that sliders move, in ``layer`` (>= 1): left out of a full draw of
+        the figure and drawn, in the order registered, over the cached picture of the layers
+        below whenever a slider changes this layer or one below it (:attr:`layers`)."""
+        if layer < 1:
+            raise ValueError(f"layer must be 1 or more (0 is the static picture), got {layer}")
         for artist in artists:
             artist.set_animated(True)
-            self._animated.append(artist)
+            self._layers.setdefault(layer, []).append(artist)
 
+    def request_full_redraw(self) -> None:
+        """From :meth:`update`: this change redraws the whole figure, whatever the sliders'
+        layers, e.g. because the axis limits (layer 0) had to change."""
+        self._full_redraw = True
+
+    def redraw_background(self, *artists: Artist) -> None:
+        """From :meth:`update`: draw these static (layer 0) artists again, in this order, into the
+        cached picture below the animated layers, which are then all redrawn: cheaper than a
+        full redraw when a change alters one panel. They must cover what they change (e.g. a
+        rectangle of the figure's colour blanking the panel, then its axes). Nothing is done
+        when the change redraws the whole figure anyway."""
+        self._background_patch.extend(artists)
+
+    @property
+    def fast_controls(self) -> frozenset[str]:
+        """The sliders whose changes are blitted (those in a layer above 0), or none right after
+        an :meth:`update` that asked for a full redraw (:meth:`request_full_redraw`).
+
+        Read only. An explorer that sets it as a class attribute instead of :attr:`layers` (the
+        older spelling) still works: its sliders change layer 1.
+        """
+        if self._full_redraw:
+            return frozenset()
+        return frozenset(name for name in self.controls if self.layers.get(name, 0) > 0)
+
+    # -- plumbing ----------------------------------------------------------------------------
     def values(self) -> dict[str, float]:
         """The current slider values, by name."""
         return {name: control.value for name, control in self.controls.items()}
@@ -209,28 +286,58 @@ class Explorer:
         self.refresh(changed=values.keys())
 
     def refresh(self, changed: Iterable[str] | None = None) -> None:
-        """Recompute, update the artists and draw: blit if only fast sliders changed."""
+        """Recompute, update the artists and draw what the ``changed`` sliders (default: all)
+        can have changed: the layers from the lowest of theirs up, or the whole figure."""
         changed = set(self.controls) if changed is None else set(changed)
+        self._full_redraw = False
+        self._background_patch = []
         self.readout.value = self.update(**self.values())
+        numbers = sorted(self._layers)
+        lowest = min((self.layers.get(name, 0) for name in changed),
+                     default=numbers[-1] if numbers else 0)
+        if self._background_patch and numbers:
+            lowest = min(lowest, numbers[0])
+        redrawn = [n for n in numbers if n >= lowest] or numbers[-1:]
         canvas = self.fig.canvas
-        if changed <= self.fast_controls and self._background is not None:
-            canvas.restore_region(self._background)
-            for artist in self._animated:
+        if (self._full_redraw or lowest < 1 or not redrawn
+                or redrawn[0] not in self._backgrounds):
+            canvas.draw()  # caches the backgrounds again (_on_draw)
+            return
+        canvas.restore_region(self._backgrounds[redrawn[0]])
+        if self._background_patch:
+            for artist in self._background_patch:
                 self.fig.draw_artist(artist)
-            canvas.blit(self.fig.bbox)
-        else:
-            canvas.draw()
+            self._backgrounds[redrawn[0]] = canvas.copy_from_bbox(self.fig.bbox)
+        self._draw_layers(redrawn)
+        canvas.blit(self.fig.bbox)
+
+    def _draw_layers(self, numbers: list[int]) -> None:
+        """Draw the layers ``numbers`` (ascending) over the canvas, caching the picture below
+        each of them but the first (that one is cached already, or being restored)."""
+        canvas = self.fig.canvas
+        for k, number in enumerate(numbers):
+            if k:
+                self._backgrounds[number] = canvas.copy_from_bbox(self.fig.bbox)
+            for artist in self._layers[number]:
+                # 3D collections and patches (mplot3d) are projected by their axes' draw,
+                # which a blit skips: project them with the current view first.
+                project = getattr(artist, "do_3d_projection", None)
+                if project is not None:
+                    project()
+                self.fig.draw_artist(artist)
 
     def _on_change(self, name: str) -> None:
         if not self._holding:
             self.refresh(changed=[name])
 
     def _on_draw(self, event) -> None:
+        """After a full draw (layer 0): cache the picture below each layer and draw it."""
         if self.fig.canvas.is_saving():
             return  # savefig (png()) draws animated artists itself; its picture is not cached
-        self._background = self.fig.canvas.copy_from_bbox(self.fig.bbox)
-        for artist in self._animated:
-            self.fig.draw_artist(artist)
+        numbers = sorted(self._layers)
+        if numbers:
+            self._backgrounds[numbers[0]] = self.fig.canvas.copy_from_bbox(self.fig.bbox)
+            self._draw_layers(numbers)
 
     @property
     def widget(self) -> widgets.Widget:

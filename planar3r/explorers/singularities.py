@@ -6,10 +6,11 @@ around the tip (scaled to fit) and the line through the base and the tip, dashed
 and a marker at the current ``(q2, q3)``. At a singularity every joint lies on the dashed line.
 The readout prints ``H``, ``H*``, the semi-axes and, at a singularity, which one it is.
 
-Every slider change is blitted (only animated artists are redrawn over a cached background),
-except a length change that needs a wider or narrower view of the arm: the view's half-width
-snaps to a few round values (:func:`view_half_width`), so that happens rarely, and the map is
-normalised by ``H*`` so that its colour bar never changes.
+Every slider change is blitted, in two layers (:class:`planar3r.live.Explorer`): the map
+(layer 1) changes only with the lengths, the arm, ellipse and marker (layer 2) with every slider.
+A length change that needs a wider or narrower view of the arm redraws the whole figure: the
+view's half-width snaps to a few round values (:func:`view_half_width`), so that happens rarely,
+and the map is normalised by ``H*`` so that its colour bar never changes.
 
 >>> from planar3r.explorers.singularities import SingularityExplorer
 >>> explorer = SingularityExplorer(q=(30, 0, 0))
@@ -38,9 +39,6 @@ MAP_STEP = np.radians(2.0)
 
 #: Half-widths of the arm panel's view, in m: the smallest one >= 1.1 * reach is used.
 VIEW_HALF_WIDTHS = (0.25, 0.5, 0.75, 1.0, 1.25, 1.5, 2.0, 2.5, 3.0, 3.5, 4.0, 5.0, 6.0, 7.0)
-
-POSE = frozenset({"q1", "q2", "q3"})
-LENGTHS = frozenset({"l1", "l2", "l3"})
 
 #: The four singular (q2, q3) pairs by the signs of (c2, c3), with what the arm looks like.
 SINGULAR_KINDS = {
@@ -87,7 +85,8 @@ class SingularityExplorer(live.Explorer):
         Drawing scale of the ellipse, m of plot per m/s of tip speed.
     """
 
-    fast_controls = POSE
+    #: A pose slider moves the pose artists (layer 2); a length slider the map too (layer 1).
+    layers = {"q1": 2, "q2": 2, "q3": 2, "l1": 1, "l2": 1, "l3": 1}
 
     def __init__(self, q=(30.0, 90.0, 0.0), lengths=exam.LENGTHS,
                  ellipse_scale: float = ELLIPSE_SCALE) -> None:
@@ -131,50 +130,18 @@ class SingularityExplorer(live.Explorer):
         plotting.manipulability_axes(ax, "$H / H^*$ over $(q_2, q_3)$, any $q_1$")
         legend = ax.legend(loc="center left", bbox_to_anchor=(0.0, 0.75), fontsize="x-small",
                            framealpha=0.8)
-        # The map layer changes only with the lengths; the pose artists with every slider. Both
-        # are left out of a full draw (animated) and drawn over cached backgrounds instead.
-        self._map_layer = [self.image, self.singular, legend]
-        for artist in self._map_layer:
-            artist.set_animated(True)
-        self.animate(self.marker, self.radial_line, self.ellipse, self.arm_line)
-
-    def _on_draw(self, event) -> None:
-        """After a full draw: cache the figure without the map layer, draw the layer and cache
-        again (the background of pose changes), then draw the pose artists."""
-        self._bare_background = self.fig.canvas.copy_from_bbox(self.fig.bbox)
-        self._draw_map_layer()
-        for artist in self._animated:
-            self.fig.draw_artist(artist)
-
-    def _draw_map_layer(self) -> None:
-        for artist in self._map_layer:
-            self.fig.draw_artist(artist)
-        self._background = self.fig.canvas.copy_from_bbox(self.fig.bbox)
-
-    def refresh(self, changed=None) -> None:
-        """As :meth:`Explorer.refresh` (pose changes are blitted); a length change that keeps
-        the view of the arm redraws only the map layer and the pose artists, and blits too."""
-        changed = set(self.controls) if changed is None else set(changed)
-        lengths = tuple(float(self.controls[n].value) for n in ("l1", "l2", "l3"))
-        if (not changed & LENGTHS or self._background is None
-                or view_half_width(lengths) != self._view):
-            super().refresh(changed)  # blit for a pose, full draw for a new view
-            return
-        self.readout.value = self.update(**self.values())
-        canvas = self.fig.canvas
-        canvas.restore_region(self._bare_background)
-        self._draw_map_layer()
-        for artist in self._animated:
-            self.fig.draw_artist(artist)
-        canvas.blit(self.fig.bbox)
+        # Layer 1 changes with the lengths only, layer 2 with every slider.
+        self.animate(self.image, self.singular, legend, layer=1)
+        self.animate(self.marker, self.radial_line, self.ellipse, self.arm_line, layer=2)
 
     def _set_lengths(self, lengths: tuple[float, float, float]) -> None:
         """Work done only when a link length changed: the arm, the view and the H map."""
         self._lengths = lengths
         self.arm = Planar3R(*lengths)
         view = view_half_width(lengths)
-        if view != self._view:
+        if view != self._view:  # the axes change: the whole figure is redrawn
             self._view = view
+            self.request_full_redraw()
             self.ax_arm.set_xlim(-view, view)
             self.ax_arm.set_ylim(-view, view)
         self.H_max = self.arm.max_manipulability().value

@@ -11,17 +11,19 @@ A link-length slider recomputes ``H`` on both grids from their 1-D axes
 :func:`planar3r.manipulability.max_manipulability` and updates the level curves and the surface
 in place (:func:`planar3r.plotting.set_level_curves`, :func:`planar3r.plotting.set_surface`).
 
-Drawing is done in three layers, so that a change redraws only what it changed:
+Drawing is done in the layers of :class:`planar3r.live.Explorer`, so that a change redraws only
+what it changed:
 
-1. the decorations (axes, ticks, labels, the legend, the colour bar, the crosses on the
+0. the decorations (axes, ticks, labels, the legend, the colour bar, the crosses on the
    surface): drawn by the first, full draw of the figure. They rarely change: colours and levels
    are fractions of ``H*``, and the limits of the ``H`` axis and of the arm's plane are round
    values kept while they are filled enough (:func:`snap_limit`). When one does change, only
-   that panel's column of the figure is blanked and its axes drawn again;
-2. what the lengths change (surface, level curves, maxima, optimal arm, ``H*`` in the title):
-   drawn over a copy of layer 1 after a length change;
-3. what the pose changes (markers, arm, ``H`` in the title): drawn over a copy of layer 2 after
-   a pose change (the blit path of :class:`planar3r.live.Explorer`).
+   that panel's column of the figure is blanked and its axes drawn again
+   (:meth:`~planar3r.live.Explorer.redraw_background`);
+1. what the lengths change (surface, level curves, maxima, optimal arm, ``H*`` in the title):
+   drawn over a copy of layer 0 after a length change;
+2. what the pose changes (markers, arm, ``H`` in the title): drawn over a copy of layer 1 after
+   a pose change.
 
 The layout is computed once, at the first draw, and then frozen: the constrained layout would
 otherwise cost more than the whole recomputation at every full draw.
@@ -132,7 +134,8 @@ class SurfaceExplorer(live.Explorer):
         (both grids of ``H``), ``maximum``, ``level_curves``, ``surface``.
     """
 
-    fast_controls = frozenset({"q2", "q3"})
+    #: A pose slider moves the markers and the arm (layer 2), a length slider layer 1 too.
+    layers = {"q2": 2, "q3": 2, "l1": 1, "l2": 1, "l3": 1}
 
     def __init__(self, q=(60.0, 45.0), lengths=exam.LENGTHS,
                  surface_points: int = SURFACE_POINTS, map_step: float = MAP_STEP,
@@ -143,11 +146,7 @@ class SurfaceExplorer(live.Explorer):
         self.timings: dict[str, float] = {}
         self._lengths = None
         self._limits = None
-        self._layers: list = []  # layer 2, drawn over the decorations after a length change
-        self._layer_background = None  # a copy of layers 1 + 2
-        self._redraw_layer = False
-        self._stale_panels: list = []  # axes whose decorations must be redrawn
-        self._panel_regions = None
+        self._blanks: dict = {}  # by panel: a rectangle that blanks its column, once laid out
         controls = {"q2": live.angle_slider("q2", float(q[0])),
                     "q3": live.angle_slider("q3", float(q[1]))}
         controls |= {f"l{i + 1}": live.length_slider(f"l{i + 1}", float(v))
@@ -155,11 +154,11 @@ class SurfaceExplorer(live.Explorer):
         super().__init__(controls, width=9.6, height=3.4, dpi=80)
         # The first draw (in super().__init__) ran the constrained layout; keep its positions.
         self.fig.set_layout_engine("none")
+        self._blanks = self._panel_blanks()
 
     # -- figure ------------------------------------------------------------------------------
     def build(self) -> None:
         fig = self.fig
-        self._canvas = fig.canvas
         fig.get_layout_engine().set(wspace=0.12)  # room for the 3D axes' labels
         grid = fig.add_gridspec(1, 3, width_ratios=[1.25, 1.1, 0.85])
         self.ax_surface = fig.add_subplot(grid[0], projection="3d", computed_zorder=False)
@@ -218,12 +217,34 @@ class SurfaceExplorer(live.Explorer):
         self.legend = fig.legend(loc="outside lower center", ncols=5, fontsize="x-small",
                                  frameon=False, columnspacing=1.5)
 
-        # Layer 2, in drawing order (the surface under its markers), then layer 3.
-        self._layers = [self.surface, *self.surface_optima, self.surface_title, self.curves,
-                        self.map_singular, *self.map_optima, self.optimal_arm]
-        for artist in self._layers:
-            artist.set_animated(True)
-        self.animate(self.surface_marker, self.map_marker, self.arm_line, self.h_text)
+        # In drawing order (the surface under its markers): layer 1, then layer 2.
+        self.animate(self.surface, *self.surface_optima, self.surface_title, self.curves,
+                     self.map_singular, *self.map_optima, self.optimal_arm, layer=1)
+        self.animate(self.surface_marker, self.map_marker, self.arm_line, self.h_text, layer=2)
+
+    def _panel_blanks(self) -> dict:
+        """For the surface's and the arm's panel, a rectangle of the figure's colour covering
+        its column of the figure above the legend (the map's panel, between them, never
+        changes), in pixels of the laid-out figure."""
+        renderer = self.fig.canvas.get_renderer()
+        width, height = self.fig.bbox.width, self.fig.bbox.height
+        middle = Bbox.union([self.ax_map.get_tightbbox(renderer),
+                             *(a.get_tightbbox(renderer) for a in self.ax_map.child_axes)])
+        bottom = self.legend.get_window_extent(renderer).y1
+        blanks = {}
+        for ax, (x0, x1) in ((self.ax_surface, (0.0, middle.x0 - 1.0)),
+                             (self.ax_arm, (middle.x1 + 1.0, width))):
+            blanks[ax] = Rectangle((x0, bottom), x1 - x0, height - bottom,
+                                   transform=IdentityTransform(),
+                                   facecolor=self.fig.get_facecolor(), edgecolor="none")
+            blanks[ax].set_figure(self.fig)
+        return blanks
+
+    def _redraw_panel(self, ax) -> None:
+        """A limit of ``ax`` changed: blank its column and draw its axes again, into the
+        cached decorations (layer 0). Before the first draw there is nothing to patch."""
+        if ax in self._blanks:
+            self.redraw_background(self._blanks[ax], ax)
 
     def _set_lengths(self, lengths: tuple[float, float, float]) -> None:
         """Work done only when a link length changed: both grids of H, the maximum, the level
@@ -245,13 +266,13 @@ class SurfaceExplorer(live.Explorer):
         old = self._limits or (None, None)
         limits = (snap_limit(1.05 * h_star, old[0]), snap_limit(1.1 * sum(lengths), old[1]))
         self._limits = limits
-        if limits[0] != old[0]:  # the decorations of a panel change: redrawn (layer 1)
+        if limits[0] != old[0]:  # the decorations of a panel change: redrawn (layer 0)
             self.ax_surface.set_zlim(0.0, limits[0])
-            self._stale_panels.append(self.ax_surface)
+            self._redraw_panel(self.ax_surface)
         if limits[1] != old[1]:
             self.ax_arm.set_xlim(-limits[1], limits[1])
             self.ax_arm.set_ylim(-limits[1], limits[1])
-            self._stale_panels.append(self.ax_arm)
+            self._redraw_panel(self.ax_arm)
         plotting.set_surface(self.surface, d(qs), d(qs), H_surface.T)
         self.surface.set_array(self.surface.get_array() / h_star)  # colour: H / H*
         t4 = time.perf_counter()
@@ -262,7 +283,6 @@ class SurfaceExplorer(live.Explorer):
             self.map_optima[k].set_data([q2], [q3])
         plotting.set_arm(self.optimal_arm, self.arm, [0.0, *best.configurations[0]])
         self.surface_title.set_text(f"H(q2, q3), H* = {h_star:.4g} m²")
-        self._redraw_layer = True
 
     def update(self, q2, q3, l1, l2, l3) -> str:
         lengths = (float(l1), float(l2), float(l3))
@@ -276,69 +296,6 @@ class SurfaceExplorer(live.Explorer):
         fraction = H / self.best.value
         self.h_text.set_text(f"arm at q1 = 0\nH = {H:.4g} m² = {100 * fraction:.1f}% of H*")
         return self._readout(q, H, fraction)
-
-    # -- drawing in layers -----------------------------------------------------------------
-    def refresh(self, changed=None) -> None:
-        """Recompute, update the artists and draw only the layers that changed."""
-        self._redraw_layer = False
-        self._stale_panels = []
-        self.readout.value = self.update(**self.values())
-        canvas = self.fig.canvas
-        if self._background is None or self._layer_background is None:
-            canvas.draw()  # nothing cached yet: everything is drawn (see _on_draw)
-            return
-        if self._stale_panels:
-            self._redraw_panels(self._stale_panels)
-        if self._redraw_layer:
-            canvas.restore_region(self._background)
-            self._draw_layer()
-        else:
-            canvas.restore_region(self._layer_background)
-        for artist in self._animated:
-            self.fig.draw_artist(artist)
-        canvas.blit(self.fig.bbox)
-
-    def _draw_layer(self) -> None:
-        # Project the surface with the current view (a full draw, or the redraw of its panel,
-        # has just computed it).
-        self.surface.do_3d_projection()
-        for artist in self._layers:
-            self.fig.draw_artist(artist)
-        self._layer_background = self.fig.canvas.copy_from_bbox(self.fig.bbox)
-
-    def _redraw_panels(self, panels) -> None:
-        """Redraw the decorations of some panels (the surface's, the arm's) into layer 1: blank
-        the figure's column that holds the panel, above the legend, and draw the axes again."""
-        canvas = self.fig.canvas
-        if self._panel_regions is None:
-            renderer = canvas.get_renderer()
-            width, height = self.fig.bbox.width, self.fig.bbox.height
-            middle = Bbox.union([self.ax_map.get_tightbbox(renderer),
-                                 *(a.get_tightbbox(renderer) for a in self.ax_map.child_axes)])
-            bottom = self.legend.get_window_extent(renderer).y1
-            self._panel_regions = {
-                self.ax_surface: (0.0, bottom, middle.x0 - 1.0, height),
-                self.ax_arm: (middle.x1 + 1.0, bottom, width, height),
-            }
-        canvas.restore_region(self._background)
-        for ax in panels:
-            x0, y0, x1, y1 = self._panel_regions[ax]
-            blank = Rectangle((x0, y0), x1 - x0, y1 - y0, transform=IdentityTransform(),
-                              facecolor=self.fig.get_facecolor(), edgecolor="none")
-            blank.set_figure(self.fig)
-            self.fig.draw_artist(blank)
-            self.fig.draw_artist(ax)
-        self._background = canvas.copy_from_bbox(self.fig.bbox)
-
-    def _on_draw(self, event) -> None:
-        if self._canvas.is_saving():
-            # savefig (png()) draws every artist, animated ones included, into the same
-            # renderer: not a background to keep, and nothing to add to it.
-            return
-        self._background = self._canvas.copy_from_bbox(self.fig.bbox)
-        self._draw_layer()
-        for artist in self._animated:
-            self.fig.draw_artist(artist)
 
     def _readout(self, q, H: float, fraction: float) -> str:
         best, lengths = self.best, self._lengths

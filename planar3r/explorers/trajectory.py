@@ -105,6 +105,10 @@ class TrajectoryExplorer(Explorer):
     (('d', 'b', 'a'), 1.75)
     """
 
+    #: Every control only moves animated artists (one layer), unless axis limits change.
+    layers = dict.fromkeys(["V1", "V2", "V3", "A1", "A2", "A3",
+                            "x_B", "y_B", "phi_B", "show"], 1)
+
     def __init__(self, V=exam.V_DEG_S, A=exam.A_DEG_S2, goal=exam.GOAL, start=exam.START,
                  lengths=exam.LENGTHS, show: int = 0, samples: int = 241, width: float = 10.0,
                  height: float = 4.4, dpi: float = 80) -> None:
@@ -126,7 +130,6 @@ class TrajectoryExplorer(Explorer):
             layout=widgets.Layout(width="14em"))
         self.plan: RestToRestPlan | None = None
         self.shown: Motion | None = None
-        self._relimited = True
         super().__init__(controls, width=width, height=height, dpi=dpi)
         # The layout is computed once, at the first draw: later tick labels have the same
         # widths, and skipping the layout engine halves the cost of every redraw.
@@ -188,8 +191,9 @@ class TrajectoryExplorer(Explorer):
         self.titles = [self.axes[0, i].set_title("", fontsize="small") for i in range(3)]
         fig.suptitle("Velocity (top) and acceleration (bottom) of each joint: bounds dashed, "
                      "T dotted", fontsize="medium")
-        # Everything a slider moves is animated: drawn over a cached background that holds the
-        # axes, their ticks and the legend. Only when axis limits change is all redrawn.
+        # Everything a slider moves is animated (one layer, see `layers`): drawn over a cached
+        # background that holds the axes, their ticks and the legend. Only when axis limits
+        # change is all redrawn (_draw_profiles).
         self.animate(self.reachable_patch, self.other_line, self.start_line, self.path_line,
                      self.goal_line, self.goal_heading, self.goal_marker, self.time_text,
                      self.unreachable_text)
@@ -266,7 +270,8 @@ class TrajectoryExplorer(Explorer):
         span = snap_up(1.05 * T) if T > 0 else 1.0
         self.axes[0, 0].set_xlim(0, span)
         after = [axis.get_ylim() for axis in self.axes.flat] + [self.axes[0, 0].get_xlim()]
-        self._relimited = after != before
+        if after != before:  # new ticks: the whole figure is drawn, and cached anew
+            self.request_full_redraw()
         self.t = np.linspace(0, span, self.samples)
         plotting.set_profiles(self.profile_lines, shown, self.t)
         for line in self.end_lines:
@@ -358,18 +363,6 @@ class TrajectoryExplorer(Explorer):
                 "solution, so no motion to plan"
                 + (": move the goal into the shaded region or change φ<sub>B</sub>."
                    if which == "goal" else "."))
-
-    @property
-    def fast_controls(self) -> frozenset[str]:
-        """All sliders blit, except when the last update changed axis limits (ticks): then the
-        whole figure is drawn once and becomes the new background."""
-        return frozenset() if self._relimited else frozenset(self.controls)
-
-    def _on_draw(self, event) -> None:
-        # Saving the figure (png(), for the notebook's still picture) draws the animated artists
-        # too and fires a draw event: its picture must not become the background of later blits.
-        if not self.fig.canvas.is_saving():
-            super()._on_draw(event)
 
     # -- layout ------------------------------------------------------------------------------
     @property

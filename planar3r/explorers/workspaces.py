@@ -150,9 +150,9 @@ class WorkspaceExplorer(Explorer):
         Its workspaces, and the two-link sub-arm's annulus.
     """
 
-    #: The axes never change (fixed limits), so every slider only moves animated artists: the
-    #: axes, ticks and the legend are a cached background and each change is blitted.
-    fast_controls = frozenset({"l1", "l2", "l3"})
+    #: The axes never change (fixed limits), so every slider only moves animated artists (one
+    #: layer): the axes, ticks and the legend are a cached background and each change is blitted.
+    layers = {"l1": 1, "l2": 1, "l3": 1}
 
     def __init__(self, lengths=exam.LENGTHS, max_length: float = 1.0, step: float = 0.05,
                  width: float = 8.0, height: float = 4.6, dpi: float = 80) -> None:
