@@ -105,6 +105,19 @@ def test_changes_are_blitted_unless_the_view_of_the_arm_must_change(explorer):
     assert explorer.ax_arm.get_xlim() == (-2.5, 2.5)
 
 
+def test_blitted_canvas_equals_a_full_redraw_also_after_png():
+    """png() (called when a notebook displays the explorer) draws every artist into the canvas's
+    renderer: that picture must not become the background that later changes are blitted over."""
+    explorer = SingularityExplorer()
+    canvas = explorer.fig.canvas
+    for change in (dict(q1=100), dict(l1=1.05), dict(q2=-40, l3=0.3), dict(l2=0.9)):
+        explorer.png()
+        explorer.set(**change)
+        shown = np.asarray(canvas.get_renderer().buffer_rgba()).copy()
+        canvas.draw()
+        assert np.array_equal(shown, np.asarray(canvas.get_renderer().buffer_rgba())), change
+
+
 def brute_force_H_max(lengths, n: int = 721) -> float:
     """The largest H of eq. (1) on an n x n grid over [-pi, pi]^2."""
     axis = np.linspace(-np.pi, np.pi, n)
