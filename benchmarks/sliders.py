@@ -5,8 +5,9 @@ lengths, bounds, ...), the benchmark sets ``explorer.controls[name].value`` -- e
 browser does when the slider moves -- and times the call with ``time.perf_counter``. That call
 runs the whole callback: the explorer's recomputation, the readout, and the canvas draw, i.e.
 
-- the Agg render (the whole figure, or, for sliders in ``fast_controls``, the cached background
-  and the animated artists, blitted), and
+- the Agg render (the whole figure, or, for sliders in a layer of animated artists -- see
+  :mod:`planar3r.live` --, the cached picture below that layer and the layers from it up,
+  blitted), and
 - ipympl's ``manager.refresh_all()``: ``canvas.get_diff_image()`` compares the new frame with the
   last one and encodes the difference as a PNG, and ``canvas.send_binary()`` ships it over the
   widget's comm. The benchmark counts these calls (one per step) and reports their time apart.
