@@ -70,7 +70,8 @@ class Region:
         """A short name of the region's shape, e.g. 'empty', 'disk', 'annulus' or 'disk + annulus'.
 
         Each piece is a 'disk' (inner radius 0), an 'annulus', or, for exactly balanced lengths
-        only, a 'circle' (inner = outer > 0) or a 'point' (the base alone): e.g.
+        only, a 'circle' (inner = outer > 0) or a 'point' (the base alone), to within 1e-9 of
+        the largest radius: e.g.
         ``secondary_workspace(1, 0.5, 0.5)`` is 'point + circle'.
 
         Examples
@@ -78,8 +79,10 @@ class Region:
         >>> Region(((0.0, 0.3), (0.7, 1.3))).describe()
         'disk + annulus'
         """
-        names = ["point" if outer == 0 else "disk" if inner == 0
-                 else "circle" if inner == outer else "annulus"
+        # Radii computed from lengths such as 0.05-step slider values carry round-off.
+        thin = 1e-9 * max([1.0] + [outer for _, outer in self.annuli])
+        names = ["point" if outer <= thin else "circle" if outer - inner <= thin
+                 else "disk" if inner <= thin else "annulus"
                  for inner, outer in self.annuli]
         return " + ".join(names) if names else "empty"
 

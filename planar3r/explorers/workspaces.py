@@ -47,31 +47,8 @@ PRESETS = {
     "l3 > l1 + l2: empty": (0.5, 0.25, 1.0),
 }
 
-#: A width below which a piece of a region is a circle (or the base point), m.
-_THIN = 1e-9
-
 #: Colours of the arms drawn on the rims of the secondary workspace, outermost rim first.
 _RIM_COLORS = ("tab:blue", "tab:orange", "tab:green")
-
-
-def piece_name(inner: float, outer: float) -> str:
-    """'disk', 'annulus', 'circle' or 'point' (the base) for the piece ``[inner, outer]`` (m).
-
-    >>> piece_name(0.0, 0.3), piece_name(0.7, 1.3), piece_name(1.0, 1.0), piece_name(0.0, 0.0)
-    ('disk', 'annulus', 'circle', 'point')
-    """
-    if outer - inner <= _THIN:
-        return "point" if outer <= _THIN else "circle"
-    return "disk" if inner <= _THIN else "annulus"
-
-
-def shape_name(region: Region) -> str:
-    """The shape of a region, its pieces joined by '+', or 'empty'.
-
-    >>> shape_name(Region(((0.0, 0.3), (0.7, 1.3))))
-    'disk + annulus'
-    """
-    return " + ".join(piece_name(*piece) for piece in region.annuli) or "empty"
 
 
 def pieces_text(region: Region) -> str:
@@ -231,7 +208,7 @@ class WorkspaceExplorer(Explorer):
                 line.set_data([], [])
                 circle.set_data([], [])
 
-        shape = shape_name(self.secondary)
+        shape = self.secondary.describe()
         self.ax_primary.set_title(f"Primary workspace: [{r1:.2f}, {R1:.2f}] m")
         self.ax_secondary.set_title(f"Secondary workspace: {shape}")
         self.empty_note.set_visible(self.secondary.is_empty)
@@ -249,12 +226,12 @@ class WorkspaceExplorer(Explorer):
         rows = [
             ("l1, l2, l3", f"{l1:.2f}, {l2:.2f}, {l3:.2f} m"),
             ("primary [r1, R1]", f"[{r1:.3f}, {R1:.3f}] m"),
-            ("primary shape", shape_name(self.primary)),
+            ("primary shape", self.primary.describe()),
             ("hole", hole),
             ("sub-arm [|l1 − l2|, l1 + l2]", f"[{ra:.3f}, {Ra:.3f}] m"),
             *secondary_conditions(l1, l2, l3),
             ("secondary", pieces_text(self.secondary)),
-            ("secondary shape", shape_name(self.secondary)),
+            ("secondary shape", self.secondary.describe()),
             ("secondary area", f"{self.secondary.area:.3f} m² of {self.primary.area:.3f} m²"),
             ("exam's [l1 − l2 + l3, l1 + l2 − l3]",
              f"[{exam_r2:.3f}, {exam_R2:.3f}] m: " + ("agrees" if exam_agrees else "does not")),
@@ -282,4 +259,4 @@ class WorkspaceExplorer(Explorer):
         return widgets.VBox([base.children[0], widgets.HBox(buttons), *base.children[1:]])
 
 
-__all__ = ["PRESETS", "WorkspaceExplorer", "piece_name", "shape_name", "why_empty"]
+__all__ = ["PRESETS", "WorkspaceExplorer", "why_empty"]
