@@ -87,11 +87,18 @@ class Region:
         return " + ".join(names) if names else "empty"
 
 
-def _union(intervals) -> Region:
-    """The union of closed intervals ``(inner, outer)``, dropping empty ones (outer < inner)."""
+def _union(intervals, scale: float) -> Region:
+    """The union of closed intervals ``(inner, outer)``, dropping empty ones (outer < inner).
+
+    Radii are sums of lengths of size ``scale`` (m), so an interval whose ends are equal up to
+    round-off (``outer < inner`` by a few ulps, e.g. ``0.45 - 0.15 < 0.15 + 0.15``) is the
+    circle it is meant to be, not empty; and pieces that touch up to round-off merge.
+    """
+    tol = 8 * np.finfo(float).eps * scale
+    kept = sorted((max(a, 0.0), max(a, b, 0.0)) for a, b in intervals if b >= max(a, 0.0) - tol)
     merged: list[list[float]] = []
-    for inner, outer in sorted((max(a, 0.0), b) for a, b in intervals if b >= max(a, 0.0)):
-        if merged and inner <= merged[-1][1]:
+    for inner, outer in kept:
+        if merged and inner <= merged[-1][1] + tol:
             merged[-1][1] = max(merged[-1][1], outer)
         else:
             merged.append([inner, outer])
@@ -106,7 +113,7 @@ def two_link_workspace(l1: float, l2: float) -> Region:
     >>> two_link_workspace(1, 0.5).annuli
     ((0.5, 1.5),)
     """
-    return _union([(abs(l1 - l2), l1 + l2)])
+    return _union([(abs(l1 - l2), l1 + l2)], l1 + l2)
 
 
 def primary_workspace(l1: float, l2: float, l3: float) -> Region:
@@ -122,7 +129,7 @@ def primary_workspace(l1: float, l2: float, l3: float) -> Region:
     ((0.25, 1.75),)
     """
     r1 = max(abs(l1 - l2) - l3, abs(l2 - l3) - l1, abs(l1 - l3) - l2, 0.0)
-    return _union([(r1, l1 + l2 + l3)])
+    return _union([(r1, l1 + l2 + l3)], l1 + l2 + l3)
 
 
 def secondary_workspace(l1: float, l2: float, l3: float) -> Region:
@@ -145,4 +152,4 @@ def secondary_workspace(l1: float, l2: float, l3: float) -> Region:
     True
     """
     ra, Ra = abs(l1 - l2), l1 + l2
-    return _union([(l3 + ra, Ra - l3), (0.0, min(l3 - ra, Ra - l3))])
+    return _union([(l3 + ra, Ra - l3), (0.0, min(l3 - ra, Ra - l3))], l1 + l2 + l3)

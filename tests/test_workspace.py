@@ -190,3 +190,13 @@ def test_region_contains_its_boundaries_and_broadcasts():
     assert region.contains(0.0, 1.0).shape == ()
     assert Region(()).is_empty and not Region(()).contains([0.0, 1.0], 0.0).any()
     assert not region.is_empty
+
+
+def test_exactly_balanced_lengths_keep_their_zero_width_pieces_despite_round_off():
+    # l3 + |l1 - l2| = l1 + l2 - l3 exactly in decimals (0.3), but not in binary floating point.
+    # Independent truth: at rho = 0.3 the wrist circle spans [0.15, 0.45] = [ra, Ra] exactly, and
+    # at the base it is the circle of radius 0.15 = ra: both are in the secondary workspace.
+    region = Planar3R(0.3, 0.15, 0.15).secondary_workspace()
+    assert region.contains([0.0, 0.3], [0.0, 0.0]).all()
+    assert not region.contains([0.1, 0.2], [0.0, 0.0]).any()
+    assert region.describe() == "point + circle"
