@@ -153,9 +153,6 @@ def innermost_configuration(arm: Planar3R) -> np.ndarray:
     return np.array([np.pi, np.pi, 0.0])
 
 
-_innermost_configuration = innermost_configuration  # the former private name
-
-
 class RimPose(NamedTuple):
     """The arm with its tip on one rim of the secondary workspace.
 
