@@ -31,7 +31,8 @@ from pathlib import Path
 from typing import NoReturn
 
 from . import __version__, exam
-from .solution import DataError, ExamData, build_solution, solution_markdown
+from .exam import DataError, ExamData
+from .solution import build_solution, solution_markdown
 from .variant import draw_variant, statement_markdown
 
 #: Exit status for bad input (as argparse uses for usage errors).

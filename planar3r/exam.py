@@ -1,14 +1,21 @@
-"""The data of the Robotics I exam of January 11, 2012.
+"""The data of an exam: the type of a variant's numbers (:class:`ExamData`), and the numbers of
+the Robotics I exam of January 11, 2012 itself.
 
-Given once in the statement's units (m, deg, deg/s, deg/s^2), as a person reads them, and once in
-the package's SI units (radians), which the rest of the package works in.
+The exam's numbers are given once in the statement's units (m, deg, deg/s, deg/s^2), as a person
+reads them, and once in the package's SI units (radians), which the rest of the package works in;
+:data:`EXAM` holds them as an :class:`ExamData`, the input of a solution sheet or a variant.
 """
 
 from __future__ import annotations
 
+import math
+from dataclasses import dataclass
+from typing import Any
+
 import numpy as np
 
 from .arm import Planar3R
+from .planning import RestToRestPlan, plan_rest_to_rest
 
 #: Link lengths (m).
 LENGTHS = (1.0, 0.5, 0.25)
@@ -40,3 +47,151 @@ A = np.radians(A_DEG_S2)
 
 #: Step of the exam's grid for the bonus exercise, in rad.
 GRID_STEP = 0.02
+
+
+class DataError(ValueError):
+    """Data that do not make an exam: names the offending option and says what is allowed.
+
+    Attributes
+    ----------
+    option : str
+        The field (and command-line option) at fault: ``'lengths'``, ``'start'``, ``'goal'``,
+        ``'vmax'`` or ``'amax'``.
+    detail : str
+        What is wrong with it and what is allowed.
+    """
+
+    def __init__(self, option: str, detail: str) -> None:
+        super().__init__(f"{option}: {detail}")
+        self.option = option
+        self.detail = detail
+
+
+def _number(option: str, what: str, value: Any, positive: bool) -> float:
+    """``value`` as a float if it is a finite number (and positive, when asked)."""
+    try:
+        x = float(value)
+        shown = value if isinstance(value, str) else repr(value)  # a number, as typed
+    except (TypeError, ValueError):
+        x = math.nan
+        shown = repr(value)  # not a number: quoted
+    if not math.isfinite(x) or (positive and x <= 0):
+        raise DataError(option, f"{what}, got {shown}")
+    return x
+
+
+def _triple(option: str, names: tuple[str, str, str], what: tuple[str, str, str], values,
+            positive: bool) -> tuple[float, float, float]:
+    try:
+        values = list(values)
+    except TypeError:
+        values = [values]
+    if len(values) != 3:
+        raise DataError(option, f"expected 3 values {' '.join(names)}, got {len(values)}")
+    a, b, c = (_number(option, f"{n} must be {w}", v, positive)
+               for n, w, v in zip(names, what, values, strict=True))
+    return (a, b, c)
+
+
+@dataclass(frozen=True)
+class ExamData:
+    """The numbers of one variant, in the units of the exam's statement.
+
+    Parameters
+    ----------
+    lengths_m : sequence of 3 floats
+        ``l1, l2, l3`` in m, positive.
+    start, goal : sequence of 3 floats
+        Task vectors ``(x, y, phi)`` in m, m, deg, finite.
+    vmax_deg_s : sequence of 3 floats
+        Joint velocity bounds ``V1, V2, V3`` in deg/s, positive.
+    amax_deg_s2 : sequence of 3 floats
+        Joint acceleration bounds ``A1, A2, A3`` in deg/s^2, positive.
+
+    Values may be given as numbers or as strings of numbers (as typed on a command line); they
+    are stored as floats, exactly as given, so that :meth:`as_dict` returns them unchanged.
+
+    Raises
+    ------
+    DataError
+        If a value is not a number, or not finite, or (lengths, bounds) not positive.
+
+    Examples
+    --------
+    >>> data = ExamData((1, 0.5, 0.25), (1.75, 0, 0), (1.25, 0.5, 0), (90, 120, 60),
+    ...                 (150, 160, 240))
+    >>> data.arm, data.V.round(4).tolist()
+    (Planar3R(l1=1.0, l2=0.5, l3=0.25), [1.5708, 2.0944, 1.0472])
+    >>> ExamData((1, -1, 0.25), (1.75, 0, 0), (1.25, 0.5, 0), (90, 120, 60), (150, 160, 240))
+    Traceback (most recent call last):
+    ...
+    planar3r.exam.DataError: lengths: L2 must be a positive length in m, got -1
+    """
+
+    lengths_m: tuple[float, float, float]
+    start: tuple[float, float, float]
+    goal: tuple[float, float, float]
+    vmax_deg_s: tuple[float, float, float]
+    amax_deg_s2: tuple[float, float, float]
+
+    def __post_init__(self) -> None:
+        length = "a positive length in m"
+        pose = ("a finite coordinate in m", "a finite coordinate in m", "a finite angle in deg")
+        fields = {
+            "lengths_m": ("lengths", ("L1", "L2", "L3"), (length,) * 3, True),
+            "start": ("start", ("X", "Y", "PHI"), pose, False),
+            "goal": ("goal", ("X", "Y", "PHI"), pose, False),
+            "vmax_deg_s": ("vmax", ("V1", "V2", "V3"),
+                           ("a positive velocity bound in deg/s",) * 3, True),
+            "amax_deg_s2": ("amax", ("A1", "A2", "A3"),
+                            ("a positive acceleration bound in deg/s^2",) * 3, True),
+        }
+        for field, (option, names, what, positive) in fields.items():
+            value = _triple(option, names, what, getattr(self, field), positive)
+            object.__setattr__(self, field, value)
+
+    @classmethod
+    def from_dict(cls, data: dict) -> ExamData:
+        """The inverse of :meth:`as_dict` (the ``data`` of ``planar3r variant --json``)."""
+        return cls(data["lengths_m"], data["start"], data["goal"], data["vmax_deg_s"],
+                   data["amax_deg_s2"])
+
+    def as_dict(self) -> dict[str, list[float]]:
+        """The data as JSON-ready lists, keyed with their units: ``lengths_m``, ``start`` and
+        ``goal`` (``[x_m, y_m, phi_deg]``), ``vmax_deg_s``, ``amax_deg_s2``."""
+        return {"lengths_m": list(self.lengths_m), "start": list(self.start),
+                "goal": list(self.goal), "vmax_deg_s": list(self.vmax_deg_s),
+                "amax_deg_s2": list(self.amax_deg_s2)}
+
+    @property
+    def arm(self) -> Planar3R:
+        """The arm with these link lengths."""
+        return Planar3R(*self.lengths_m)
+
+    @property
+    def r_start(self) -> np.ndarray:
+        """Start task vector ``(x, y, phi)`` in m, m, rad."""
+        return np.array([self.start[0], self.start[1], np.radians(self.start[2])])
+
+    @property
+    def r_goal(self) -> np.ndarray:
+        """Goal task vector ``(x, y, phi)`` in m, m, rad."""
+        return np.array([self.goal[0], self.goal[1], np.radians(self.goal[2])])
+
+    @property
+    def V(self) -> np.ndarray:
+        """Joint velocity bounds in rad/s, shape (3,)."""
+        return np.radians(self.vmax_deg_s)
+
+    @property
+    def A(self) -> np.ndarray:
+        """Joint acceleration bounds in rad/s^2, shape (3,)."""
+        return np.radians(self.amax_deg_s2)
+
+    def plan(self) -> RestToRestPlan:
+        """All candidate minimum-time motions of the task (see :func:`plan_rest_to_rest`)."""
+        return plan_rest_to_rest(self.arm, self.r_start, self.r_goal, self.V, self.A)
+
+
+#: The exam's own data, as an :class:`ExamData`.
+EXAM = ExamData(LENGTHS, START, GOAL, V_DEG_S, A_DEG_S2)

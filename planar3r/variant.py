@@ -20,7 +20,7 @@ from __future__ import annotations
 import numpy as np
 
 from .angles import wrap
-from .solution import ExamData
+from .exam import ExamData
 
 #: Two candidate times must differ by at least this (s) to tell them apart on paper.
 MIN_TIME_GAP_S = 0.05

@@ -9,7 +9,8 @@ import numpy as np
 import pytest
 from test_cli import fk, ik_count, min_time, wrap_deg
 
-from planar3r.solution import DataError, ExamData, build_solution
+from planar3r.exam import DataError, ExamData
+from planar3r.solution import build_solution
 from planar3r.variant import draw_variant, good_exam_problems, statement_markdown
 
 SEEDS = range(40)
