@@ -72,18 +72,16 @@ class Planar3R:
         return manipulability.manipulability(*self.lengths, q2, q3)
 
     def singular_configurations(self) -> np.ndarray:
-        """The ``(q2, q3)`` pairs where ``H = 0``, shape ``(4, 2)`` in rad (any ``q1``).
-
-        ``H = 0`` needs all three minors of eq. (1) to vanish: ``s3 = 0``, then ``s23 = 0``,
-        then ``s2 = 0``, so ``q2, q3`` in ``{0, pi}`` (``-pi`` being the same angle), for every
-        set of positive lengths: the arm stretched or folded along a ray from the base.
+        """The ``(q2, q3)`` pairs where ``H = 0``, shape ``(4, 2)`` in rad (any ``q1``), the same
+        for every set of positive lengths. See
+        :func:`planar3r.manipulability.singular_configurations`.
 
         Examples
         --------
         >>> np.degrees(Planar3R(1, 0.5, 0.25).singular_configurations()).tolist()
         [[0.0, 0.0], [0.0, 180.0], [180.0, 0.0], [180.0, 180.0]]
         """
-        return np.array([[0.0, 0.0], [0.0, np.pi], [np.pi, 0.0], [np.pi, np.pi]])
+        return manipulability.singular_configurations()
 
     def max_manipulability(self, grid_step: float = 0.02) -> manipulability.ManipulabilityMaximum:
         """Global maximum ``H*`` and its two maximisers, refined from a grid.
@@ -103,3 +101,13 @@ class Planar3R:
     def auxiliary_workspace(self) -> workspace.Region:
         """Workspace of the two-link sub-arm ``(l1, l2)``: where the wrist can be."""
         return workspace.two_link_workspace(self.l1, self.l2)
+
+    def innermost_configuration(self) -> np.ndarray:
+        """A configuration (rad) with the tip on the inner rim of the primary workspace.
+        See :func:`planar3r.workspace.innermost_configuration`."""
+        return workspace.innermost_configuration(*self.lengths)
+
+    def secondary_rim_configurations(self) -> list[workspace.RimPose]:
+        """One configuration per rim of the secondary workspace.
+        See :func:`planar3r.workspace.secondary_rim_configurations`."""
+        return workspace.secondary_rim_configurations(*self.lengths)

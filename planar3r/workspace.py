@@ -22,8 +22,12 @@ the distances ``rho = sqrt(x^2 + y^2)`` it contains: a union of closed intervals
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import NamedTuple
 
 import numpy as np
+
+from . import kinematics
+from .angles import wrap
 
 
 @dataclass(frozen=True)
@@ -153,3 +157,86 @@ def secondary_workspace(l1: float, l2: float, l3: float) -> Region:
     """
     ra, Ra = abs(l1 - l2), l1 + l2
     return _union([(l3 + ra, Ra - l3), (0.0, min(l3 - ra, Ra - l3))], l1 + l2 + l3)
+
+
+# -- configurations on the rims ----------------------------------------------------------------
+def innermost_configuration(l1: float, l2: float, l3: float) -> np.ndarray:
+    """A configuration (rad) that puts the tip on the inner rim of the primary workspace.
+
+    With a hole (``r1 > 0``) the arm is folded onto the ray ``q1 = pi``; without one, the tip is
+    on the base, the links closing a triangle (found by inverse kinematics).
+
+    Returns
+    -------
+    ndarray, shape (3,)
+        ``(q1, q2, q3)`` in rad.
+
+    Examples
+    --------
+    >>> innermost_configuration(1, 0.5, 0.25).tolist()   # tip at (-0.25, 0)
+    [3.141592653589793, 3.141592653589793, 0.0]
+    """
+    inner = primary_workspace(l1, l2, l3).annuli[0][0]
+    for q in ([np.pi, 0.0, np.pi], [np.pi, np.pi, 0.0], [np.pi, np.pi, np.pi],
+              [np.pi, 0.0, 0.0]):
+        if abs(np.hypot(*kinematics.fk(l1, l2, l3, q)[:2]) - inner) < 1e-9 * (l1 + l2 + l3):
+            return np.array(q)
+    # The inner rim is the base itself: bend the last links so the tip lands on it.
+    for phi in np.linspace(-np.pi, np.pi, 73):
+        solutions = kinematics.ik(l1, l2, l3, 0.0, 0.0, phi)
+        if len(solutions):
+            return solutions[0]
+    return np.array([np.pi, np.pi, 0.0])
+
+
+class RimPose(NamedTuple):
+    """The arm with its tip on one rim of the secondary workspace.
+
+    Attributes
+    ----------
+    radius : float
+        Distance of the tip from the base, m.
+    angle : float
+        Direction of the ray from the base through the tip, rad.
+    q : ndarray, shape (3,)
+        The configuration, rad.
+    """
+
+    radius: float
+    angle: float
+    q: np.ndarray
+
+
+def secondary_rim_configurations(l1: float, l2: float, l3: float) -> list[RimPose]:
+    """One configuration per rim of the secondary workspace, with the orientation that is only
+    just reachable there: the last link lies along the ray through the tip and the wrist sits
+    on a circle of the sub-arm's annulus ``[|l1 - l2|, l1 + l2]``.
+
+    On a rim at distance ``rho`` the wrist is at ``rho + l3`` from the base (last link pointing
+    back at the base, ``phi = angle + pi``) or at ``|rho - l3|`` (last link pointing outwards,
+    ``phi = angle``); the one that lands on the sub-arm's boundary is chosen. Rims are placed,
+    from the outermost in, on the rays at 0, 180, 90 and -90 deg, so their drawings don't overlap.
+    The base itself (a rim of radius 0) is left out.
+
+    Examples
+    --------
+    >>> [(p.radius, round(float(np.degrees(p.angle)))) for p in
+    ...  secondary_rim_configurations(1, 0.5, 0.25)]
+    [(1.25, 0), (0.75, 180)]
+    >>> [float(np.hypot(*kinematics.joint_positions(1, 0.5, 0.25, p.q)[2]).round(12))
+    ...  for p in secondary_rim_configurations(1, 0.5, 0.25)]   # the wrists: on ra, Ra
+    [1.5, 0.5]
+    """
+    ra, Ra = abs(l1 - l2), l1 + l2
+    rims = sorted({r for piece in secondary_workspace(l1, l2, l3).annuli for r in piece if r > 0},
+                  reverse=True)
+    poses = []
+    for radius, angle in zip(rims, (0.0, np.pi, np.pi / 2, -np.pi / 2), strict=False):
+        # (distance of the wrist from the base, orientation) for the two last-link directions
+        options = [(radius + l3, angle + np.pi), (abs(radius - l3), angle)]
+        _, phi = min(options, key=lambda o: min(abs(o[0] - ra), abs(o[0] - Ra)))
+        solutions = kinematics.ik(l1, l2, l3, radius * np.cos(angle), radius * np.sin(angle),
+                                  wrap(phi))
+        if len(solutions):
+            poses.append(RimPose(float(radius), float(angle), solutions[0]))
+    return poses

@@ -25,7 +25,7 @@ from matplotlib import colormaps
 
 from .. import exam, live, plotting
 from ..arm import Planar3R
-from ..manipulability import manipulability_grid, velocity_ellipse
+from ..manipulability import manipulability_grid, singular_points_deg, velocity_ellipse
 
 #: Below this H (m^2) a configuration is reported as singular.
 SINGULAR_H = 1e-9
@@ -122,7 +122,7 @@ class SingularityExplorer(live.Explorer):
                                cmap=colormaps["viridis"].resampled(10), interpolation="nearest",
                                vmin=0.0, vmax=1.0)
         self.fig.colorbar(self.image, ax=ax, label="$H / H^*$", shrink=0.9)
-        singular = plotting.singular_points(exam.ARM)  # the same for every set of lengths
+        singular = singular_points_deg()  # the same for every set of lengths
         (self.singular,) = ax.plot(*singular.T, "wx", markersize=7, markeredgewidth=2,
                                    clip_on=False, label="singular: $H = 0$")
         (self.marker,) = ax.plot([], [], "o", color="tab:red", markeredgecolor="white",

@@ -46,7 +46,12 @@ from matplotlib.transforms import Bbox, IdentityTransform
 
 from .. import exam, live, plotting
 from ..arm import Planar3R
-from ..manipulability import manipulability, manipulability_grid, max_manipulability
+from ..manipulability import (
+    manipulability,
+    manipulability_grid,
+    max_manipulability,
+    singular_points_deg,
+)
 
 #: Nodes per axis of the 3D surface: 41 covers [-180, 180] deg every 9 deg, with 0 and +-180
 #: among the nodes, so the surface touches 0 at every singular pair. 40 x 40 = 1600 polygons.
@@ -166,7 +171,7 @@ class SurfaceExplorer(live.Explorer):
         self.ax_arm = fig.add_subplot(grid[2])
         self.norm = Normalize(0.0, 1.0)  # colours show H / H*, whatever the lengths
         d = np.degrees
-        sing = plotting.singular_points(exam.ARM)  # the same pairs for every set of lengths
+        sing = singular_points_deg()  # the same pairs for every set of lengths
         qs = d(self.surface_axis)
         optimum = {"marker": "o", "markeredgecolor": "white", "linestyle": "none"}
         current = {"marker": "D", "color": "black", "markerfacecolor": "white",

@@ -30,9 +30,7 @@ from ..plotting import (
     circle_xy,
     draw_arm,
     draw_region,
-    innermost_configuration,
     region_path,
-    secondary_rim_configurations,
     set_arm,
     square_axes,
 )
@@ -195,11 +193,11 @@ class WorkspaceExplorer(Explorer):
         self.primary_shadow.set_path(primary_path)
         self.secondary_patch.set_path(region_path(self.secondary))
         set_arm(self.stretched, arm, [0.0, 0.0, 0.0])
-        set_arm(self.folded, arm, innermost_configuration(arm))
+        set_arm(self.folded, arm, arm.innermost_configuration())
         for line, radius in zip(self.aux_circles, (ra, Ra), strict=True):
             line.set_data(*circle_xy(radius))
 
-        poses = secondary_rim_configurations(arm)
+        poses = arm.secondary_rim_configurations()
         for k, (line, circle) in enumerate(zip(self.rim_arms, self.wrist_circles, strict=True)):
             if k < len(poses):
                 set_arm(line, arm, poses[k].q)

@@ -1,0 +1,75 @@
+"""Pictures of the arm, its workspaces, its manipulability and its trajectories.
+
+One module per topic -- :mod:`~planar3r.plotting.basics` (colours, the arm, circles, the velocity
+ellipse, square axes), :mod:`~planar3r.plotting.workspaces`,
+:mod:`~planar3r.plotting.manipulability` and :mod:`~planar3r.plotting.trajectories` -- each in two
+layers: small drawing functions that add artists to given axes and can later move them in place
+(used by the live explorers too), and ``plot_*`` functions that return a whole labelled
+:class:`~matplotlib.figure.Figure` (used by the notebooks' static figures, the command line and
+the README's pictures). Everything is importable from here: ``plotting.plot_workspaces(arm)``.
+
+Figures are made without pyplot, so none is left open in a global state; in a notebook a
+returned figure is displayed as an image. Angles shown are in degrees. Geometry that is not
+drawing lives with the arm (e.g. :meth:`planar3r.Planar3R.secondary_rim_configurations`).
+"""
+
+from .basics import (
+    ARM_COLOR,
+    SECONDARY_COLOR,
+    WORKSPACE_COLOR,
+    circle_xy,
+    draw_arm,
+    ellipse_xy,
+    plot_configurations,
+    set_arm,
+    square_axes,
+)
+from .manipulability import (
+    MANIPULABILITY_CMAP,
+    OPTIMUM_COLORS,
+    draw_level_curves,
+    draw_surface,
+    level_curves,
+    manipulability_axes,
+    manipulability_levels,
+    plot_manipulability,
+    set_level_curves,
+    set_surface,
+    surface_axes,
+    surface_quads,
+)
+from .trajectories import (
+    BOUND_STYLE,
+    draw_bounds,
+    draw_profiles,
+    joint_title,
+    motion_animation,
+    plot_joint_positions,
+    plot_profiles,
+    plot_profiles_compared,
+    plot_tip_path,
+    profile_grid,
+    profile_times,
+    set_bounds,
+    set_profiles,
+    zoom_on_motion,
+)
+from .workspaces import (
+    draw_region,
+    plot_primary_workspace,
+    plot_secondary_workspace,
+    plot_workspaces,
+    region_path,
+)
+
+__all__ = [
+    "ARM_COLOR", "BOUND_STYLE", "MANIPULABILITY_CMAP", "OPTIMUM_COLORS", "SECONDARY_COLOR",
+    "WORKSPACE_COLOR", "circle_xy", "draw_arm", "draw_bounds", "draw_level_curves",
+    "draw_profiles", "draw_region", "draw_surface", "ellipse_xy", "joint_title", "level_curves",
+    "manipulability_axes", "manipulability_levels", "motion_animation", "plot_configurations",
+    "plot_joint_positions", "plot_manipulability", "plot_primary_workspace", "plot_profiles",
+    "plot_profiles_compared", "plot_secondary_workspace", "plot_tip_path", "plot_workspaces",
+    "profile_grid", "profile_times", "region_path", "set_arm", "set_bounds", "set_level_curves",
+    "set_profiles", "set_surface", "square_axes", "surface_axes", "surface_quads",
+    "zoom_on_motion",
+]
