@@ -19,6 +19,11 @@ def positive_length(name: str, value: float) -> float:
     return x
 
 
+def link_lengths(l1, l2, l3) -> tuple[float, float, float]:
+    """``(l1, l2, l3)`` as floats if each is a positive finite length in metres."""
+    return (positive_length("l1", l1), positive_length("l2", l2), positive_length("l3", l3))
+
+
 def positive_bounds(name: str, value, unit: str, size: int | None = None) -> np.ndarray:
     """Return ``value`` as a float array whose entries are all positive and finite.
 

@@ -9,6 +9,7 @@ import numpy as np
 
 from . import kinematics, manipulability, workspace
 from ._checks import finite_array, positive_length
+from .manipulability import GRID_STEP
 
 
 @dataclass(frozen=True)
@@ -83,10 +84,12 @@ class Planar3R:
         """
         return manipulability.singular_configurations()
 
-    def max_manipulability(self, grid_step: float = 0.02) -> manipulability.ManipulabilityMaximum:
+    def max_manipulability(
+        self, step: float = GRID_STEP
+    ) -> manipulability.ManipulabilityMaximum:
         """Global maximum ``H*`` and its two maximisers, refined from a grid.
         See :func:`planar3r.manipulability.max_manipulability`."""
-        return manipulability.max_manipulability(*self.lengths, grid_step=grid_step)
+        return manipulability.max_manipulability(*self.lengths, step=step)
 
     def primary_workspace(self) -> workspace.Region:
         """Points reachable with some orientation.

@@ -14,6 +14,7 @@ from typing import Any
 
 import numpy as np
 
+from . import manipulability
 from .arm import Planar3R
 from .planning import RestToRestPlan, plan_rest_to_rest
 
@@ -45,8 +46,9 @@ V = np.radians(V_DEG_S)
 #: Joint acceleration bounds in rad/s^2.
 A = np.radians(A_DEG_S2)
 
-#: Step of the exam's grid for the bonus exercise, in rad.
-GRID_STEP = 0.02
+#: Step of the exam's grid for the bonus exercise, in rad (0.02, stated once in
+#: :mod:`planar3r.manipulability`).
+GRID_STEP = manipulability.GRID_STEP
 
 
 class DataError(ValueError):

@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ._checks import finite_scalar
+from ._checks import finite_scalar, link_lengths
 from .angles import wrap
 
 
@@ -108,17 +108,63 @@ def jacobian(l1: float, l2: float, l3: float, q) -> np.ndarray:
     return np.stack([-col_s, col_c], axis=-2)
 
 
+#: Relative round-off, in units of the arm's size ``l1 + l2 + l3``, within which a wrist point is
+#: on a rim of the sub-arm's annulus (one solution) or on the base (every ``q1``): the wrist
+#: ``p - l3 (cos phi, sin phi)`` carries a few ulps of ``|p| + l3``, at most twice the size.
+RIM_RTOL = 32 * np.finfo(float).eps
+
+
+def _wrist(l1: float, l2: float, l3: float, x: float, y: float, phi: float):
+    """The wrist point ``(wx, wy)``, its distance ``r`` from the base, and the tolerance ``tol``
+    (m) within which ``r`` is on a rim; ``r = inf`` for a pose beyond the arm's reach (so that
+    nothing overflows for a pose such as ``x = 1e200``)."""
+    size = l1 + l2 + l3
+    tol = RIM_RTOL * size
+    if np.hypot(x, y) > size + tol:  # farther than the stretched arm: no need for the wrist
+        return np.nan, np.nan, np.inf, tol
+    wx = x - l3 * np.cos(phi)
+    wy = y - l3 * np.sin(phi)
+    return wx, wy, float(np.hypot(wx, wy)), tol
+
+
+def wrist_on_base(l1: float, l2: float, l3: float, x: float, y: float, phi: float) -> bool:
+    """Whether the pose puts the wrist on the base with ``l1 = l2`` (to round-off): then every
+    ``q1`` is a solution, with the sub-arm folded (``q2 = pi``) and ``q3 = phi - q1 - pi``.
+
+    Examples
+    --------
+    >>> wrist_on_base(1, 1, 0.5, 0.5, 0.0, 0.0), wrist_on_base(1, 0.5, 0.25, 1.25, 0.5, 0.0)
+    (True, False)
+    """
+    l1, l2, l3 = link_lengths(l1, l2, l3)
+    x, y = finite_scalar("x", x, "m"), finite_scalar("y", y, "m")
+    phi = finite_scalar("phi", phi, "rad")
+    _, _, r, tol = _wrist(l1, l2, l3, x, y, phi)
+    return bool(abs(l1 - l2) <= tol and r <= tol)
+
+
 def ik(l1: float, l2: float, l3: float, x: float, y: float, phi: float) -> np.ndarray:
     """All joint configurations that put the end-effector at ``(x, y)`` with orientation ``phi``.
 
-    The wrist is at ``w = p - l3 (cos phi, sin phi)``; the two-link sub-arm (l1, l2) reaches it
-    with ``c2 = (|w|^2 - l1^2 - l2^2) / (2 l1 l2)``, ``q2 = +-acos(c2)``,
+    The wrist is at ``w = p - l3 (cos phi, sin phi)``, at distance ``r = |w|`` from the base; the
+    two-link sub-arm (l1, l2) reaches it iff ``|l1 - l2| <= r <= l1 + l2``. Then, by the law of
+    cosines, ``c2 = (r^2 - l1^2 - l2^2) / (2 l1 l2)``, ``q2 = +-acos(c2)``,
     ``q1 = atan2(wy, wx) - atan2(l2 s2, l1 + l2 c2)``, and ``q3 = phi - q1 - q2``.
+
+    Both angles are computed in their half-angle forms, which keep every digit near the rims
+    (where ``acos`` and the sum ``l1 + l2 c2`` lose half of them):
+
+        tan^2(q2 / 2) = (Ra - r)(Ra + r) / ((r - ra)(r + ra)),    ra = |l1 - l2|, Ra = l1 + l2,
+        tan^2(a / 2)  = (r + l2 - l1)(Ra - r) / ((r + l1 - l2)(r + Ra)),   q1 = atan2(wy, wx) -+ a,
+
+    ``a`` being the angle at the base between link 1 and the wrist. A wrist within round-off
+    (:data:`RIM_RTOL` times ``l1 + l2 + l3``) of a rim gives the single stretched or folded
+    solution.
 
     Parameters
     ----------
     l1, l2, l3 : float
-        Link lengths in m.
+        Link lengths in m, positive.
     x, y : float
         End-effector position in m.
     phi : float
@@ -132,13 +178,13 @@ def ik(l1: float, l2: float, l3: float, x: float, y: float, phi: float) -> np.nd
         stretched or folded), ``n = 0`` when the pose is out of reach (not an error).
 
         When ``l1 = l2`` and the wrist falls on the base, every ``q1`` is a solution (with
-        ``q2 = pi``, ``q3 = phi - q1 - pi``): this continuum is reported by its one member with
-        ``q1 = 0``.
+        ``q2 = pi``, ``q3 = phi - q1 - pi``): this one-parameter family is reported by its member
+        with ``q1 = 0``, and :func:`wrist_on_base` tells the case apart.
 
     Raises
     ------
     ValueError
-        If ``x``, ``y`` or ``phi`` is not a finite number.
+        If a length is not positive and finite, or ``x``, ``y`` or ``phi`` is not finite.
 
     Examples
     --------
@@ -147,27 +193,25 @@ def ik(l1: float, l2: float, l3: float, x: float, y: float, phi: float) -> np.nd
     >>> ik(1, 0.5, 0.25, 3.0, 0.0, 0.0).shape
     (0, 3)
     """
+    l1, l2, l3 = link_lengths(l1, l2, l3)
     x, y = finite_scalar("x", x, "m"), finite_scalar("y", y, "m")
     phi = finite_scalar("phi", phi, "rad")
-    wx = x - l3 * np.cos(phi)
-    wy = y - l3 * np.sin(phi)
-    r2 = wx * wx + wy * wy
-    c2 = (r2 - l1 * l1 - l2 * l2) / (2 * l1 * l2)
-    # Round-off in c2 is a few ulps of the terms summed; within it, the pose is on the boundary.
-    # The wrist also inherits l3 times the rounding of phi (an ulp, ~eps pi) and of the l3 terms
-    # that cancel in x, y; r2 moves by 2 |w| as much: dominant when the last link is long.
-    tol = 64 * np.finfo(float).eps * (r2 + l1 * l1 + l2 * l2 + 2 * l3 * np.sqrt(r2)) / (2 * l1 * l2)
-    if abs(c2) > 1 + tol:
+    wx, wy, r, tol = _wrist(l1, l2, l3, x, y, phi)
+    ra, Ra = abs(l1 - l2), l1 + l2
+    if r > Ra + tol or r < ra - tol:
         return np.empty((0, 3))
-    if abs(c2) >= 1 - tol:  # sub-arm stretched (q2 = 0) or folded (q2 = pi): one solution
-        q2 = np.array([0.0 if c2 > 0 else np.pi])
-        s2 = np.zeros(1)
+    if r <= tol and ra <= tol:  # wrist on the base (l1 = l2): any q1, report q1 = 0
+        q = np.array([[0.0, np.pi, phi - np.pi]])
+        return wrap(q)
+    heading = np.arctan2(wy, wx)
+    if r >= Ra - tol:  # sub-arm stretched
+        q1, q2 = np.array([heading]), np.zeros(1)
+    elif r <= ra + tol:  # sub-arm folded: the wrist is on link 1's side if l1 > l2
+        q1, q2 = np.array([heading if l1 > l2 else heading + np.pi]), np.array([np.pi])
     else:
-        q2 = np.arccos(c2) * np.array([1.0, -1.0])
-        s2 = np.sin(q2)
-    if r2 <= (tol * (l1 + l2)) ** 2:  # wrist on the base (l1 = l2): any q1 works, report q1 = 0
-        q1 = np.zeros_like(q2)
-    else:
-        q1 = np.arctan2(wy, wx) - np.arctan2(l2 * s2, l1 + l2 * np.cos(q2))
+        half_q2 = np.arctan(np.sqrt((Ra - r) * (Ra + r) / ((r - ra) * (r + ra))))
+        half_a = np.arctan(np.sqrt((r + l2 - l1) * (Ra - r) / ((r + l1 - l2) * (r + Ra))))
+        q2 = 2 * half_q2 * np.array([1.0, -1.0])
+        q1 = heading - 2 * half_a * np.array([1.0, -1.0])
     solutions = np.stack([q1, q2, phi - q1 - q2], axis=-1)
     return wrap(solutions)

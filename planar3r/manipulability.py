@@ -12,8 +12,14 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ._checks import positive_scalar
+from ._checks import finite_array, link_lengths, positive_scalar
 from .angles import wrap
+
+#: The exam's grid step for the bonus exercise, rad (its Matlab program's ``delta``).
+GRID_STEP = 0.02
+
+#: Finest grid step accepted, rad: a grid of at most 8001 x 8001 points (half a GB of float64).
+MIN_GRID_STEP = 2 * np.pi / 8000
 
 #: Grids of more points than this are evaluated by :func:`_grid_squared`, in blocks of rows of
 #: about this many points (small enough to stay in the processor's cache).
@@ -55,8 +61,9 @@ def manipulability(l1: float, l2: float, l3: float, q2, q3) -> np.ndarray:
 
 def _squared_or_root(l1: float, l2: float, l3: float, q2, q3, root: bool) -> np.ndarray:
     """``H^2`` (or ``H`` if ``root``) by eq. (1); a large grid by :func:`_grid_squared`."""
-    q2 = np.asarray(q2, dtype=float)
-    q3 = np.asarray(q3, dtype=float)
+    l1, l2, l3 = link_lengths(l1, l2, l3)
+    q2 = finite_array("q2", q2, "rad")
+    q3 = finite_array("q3", q3, "rad")
     if q2.size * q3.size > _BLOCK:
         if q2.shape == (q2.size, 1) and q3.shape in ((1, q3.size), (q3.size,)):
             return _grid_squared(l1, l2, l3, q2[:, 0], q3.ravel(), root)
@@ -145,10 +152,25 @@ def singular_points_deg() -> np.ndarray:
     return np.unique(sing, axis=0)
 
 
+def _grid_step(step: float) -> float:
+    step = positive_scalar("step", step, "rad")
+    if not MIN_GRID_STEP <= step <= np.pi:
+        raise ValueError(f"step must be in [{MIN_GRID_STEP:.6g}, pi] rad (a grid of at most "
+                         f"8001 x 8001 points), got {step!r}")
+    return step
+
+
 def manipulability_grid(
-    l1: float, l2: float, l3: float, step: float = 0.02
+    l1: float, l2: float, l3: float, step: float = GRID_STEP
 ) -> tuple[np.ndarray, np.ndarray]:
     """``H`` on the exam's grid: ``q = -pi, -pi + step, ...`` up to ``pi`` on both axes.
+
+    Parameters
+    ----------
+    l1, l2, l3 : float
+        Link lengths in m.
+    step : float
+        Grid step in rad, in [:data:`MIN_GRID_STEP`, pi]; the exam's 0.02 by default.
 
     Returns
     -------
@@ -163,6 +185,7 @@ def manipulability_grid(
     >>> q.shape, H.shape, round(float(H.max()), 2)
     ((315,), (315, 315), 0.8)
     """
+    step = _grid_step(step)
     q = np.arange(-np.pi, np.pi + step / 2, step)
     q = q[q <= np.pi + 1e-12]
     return q, manipulability(l1, l2, l3, q[:, None], q[None, :])
@@ -225,11 +248,11 @@ class ManipulabilityMaximum:
 
 
 def max_manipulability(
-    l1: float, l2: float, l3: float, grid_step: float = 0.02
+    l1: float, l2: float, l3: float, step: float = GRID_STEP
 ) -> ManipulabilityMaximum:
     """Global maximum of ``H(q2, q3)``: the best point of a grid, refined by ``scipy.optimize``.
 
-    The grid (step ``grid_step`` rad over [-pi, pi]^2, the exam's 0.02 by default) finds the basin
+    The grid (step ``step`` rad over [-pi, pi]^2, the exam's 0.02 by default) finds the basin
     of the global maximum; a quasi-Newton ascent on ``H^2`` with its analytic gradient then
     converges to the maximiser to machine precision. Symmetry ``H(q2, q3) = H(-q2, -q3)`` gives
     the second maximiser.
@@ -238,8 +261,8 @@ def max_manipulability(
     ----------
     l1, l2, l3 : float
         Link lengths in m.
-    grid_step : float
-        Spacing of the starting grid in rad, positive and at most pi.
+    step : float
+        Spacing of the starting grid in rad, in [:data:`MIN_GRID_STEP`, pi].
 
     Returns
     -------
@@ -248,7 +271,7 @@ def max_manipulability(
     Raises
     ------
     ValueError
-        If ``grid_step`` is not in (0, pi].
+        If a length is not positive and finite, or ``step`` is out of its range.
 
     Examples
     --------
@@ -260,10 +283,8 @@ def max_manipulability(
     """
     from scipy import optimize  # here, not at import: it is most of a command's start-up time
 
-    grid_step = positive_scalar("grid_step", grid_step, "rad")
-    if grid_step > np.pi:
-        raise ValueError(f"grid_step must be in (0, pi] rad, got {grid_step!r}")
-    axis, grid = manipulability_grid(l1, l2, l3, grid_step)
+    l1, l2, l3 = link_lengths(l1, l2, l3)
+    axis, grid = manipulability_grid(l1, l2, l3, step)
     grid = grid**2
     i, j = np.unravel_index(np.argmax(grid), grid.shape)
     start = np.array([axis[i], axis[j]])

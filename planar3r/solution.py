@@ -166,7 +166,7 @@ def build_solution(data: ExamData) -> dict[str, Any]:
     arm = data.arm
     primary, secondary = arm.primary_workspace(), arm.secondary_workspace()
     auxiliary = arm.auxiliary_workspace()
-    best_h = arm.max_manipulability(grid_step=GRID_STEP)  # the exam's grid, then refined
+    best_h = arm.max_manipulability(step=GRID_STEP)  # the exam's grid, then refined
     plan = data.plan()
     n_goal = len(plan.q_goal_solutions)
     start_names = _primes(len(plan.q_start_solutions))

@@ -27,6 +27,7 @@ from typing import NamedTuple
 import numpy as np
 
 from . import kinematics
+from ._checks import link_lengths
 from .angles import wrap
 
 
@@ -42,6 +43,23 @@ class Region:
     """
 
     annuli: tuple[tuple[float, float], ...]
+
+    def __post_init__(self) -> None:
+        try:
+            annuli = tuple((float(inner), float(outer)) for inner, outer in self.annuli)
+        except (TypeError, ValueError):
+            raise ValueError(f"annuli must be (inner, outer) pairs of radii in m, got "
+                             f"{self.annuli!r}") from None
+        previous = -np.inf
+        for inner, outer in annuli:
+            if not (np.isfinite(inner) and np.isfinite(outer) and 0 <= inner <= outer):
+                raise ValueError(f"annuli must have finite radii 0 <= inner <= outer in m, got "
+                                 f"{(inner, outer)!r}")
+            if inner <= previous:
+                raise ValueError(f"annuli must be disjoint and sorted outwards, got "
+                                 f"{self.annuli!r}")
+            previous = outer
+        object.__setattr__(self, "annuli", annuli)
 
     @property
     def is_empty(self) -> bool:
@@ -91,15 +109,29 @@ class Region:
         return " + ".join(names) if names else "empty"
 
 
-def _union(intervals, scale: float) -> Region:
-    """The union of closed intervals ``(inner, outer)``, dropping empty ones (outer < inner).
+#: Relative round-off, in units of the arm's size, within which the two ends of an interval of
+#: radii are equal (a circle, not an empty piece) and two pieces touch.
+RADIUS_RTOL = 8 * np.finfo(float).eps
 
-    Radii are sums of lengths of size ``scale`` (m), so an interval whose ends are equal up to
-    round-off (``outer < inner`` by a few ulps, e.g. ``0.45 - 0.15 < 0.15 + 0.15``) is the
-    circle it is meant to be, not empty; and pieces that touch up to round-off merge.
+
+def interval_is_empty(lo: float, hi: float, scale: float) -> bool:
+    """Whether the radii ``[lo, hi]`` (m; ``lo`` clipped at 0) hold no point, for radii that are
+    sums of lengths of size ``scale`` (m): an interval whose ends are equal up to round-off
+    (``hi < lo`` by a few ulps, e.g. ``0.45 - 0.15 < 0.15 + 0.15``) is the circle it is meant to
+    be, not empty.
+
+    >>> interval_is_empty(0.75, 1.25, 1.75), interval_is_empty(0.5, -0.25, 1.75)
+    (False, True)
     """
-    tol = 8 * np.finfo(float).eps * scale
-    kept = sorted((max(a, 0.0), max(a, b, 0.0)) for a, b in intervals if b >= max(a, 0.0) - tol)
+    return bool(hi < max(lo, 0.0) - RADIUS_RTOL * scale)
+
+
+def _union(intervals, scale: float) -> Region:
+    """The union of closed intervals ``(inner, outer)``, dropping empty ones (see
+    :func:`interval_is_empty`); pieces that touch up to round-off merge."""
+    tol = RADIUS_RTOL * scale
+    kept = sorted((max(a, 0.0), max(a, b, 0.0)) for a, b in intervals
+                  if not interval_is_empty(a, b, scale))
     merged: list[list[float]] = []
     for inner, outer in kept:
         if merged and inner <= merged[-1][1] + tol:
@@ -117,6 +149,7 @@ def two_link_workspace(l1: float, l2: float) -> Region:
     >>> two_link_workspace(1, 0.5).annuli
     ((0.5, 1.5),)
     """
+    l1, l2 = link_lengths(l1, l2, 1.0)[:2]
     return _union([(abs(l1 - l2), l1 + l2)], l1 + l2)
 
 
@@ -132,6 +165,7 @@ def primary_workspace(l1: float, l2: float, l3: float) -> Region:
     >>> primary_workspace(1, 0.5, 0.25).annuli
     ((0.25, 1.75),)
     """
+    l1, l2, l3 = link_lengths(l1, l2, l3)
     r1 = max(abs(l1 - l2) - l3, abs(l2 - l3) - l1, abs(l1 - l3) - l2, 0.0)
     return _union([(r1, l1 + l2 + l3)], l1 + l2 + l3)
 
@@ -155,8 +189,30 @@ def secondary_workspace(l1: float, l2: float, l3: float) -> Region:
     >>> secondary_workspace(0.5, 0.25, 1).is_empty      # the last link is too long
     True
     """
+    return _union(secondary_pieces(l1, l2, l3), l1 + l2 + l3)
+
+
+def secondary_pieces(l1: float, l2: float, l3: float) -> tuple[tuple[float, float],
+                                                                 tuple[float, float]]:
+    """The two candidate pieces of the secondary workspace, before emptiness is decided:
+    ``(annulus, disk)`` as ``(lo, hi)`` radii in m, a piece with ``hi < lo`` being empty (see
+    :func:`interval_is_empty`).
+
+    - annulus: ``[l3 + ra, Ra - l3]``, the wrist circle between the sub-arm's rims; empty iff
+      ``2 l3 > Ra - ra = 2 min(l1, l2)``;
+    - disk: ``[0, min(l3 - ra, Ra - l3)]``, the wrist circle around the sub-arm's hole; empty
+      iff ``l3 < ra`` or ``l3 > Ra``;
+
+    with ``ra = |l1 - l2|``, ``Ra = l1 + l2`` (see the module's docstring).
+
+    Examples
+    --------
+    >>> secondary_pieces(1, 0.5, 0.25)
+    ((0.75, 1.25), (0.0, -0.25))
+    """
+    l1, l2, l3 = link_lengths(l1, l2, l3)
     ra, Ra = abs(l1 - l2), l1 + l2
-    return _union([(l3 + ra, Ra - l3), (0.0, min(l3 - ra, Ra - l3))], l1 + l2 + l3)
+    return ((l3 + ra, Ra - l3), (0.0, min(l3 - ra, Ra - l3)))
 
 
 # -- configurations on the rims ----------------------------------------------------------------
@@ -176,6 +232,7 @@ def innermost_configuration(l1: float, l2: float, l3: float) -> np.ndarray:
     >>> innermost_configuration(1, 0.5, 0.25).tolist()   # tip at (-0.25, 0)
     [3.141592653589793, 3.141592653589793, 0.0]
     """
+    l1, l2, l3 = link_lengths(l1, l2, l3)
     inner = primary_workspace(l1, l2, l3).annuli[0][0]
     for q in ([np.pi, 0.0, np.pi], [np.pi, np.pi, 0.0], [np.pi, np.pi, np.pi],
               [np.pi, 0.0, 0.0]):
@@ -227,6 +284,7 @@ def secondary_rim_configurations(l1: float, l2: float, l3: float) -> list[RimPos
     ...  for p in secondary_rim_configurations(1, 0.5, 0.25)]   # the wrists: on ra, Ra
     [1.5, 0.5]
     """
+    l1, l2, l3 = link_lengths(l1, l2, l3)
     ra, Ra = abs(l1 - l2), l1 + l2
     rims = sorted({r for piece in secondary_workspace(l1, l2, l3).annuli for r in piece if r > 0},
                   reverse=True)

@@ -186,7 +186,7 @@ def test_grid_search_of_the_bonus_gives_h_0_79_near_q2_1_48_q3_0_24():
     assert 0.79 <= h_grid < 0.80  # the exam's H* = 0.79
     np.testing.assert_allclose(q_grid.round(2), [1.48, 0.24])
     np.testing.assert_allclose(np.degrees(q_grid), [84.8, 13.7], atol=0.1)
-    best = ARM.max_manipulability(grid_step=exam.GRID_STEP)
+    best = ARM.max_manipulability(step=exam.GRID_STEP)
     assert best.grid_value == pytest.approx(h_grid, rel=1e-12)
     np.testing.assert_allclose(best.grid_configuration, q_grid, atol=1e-12)
 

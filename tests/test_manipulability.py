@@ -166,6 +166,6 @@ def test_equal_links_have_a_maximiser_independent_of_the_length_and_H_scaling_as
 def test_a_coarser_starting_grid_finds_the_same_maximum():
     l = (0.8, 1.1, 0.6)
     fine = max_manipulability(*l)
-    coarse = max_manipulability(*l, grid_step=0.2)
+    coarse = max_manipulability(*l, step=0.2)
     assert coarse.value == pytest.approx(fine.value, rel=1e-12)
     assert same_angles(coarse.configurations, fine.configurations, atol=1e-6)

@@ -261,7 +261,7 @@ class SurfaceExplorer(live.Explorer):
         qs = self.surface_axis
         H_surface = manipulability(*lengths, qs[:, None], qs[None, :])
         t1 = time.perf_counter()
-        self.best = best = max_manipulability(*lengths, grid_step=self.map_step)
+        self.best = best = max_manipulability(*lengths, step=self.map_step)
         t2 = time.perf_counter()
         h_star = best.value
         d = np.degrees

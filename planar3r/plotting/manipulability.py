@@ -14,7 +14,7 @@ from matplotlib.ticker import MaxNLocator
 from mpl_toolkits.mplot3d.art3d import Poly3DCollection
 
 from ..arm import Planar3R
-from ..manipulability import manipulability_grid, singular_points_deg
+from ..manipulability import GRID_STEP, manipulability_grid, singular_points_deg
 
 MANIPULABILITY_CMAP = "viridis"
 
@@ -144,7 +144,7 @@ def surface_axes(ax, h_max: float, title: str = "") -> None:
     if title:
         ax.set_title(title)
 
-def plot_manipulability(arm: Planar3R, step: float = 0.02, levels: int = 30,
+def plot_manipulability(arm: Planar3R, step: float = GRID_STEP, levels: int = 30,
                         surface_step: float = 0.06) -> Figure:
     """``H(q2, q3)`` as a 3D surface and as a contour map, with the maxima and singularities.
 
