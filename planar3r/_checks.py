@@ -60,11 +60,20 @@ def finite_array(name: str, value, unit: str, last: int | None = None) -> np.nda
 
 
 def finite_scalar(name: str, value, unit: str) -> float:
-    """Return ``value`` as a float if it is one finite number (in ``unit``)."""
+    """Return ``value`` as a float if it is one finite number (in ``unit``), not an array."""
     x = finite_array(name, value, unit)
-    if x.size != 1:
-        raise ValueError(f"{name} must be a single finite number in {unit}, got shape {x.shape}")
-    return float(x.reshape(()))
+    if x.ndim:
+        raise ValueError(f"{name} must be a single finite number in {unit}, got {value!r}")
+    return float(x)
+
+
+def configuration(name: str, value, unit: str = "rad") -> np.ndarray:
+    """Return ``value`` as a float array of shape (3,) if its entries are finite."""
+    x = finite_array(name, value, unit)
+    if x.shape != (3,):
+        raise ValueError(f"{name} must be 3 finite numbers (q1, q2, q3) in {unit}, got shape "
+                         f"{x.shape}")
+    return x
 
 
 def positive_scalar(name: str, value, unit: str) -> float:
@@ -73,6 +82,6 @@ def positive_scalar(name: str, value, unit: str) -> float:
         x = np.asarray(value, dtype=float)
     except (TypeError, ValueError):
         x = np.array(np.nan)
-    if x.size != 1 or not (np.isfinite(x) and x > 0).all():
+    if x.ndim or not (np.isfinite(x) and x > 0):
         raise ValueError(f"{name} must be a positive finite number in {unit}, got {value!r}")
     return float(x.reshape(()))

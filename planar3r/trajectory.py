@@ -20,7 +20,13 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
-from ._checks import finite_array, finite_scalar, positive_bounds, positive_scalar
+from ._checks import (
+    configuration,
+    finite_array,
+    finite_scalar,
+    positive_bounds,
+    positive_scalar,
+)
 from .angles import wrap
 
 #: Relative tolerance within which ``Delta = V^2 / A`` counts as the bang-bang case ``'b'``.
@@ -62,8 +68,9 @@ class JointProfile:
 
     @property
     def acceleration(self) -> float:
-        """The magnitude of the acceleration in the two bang phases, rad/s^2."""
-        return self.peak_velocity / self.Ts if self.Ts > 0 else 0.0
+        """The magnitude of the acceleration in the two bang phases, rad/s^2: the bound ``A``
+        (every profile here accelerates at full ``A``), 0 when the joint does not move."""
+        return self.A if self.case != "d" and self.Ts > 0 else 0.0
 
     def sample(self, t) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Position (from 0 to ``delta``), velocity and acceleration at the times ``t`` (s).
@@ -81,7 +88,7 @@ class JointProfile:
         >>> [x.tolist() for x in p.sample([0.5, 2.0])]
         [[0.25, 1.0], [1.0, 0.0], [0.0, 0.0]]
         """
-        t = np.asarray(t, dtype=float)
+        t = finite_array("t", t, "s")
         sign = np.sign(self.delta)
         a, v, T, Ts = self.acceleration, self.peak_velocity, self.T, self.Ts
         rising = (t >= 0) & (t < Ts)
@@ -101,6 +108,27 @@ def _bounds(V, A) -> tuple[float, float]:
     return positive_scalar("V", V, "rad/s"), positive_scalar("A", A, "rad/s^2")
 
 
+def case_b_displacement(V: float, A: float) -> float:
+    """``V^2 / A`` in rad: the displacement whose fastest profile is bang-bang (case ``'b'``), or
+    ``inf`` when it is beyond any float (no displacement then reaches ``V``).
+
+    >>> round(float(np.degrees(case_b_displacement(np.radians(120), np.radians(160)))), 9)
+    90.0
+    """
+    V, A = _bounds(V, A)
+    with np.errstate(over="ignore"):
+        return float(np.float64(V) * (np.float64(V) / np.float64(A)))
+
+
+def _compare_with_threshold(Delta: float, V: float, A: float) -> int:
+    """The sign of ``Delta - V^2 / A`` (``0`` within :data:`CASE_B_RTOL`), computed as
+    ``Delta / V`` against ``V / A`` so that nothing overflows."""
+    left, right = Delta / V, V / A  # both finite or right = inf (then Delta < V^2/A)
+    if abs(left - right) <= CASE_B_RTOL * max(left, right):
+        return 0
+    return 1 if left > right else -1
+
+
 def min_time_profile(delta: float, V: float, A: float) -> JointProfile:
     """The fastest rest-to-rest motion of one joint over ``delta`` with ``|qd| <= V``,
     ``|qdd| <= A``.
@@ -118,7 +146,8 @@ def min_time_profile(delta: float, V: float, A: float) -> JointProfile:
     -------
     JointProfile
         Case ``'a'``, ``'b'``, ``'c'`` or ``'d'`` with ``T`` and ``Ts`` by eqs. (2) and (4) of
-        the exam (see the module's docstring).
+        the exam (see the module's docstring), computed so that no intermediate overflows for
+        any positive finite bounds (``Delta / V`` against ``V / A``, ``sqrt(Delta) / sqrt(A)``).
 
     Raises
     ------
@@ -139,21 +168,27 @@ def min_time_profile(delta: float, V: float, A: float) -> JointProfile:
     Delta = abs(delta)
     if Delta == 0:
         return JointProfile(delta, V, A, 0.0, 0.0, 0.0, "d")
-    threshold = V * V / A
-    if Delta >= threshold * (1 - CASE_B_RTOL):
-        case = "b" if Delta <= threshold * (1 + CASE_B_RTOL) else "a"
+    side = _compare_with_threshold(Delta, V, A)
+    if side >= 0:
         Ts = V / A
-        T = max(Delta / V + V / A, 2 * Ts)
-        return JointProfile(delta, V, A, T, Ts, V, case)
-    Ts = float(np.sqrt(Delta / A))
-    return JointProfile(delta, V, A, 2 * Ts, Ts, float(np.sqrt(Delta * A)), "c")
+        T = max(Delta / V + Ts, 2 * Ts)
+        return JointProfile(delta, V, A, T, Ts, V, "b" if side == 0 else "a")
+    root_delta, root_A = np.sqrt(Delta), np.sqrt(A)
+    Ts = float(root_delta / root_A)
+    return JointProfile(delta, V, A, 2 * Ts, Ts, float(min(root_delta * root_A, V)), "c")
 
 
 def timed_profile(delta: float, T: float, V: float, A: float) -> JointProfile:
     """The rest-to-rest profile over ``delta`` that lasts exactly ``T``, at full acceleration ``A``
     and a lowered coast velocity ``v`` (so it stays within both bounds).
 
-    From ``Delta = v (T - v / A)``: ``v = (A T - sqrt(A^2 T^2 - 4 A Delta)) / 2``, ``Ts = v / A``.
+    From ``Delta = v (T - v / A)``, the smaller root ``v = (A T - sqrt(A^2 T^2 - 4 A Delta)) / 2``
+    -- written without the cancellation of that difference, and without squaring ``T``:
+
+        v = 2 Delta / (T (1 + sqrt((1 - k)(1 + k)))),   k = Tc / T,   Tc = 2 sqrt(Delta / A),
+
+    ``Tc`` being the triangular profile's time (at most the minimum time, so ``0 <= k <= 1``);
+    ``Ts = v / A``.
 
     Parameters
     ----------
@@ -167,13 +202,16 @@ def timed_profile(delta: float, T: float, V: float, A: float) -> JointProfile:
     Raises
     ------
     ValueError
-        If ``T`` is shorter than the minimum time (or any argument is invalid).
+        If ``T`` is not a finite number of seconds at least the minimum time (or any argument
+        is invalid).
 
     Examples
     --------
     >>> p = timed_profile(1.0, 3.0, V=1.0, A=2.0)
     >>> round(p.T, 6), round(p.peak_velocity, 6), p.peak_velocity <= 1.0
     (3.0, 0.354249, True)
+    >>> round(timed_profile(1.0, 1e4, V=1.0, A=1e6).peak_velocity / 1e-4, 12)  # about Delta / T
+    1.0
     """
     fastest = min_time_profile(delta, V, A)
     T = finite_scalar("T", T, "s")
@@ -182,11 +220,11 @@ def timed_profile(delta: float, T: float, V: float, A: float) -> JointProfile:
     if fastest.case == "d":
         return JointProfile(fastest.delta, fastest.V, fastest.A, T, 0.0, 0.0, "d")
     if T <= fastest.T * (1 + 1e-12):
-        # At the minimum time the fastest profile is the only one; the formula below would lose
-        # half the digits there (sqrt of a difference that cancels) and invent a tiny coast.
+        # At the minimum time the fastest profile is the only one.
         return replace(fastest, T=T)
     V, A, Delta = fastest.V, fastest.A, abs(fastest.delta)
-    v = (A * T - np.sqrt(max(A * A * T * T - 4 * A * Delta, 0.0))) / 2
+    k = min(2 * (np.sqrt(Delta) / np.sqrt(A)) / T, 1.0)
+    v = float(2 * (Delta / T) / (1 + np.sqrt((1 - k) * (1 + k))))
     v = min(v, fastest.peak_velocity)
     Ts = v / A
     coast = T - 2 * Ts
@@ -240,7 +278,7 @@ class Motion:
         q, qd, qdd : ndarray, each of shape (len(t), 3)
             In rad, rad/s and rad/s^2; joints at rest before 0 and after their own end time.
         """
-        t = np.atleast_1d(np.asarray(t, dtype=float))
+        t = np.atleast_1d(finite_array("t", t, "s"))
         samples = [p.sample(t) for p in self.profiles]  # three joints, each vectorised over t
         q, qd, qdd = (np.stack([s[k] for s in samples], axis=-1) for k in range(3))
         return self.q_start + q, qd, qdd
@@ -254,8 +292,8 @@ class Motion:
 
 
 def _displacements(q_start, q_goal) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    q_start = finite_array("q_start", q_start, "rad", last=3).reshape(3)
-    q_goal = finite_array("q_goal", q_goal, "rad", last=3).reshape(3)
+    q_start = configuration("q_start", q_start)
+    q_goal = configuration("q_goal", q_goal)
     delta = wrap(q_goal - q_start)
     delta = np.where(np.abs(delta) < NO_MOTION_RAD, 0.0, delta)
     return q_start, q_goal, delta
@@ -310,6 +348,6 @@ def coordinated_motion(q_start, q_goal, V, A, T: float | None = None) -> Motion:
     ([1.5, 1.5, 1.5], True)
     """
     fastest = min_time_motion(q_start, q_goal, V, A)
-    T = fastest.T if T is None else float(T)
+    T = fastest.T if T is None else finite_scalar("T", T, "s")
     profiles = tuple(timed_profile(p.delta, T, p.V, p.A) for p in fastest.profiles)
     return Motion(fastest.q_start, fastest.q_goal, profiles, T)

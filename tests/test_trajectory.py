@@ -264,7 +264,7 @@ def test_motions_reject_bad_configurations_and_bounds_naming_the_argument(functi
     cases = [
         ((np.nan, 0, 0), None, None, None, r"^q_start must be finite"),
         (None, (0, np.inf, 0), None, None, r"^q_goal must be finite"),
-        (None, (0, 0), None, None, r"^q_goal must have shape \(\.\.\., 3\)"),
+        (None, (0, 0), None, None, r"^q_goal must be 3 finite numbers"),
         (None, None, 0.0, None, r"^V must be positive finite"),
         (None, None, [1.0, -1.0, 1.0], None, r"^V must be positive finite"),
         (None, None, [1.0, 1.0], None, r"^V must hold 3 values"),
