@@ -64,15 +64,17 @@ def fmt(x: float, digits: int = 4) -> str:
     """``x`` for a sentence: ``digits`` decimals without trailing zeros (no ``-0``), or 4
     significant digits for very large or very small numbers; ``inf`` as ``∞``.
 
-    >>> fmt(0.75), fmt(1.0), fmt(-0.0), fmt(1.19029), fmt(1e200), fmt(math.inf)
-    ('0.75', '1', '0', '1.1903', '1e+200', '∞')
+    >>> fmt(0.75), fmt(1.0), fmt(-0.0), fmt(1.19029), fmt(180, 0), fmt(1e200), fmt(math.inf)
+    ('0.75', '1', '0', '1.1903', '180', '1e+200', '∞')
     """
     x = float(x)
     if math.isinf(x):
         return "∞" if x > 0 else "−∞"
     if x != 0 and not 10.0 ** -digits <= abs(x) < 1e6:
         return f"{x:.4g}"
-    text = f"{round(x, digits) + 0.0:.{digits}f}".rstrip("0").rstrip(".")
+    text = f"{round(x, digits) + 0.0:.{digits}f}"
+    if "." in text:
+        text = text.rstrip("0").rstrip(".")
     return "0" if text in ("-0", "") else text
 
 
@@ -255,10 +257,12 @@ class SecondaryWorkspace:
         if not kept:
             return "both pieces are empty: no point is reached with every orientation"
         if self.merged:
-            return (f"the two pieces touch and merge into one {self.shape}, "
-                    f"{region_text(self.region)}")
-        names = " and ".join(f"the {p.piece} piece" for p in kept)
-        return f"{names}: {self.shape}, {region_text(self.region)}"
+            annulus, disk = self.pieces
+            return (f"both pieces hold points, and they touch at ρ = {fmt(disk.hi)} m, so they "
+                    f"merge into one {self.shape}")
+        if len(kept) == 2:
+            return "both pieces hold points"
+        return f"only the {kept[0].piece} piece holds points"
 
 
 def region_text(region: Region) -> str:
@@ -295,7 +299,7 @@ def secondary_workspace(l1: float, l2: float, l3: float) -> SecondaryWorkspace:
     [('annulus', (0.75, 1.25), False), ('disk', (0.0, -0.25), True)]
     >>> import textwrap
     >>> print(textwrap.fill(answer.pieces[1].reason, 90))
-    Disk piece [0, min(l3 − |l1 − l2|, l1 + l2 − l3)] = [0, −0.25] m is empty: the wrist
+    Disk piece [0, min(l3 − |l1 − l2|, l1 + l2 − l3)] = [0, -0.25] m is empty: the wrist
     circle is too small to go round the sub-arm's hole, l3 = 0.25 m < |l1 − l2| = 0.5 m.
     """
     l1, l2, l3 = link_lengths(l1, l2, l3)
@@ -306,7 +310,7 @@ def secondary_workspace(l1: float, l2: float, l3: float) -> SecondaryWorkspace:
     d_empty = workspace.interval_is_empty(d_lo, d_hi, scale)
 
     def interval(lo: float, hi: float) -> str:
-        return f"[{fmt(lo).replace('-', '−')}, {fmt(hi).replace('-', '−')}] m"
+        return f"[{fmt(lo)}, {fmt(hi)}] m"
 
     width = Ra - ra  # 2 min(l1, l2)
     ring = _compare(2 * l3, width, scale)
@@ -450,7 +454,7 @@ class SingularConfiguration:
     q2, q3 : float
         0 or pi.
     kind : str
-        'stretched', 'link 3 folded back', 'link 2 folded back' or 'links 2 and 3 folded back'.
+        What the arm looks like: 'stretched', 'link 3 folded back onto link 2', ...
     """
 
     q2: float
@@ -459,10 +463,14 @@ class SingularConfiguration:
 
     @property
     def reason(self) -> str:
-        """Why ``H = 0`` there, in words."""
-        return (f"(q2, q3) = ({fmt_deg(self.q2, 0)}, {fmt_deg(self.q3, 0)}), {self.kind}: "
-                f"s2 = s3 = s23 = 0, every link along one line through the base, so the tip "
-                f"cannot move along that line")
+        """The pair and the arm's shape there, e.g. ``'(q2, q3) = (0°, 180°): link 3 folded back
+        onto link 2'``."""
+        return f"(q2, q3) = ({fmt_deg(self.q2, 0)}, {fmt_deg(self.q3, 0)}): {self.kind}"
+
+
+#: Why every singular configuration is singular, in words (the same for all four).
+SINGULAR_REASON = ("s2 = s3 = s23 = 0: every link lies on one line through the base, so all "
+                   "three joints move the tip across that line and none along it (J has rank 1)")
 
 
 def singular_configurations() -> tuple[SingularConfiguration, ...]:
@@ -471,11 +479,12 @@ def singular_configurations() -> tuple[SingularConfiguration, ...]:
     ``H^2`` of eq. (1) is a sum of three squares; it vanishes iff ``s3 = 0``, ``s23 = 0`` and
     ``s2 = 0``: ``q2, q3`` in ``{0, pi}`` (-pi being the same angle).
 
-    >>> [s.kind for s in singular_configurations()]
-    ['stretched', 'link 3 folded back', 'link 2 folded back', 'links 2 and 3 folded back']
+    >>> [s.kind for s in singular_configurations()][:3]
+    ['stretched', 'link 3 folded back onto link 2', 'link 2 folded back onto link 1']
     """
-    kinds = {(0, 0): "stretched", (0, 1): "link 3 folded back", (1, 0): "link 2 folded back",
-             (1, 1): "links 2 and 3 folded back"}
+    kinds = {(0, 0): "stretched", (0, 1): "link 3 folded back onto link 2",
+             (1, 0): "link 2 folded back onto link 1",
+             (1, 1): "links 2 and 3 folded back, each onto the one before"}
     return tuple(SingularConfiguration(a * math.pi, b * math.pi, kind)
                  for (a, b), kind in kinds.items())
 
@@ -609,17 +618,25 @@ class MotionTimes:
         """The joints (1-based) that could finish before ``T``."""
         return tuple(j.joint for j in self.joints if not same_time(j.profile.T, self.T))
 
-    @property
-    def reason(self) -> str:
-        """``T = max{...}`` with the numbers, and the joints that set it."""
+    def formula(self, name: str = "T") -> str:
+        """``T = max{T1, T2, T3}`` with the numbers, under the time's ``name`` (e.g. ``"T'"``)."""
         times = ", ".join(fmt(j.profile.T) for j in self.joints)
+        return f"{name} = max{{{times}}} = {fmt(self.T)} s"
+
+    def explain(self, name: str = "T") -> str:
+        """:meth:`formula` and the joints that set the time (and those that finish early)."""
         if self.T == 0:
-            return f"T = max{{{times}}} = 0 s: no joint moves"
-        text = f"T = max{{{times}}} = {fmt(self.T)} s, set by {joints_text(self.deciding)}"
+            return f"{self.formula(name)}: no joint moves"
+        text = f"{self.formula(name)}, set by {joints_text(self.deciding)}"
         if self.slack:
             verb = "finishes" if len(self.slack) == 1 else "finish"
             text += f"; {joints_text(self.slack)} {verb} early"
         return text
+
+    @property
+    def reason(self) -> str:
+        """:meth:`explain` under the name ``T``."""
+        return self.explain()
 
 
 def motion_times(motion: Motion) -> MotionTimes:
@@ -715,10 +732,9 @@ class Choice:
 
     @property
     def formula(self) -> str:
-        """``T = min{T', T''} = min{1.75, 1.5} = 1.5 s``-style, with the numbers."""
+        """``T = min{T', T''} = 1.5 s``-style, as the exam writes it."""
         names = ", ".join(c.time_name for c in self.candidates)
-        values = ", ".join(fmt(c.T) for c in self.candidates)
-        return f"T = min{{{names}}} = min{{{values}}} = {fmt(self.T)} s"
+        return f"T = min{{{names}}} = {fmt(self.T)} s"
 
     @property
     def tie_reason(self) -> str:
@@ -755,7 +771,7 @@ def choose(plan: RestToRestPlan) -> Choice:
     ...                          np.radians([90, 120, 60]), np.radians([150, 160, 240]))
     >>> choice = choose(plan)
     >>> [c.label for c in choice.candidates], choice.formula
-    (["A -> B'", "A -> B''"], "T = min{T', T''} = min{1.75, 1.5} = 1.5 s")
+    (["A -> B'", "A -> B''"], "T = min{T', T''} = 1.5 s")
     """
     n_start, n_goal = len(plan.q_start_solutions), len(plan.q_goal_solutions)
     starts, goals = _primes(n_start), _primes(n_goal)

@@ -32,7 +32,7 @@ from typing import NoReturn
 
 from . import __version__, exam
 from .exam import DataError, ExamData
-from .solution import build_solution, solution_markdown
+from .solution import Solution, build_solution, solution_markdown
 from .variant import draw_variant, statement_markdown
 
 #: Exit status for bad input (as argparse uses for usage errors).
@@ -98,7 +98,7 @@ def _add_output_options(parser: argparse.ArgumentParser, what: str) -> None:
     group.add_argument("--json", action="store_true",
                        help=f"print {what} as JSON (units in the key names, angles in deg, full "
                             f"precision) instead of Markdown")
-    group.add_argument("--figures", metavar="DIR", type=Path,
+    group.add_argument("--figures", metavar="DIR",
                        help="also write the solution's figures to DIR (created if missing) as "
                             "PNG files: workspaces.png, manipulability.png, profiles.png")
 
@@ -194,7 +194,7 @@ def _figures_markdown(paths: list[Path]) -> str:
     return "\n".join(lines) + "\n"
 
 
-def _solve(prog: str, data: ExamData, figures: Path | None) -> tuple[dict, list[Path]]:
+def _solve(prog: str, data: ExamData, figures: str | None) -> tuple[Solution, list[Path]]:
     """The solution of ``data`` (and its figures): bad data end the command, exit status 2."""
     try:
         solution = build_solution(data)
@@ -202,8 +202,10 @@ def _solve(prog: str, data: ExamData, figures: Path | None) -> tuple[dict, list[
         _fail(prog, f"--{error.option}: {error.detail}")
     paths: list[Path] = []
     if figures is not None:
+        if not figures.strip():
+            _fail(prog, "--figures: DIR must be a directory path, got an empty string")
         try:
-            paths = write_figures(data, figures)
+            paths = write_figures(data, Path(figures))
         except OSError as error:
             _fail(prog, f"--figures: cannot write PNG files to {figures}: {error.strerror}")
     return solution, paths
@@ -236,7 +238,7 @@ def main(argv: Sequence[str] | None = None) -> int:
             _fail(prog, f"--{error.option}: {error.detail}")
         solution, paths = _solve(prog, data, args.figures)
         if args.json:
-            _print_json(solution)
+            _print_json(solution.as_dict())
         else:
             sys.stdout.write(solution_markdown(solution))
             if paths:
@@ -246,7 +248,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     data = draw_variant(seed)
     solution, paths = _solve(prog, data, args.figures)
     if args.json:
-        _print_json({"seed": seed, "data": data.as_dict(), "solution": solution})
+        _print_json({"seed": seed, "data": data.as_dict(), "solution": solution.as_dict()})
         return 0
     sys.stdout.write(statement_markdown(data, seed))
     if args.solution:

@@ -213,13 +213,13 @@ def test_solve_markdown_prints_the_exams_numbers_in_the_exams_order(exam_solutio
     assert result.returncode == 0 and result.stderr == ""
     text = result.stdout
     assert text == run("solve").stdout  # python -m planar3r prints the same
-    for expected in ("0.25 <= rho <= 1.75 m", "0.75 <= rho <= 1.25 m",
+    for expected in ("0.25 ≤ ρ ≤ 1.75 m", "0.75 ≤ ρ ≤ 1.25 m",
                      "(0, 0) deg, (0, 180) deg, (180, 0) deg, (180, 180) deg",
                      "H* = 0.7955 m^2", "q_A = (0, 0, 0) deg", "q_B' = (0, 90, -90) deg",
                      "q_B'' = (53.13, -90, 36.87) deg", "T' = max{0, 1.5, 1.75} = 1.75 s",
                      "T'' = max{1.1903, 1.5, 0.8645} = 1.5 s", "T = min{T', T''} = 1.5 s",
                      "q(T) = (53.13, -90, 36.87) deg", "Not unique",
-                     "d: Delta = 0: the joint does not move"):
+                     "d: Δ = 0: no motion, the joint stays still; T = 0"):
         assert expected in text, expected
     headings = ["Primary workspace", "Secondary workspace", "Singular configurations",
                 "Maximum manipulability", "Inverse kinematics", "Candidate motions",
@@ -327,7 +327,7 @@ def test_solve_markdown_explains_an_empty_secondary_workspace():
             "amax_deg_s2": A}
     text = run("solve", *data_args(data)).stdout
     assert "Secondary workspace: **empty**: no point is reached with every orientation" in text
-    assert "the last link is too long" in text
+    assert "the wrist circle is wider than the sub-arm's ring" in text
     assert "T(A' -> B')" in text and "T(A'' -> B'')" in text  # four candidates, all named
 
 
@@ -414,9 +414,9 @@ BAD_INPUT = {
     "length not a number": (("solve", "--lengths", "1", "0.5", "abc"),
                             ["--lengths", "L3 must be a positive length in m", "'abc'"]),
     "start out of reach": (("solve", "--start", "2", "0", "0"),
-                           ["--start", "out of reach", "0.5 to 1.5 m"]),
+                           ["--start", "out of reach", "[0.5, 1.5] m"]),
     "goal orientation out of reach": (("solve", "--goal", "1.75", "0", "90"),
-                                      ["--goal", "out of reach", "0.5 to 1.5 m"]),
+                                      ["--goal", "out of reach", "[0.5, 1.5] m"]),
     "angle not finite": (("solve", "--goal", "1.25", "0.5", "nan"),
                          ["--goal", "PHI must be a finite angle in deg"]),
     "zero velocity bound": (("solve", "--vmax", "90", "0", "60"),

@@ -40,7 +40,7 @@ def test_every_variant_is_a_good_exam_by_independent_checks(drawn, seed):
     assert ik_count(lengths, data.goal, tol=1e-6) == 2
     # The two candidate motions, from the solutions the package reports -- each checked by the
     # direct kinematics written out in the test -- timed by eqs. (2)-(4) written out too.
-    solution = build_solution(data)
+    solution = build_solution(data).as_dict()
     for pose, key in ((data.start, "ik_start_deg"), (data.goal, "ik_goal_deg")):
         for q in solution[key]:
             x, y, phi = fk(lengths, q)
@@ -73,7 +73,8 @@ def test_variant_data_round_trip_through_json_unchanged(drawn):
     for data in drawn.values():
         text = json.dumps(data.as_dict())
         assert ExamData.from_dict(json.loads(text)) == data
-        assert build_solution(ExamData.from_dict(json.loads(text))) == build_solution(data)
+        assert (build_solution(ExamData.from_dict(json.loads(text))).as_dict()
+                == build_solution(data).as_dict())
 
 
 def test_statement_names_every_number_of_the_variant(drawn):
