@@ -69,16 +69,24 @@ class DataError(ValueError):
         self.detail = detail
 
 
+#: The range of a length (m) or a bound (deg/s, deg/s^2) in an exam's data: wide enough for any
+#: arm and motor, narrow enough that every answer (``V^2/A``, a time) is a printable number.
+DATA_RANGE = (1e-6, 1e6)
+
+
 def _number(option: str, what: str, value: Any, positive: bool) -> float:
-    """``value`` as a float if it is a finite number (and positive, when asked)."""
+    """``value`` as a float if it is a finite number (and, when ``positive``, in
+    :data:`DATA_RANGE`)."""
     try:
         x = float(value)
         shown = value if isinstance(value, str) else repr(value)  # a number, as typed
     except (TypeError, ValueError):
         x = math.nan
         shown = repr(value)  # not a number: quoted
-    if not math.isfinite(x) or (positive and x <= 0):
-        raise DataError(option, f"{what}, got {shown}")
+    low, high = DATA_RANGE
+    if not math.isfinite(x) or (positive and not low <= x <= high):
+        where = f" from {low:g} to {high:g}" if positive else ""
+        raise DataError(option, f"{what}{where}, got {shown}")
     return x
 
 
@@ -102,13 +110,14 @@ class ExamData:
     Parameters
     ----------
     lengths_m : sequence of 3 floats
-        ``l1, l2, l3`` in m, positive.
+        ``l1, l2, l3`` in m, positive, within :data:`DATA_RANGE` (1e-6 to 1e6).
     start, goal : sequence of 3 floats
-        Task vectors ``(x, y, phi)`` in m, m, deg, finite.
+        Task vectors ``(x, y, phi)`` in m, m, deg, finite (a pose out of reach is a valid
+        datum; :func:`planar3r.solution.build_solution` refuses it).
     vmax_deg_s : sequence of 3 floats
-        Joint velocity bounds ``V1, V2, V3`` in deg/s, positive.
+        Joint velocity bounds ``V1, V2, V3`` in deg/s, within :data:`DATA_RANGE`.
     amax_deg_s2 : sequence of 3 floats
-        Joint acceleration bounds ``A1, A2, A3`` in deg/s^2, positive.
+        Joint acceleration bounds ``A1, A2, A3`` in deg/s^2, within :data:`DATA_RANGE`.
 
     Values may be given as numbers or as strings of numbers (as typed on a command line); they
     are stored as floats, exactly as given, so that :meth:`as_dict` returns them unchanged.
@@ -116,7 +125,8 @@ class ExamData:
     Raises
     ------
     DataError
-        If a value is not a number, or not finite, or (lengths, bounds) not positive.
+        If a value is not a number, or not finite, or (lengths, bounds) out of
+        :data:`DATA_RANGE`.
 
     Examples
     --------
@@ -127,7 +137,7 @@ class ExamData:
     >>> ExamData((1, -1, 0.25), (1.75, 0, 0), (1.25, 0.5, 0), (90, 120, 60), (150, 160, 240))
     Traceback (most recent call last):
     ...
-    planar3r.exam.DataError: lengths: L2 must be a positive length in m, got -1
+    planar3r.exam.DataError: lengths: L2 must be a positive length in m from 1e-06 to 1e+06, got -1
     """
 
     lengths_m: tuple[float, float, float]
