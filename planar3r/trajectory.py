@@ -95,11 +95,14 @@ class JointProfile:
         coasting = (t >= Ts) & (t < T - Ts)
         falling = (t >= max(T - Ts, 0.0)) & (t <= T)
         after = t > T
-        tf = T - t
+        # Each phase's formula sees only times of its own phase (clipped), so none overflows.
+        tr = np.clip(t, 0.0, Ts)
+        tc = np.clip(t, Ts, max(T - Ts, Ts))
+        tf = np.clip(T - t, 0.0, Ts)
         q = np.select([rising, coasting, falling, after],
-                      [a * t**2 / 2, v * t - v * Ts / 2, abs(self.delta) - a * tf**2 / 2,
+                      [a * tr**2 / 2, v * tc - v * Ts / 2, abs(self.delta) - a * tf**2 / 2,
                        abs(self.delta)], 0.0)
-        qd = np.select([rising, coasting, falling], [a * t, v, a * tf], 0.0)
+        qd = np.select([rising, coasting, falling], [a * tr, v, a * tf], 0.0)
         qdd = np.select([rising, coasting, falling], [a, 0.0, -a], 0.0)
         return sign * q, sign * qd, sign * qdd
 
@@ -123,7 +126,11 @@ def case_b_displacement(V: float, A: float) -> float:
 def _compare_with_threshold(Delta: float, V: float, A: float) -> int:
     """The sign of ``Delta - V^2 / A`` (``0`` within :data:`CASE_B_RTOL`), computed as
     ``Delta / V`` against ``V / A`` so that nothing overflows."""
-    left, right = Delta / V, V / A  # both finite or right = inf (then Delta < V^2/A)
+    with np.errstate(over="ignore"):
+        # both finite, or right = inf (then Delta < V^2/A)
+        left, right = Delta / V, np.float64(V) / np.float64(A)
+    if np.isinf(right):
+        return -1
     if abs(left - right) <= CASE_B_RTOL * max(left, right):
         return 0
     return 1 if left > right else -1

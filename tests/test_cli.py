@@ -488,7 +488,8 @@ def test_bad_input_from_the_console_script_is_one_line_too():
     result = run("solve", "--lengths", "1", "-1", "0.25", script=True)
     assert result.returncode == 2 and "Traceback" not in result.stderr
     assert result.stderr.strip() == (
-        "planar3r solve: error: --lengths: L2 must be a positive length in m from 1e-06 to 1e+06, got -1")
+        "planar3r solve: error: --lengths: L2 must be a positive length in m from 1e-06 to "
+        "1e+06, got -1")
 
 
 # --- figures --------------------------------------------------------------------------------
