@@ -9,7 +9,14 @@ IP     ?= 127.0.0.1
 # Voila runs in notebooks/ so that notebooks/voila.json applies: it leaves out the cells tagged
 # hide-in-app (the worked solution), keeping the exercise and the interactive section.
 PRESENTED = $(firstword $(wildcard notebooks/$(NB)_*.ipynb))
-# More options for Voila, e.g. VOILA_ARGS=--token=s3cret when exposing it with IP=0.0.0.0.
+# make present, for a room (tools/present.py): a token is made when IP is not a loopback address
+# and none is given (TOKEN=, or VOILA_ARGS=--token=..); figures and readouts SCALE times larger;
+# POOL kernels preheated; kernels idle CULL seconds with no page connected are shut down.
+TOKEN  ?=
+SCALE  ?= 1.5
+POOL   ?= 10
+CULL   ?= 600
+# More options for Voila, e.g. VOILA_ARGS=--theme=dark.
 VOILA_ARGS ?=
 
 .PHONY: help venv lab test lint bench present figures notebooks clean
@@ -40,9 +47,11 @@ lint: venv  ## ruff over the package, the tests and the notebooks
 bench: venv  ## print the benchmark table (slider costs, H on large grids, nbval wall time)
 	$(BIN)/python -m benchmarks
 
-present: venv  ## notebook NB as a classroom app under Voila, e.g. make present NB=03 (IP=0.0.0.0 to expose)
+present: venv  ## notebook NB as a classroom app under Voila, e.g. make present NB=03 (IP=0.0.0.0 for the room)
 	@test -n "$(PRESENTED)" || { echo "no notebook notebooks/$(NB)_*.ipynb (NB=01..04)"; exit 1; }
-	cd notebooks && $(abspath $(BIN))/voila $(notdir $(PRESENTED)) --no-browser --port=$(PORT) --Voila.ip=$(IP) $(VOILA_ARGS)
+	cd notebooks && $(abspath $(BIN))/python $(CURDIR)/tools/present.py $(notdir $(PRESENTED)) \
+	    --ip=$(IP) --port=$(PORT) --token='$(TOKEN)' --scale=$(SCALE) --pool=$(POOL) \
+	    --cull-idle=$(CULL) -- $(VOILA_ARGS)
 
 figures: venv  ## regenerate the README's pictures in docs/
 	$(BIN)/python -m planar3r.figures docs

@@ -45,6 +45,8 @@ import numpy as np
 from matplotlib.artist import Artist
 from matplotlib.figure import Figure
 
+from .notebook import display_scale
+
 
 def live_figure(width: float = 8.0, height: float = 4.0, dpi: float = 80) -> Figure:
     """A matplotlib Figure on an ipympl canvas widget (``fig.canvas``), without pyplot.
@@ -55,10 +57,12 @@ def live_figure(width: float = 8.0, height: float = 4.0, dpi: float = 80) -> Fig
         Size in inches.
     dpi : float
         Resolution in dots per inch: pixel cost (draw and transfer) grows with ``dpi**2``.
+        It is multiplied by :func:`planar3r.notebook.display_scale` (``make present`` draws
+        everything larger), so the figure looks the same, only larger on the page.
     """
     from ipympl.backend_nbagg import FigureManager
 
-    fig = Figure(figsize=(width, height), dpi=dpi, layout="constrained")
+    fig = Figure(figsize=(width, height), dpi=dpi * display_scale(), layout="constrained")
     canvas = _canvas_class()(fig)
     # ipympl 0.10, until a browser view says "initialized", sends raw RGBA pixels labelled as PNG
     # and stores a base64 string without its "data:" prefix. An explorer draws its figure before
@@ -213,6 +217,10 @@ class Explorer:
         self.controls = controls
         self.fig = live_figure(width, height, dpi)
         self.readout = widgets.HTML(layout=widgets.Layout(min_width="16em"))
+        scale = display_scale()  # make present: larger readouts, as the figure (live_figure)
+        if scale != 1:
+            self.readout.style.font_size = f"{scale:g}em"
+            self.readout.layout.min_width = f"{16 * scale:g}em"
         self._layers: dict[int, list[Artist]] = {}  # the animated artists, by layer
         self._backgrounds: dict[int, object] = {}  # the picture below each layer
         self._full_redraw = False

@@ -1,0 +1,194 @@
+"""``make present`` as the room sees it: started as an instructor would (on a free port), its
+printed addresses read back, and pages timed from the address typed to a live slider.
+
+Shared by the browser tests (``test_present_room.py``) and the benchmark's time-to-interactive
+rows (``benchmarks/present.py``), so that both measure the same thing with the same browser
+set-up (:mod:`.browser_support`): Debian's Chromium driven by Playwright, offline but for
+127.0.0.1.
+
+A page is **live** when a key press on a slider changes both the figure's pixels and the
+readout. Its **time to interactive** runs from the moment its address is asked for to that
+change, the key being pressed as soon as the slider, a drawn figure and a readout are shown.
+"""
+
+from __future__ import annotations
+
+import re
+import subprocess
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from .browser_support import ROOT, SERVER_START_TIMEOUT, Server, images_differ
+
+#: For each notebook, a slider whose key press changes the figure and the readout, and the key.
+LIVE_SLIDER = {
+    "01": ("l3 [m]", "ArrowRight"),
+    "02": ("q2 [deg]", "ArrowRight"),
+    "03": ("l3 [m]", "ArrowRight"),
+    "04": ("V1 [deg/s]", "ArrowLeft"),
+}
+
+#: What present.py prints: an address and who may use it; its "ready" line; Voila's kernels.
+URL_LINE = re.compile(r"^\s+(http://\S+)\s+\((the room|this machine(?: only)?)\)\s*$", re.M)
+READY_LINE = re.compile(r"^present: ready, (\d+) kernels warm", re.M)
+KERNEL_STARTED = re.compile(r"Kernel started: ([0-9a-f-]{36})")
+
+
+@dataclass
+class Present(Server):
+    """A running ``make present``: the addresses it printed, by who may use them."""
+
+    urls: list[tuple[str, str]] = field(default_factory=list)
+
+    def log_text(self) -> str:
+        return self.log.read_text(errors="replace")
+
+    def local_url(self) -> str:
+        """The printed address for this machine (token included, if any)."""
+        for url, who in self.urls:
+            if who.startswith("this machine"):
+                return url
+        raise AssertionError(f"no address for this machine among {self.urls}")
+
+    def wait_for(self, pattern: re.Pattern, timeout: float = SERVER_START_TIMEOUT,
+                 count: int = 1) -> re.Match:
+        """Until the log holds ``count`` matches of ``pattern``; the last one."""
+        deadline = time.monotonic() + timeout
+        while True:
+            matches = list(pattern.finditer(self.log_text()))
+            if len(matches) >= count:
+                return matches[count - 1]
+            if self.process.poll() is not None:
+                raise RuntimeError(f"make present exited with {self.process.returncode}:\n"
+                                   f"{self.log_tail()}")
+            if time.monotonic() > deadline:
+                raise RuntimeError(f"no {pattern.pattern!r} after {timeout:.0f} s:\n"
+                                   f"{self.log_tail()}")
+            time.sleep(0.1)
+
+    def wait_ready(self, path: str = "", timeout: float = SERVER_START_TIMEOUT) -> None:
+        """Until present.py says every preheated kernel ran the notebook."""
+        self.wait_for(READY_LINE, timeout)
+
+    def kernels_started(self) -> list[str]:
+        return KERNEL_STARTED.findall(self.log_text())
+
+
+def start_present(nb: str, env: dict[str, str], logdir: Path, *make_vars: str,
+                  port: int, wait_urls: bool = True) -> Present:
+    """``make present NB=nb PORT=port *make_vars`` from the repository's root, in its own process
+    group, its kernels' connection files under ``logdir`` (so that :meth:`Server.stop` finds
+    what is left of them); returns once it printed its addresses (unless ``wait_urls`` is
+    False)."""
+    kernels = logdir / f"present-kernels-{port}"
+    kernels.mkdir(parents=True, exist_ok=True)
+    log = logdir / f"present-{nb}-{port}.log"
+    extra = [v for v in make_vars if v.startswith("VOILA_ARGS=")]
+    voila_args = " ".join([f"--Voila.connection_dir_root={kernels}",
+                           *(v.removeprefix("VOILA_ARGS=") for v in extra)])
+    argv = ["make", "-s", "-o", ".venv/bin/.installed", "present", f"NB={nb}", f"PORT={port}",
+            *(v for v in make_vars if v not in extra), f"VOILA_ARGS={voila_args}"]
+    with open(log, "wb") as out:
+        process = subprocess.Popen(argv, cwd=ROOT, env=env, stdout=out, stderr=subprocess.STDOUT,
+                                   stdin=subprocess.DEVNULL, start_new_session=True)
+    server = Present("make present", port, "", process, log, kernel_marker=str(kernels))
+    if wait_urls:
+        try:
+            server.wait_for(re.compile(r"^=+\n(?:.*\n)*?=+$", re.M))  # the whole banner
+        except BaseException:
+            server.stop()
+            raise
+        server.urls = URL_LINE.findall(server.log_text())
+        token = re.search(r"[?&]token=([^&\s]+)", server.urls[0][0]) if server.urls else None
+        server.token = token.group(1) if token else ""
+    return server
+
+
+def present_env(env: dict[str, str]) -> dict[str, str]:
+    """The servers' isolated environment, with ``make``'s own variables that would leak into
+    ``make present`` from a calling ``make test`` (MAKEFLAGS and friends) removed."""
+    return {k: v for k, v in env.items() if k not in ("MAKEFLAGS", "MFLAGS", "MAKELEVEL")}
+
+
+def slider_scope(page, slider: str):
+    """The output of the explorer (an ipympl figure with sliders) that has the slider ``slider``."""
+    label = page.locator(".widget-slider .widget-label").filter(
+        has_text=re.compile(rf"^{re.escape(slider)}$"))
+    return page.locator(".jp-OutputArea-output").filter(
+        has=page.locator(".jupyter-matplotlib")).filter(has=label).last
+
+
+class LiveProbe:
+    """One page, from its address to a live slider, watched without blocking (so that many pages
+    load at once while one script looks at each in turn): :meth:`step` until :attr:`live_s`.
+
+    Times are seconds from :attr:`start` (when the address was asked for): :attr:`shown_s` when
+    the slider, a drawn figure and a readout were there (the key is pressed then), and
+    :attr:`live_s` when the figure's pixels and the readout had both changed.
+    """
+
+    def __init__(self, watch, url: str, slider: str, key: str):
+        self.watch, self.page, self.slider, self.key = watch, watch.page, slider, key
+        self.scope = slider_scope(self.page, slider)
+        self.canvas = self.scope.locator(".jupyter-matplotlib-canvas-div").first
+        self.readout = self.scope.locator(".widget-html-content").last
+        self.handle = self.scope.locator(".widget-slider").filter(
+            has=self.page.locator(".widget-label").filter(
+                has_text=re.compile(rf"^{re.escape(slider)}$"))).locator(".noUi-handle")
+        self.shown_s: float | None = None
+        self.live_s: float | None = None
+        self._before: tuple[bytes, str] | None = None
+        self.start = time.monotonic()
+        self.page.goto(url, wait_until="commit")
+
+    def _shown(self) -> bool:
+        if self.handle.count() == 0 or not self.handle.first.is_visible():
+            return False
+        if self.readout.count() == 0 or not self.readout.inner_text(timeout=5000).strip():
+            return False
+        return bool(self.canvas.count()) and self.canvas.evaluate(
+            "el => { const c = el.querySelector('canvas'); return !!c && c.width > 0; }")
+
+    def step(self) -> bool:
+        """Look once (a fraction of a second at most); press the key once the slider is shown.
+        True once the page is live."""
+        if self.live_s is not None:
+            return True
+        if self._before is None:
+            if self._shown():
+                self.shown_s = time.monotonic() - self.start
+                self._before = (self.canvas.screenshot(), self.readout.inner_text())
+                self.handle.first.focus()
+                self.page.keyboard.press(self.key)
+            return False
+        png, text = self._before
+        if self.readout.inner_text() != text and images_differ(self.canvas.screenshot(), png):
+            self.live_s = time.monotonic() - self.start
+        return self.live_s is not None
+
+    def state(self) -> str:
+        if self.live_s is not None:
+            return f"live after {self.live_s:.1f} s (shown after {self.shown_s:.1f} s)"
+        if self.shown_s is not None:
+            return f"shown after {self.shown_s:.1f} s, no change since the key press"
+        return "slider never shown"
+
+
+def wait_all_live(probes: list[LiveProbe], timeout: float) -> float:
+    """Step every probe in turn until all are live or ``timeout`` s have passed since the first
+    started; returns the seconds elapsed."""
+    start = min(p.start for p in probes)
+    while time.monotonic() - start < timeout:
+        if all([p.step() for p in probes]):
+            break
+        time.sleep(0.02)
+    return time.monotonic() - start
+
+
+def time_to_interactive(watch, url: str, slider: str, key: str,
+                        timeout: float = 120.0) -> LiveProbe:
+    """One page, alone: the probe once it is live (or ``timeout`` s passed)."""
+    probe = LiveProbe(watch, url, slider, key)
+    wait_all_live([probe], timeout)
+    return probe
