@@ -179,8 +179,7 @@ def rows(quick: bool = False) -> list[Row]:
             names = [n for n in explorer.controls if pattern.fullmatch(n)]
             if not names:
                 continue
-            fast = all(n in explorer.fast_controls for n in names)
-            samples, cpu, png, how = measure(explorer, names, steps * (2 if fast else 1), warmup)
+            samples, cpu, png, how = measure(explorer, names, steps, warmup)
             budget = Budget(budgets[kind]) if kind in budgets else None
             note = (f"{how}; of which PNG encode + send {png[0]:.1f} ms "
                     f"(CPU {png[1]:.1f} ms)")

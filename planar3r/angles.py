@@ -28,13 +28,3 @@ def wrap(angle):
     a = np.asarray(angle, dtype=float)
     w = np.pi - np.mod(np.pi - a, 2 * np.pi)
     return w if w.ndim else float(w)
-
-
-def deg(angle):
-    """Radians to degrees (for people to read): ``deg(np.pi / 2) == 90.0``."""
-    return np.degrees(angle)
-
-
-def rad(angle):
-    """Degrees to radians: ``rad(180) == np.pi``."""
-    return np.radians(angle)

@@ -479,14 +479,28 @@ def singular_configurations() -> tuple[SingularConfiguration, ...]:
     ``H^2`` of eq. (1) is a sum of three squares; it vanishes iff ``s3 = 0``, ``s23 = 0`` and
     ``s2 = 0``: ``q2, q3`` in ``{0, pi}`` (-pi being the same angle).
 
-    >>> [s.kind for s in singular_configurations()][:3]
-    ['stretched', 'link 3 folded back onto link 2', 'link 2 folded back onto link 1']
+    >>> [s.kind for s in singular_configurations()][1:3]
+    ['link 3 folded back onto link 2', 'links 2 and 3 folded back onto link 1']
     """
-    kinds = {(0, 0): "stretched", (0, 1): "link 3 folded back onto link 2",
-             (1, 0): "link 2 folded back onto link 1",
-             (1, 1): "links 2 and 3 folded back, each onto the one before"}
+    kinds = {(0, 0): "stretched, all three links along one ray from the base",
+             (0, 1): "link 3 folded back onto link 2",
+             (1, 0): "links 2 and 3 folded back onto link 1",
+             (1, 1): "link 2 folded back onto link 1, link 3 forward again"}
     return tuple(SingularConfiguration(a * math.pi, b * math.pi, kind)
                  for (a, b), kind in kinds.items())
+
+
+def nearest_singular(q2: float, q3: float) -> SingularConfiguration:
+    """The singular configuration nearest ``(q2, q3)`` (rad): which one a configuration with
+    ``H = 0`` is.
+
+    >>> nearest_singular(math.pi, 0.0).kind
+    'links 2 and 3 folded back onto link 1'
+    """
+    def distance(s: SingularConfiguration) -> float:
+        return abs(math.cos(q2) - math.cos(s.q2)) + abs(math.cos(q3) - math.cos(s.q3))
+
+    return min(singular_configurations(), key=distance)
 
 
 # -- Exercise 2: profile cases, motions, candidates ------------------------------------------

@@ -1,11 +1,22 @@
 """Live figures and sliders for the notebooks' interactive sections, written once.
 
-An :class:`Explorer` is a figure drawn by ipympl's canvas widget, a row of sliders and an HTML
-readout. A subclass builds its artists once (:meth:`Explorer.build`) and, on every slider
-change, moves them in place (:meth:`Explorer.update`), returning the readout's text. The figure
-is never rebuilt, so nothing flickers and no new figure piles up.
+An :class:`Explorer` is a figure drawn by ipympl's canvas widget (:mod:`planar3r.canvas`), a
+row of sliders, an HTML readout, a "Show answers" toggle and, below, the worked solution
+question by question. A subclass builds its artists once (:meth:`Explorer.build`) and, on every
+slider change, moves them in place (:meth:`Explorer.update`), returning the readout's text. The
+figure is never rebuilt, so nothing flickers and no new figure piles up.
 
-A slider change redraws only what it can have changed. The figure is drawn in numbered layers:
+**Answers held back.** :attr:`Explorer.answers_shown` (the toggle, ``Show answers`` /
+``Hide answers``) starts off in app mode (:func:`planar3r.notebook.app_mode`: a presenter asks
+the room first) and on elsewhere, or as ``answers=`` says. While off, :meth:`~Explorer.update`
+formats only the data, the current parameters and the question -- the answers come from the same
+answer objects (:mod:`planar3r.answers`) either way, so hiding is a matter of what is formatted --
+and the artists registered with :meth:`~Explorer.answer_artists` are not drawn. A slider moved
+with answers off keeps them off. Below the figure each of :attr:`Explorer.questions` has a
+button, "<question> — show the solution", that reveals :meth:`~Explorer.solution_html` for the
+current parameters.
+
+**Drawing in layers.** A slider change redraws only what it can have changed:
 
 - layer 0, the static picture: axes, ticks, labels, legends -- every artist not registered with
   :meth:`Explorer.animate`, drawn by a full draw of the figure;
@@ -17,168 +28,171 @@ After each full draw the picture below every layer is cached. :attr:`Explorer.la
 each slider, the lowest layer its change redraws: the cached picture below that layer is
 restored, that layer and the ones above are drawn over it, and the result is blitted. A slider not
 in :attr:`Explorer.layers` (or in layer 0) redraws the whole figure, and so does a change whose
-:meth:`~Explorer.update` calls :meth:`~Explorer.request_full_redraw` (axis limits that moved, for
-instance); :meth:`~Explorer.redraw_background` redraws a few static artists only (one panel).
-While the figure is saved (:meth:`~Explorer.png`), which draws every artist, nothing is cached.
+:meth:`~Explorer.update` calls :meth:`~Explorer.request_full_redraw`;
+:meth:`~Explorer.redraw_background` redraws a few static artists only (one panel whose axis
+limits moved, say). While the figure is saved (:meth:`~Explorer.png`), which draws every artist,
+nothing is cached.
 
-Each frame reaches the browser as a PNG of the pixels that changed (ipympl's diff frames); the
-canvas encodes it with :func:`png_bytes`, in half the time ipympl takes.
+The widget also carries a PNG of its figure, so a saved notebook shows a picture where widgets
+are not rendered (GitHub).
 
-The figures work with any pyplot backend active (the notebooks keep ``inline`` for their static
-figures) because the canvas is created directly, not through pyplot. The widget also carries a
-PNG of its figure, so a saved notebook shows a picture where widgets are not rendered (GitHub).
-
-Sliders take only valid values: lengths and bounds have positive minimums, angles are in degrees
-(as a person reads them) and converted to radians by the explorer.
+**Sliders take only valid values**: lengths and bounds have positive minimums, angles are in
+degrees (as a person reads them) and wrapped to (-180, 180]; an initial value outside a slider's
+range widens the range, and a value that no slider may hold (zero, negative, not finite) is
+refused with a ``ValueError`` naming it.
 """
 
 from __future__ import annotations
 
 import base64
-import functools
-import struct
-import zlib
-from collections.abc import Iterable, Mapping
+import html
+import math
+from collections.abc import Iterable, Mapping, Sequence
 
 import ipywidgets as widgets
-import numpy as np
 from matplotlib.artist import Artist
-from matplotlib.figure import Figure
 
-from .notebook import display_scale
+from .canvas import live_figure
+from .notebook import app_mode, display_scale
 
+#: The toggle's description while the answers are hidden, and while they are shown.
+SHOW_ANSWERS, HIDE_ANSWERS = "Show answers", "Hide answers"
 
-def live_figure(width: float = 8.0, height: float = 4.0, dpi: float = 80) -> Figure:
-    """A matplotlib Figure on an ipympl canvas widget (``fig.canvas``), without pyplot.
+#: How a question's button reads, closed and open.
+SHOW_SOLUTION, HIDE_SOLUTION = "{question} — show the solution", "{question} — hide the solution"
 
-    Parameters
-    ----------
-    width, height : float
-        Size in inches.
-    dpi : float
-        Resolution in dots per inch: pixel cost (draw and transfer) grows with ``dpi**2``.
-        It is multiplied by :func:`planar3r.notebook.display_scale` (``make present`` draws
-        everything larger), so the figure looks the same, only larger on the page.
-    """
-    from ipympl.backend_nbagg import FigureManager
-
-    fig = Figure(figsize=(width, height), dpi=dpi * display_scale(), layout="constrained")
-    canvas = _canvas_class()(fig)
-    # ipympl 0.10, until a browser view says "initialized", sends raw RGBA pixels labelled as PNG
-    # and stores a base64 string without its "data:" prefix. An explorer draws its figure before
-    # any view exists and shows it inside a box, so a browser got a broken image and a blank
-    # canvas (found by tests/browser). Send real PNGs from the start: the view asks for a full
-    # picture when it appears, and the explorer's own PNG covers static renderings (GitHub).
-    canvas.syncing_data_url = False
-    FigureManager(canvas, 0)
-    canvas.header_visible = False
-    canvas.footer_visible = False
-    canvas.toolbar_visible = False
-    canvas.resizable = False
-    canvas.capture_scroll = False
-    return fig
+_STYLE = {"description_width": "initial"}
 
 
-def png_bytes(pixels: np.ndarray, level: int = 1) -> bytes:
-    """RGBA pixels, shape (height, width, 4) of uint8, as a PNG file's bytes.
-
-    Every row is stored unfiltered and compressed by zlib at ``level``. Pillow (which ipympl
-    uses) tries a filter per row, which costs three to four times the rest for a live frame and
-    barely shrinks it: a figure is mostly flat colour, and a diff frame mostly zeros.
-
-    >>> import io
-    >>> from PIL import Image
-    >>> pixels = np.arange(24, dtype=np.uint8).reshape(2, 3, 4)
-    >>> image = Image.open(io.BytesIO(png_bytes(pixels)))
-    >>> image.mode, image.size, bool((np.asarray(image) == pixels).all())
-    ('RGBA', (3, 2), True)
-    """
-    height, width, _ = pixels.shape
-    rows = np.zeros((height, 1 + 4 * width), dtype=np.uint8)  # a 0 byte per row: no filter
-    rows[:, 1:] = pixels.reshape(height, 4 * width)
-
-    def chunk(kind: bytes, data: bytes) -> bytes:
-        return (struct.pack(">I", len(data)) + kind + data
-                + struct.pack(">I", zlib.crc32(kind + data)))
-
-    header = struct.pack(">IIBBBBB", width, height, 8, 6, 0, 0, 0)  # 8-bit RGBA
-    return (b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", header)
-            + chunk(b"IDAT", zlib.compress(rows.tobytes(), level)) + chunk(b"IEND", b""))
+def _positive(name: str, value, unit: str) -> float:
+    try:
+        x = float(value)
+    except (TypeError, ValueError):
+        x = math.nan
+    if not (math.isfinite(x) and x > 0):
+        raise ValueError(f"{name} must be a positive finite number in {unit}, got {value!r}")
+    return x
 
 
-@functools.cache
-def _canvas_class() -> type:
-    """ipympl's canvas widget, sending its frames encoded by :func:`png_bytes`."""
-    from ipympl.backend_nbagg import Canvas
-
-    class LiveCanvas(Canvas):
-        def get_diff_image(self):
-            # matplotlib's FigureCanvasWebAggCore.get_diff_image, but for the PNG encoder: a
-            # full frame at first, after a resize or with transparency; else only what changed.
-            if not self._png_is_old:
-                return None
-            pixels = np.asarray(self.get_renderer().buffer_rgba())
-            buff = pixels.view(np.uint32).squeeze(2)
-            if (self._force_full or buff.shape != self._last_buff.shape
-                    or (pixels[:, :, 3] != 255).any()):
-                self.set_image_mode("full")
-                output = buff
-            else:
-                self.set_image_mode("diff")
-                output = np.where(buff != self._last_buff, buff, 0)
-            self._last_buff = buff.copy()
-            self._force_full = False
-            self._png_is_old = False
-            return png_bytes(output.view(np.uint8).reshape(*output.shape, 4))
-
-    return LiveCanvas
+def _range(name: str, value: float, low: float, high: float, step: float,
+           unit: str) -> tuple[float, float, float]:
+    """The slider's ``(low, high, step)``, widened to hold ``value``."""
+    low, high, step = (_positive(f"{name}'s {what}", v, unit)
+                       for what, v in (("minimum", low), ("maximum", high), ("step", step)))
+    return min(low, value), max(high, value), step
 
 
 def length_slider(name: str, value: float, low: float = 0.05, high: float = 2.0,
                   step: float = 0.05) -> widgets.FloatSlider:
-    """A slider for a link length in m; its minimum is positive, so no invalid length exists."""
+    """A slider for a link length in m: positive minimum, widened to hold ``value``.
+
+    >>> length_slider("l1", 3.0).max, length_slider("l1", 0.01).min
+    (3.0, 0.01)
+    """
+    value = _positive(name, value, "m")
+    low, high, step = _range(name, value, low, high, step, "m")
     return widgets.FloatSlider(value=value, min=low, max=high, step=step,
                                description=f"{name} [m]", readout_format=".2f",
-                               continuous_update=True, style={"description_width": "initial"})
+                               continuous_update=True, style=_STYLE)
+
+
+def wrap_degrees(value: float) -> float:
+    """An angle in deg wrapped to (-180, 180].
+
+    >>> wrap_degrees(400), wrap_degrees(-180), wrap_degrees(180)
+    (40.0, 180.0, 180.0)
+    """
+    try:
+        x = float(value)
+    except (TypeError, ValueError):
+        x = math.nan
+    if not math.isfinite(x):
+        raise ValueError(f"angle must be a finite number in deg, got {value!r}")
+    return 180.0 - (180.0 - x) % 360.0
 
 
 def angle_slider(name: str, value_deg: float, low: float = -180.0, high: float = 180.0,
                  step: float = 1.0) -> widgets.FloatSlider:
-    """A slider for a joint angle, in degrees (the explorer converts to rad)."""
-    return widgets.FloatSlider(value=value_deg, min=low, max=high, step=step,
+    """A slider for a joint angle, in degrees (the explorer converts to rad); the value is
+    wrapped to (-180, 180].
+
+    >>> angle_slider("q1", 400).value
+    40.0
+    """
+    try:
+        value = wrap_degrees(value_deg)
+    except ValueError:
+        raise ValueError(f"{name} must be a finite angle in deg, got {value_deg!r}") from None
+    step = _positive(f"{name}'s step", step, "deg")
+    return widgets.FloatSlider(value=value, min=min(low, value), max=max(high, value), step=step,
                                description=f"{name} [deg]", readout_format=".0f",
-                               continuous_update=True, style={"description_width": "initial"})
+                               continuous_update=True, style=_STYLE)
 
 
 def bound_slider(name: str, value: float, unit: str, low: float = 10.0, high: float = 360.0,
                  step: float = 5.0) -> widgets.FloatSlider:
-    """A slider for a velocity or acceleration bound in degree units; its minimum is positive."""
+    """A slider for a velocity or acceleration bound in degree units: positive minimum, widened
+    to hold ``value``; a bound that is not positive is refused.
+
+    >>> bound_slider("V1", 720, "deg/s").max
+    720.0
+    """
+    value = _positive(name, value, unit)
+    low, high, step = _range(name, value, low, high, step, unit)
     return widgets.FloatSlider(value=value, min=low, max=high, step=step,
                                description=f"{name} [{unit}]", readout_format=".0f",
-                               continuous_update=True, style={"description_width": "initial"})
+                               continuous_update=True, style=_STYLE)
+
+
+def triple(name: str, values, unit: str) -> tuple[float, float, float]:
+    """Three numbers (an explorer's initial lengths, bounds or angles), or a ``ValueError``
+    naming ``name``.
+
+    >>> triple("V_deg_s", (90, 120, 60), "deg/s")
+    (90.0, 120.0, 60.0)
+    """
+    try:
+        a, b, c = (float(v) for v in values)
+    except (TypeError, ValueError):
+        raise ValueError(f"{name} must be 3 numbers in {unit}, got {values!r}") from None
+    return (a, b, c)
 
 
 class Explorer:
-    """Sliders, one live figure updated in place, and a readout of numbers.
+    """Sliders, one live figure updated in place, a readout, and answers held back on demand.
 
     Subclasses set ``controls`` (a dict of slider name to widget) before calling
-    ``super().__init__``, implement :meth:`build` and :meth:`update`, register in :meth:`build`
-    the artists the sliders move (:meth:`animate`, one or more layers) and say in
-    :attr:`layers` which layer each slider changes (see the module's docstring).
+    ``super().__init__``, implement :meth:`build`, :meth:`update` and (for the step-by-step
+    solution) :attr:`questions` and :meth:`solution_html`, register in :meth:`build` the
+    artists the sliders move (:meth:`animate`, one or more layers) and those that show answers
+    (:meth:`answer_artists`), and say in :attr:`layers` which layer each slider changes (see the
+    module's docstring).
+
+    Parameters
+    ----------
+    controls : dict of str to ipywidgets.ValueWidget
+        The sliders, by the keyword :meth:`update` receives.
+    width, height, dpi : float
+        The live figure's size (in, in, dots per inch).
+    answers : bool, optional
+        Whether the answers are shown at first; by default not in app mode (Voila), and so
+        elsewhere.
 
     Attributes
     ----------
     fig : Figure
         The live figure.
-    controls : dict of str to ipywidgets.ValueWidget
-        The sliders, by the keyword :meth:`update` receives.
     readout : ipywidgets.HTML
         The numbers printed beside the figure.
+    answers_button : ipywidgets.ToggleButton
+        ``Show answers`` / ``Hide answers``.
     layers : dict of str to int
         Class attribute: for a slider's name, the lowest layer of animated artists its change
         can alter; that layer and those above are redrawn over a cached picture of the ones
         below. A slider not listed (or listed with 0) redraws the whole figure.
         E.g. ``{"q1": 2, "l1": 1}``: ``q1`` moves only layer 2, ``l1`` layers 1 and 2.
+    questions : tuple of str
+        Class attribute: the exam's questions this explorer's solution answers, in order.
 
     Examples
     --------
@@ -186,34 +200,30 @@ class Explorer:
 
     >>> class Line(Explorer):
     ...     layers = {"slope": 1}
-    ...     def __init__(self):
-    ...         super().__init__({"slope": widgets.FloatSlider(value=1.0)}, 3, 2)
+    ...     def __init__(self, answers=None):
+    ...         super().__init__({"slope": widgets.FloatSlider(value=1.0)}, 3, 2,
+    ...                          answers=answers)
     ...     def build(self):
     ...         ax = self.fig.subplots()
     ...         (self.line,) = ax.plot([0, 1], [0, 1])
     ...         self.animate(self.line)
     ...     def update(self, slope):
     ...         self.line.set_ydata([0, slope])
-    ...         return f"slope {slope:.1f}"
-    >>> explorer = Line()
+    ...         return f"slope {slope:.1f}" + (", rising" if self.answers_shown else "")
+    >>> explorer = Line(answers=False)
     >>> explorer.set(slope=0.5)
-    >>> explorer.readout.value, sorted(explorer.fast_controls)
-    ('slope 0.5', ['slope'])
+    >>> explorer.readout.value, explorer.answers_button.description
+    ('slope 0.5', 'Show answers')
+    >>> explorer.answers_button.value = True
+    >>> explorer.readout.value, explorer.answers_button.description
+    ('slope 0.5, rising', 'Hide answers')
     """
 
     layers: Mapping[str, int] = {}
-
-    def __init_subclass__(cls, **kwargs) -> None:
-        super().__init_subclass__(**kwargs)
-        fast = cls.__dict__.get("fast_controls")
-        if isinstance(fast, (set, frozenset)):
-            # The older spelling (``fast_controls = frozenset({...})``, sliders that only move
-            # animated artists), kept working: those sliders change layer 1.
-            cls.layers = {**dict.fromkeys(fast, 1), **cls.layers}
-            del cls.fast_controls
+    questions: Sequence[str] = ()
 
     def __init__(self, controls: dict[str, widgets.ValueWidget], width: float = 8.0,
-                 height: float = 4.0, dpi: float = 80) -> None:
+                 height: float = 4.0, dpi: float = 80, answers: bool | None = None) -> None:
         self.controls = controls
         self.fig = live_figure(width, height, dpi)
         self.readout = widgets.HTML(layout=widgets.Layout(min_width="16em"))
@@ -221,17 +231,31 @@ class Explorer:
         if scale != 1:
             self.readout.style.font_size = f"{scale:g}em"
             self.readout.layout.min_width = f"{16 * scale:g}em"
+        shown = (not app_mode()) if answers is None else bool(answers)
+        self.answers_button = widgets.ToggleButton(
+            value=shown, description=HIDE_ANSWERS if shown else SHOW_ANSWERS,
+            tooltip="show or hide what answers the exam's questions", icon="",
+            layout=widgets.Layout(width="auto"))
+        self._solutions = [
+            (widgets.ToggleButton(value=False, description=SHOW_SOLUTION.format(question=q),
+                                  layout=widgets.Layout(width="auto")), widgets.HTML())
+            for q in self.questions]
         self._layers: dict[int, list[Artist]] = {}  # the animated artists, by layer
+        self._answer_artists: list[Artist] = []
         self._backgrounds: dict[int, object] = {}  # the picture below each layer
         self._full_redraw = False
         self._background_patch: list[Artist] = []
         self._holding = False
         self.build()
         self.fig.canvas.mpl_connect("draw_event", self._on_draw)
+        self._show_answer_artists()
         self.readout.value = self.update(**self.values())
         self.fig.canvas.draw()
         for name, control in controls.items():
             control.observe(lambda change, name=name: self._on_change(name), names="value")
+        self.answers_button.observe(self._on_answers, names="value")
+        for k, (button, _) in enumerate(self._solutions):
+            button.observe(lambda change, k=k: self._on_solution(k), names="value")
 
     # -- what subclasses write -------------------------------------------------------------
     def build(self) -> None:
@@ -239,8 +263,15 @@ class Explorer:
         raise NotImplementedError
 
     def update(self, **values) -> str:
-        """Move the artists to the slider ``values``; return the readout as HTML (subclasses)."""
+        """Move the artists to the slider ``values``; return the readout as HTML, with the
+        answers only if :attr:`answers_shown` (subclasses)."""
         raise NotImplementedError
+
+    def solution_html(self, k: int) -> str:
+        """The worked solution of question ``k`` (of :attr:`questions`) for the current
+        parameters, as HTML: the key steps with the numbers, the formula, a picture
+        (subclasses)."""
+        return ""
 
     # -- what subclasses call ----------------------------------------------------------------
     def animate(self, *artists: Artist, layer: int = 1) -> None:
@@ -253,9 +284,13 @@ class Explorer:
             artist.set_animated(True)
             self._layers.setdefault(layer, []).append(artist)
 
+    def answer_artists(self, *artists: Artist) -> None:
+        """Register artists that show answers: drawn only while :attr:`answers_shown`."""
+        self._answer_artists.extend(artists)
+
     def request_full_redraw(self) -> None:
         """From :meth:`update`: this change redraws the whole figure, whatever the sliders'
-        layers, e.g. because the axis limits (layer 0) had to change."""
+        layers."""
         self._full_redraw = True
 
     def redraw_background(self, *artists: Artist) -> None:
@@ -267,16 +302,9 @@ class Explorer:
         self._background_patch.extend(artists)
 
     @property
-    def fast_controls(self) -> frozenset[str]:
-        """The sliders whose changes are blitted (those in a layer above 0), or none right after
-        an :meth:`update` that asked for a full redraw (:meth:`request_full_redraw`).
-
-        Read only. An explorer that sets it as a class attribute instead of :attr:`layers` (the
-        older spelling) still works: its sliders change layer 1.
-        """
-        if self._full_redraw:
-            return frozenset()
-        return frozenset(name for name in self.controls if self.layers.get(name, 0) > 0)
+    def answers_shown(self) -> bool:
+        """Whether the answers are shown (the toggle is on)."""
+        return bool(self.answers_button.value)
 
     # -- plumbing ----------------------------------------------------------------------------
     def values(self) -> dict[str, float]:
@@ -284,7 +312,19 @@ class Explorer:
         return {name: control.value for name, control in self.controls.items()}
 
     def set(self, **values: float) -> None:
-        """Set several sliders at once, with a single redraw."""
+        """Set several sliders at once, with a single redraw.
+
+        Raises
+        ------
+        ValueError
+            If a value is outside its slider's range (a slider would silently clamp it).
+        """
+        for name, value in values.items():
+            control = self.controls[name]
+            low, high = getattr(control, "min", None), getattr(control, "max", None)
+            if low is not None and not low <= value <= high:
+                raise ValueError(f"{name} must be within its slider's range [{low:g}, {high:g}], "
+                                 f"got {value!r}")
         self._holding = True
         try:
             for name, value in values.items():
@@ -293,13 +333,15 @@ class Explorer:
             self._holding = False
         self.refresh(changed=values.keys())
 
-    def refresh(self, changed: Iterable[str] | None = None) -> None:
+    def refresh(self, changed: Iterable[str] | None = None, full: bool = False) -> None:
         """Recompute, update the artists and draw what the ``changed`` sliders (default: all)
-        can have changed: the layers from the lowest of theirs up, or the whole figure."""
+        can have changed: the layers from the lowest of theirs up, or the whole figure (always
+        with ``full``)."""
         changed = set(self.controls) if changed is None else set(changed)
-        self._full_redraw = False
+        self._full_redraw = full
         self._background_patch = []
         self.readout.value = self.update(**self.values())
+        self._refresh_solutions()
         numbers = sorted(self._layers)
         lowest = min((self.layers.get(name, 0) for name in changed),
                      default=numbers[-1] if numbers else 0)
@@ -327,6 +369,8 @@ class Explorer:
             if k:
                 self._backgrounds[number] = canvas.copy_from_bbox(self.fig.bbox)
             for artist in self._layers[number]:
+                if not artist.get_visible():
+                    continue
                 # 3D collections and patches (mplot3d) are projected by their axes' draw,
                 # which a blit skips: project them with the current view first.
                 project = getattr(artist, "do_3d_projection", None)
@@ -338,6 +382,27 @@ class Explorer:
         if not self._holding:
             self.refresh(changed=[name])
 
+    def _show_answer_artists(self) -> None:
+        for artist in self._answer_artists:
+            artist.set_visible(self.answers_shown)
+
+    def _on_answers(self, change) -> None:
+        self.answers_button.description = HIDE_ANSWERS if self.answers_shown else SHOW_ANSWERS
+        self._show_answer_artists()
+        self.refresh(full=True)
+
+    def _on_solution(self, k: int) -> None:
+        button, panel = self._solutions[k]
+        question = self.questions[k]
+        template = HIDE_SOLUTION if button.value else SHOW_SOLUTION
+        button.description = template.format(question=question)
+        panel.value = self.solution_html(k) if button.value else ""
+
+    def _refresh_solutions(self) -> None:
+        for k, (button, panel) in enumerate(self._solutions):
+            if button.value:
+                panel.value = self.solution_html(k)
+
     def _on_draw(self, event) -> None:
         """After a full draw (layer 0): cache the picture below each layer and draw it."""
         if self.fig.canvas.is_saving():
@@ -347,16 +412,26 @@ class Explorer:
             self._backgrounds[numbers[0]] = self.fig.canvas.copy_from_bbox(self.fig.bbox)
             self._draw_layers(numbers)
 
+    # -- the widget --------------------------------------------------------------------------
+    def controls_box(self) -> widgets.Widget:
+        """The sliders (subclasses may arrange them in rows)."""
+        return widgets.HBox(list(self.controls.values()),
+                            layout=widgets.Layout(flex_flow="row wrap"))
+
+    def solutions_box(self) -> widgets.Widget:
+        """One button per question, each revealing the worked solution below it."""
+        return widgets.VBox([widgets.VBox([button, panel]) for button, panel in self._solutions])
+
     @property
     def widget(self) -> widgets.Widget:
-        """Sliders above, the figure and the readout side by side, the readout below the figure
-        where the page is too narrow for both (it never covers the figure nor is cut off)."""
-        sliders = widgets.HBox(list(self.controls.values()),
-                               layout=widgets.Layout(flex_flow="row wrap"))
+        """Sliders above, the answers toggle, the figure and the readout side by side (the
+        readout below the figure where the page is too narrow: it never covers the figure nor
+        is cut off), and the step-by-step solution below."""
         self.fig.canvas.layout.flex = "0 0 auto"  # the figure keeps its size
         body = widgets.HBox([self.fig.canvas, self.readout],
                             layout=widgets.Layout(flex_flow="row wrap"))
-        return widgets.VBox([sliders, body])
+        return widgets.VBox([self.controls_box(), self.answers_button, body,
+                             self.solutions_box()])
 
     def png(self) -> bytes:
         """The figure as it is now, as PNG bytes."""
@@ -373,6 +448,15 @@ class Explorer:
         return bundle
 
 
+def text(sentence: str) -> str:
+    """A sentence of :mod:`planar3r.answers` for HTML (``<``, ``>`` and ``&`` escaped).
+
+    >>> text("Δ1 = 53.13° < V1²/A1")
+    'Δ1 = 53.13° &lt; V1²/A1'
+    """
+    return html.escape(sentence, quote=False)
+
+
 def html_table(rows: Iterable[tuple[str, str]]) -> str:
     """A small two-column HTML table for an explorer's readout.
 
@@ -384,6 +468,20 @@ def html_table(rows: Iterable[tuple[str, str]]) -> str:
     return f"<table>{cells}</table>"
 
 
-def degrees_to_radians(*values: float) -> np.ndarray:
-    """Slider angles (deg) as an array in rad."""
-    return np.radians(np.array(values, dtype=float))
+def figure_html(figure, width: str = "100%") -> str:
+    """A static matplotlib Figure as an ``<img>`` (an embedded PNG), for a solution panel."""
+    from io import BytesIO
+
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+
+    FigureCanvasAgg(figure)
+    buffer = BytesIO()
+    figure.savefig(buffer, format="png", dpi=80)
+    data = base64.b64encode(buffer.getvalue()).decode("ascii")
+    return f'<img src="data:image/png;base64,{data}" style="max-width:{width}">'
+
+
+def question_html(text: str) -> str:
+    """The question of the moment, for a readout whose answers are hidden."""
+    return (f"<p style='margin-top:0.6em'><b>Question:</b> {text}</p>"
+            f"<p style='color:#555'><i>Press “{SHOW_ANSWERS}” to see the answers.</i></p>")

@@ -7,7 +7,6 @@ from hypothesis import given
 from hypothesis import strategies as st
 
 from planar3r import wrap
-from planar3r.angles import deg, rad
 
 
 @given(st.floats(min_value=-1e4, max_value=1e4, allow_nan=False))
@@ -24,8 +23,3 @@ def test_wrap_maps_minus_pi_to_pi_and_keeps_the_shape_of_arrays():
     a = np.array([[0.0, 2 * np.pi], [-np.pi / 2, 5 * np.pi / 2]])
     np.testing.assert_allclose(wrap(a), [[0, 0], [-np.pi / 2, np.pi / 2]], atol=1e-15)
     assert isinstance(wrap(1.0), float)
-
-
-def test_degrees_and_radians_convert_both_ways():
-    assert deg(np.pi / 2) == 90.0 and rad(180) == np.pi
-    np.testing.assert_allclose(rad(deg(np.linspace(-7, 7, 15))), np.linspace(-7, 7, 15))

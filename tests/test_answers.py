@@ -220,8 +220,8 @@ def test_no_second_copy_of_a_case_description_a_tie_tolerance_or_a_reachability_
                r"TIE_S\b", r"TIME_TOL", r"CASE_TEXT", r"CASE_MEANING", r"too long"]
     offenders = []
     for path in package.rglob("*.py"):
-        if path.name in ("answers.py", "trajectory.py"):  # trajectory's docstring defines cases
-            continue
+        if path.name in ("answers.py", "trajectory.py", "workspace.py"):
+            continue  # the sentences, and the two docstrings that derive cases and pieces
         text = path.read_text()
         offenders += [f"{path.name}: {p}" for p in phrases if re.search(p, text)]
     assert offenders == []

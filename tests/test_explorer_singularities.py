@@ -69,7 +69,7 @@ def test_moving_q1_leaves_H_and_semi_axes_unchanged(explorer):
 
 @pytest.mark.parametrize(("q2", "q3", "kind"), [
     (0, 0, "stretched"), (0, 180, "link 3 folded back"), (180, 0, "links 2 and 3 folded back"),
-    (-180, 180, "link 2 back onto link 1"), (180, -180, "link 2 back onto link 1"),
+    (-180, 180, "link 2 folded back onto link 1"), (180, -180, "link 2 folded back onto link 1"),
 ])
 def test_singular_pose_is_reported_with_its_kind_and_a_collapsed_ellipse(explorer, q2, q3, kind):
     explorer.set(q1=30, q2=q2, q3=q3, l1=1.0, l2=0.5, l3=0.25)

@@ -14,7 +14,9 @@ import pytest
 from PIL import Image
 from support import exam_H
 
-from planar3r.explorers.surface import SINGULAR_KINDS, SurfaceExplorer, round_up
+from planar3r import answers
+from planar3r.explorers.surface import SurfaceExplorer
+from planar3r.plotting import round_up
 
 EXAM = (1.0, 0.5, 0.25)
 
@@ -133,8 +135,13 @@ def test_singular_poses_are_reported_not_raised(explorer, q2, q3):
     explorer.set(l1=1.0, l2=0.5, l3=0.25, q2=float(q2), q3=float(q3))
     text = explorer.readout.value
     assert "singular" in text
-    kind = SINGULAR_KINDS[(1 if q2 == 0 else -1, 1 if q3 == 0 else -1)]
+    # The kind from the signs of c2 and c3, independently of the explorer's matching.
+    kind = {(1, 1): "stretched", (1, -1): "link 3 folded back onto link 2",
+            (-1, 1): "links 2 and 3 folded back onto link 1",
+            (-1, -1): "link 2 folded back onto link 1, link 3 forward again"}[
+        (1 if q2 == 0 else -1, 1 if q3 == 0 else -1)]
     assert kind in text
+    assert answers.nearest_singular(np.radians(q2), np.radians(q3)).kind.startswith(kind)
     assert "0.0000 m²" in text
 
 

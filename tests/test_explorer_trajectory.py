@@ -81,10 +81,11 @@ def test_bound_slider_replans_and_readout_shows_closed_form_times(V1):
     # The bound lines and the y-limits follow the sliders.
     upper, lower = ex.bound_lines[0, 0]
     assert np.allclose(upper.get_ydata(), V1) and np.allclose(lower.get_ydata(), -V1)
-    low, high = ex.axes[0, 0].get_ylim()
-    assert low == -high and 1.15 * V1 <= high <= 1.25 * 1.15 * V1
-    start, end = ex.axes[1, 0].get_xlim()
-    assert start == 0 and 1.05 * T <= end <= 1.3 * 1.05 * T
+    low, high = ex.axes[0, 0].get_ylim()  # holds the bound, filled to at least 60 %
+    assert low == -high and 1.15 * V1 <= high and 1.15 * V1 >= 0.6 * high
+    start, end = ex.axes[1, 0].get_xlim()  # holds the slowest candidate, whichever is shown
+    slowest = max(T1, T2)
+    assert start == 0 and 1.05 * slowest <= end and 1.05 * slowest >= 0.6 * end
 
 
 def test_blitted_canvas_equals_a_full_redraw():
@@ -98,14 +99,28 @@ def test_blitted_canvas_equals_a_full_redraw():
         assert np.array_equal(shown, full), change
 
 
-def test_small_bound_changes_keep_the_axes_and_blit():
+def test_bound_changes_never_redraw_the_whole_figure_and_rescale_only_their_axes():
     ex = TrajectoryExplorer()
-    ex.set(V1=80)
-    ylim = ex.axes[0, 0].get_ylim()
-    ex.set(V1=75)  # within the same step of the limit ladder: nothing but curves moves
-    assert ex.axes[0, 0].get_ylim() == ylim and "V1" in ex.fast_controls
-    ex.set(V1=30)  # a new limit: the next change redraws everything once
-    assert ex.axes[0, 0].get_ylim() != ylim and not ex.fast_controls
+    canvas = ex.fig.canvas
+    draws, original = [], canvas.draw
+    canvas.draw = lambda: (draws.append(1), original())
+    try:
+        ex.set(V1=80)
+        ylim = ex.axes[0, 0].get_ylim()
+        others = [a.get_ylim() for a in ex.axes.flat[1:]]
+        ex.set(V1=75)  # within the snapped limit: nothing but curves moves
+        assert ex.axes[0, 0].get_ylim() == ylim
+        ex.set(V1=30)  # a new limit for V1's axes only
+        assert ex.axes[0, 0].get_ylim() != ylim
+        assert [a.get_ylim() for a in ex.axes.flat[1:]] == others
+        for show in (1, 2, 0):  # another candidate: the time axis holds every candidate
+            ex.set(show=show)
+    finally:
+        del canvas.draw
+    assert draws == []
+    shown = np.asarray(canvas.get_renderer().buffer_rgba()).copy()
+    canvas.draw()
+    assert np.array_equal(shown, np.asarray(canvas.get_renderer().buffer_rgba()))
 
 
 def test_acceleration_slider_moves_bounds_and_acceleration_lines():
@@ -136,7 +151,7 @@ def test_slow_joint_1_makes_the_other_elbow_win_with_a_flat_case_d_line():
     ex = TrajectoryExplorer(V=(30, 120, 60))
     assert ex.controls["V1"].value == 30
     assert ex.shown.cases == ("d", "b", "a")
-    assert "joint 1 does not move" in ex.readout.value and "case d" in ex.readout.value
+    assert "joint 1: Δ1 = 0, case d: no motion, the joint stays still" in ex.readout.value
     for row in range(2):
         _, values = ex.profile_lines[row, 0].get_data()
         assert np.all(values == 0)
@@ -153,7 +168,7 @@ def test_choosing_a_candidate_shows_its_profiles():
     assert "no candidate 4" in ex.readout.value and ex.shown.T == pytest.approx(1.5)
 
 
-@pytest.mark.parametrize("goal", [dict(x_B=3.0), dict(x_B=0.0, y_B=0.0), dict(x_B=-2.0, y_B=2.0),
+@pytest.mark.parametrize("goal", [dict(x_B=2.1), dict(x_B=0.0, y_B=0.0), dict(x_B=-2.0, y_B=2.0),
                                   dict(x_B=1.75, y_B=0.0, phi_B=90.0)])
 def test_unreachable_goal_is_shown_not_raised(goal):
     ex = TrajectoryExplorer()
@@ -171,7 +186,7 @@ def test_unreachable_goal_is_shown_not_raised(goal):
 def test_goal_equal_to_start_has_every_joint_in_case_d():
     ex = TrajectoryExplorer(goal=(1.75, 0.0, 0.0))
     assert ex.shown.cases == ("d", "d", "d") and ex.shown.T == 0.0
-    assert "the goal is the start" in ex.readout.value
+    assert "no joint moves" in ex.readout.value
     assert ex.axes[0, 0].get_xlim() == (0.0, 1.0)
 
 

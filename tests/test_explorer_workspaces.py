@@ -70,22 +70,22 @@ def test_secondary_workspace_drawn_and_printed_matches_brute_force(explorer, len
     explorer.set(l1=l1, l2=l2, l3=l3)
     rho = np.linspace(0, l1 + l2 + l3, 1501)
     truth = brute_force_secondary(l1, l2, l3, rho)
-    drawn = explorer.secondary.contains(rho, 0.0)
+    drawn = explorer.secondary.region.contains(rho, 0.0)
     # Away from the rims (within two grid steps), the region and the brute force agree.
     step = rho[1] - rho[0]
-    rims = np.array([r for piece in explorer.secondary.annuli for r in piece])
+    rims = np.array([r for piece in explorer.secondary.region.annuli for r in piece])
     far = np.ones_like(rho, dtype=bool) if rims.size == 0 else (
         np.min(np.abs(rho[:, None] - rims[None, :]), axis=1) > 2 * step)
     np.testing.assert_array_equal(drawn[far], truth[far])
     text = explorer.readout.value
-    if explorer.secondary.is_empty:
+    if explorer.secondary.region.is_empty:
         assert not truth.any()
-        assert "empty" in text and "No point is reached with every orientation" in text
+        assert "empty" in text and "no point is reached with every orientation" in text
         assert explorer.empty_note.get_visible()
         assert len(explorer.secondary_patch.get_path().vertices) <= 1
         return
     assert not explorer.empty_note.get_visible()
-    for inner, outer in explorer.secondary.annuli:
+    for inner, outer in explorer.secondary.region.annuli:
         assert f"[{inner:.3f}, {outer:.3f}]" in text
     if truth.any():  # (a piece may be a mere circle, thinner than the grid)
         # The filled patch reaches out as far as the brute force finds dexterous points.
@@ -116,7 +116,7 @@ def test_artists_move_to_the_new_lengths(explorer, lengths):
         np.testing.assert_allclose(radii(np.column_stack(line.get_data())), radius, atol=1e-12)
     # Each drawn rim arm has its tip on a rim and its wrist on a dashed circle; the dotted
     # circle of wrist positions around the tip has radius l3.
-    rims = [r for piece in explorer.secondary.annuli for r in piece if r > 0]
+    rims = [r for piece in explorer.secondary.region.annuli for r in piece if r > 0]
     drawn = [line for line in explorer.rim_arms if len(line.get_xdata())]
     assert len(drawn) == len(set(rims))
     for line, circle in zip(explorer.rim_arms, explorer.wrist_circles, strict=True):
@@ -163,7 +163,7 @@ def test_degenerate_pieces_are_named_not_hidden(explorer):
 def test_presets_show_the_shape_they_are_named_after(explorer, name):
     explorer.use_preset(name)
     shape = name.split(": ")[-1]
-    assert explorer.secondary.describe() == shape
+    assert explorer.secondary.shape == shape
     assert tuple(explorer.values().values()) == pytest.approx(PRESETS[name])
 
 
@@ -210,10 +210,15 @@ def test_widget_has_sliders_preset_buttons_figure_and_readout(explorer):
     import ipywidgets as widgets
 
     box = explorer.widget
-    sliders, presets, view = box.children
+    controls, toggle, view, solutions = box.children
+    sliders, presets = controls.children
     assert [s.description for s in sliders.children] == ["l1 [m]", "l2 [m]", "l3 [m]"]
     assert view.children == (explorer.fig.canvas, explorer.readout)
+    assert toggle is explorer.answers_button and toggle.description == "Hide answers"
+    assert [b.children[0].description for b in solutions.children] == [
+        "Question 1 — the primary workspace — show the solution",
+        "Question 2 — the secondary workspace — show the solution"]
     buttons = {b.description: b for b in presets.children if isinstance(b, widgets.Button)}
     assert set(buttons) == set(PRESETS)
     buttons["disk + annulus"].click()
-    assert explorer.secondary.describe() == "disk + annulus"
+    assert explorer.secondary.shape == "disk + annulus"

@@ -92,8 +92,6 @@ def test_each_redraw_path_shows_what_a_full_redraw_shows(change, full, draws):
     explorer.set(**change)
     assert len(counted) == int(full)
     assert np.array_equal(pixels(explorer), full_redraw(explorer)), change
-    assert explorer.fast_controls == (frozenset() if full and "span" in change
-                                      else frozenset({"x", "width", "span"}))
 
 
 def test_a_sequence_of_changes_keeps_every_cached_layer_right():
@@ -111,29 +109,6 @@ def test_png_shows_every_layer_in_place():
     explorer.set(x=3.0, width=2.0)
     picture = np.asarray(Image.open(io.BytesIO(explorer.png())).convert("RGBA"))
     assert np.array_equal(picture, pixels(explorer))
-
-
-def test_the_older_fast_controls_spelling_still_blits(draws):
-    class Old(Explorer):
-        fast_controls = frozenset({"x"})
-
-        def __init__(self):
-            super().__init__({"x": widgets.FloatSlider(value=0.5)}, 3, 2, 50)
-
-        def build(self):
-            (self.dot,) = self.fig.subplots().plot([0.5], [0.5], "o")
-            self.animate(self.dot)
-
-        def update(self, x):
-            self.dot.set_data([x], [x])
-            return ""
-
-    assert Old.layers == {"x": 1}
-    explorer = Old()
-    counted = draws(explorer)
-    explorer.set(x=0.8)
-    assert counted == [] and explorer.fast_controls == {"x"}
-    assert np.array_equal(pixels(explorer), full_redraw(explorer))
 
 
 def test_layer_zero_cannot_be_animated():

@@ -23,12 +23,13 @@ from __future__ import annotations
 import numpy as np
 from matplotlib import colormaps
 
-from .. import exam, live, plotting
+from .. import answers, exam, live, plotting
 from ..arm import Planar3R
 from ..manipulability import manipulability_grid, singular_points_deg, velocity_ellipse
 
-#: Below this H (m^2) a configuration is reported as singular.
-SINGULAR_H = 1e-9
+#: Below this fraction of H* a configuration is reported as singular (at the sliders' 1-degree
+#: steps a regular configuration has H / H* above 1e-3).
+SINGULAR_FRACTION = 1e-9
 
 #: Default drawing scale of the ellipse, in m of plot per m/s of tip speed (i.e. the tip's
 #: displacement in 0.3 s): the stretched exam arm's 1.92 m/s long axis becomes 0.58 m.
@@ -37,38 +38,15 @@ ELLIPSE_SCALE = 0.3
 #: Step of the H map in the right panel, in rad (2 deg: 181 x 181 cells, cheap to recompute).
 MAP_STEP = np.radians(2.0)
 
-#: Half-widths of the arm panel's view, in m: the smallest one >= 1.1 * reach is used.
-VIEW_HALF_WIDTHS = (0.25, 0.5, 0.75, 1.0, 1.25, 1.5, 2.0, 2.5, 3.0, 3.5, 4.0, 5.0, 6.0, 7.0)
-
-#: The four singular (q2, q3) pairs by the signs of (c2, c3), with what the arm looks like.
-SINGULAR_KINDS = {
-    (1, 1): "stretched: all three links along one ray from the base",
-    (1, -1): "folded: link 3 folded back onto link 2, on a line through the base",
-    (-1, 1): "folded: links 2 and 3 folded back onto link 1, on a line through the base",
-    (-1, -1): "folded: link 2 back onto link 1 and link 3 forward again, on a line through "
-              "the base",
-}
-
-
-def singular_kind(q2: float, q3: float) -> str:
-    """Which of the four singular configurations ``(q2, q3)`` (rad) is, from the signs of
-    ``c2`` and ``c3`` (meaningful only where ``s2 = s3 = 0``).
-
-    >>> singular_kind(np.pi, 0.0)
-    'folded: links 2 and 3 folded back onto link 1, on a line through the base'
-    """
-    return SINGULAR_KINDS[(1 if np.cos(q2) > 0 else -1, 1 if np.cos(q3) > 0 else -1)]
-
-
 def view_half_width(lengths) -> float:
-    """Half-width (m) of the arm panel for link lengths ``lengths``: the smallest value of
-    :data:`VIEW_HALF_WIDTHS` that leaves a 10 % margin around the reach ``l1 + l2 + l3``.
+    """Half-width (m) of the arm panel for link lengths ``lengths``: ``1.1 (l1 + l2 + l3)``
+    rounded up to a round value (:func:`planar3r.plotting.round_up`), so that the view changes
+    only every few steps of a length slider.
 
     >>> view_half_width((1, 0.5, 0.25))
     2.0
     """
-    needed = 1.1 * float(sum(lengths))
-    return next((w for w in VIEW_HALF_WIDTHS if w >= needed), needed)
+    return plotting.round_up(1.1 * float(sum(lengths)))
 
 
 class SingularityExplorer(live.Explorer):
@@ -77,27 +55,35 @@ class SingularityExplorer(live.Explorer):
 
     Parameters
     ----------
-    q : (float, float, float)
-        Initial joint angles in deg (the sliders' unit).
+    q_deg : (float, float, float)
+        Initial joint angles in deg (the sliders' unit), wrapped to (-180, 180]; ``q`` is
+        accepted for it too (the name of the first release, in instructors' scripts).
     lengths : (float, float, float)
         Initial link lengths in m; the exam's by default.
     ellipse_scale : float
         Drawing scale of the ellipse, m of plot per m/s of tip speed.
+    answers : bool, optional
+        Whether the answers are shown at first (default: not in app mode).
     """
 
     #: A pose slider moves the pose artists (layer 2); a length slider the map too (layer 1).
     layers = {"q1": 2, "q2": 2, "q3": 2, "l1": 1, "l2": 1, "l3": 1}
 
-    def __init__(self, q=(30.0, 90.0, 0.0), lengths=exam.LENGTHS,
-                 ellipse_scale: float = ELLIPSE_SCALE) -> None:
+    questions = ("Question 3 — the singular configurations",
+                 "Question 4 — H, independent of q1")
+
+    def __init__(self, q_deg=(30.0, 90.0, 0.0), lengths=exam.LENGTHS,
+                 ellipse_scale: float = ELLIPSE_SCALE, answers: bool | None = None,
+                 q=None) -> None:
+        q_deg = live.triple("q_deg", q_deg if q is None else q, "deg")
+        lengths = Planar3R(*live.triple("lengths", lengths, "m")).lengths
         self.ellipse_scale = float(ellipse_scale)
         self._lengths = None
         self._view = None
-        controls = {f"q{i + 1}": live.angle_slider(f"q{i + 1}", float(v))
-                    for i, v in enumerate(q)}
-        controls |= {f"l{i + 1}": live.length_slider(f"l{i + 1}", float(v))
+        controls = {f"q{i + 1}": live.angle_slider(f"q{i + 1}", v) for i, v in enumerate(q_deg)}
+        controls |= {f"l{i + 1}": live.length_slider(f"l{i + 1}", v)
                      for i, v in enumerate(lengths)}
-        super().__init__(controls, width=8.0, height=4.0, dpi=80)
+        super().__init__(controls, width=8.0, height=4.0, dpi=80, answers=answers)
         # The first draw laid the panels out; keep that layout, so that a redraw after a change
         # of view does not pay for the constrained-layout solver again.
         self.fig.set_layout_engine("none")
@@ -112,7 +98,7 @@ class SingularityExplorer(live.Explorer):
                                   label=f"velocity ellipse (x{self.ellipse_scale:g})")
         self.arm_line = plotting.draw_arm(ax, exam.ARM, [0.0, 0.0, 0.0], label="arm",
                                           markersize=5)
-        ax.legend(loc="lower left", fontsize="x-small", framealpha=0.8)
+        arm_legend = ax.legend(loc="lower left", fontsize="x-small", framealpha=0.8)
         plotting.square_axes(ax, 1.0, "Arm and velocity ellipse")
 
         # Ten flat colour bands, drawn cell by cell: they read as level sets, and a flat-coloured
@@ -121,7 +107,7 @@ class SingularityExplorer(live.Explorer):
         self.image = ax.imshow(np.zeros((2, 2)), origin="lower", extent=(-180, 180, -180, 180),
                                cmap=colormaps["viridis"].resampled(10), interpolation="nearest",
                                vmin=0.0, vmax=1.0)
-        self.fig.colorbar(self.image, ax=ax, label="$H / H^*$", shrink=0.9)
+        colorbar = self.fig.colorbar(self.image, ax=ax, label="$H / H^*$", shrink=0.9)
         singular = singular_points_deg()  # the same for every set of lengths
         (self.singular,) = ax.plot(*singular.T, "wx", markersize=7, markeredgewidth=2,
                                    clip_on=False, label="singular: $H = 0$")
@@ -130,9 +116,15 @@ class SingularityExplorer(live.Explorer):
         plotting.manipulability_axes(ax, "$H / H^*$ over $(q_2, q_3)$, any $q_1$")
         legend = ax.legend(loc="center left", bbox_to_anchor=(0.0, 0.75), fontsize="x-small",
                            framealpha=0.8)
+        self.hidden_note = ax.text(0.5, 0.5, "Where is H = 0?\n(answers hidden)",
+                                   transform=ax.transAxes, ha="center", va="center",
+                                   bbox={"facecolor": "white", "edgecolor": "0.5"})
         # Layer 1 changes with the lengths only, layer 2 with every slider.
-        self.animate(self.image, self.singular, legend, layer=1)
+        self.animate(self.image, self.singular, legend, self.hidden_note, layer=1)
         self.animate(self.marker, self.radial_line, self.ellipse, self.arm_line, layer=2)
+        # The map, its zeros and the collapsing ellipse are the answers of question 3.
+        self.answer_artists(self.image, self.singular, legend, self.marker, self.radial_line,
+                            self.ellipse, arm_legend, colorbar.ax)
 
     def _set_lengths(self, lengths: tuple[float, float, float]) -> None:
         """Work done only when a link length changed: the arm, the view and the H map."""
@@ -153,12 +145,15 @@ class SingularityExplorer(live.Explorer):
         if lengths != self._lengths:
             self._set_lengths(lengths)
         arm = self.arm
-        q = live.degrees_to_radians(q1, q2, q3)
+        q = np.radians([q1, q2, q3])
         points = arm.joint_positions(q)
         tip = points[-1]
         self.arm_line.set_data(points[:, 0], points[:, 1])
+        self.hidden_note.set_visible(not self.answers_shown)
+        if not self.answers_shown:
+            return self._question(q, tip)
         distance = float(np.hypot(*tip))
-        direction = tip / distance if distance > 1e-12 else np.array(
+        direction = tip / distance if distance > 1e-12 * sum(lengths) else np.array(
             [np.cos(q[0]), np.sin(q[0])])
         end = 1.1 * sum(lengths) * direction
         self.radial_line.set_data([-end[0], end[0]], [-end[1], end[1]])
@@ -167,6 +162,14 @@ class SingularityExplorer(live.Explorer):
         self.ellipse.set_data(outline[:, 0], outline[:, 1])
         self.marker.set_data([float(q2)], [float(q3)])
         return self._readout(q, tip, float(arm.manipulability(q[1], q[2])), semi_axes)
+
+    def _question(self, q, tip) -> str:
+        rows = [("q", "(" + ", ".join(f"{a:.0f}°" for a in np.degrees(q)) + ")"),
+                ("l1, l2, l3", ", ".join(f"{v:.2f}" for v in self._lengths) + " m"),
+                ("tip (x, y)", f"({tip[0]:.3f}, {tip[1]:.3f}) m")]
+        return live.html_table(rows) + live.question_html(
+            "is this configuration singular? For which (q2, q3) does the Jacobian lose rank? "
+            "Write H = √det(J Jᵀ) so that it shows it does not depend on q1.")
 
     def _readout(self, q, tip, H: float, semi_axes) -> str:
         s1, s2 = (float(s) for s in semi_axes)
@@ -181,12 +184,52 @@ class SingularityExplorer(live.Explorer):
             ("σ1 · σ2", f"{s1 * s2:.4f} m² (= H)"),
         ]
         table = live.html_table(rows)
-        if H < SINGULAR_H:
-            kind = singular_kind(q[1], q[2])
-            note = (f"<p><b style='color:#c00'>singular</b> ({kind}).<br>"
-                    "The ellipse collapses to a segment across the dashed line: the tip cannot "
-                    "move along the line through the base, whatever the joint velocities.</p>")
+        if H < SINGULAR_FRACTION * self.H_max:
+            singular = answers.nearest_singular(q[1], q[2])
+            note = (f"<p><b style='color:#c00'>singular</b>: {live.text(singular.reason)}.<br>"
+                    f"Here {answers.SINGULAR_REASON}: the ellipse collapses to a segment across "
+                    "the dashed line.</p>")
         else:
             note = ("<p>regular: J has rank 2, the tip can move in every direction.<br>"
                     f"Ellipse drawn x{self.ellipse_scale:g} (semi-axes in m/s per rad/s).</p>")
         return table + note
+
+    # -- the worked solution -------------------------------------------------------------------
+    def solution_html(self, k: int) -> str:
+        from matplotlib.figure import Figure
+
+        arm = self.arm
+        l1, l2, l3 = arm.lengths
+        if k == 0:
+            singular = answers.singular_configurations()
+            q1 = np.radians(30.0)
+            fig = plotting.plot_configurations(
+                arm, [[q1, s.q2, s.q3] for s in singular], [s.kind for s in singular],
+                title="The singular configurations at q1 = 30°")
+            steps = ["H² = det(J Jᵀ) = (l1 (l2 s2 + l3 s23))² + (l3 (l1 s23 + l2 s3))² + "
+                     "(l2 l3 s3)², a sum of three squares (eq. (1)).",
+                     "It vanishes iff all three do: s3 = 0, then s23 = 0, then s2 = 0, so "
+                     "q2, q3 ∈ {0°, 180°}, for every q1 and every positive lengths.",
+                     *(f"{s.reason}." for s in singular),
+                     f"In each, {answers.SINGULAR_REASON}."]
+        else:
+            f = answers.fmt
+            fig = Figure(figsize=(4.4, 3.8), layout="constrained")
+            ax = fig.subplots()
+            q_axis, H = manipulability_grid(*arm.lengths, MAP_STEP)
+            image = ax.imshow(H.T, origin="lower", extent=(-180, 180, -180, 180),
+                              cmap="viridis")
+            fig.colorbar(image, ax=ax, label="H [m²]")
+            plotting.manipulability_axes(ax, "H over (q2, q3): the same for every q1")
+            H_here = float(arm.manipulability(*np.radians([self.controls["q2"].value,
+                                                           self.controls["q3"].value])))
+            steps = ["Seen from link 1, ¹J = ¹R₀ J depends on q2 and q3 only, and rotating the "
+                     "velocities by ¹R₀ (det = 1) does not change det(J Jᵀ).",
+                     "By Cauchy–Binet, det(J Jᵀ) is the sum of the squares of J's three 2×2 "
+                     "minors: l1 (l2 s2 + l3 s23), l3 (l1 s23 + l2 s3) and l2 l3 s3.",
+                     f"With l = ({f(l1)}, {f(l2)}, {f(l3)}) m: H² = ({f(l1 * l2)} s2 + "
+                     f"{f(l1 * l3)} s23)² + ({f(l1 * l3)} s23 + {f(l2 * l3)} s3)² + "
+                     f"({f(l2 * l3)} s3)² [m⁴].",
+                     f"At the sliders' (q2, q3): H = {H_here:.4f} m², for any q1."]
+        items = "".join(f"<li>{live.text(step)}</li>" for step in steps)
+        return f"<ol>{items}</ol>{live.figure_html(fig, '520px')}"

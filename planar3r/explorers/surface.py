@@ -17,8 +17,8 @@ what it changed:
 0. the decorations (axes, ticks, labels, the legend, the colour bar, the crosses on the
    surface): drawn by the first, full draw of the figure. They rarely change: colours and levels
    are fractions of ``H*``, and the limits of the ``H`` axis and of the arm's plane are round
-   values kept while they are filled enough (:func:`snap_limit`). When one does change, only
-   that panel's column of the figure is blanked and its axes drawn again
+   values kept while they are filled enough (:func:`planar3r.plotting.snap_limit`). When one
+   does change, only that panel's column of the figure is blanked and its axes drawn again
    (:meth:`~planar3r.live.Explorer.redraw_background`);
 1. what the lengths change (surface, level curves, maxima, optimal arm, ``H*`` in the title):
    drawn over a copy of layer 0 after a length change;
@@ -44,7 +44,7 @@ from matplotlib.colors import Normalize
 from matplotlib.patches import Rectangle
 from matplotlib.transforms import Bbox, IdentityTransform
 
-from .. import exam, live, plotting
+from .. import answers, exam, live, plotting
 from ..arm import Planar3R
 from ..manipulability import (
     manipulability,
@@ -58,7 +58,7 @@ from ..manipulability import (
 SURFACE_POINTS = 41
 
 #: Step of the grid of the level curves, in rad: the exam's 0.02 (315 x 315 points).
-MAP_STEP = exam.GRID_STEP
+STEP = exam.GRID_STEP
 
 #: Number of level curves, as in the exam's contour plot.
 LEVELS = 30
@@ -66,47 +66,6 @@ LEVELS = 30
 #: Below this fraction of ``H*`` a configuration is reported as singular (at the sliders'
 #: 1-degree steps a regular configuration has ``H / H*`` above 1e-3).
 SINGULAR_FRACTION = 1e-9
-
-#: The four singular ``(q2, q3)`` pairs by the signs of ``(c2, c3)``, with what the arm does.
-SINGULAR_KINDS = {
-    (1, 1): "stretched: the three links along one ray",
-    (1, -1): "link 3 folded back onto link 2",
-    (-1, 1): "links 2 and 3 folded back onto link 1",
-    (-1, -1): "link 2 folded back onto link 1, link 3 forward again",
-}
-
-
-#: Round values (times a power of 10) to which the limits of the H axis and of the arm's plane
-#: are rounded up: consecutive ones differ by at most a third, so a new limit is filled to at
-#: least three quarters, and it changes only every few slider steps.
-ROUND_LIMITS = (1.0, 1.25, 1.5, 2.0, 2.5, 3.0, 4.0, 5.0, 6.0, 8.0, 10.0)
-
-
-def round_up(x: float) -> float:
-    """The smallest ``v * 10**k`` (``v`` in :data:`ROUND_LIMITS`) not below ``x > 0``.
-
-    >>> round_up(0.835), round_up(1.925), round_up(0.0041)
-    (1.0, 2.0, 0.005)
-    """
-    power = 10.0 ** np.floor(np.log10(x))
-    return float(next(v for v in ROUND_LIMITS if v * power >= x * (1 - 1e-12)) * power)
-
-
-#: A limit is kept while what it holds fills at least this fraction of it (hysteresis: a drag
-#: back and forth across a round value does not redraw the panel at every step).
-MIN_FILL = 0.6
-
-
-def snap_limit(needed: float, current: float | None) -> float:
-    """The limit of an axis that must hold ``needed``: ``current`` while ``needed`` is between
-    :data:`MIN_FILL` times it and it, else :func:`round_up` of ``needed``.
-
-    >>> snap_limit(0.835, None), snap_limit(0.9, 1.0), snap_limit(1.1, 1.0), snap_limit(0.5, 1.0)
-    (1.0, 1.0, 1.25, 0.5)
-    """
-    if current is not None and MIN_FILL * current <= needed <= current:
-        return current
-    return round_up(needed)
 
 
 def _equal(lengths) -> bool:
@@ -119,16 +78,19 @@ class SurfaceExplorer(live.Explorer):
 
     Parameters
     ----------
-    q : (float, float)
-        Initial ``(q2, q3)`` in deg (the sliders' unit).
+    q_deg : (float, float)
+        Initial ``(q2, q3)`` in deg (the sliders' unit), wrapped to (-180, 180]; ``q`` is
+        accepted for it too (the name of the first release, in instructors' scripts).
     lengths : (float, float, float)
-        Initial link lengths in m; the exam's by default.
+        Initial link lengths in m; the exam's by default (a slider's range widens to hold it).
     surface_points : int
         Nodes per axis of the 3D surface (odd, so that 0 is a node).
-    map_step : float
+    step : float
         Step of the level curves' grid in rad.
     levels : int
         Number of level curves.
+    answers : bool, optional
+        Whether the answers are shown at first (default: not in app mode).
 
     Attributes
     ----------
@@ -142,21 +104,28 @@ class SurfaceExplorer(live.Explorer):
     #: A pose slider moves the markers and the arm (layer 2), a length slider layer 1 too.
     layers = {"q2": 2, "q3": 2, "l1": 1, "l2": 1, "l3": 1}
 
-    def __init__(self, q=(60.0, 45.0), lengths=exam.LENGTHS,
-                 surface_points: int = SURFACE_POINTS, map_step: float = MAP_STEP,
-                 levels: int = LEVELS) -> None:
+    questions = ("Bonus question — the maximum of H",)
+
+    def __init__(self, q_deg=(60.0, 45.0), lengths=exam.LENGTHS,
+                 surface_points: int = SURFACE_POINTS, step: float = STEP,
+                 levels: int = LEVELS, answers: bool | None = None, q=None) -> None:
+        q_deg = q_deg if q is None else q
+        try:
+            q2, q3 = (float(v) for v in q_deg)
+        except (TypeError, ValueError):
+            raise ValueError(f"q_deg must be 2 numbers (q2, q3) in deg, got {q_deg!r}") from None
+        lengths = Planar3R(*live.triple("lengths", lengths, "m")).lengths
         self.surface_axis = np.linspace(-np.pi, np.pi, int(surface_points))
-        self.map_step = float(map_step)
+        self.step = float(step)
         self.levels = int(levels)
         self.timings: dict[str, float] = {}
         self._lengths = None
         self._limits = None
         self._blanks: dict = {}  # by panel: a rectangle that blanks its column, once laid out
-        controls = {"q2": live.angle_slider("q2", float(q[0])),
-                    "q3": live.angle_slider("q3", float(q[1]))}
-        controls |= {f"l{i + 1}": live.length_slider(f"l{i + 1}", float(v))
+        controls = {"q2": live.angle_slider("q2", q2), "q3": live.angle_slider("q3", q3)}
+        controls |= {f"l{i + 1}": live.length_slider(f"l{i + 1}", v)
                      for i, v in enumerate(lengths)}
-        super().__init__(controls, width=9.6, height=3.4, dpi=80)
+        super().__init__(controls, width=9.6, height=3.4, dpi=80, answers=answers)
         # The first draw (in super().__init__) ran the constrained layout; keep its positions.
         self.fig.set_layout_engine("none")
         self._blanks = self._panel_blanks()
@@ -181,8 +150,8 @@ class SurfaceExplorer(live.Explorer):
         # titles sit at a fixed height (finding it costs a pass over the axes at every draw).
         ax = self.ax_surface
         # zorders as the layers are drawn, so that a saved picture (png()) looks the same.
-        ax.plot(sing[:, 0], sing[:, 1], np.zeros(len(sing)), "kx", markersize=6,
-                markeredgewidth=2, zorder=1)  # under the surface: seen where nothing hides it
+        (surface_singular,) = ax.plot(sing[:, 0], sing[:, 1], np.zeros(len(sing)), "kx",
+                                      markersize=6, markeredgewidth=2, zorder=1)  # under it
         self.surface = plotting.draw_surface(ax, qs, qs, np.zeros((len(qs), len(qs))),
                                              norm=self.norm, zorder=2)
         self.surface_optima = [ax.plot([0.0], [0.0], [0.0], color=c, zorder=3, **optimum)[0]
@@ -226,6 +195,9 @@ class SurfaceExplorer(live.Explorer):
         self.animate(self.surface, *self.surface_optima, self.surface_title, self.curves,
                      self.map_singular, *self.map_optima, self.optimal_arm, layer=1)
         self.animate(self.surface_marker, self.map_marker, self.arm_line, self.h_text, layer=2)
+        # What answers the bonus question: the maxima, the optimal arm (and the zeros).
+        self.answer_artists(*self.surface_optima, *self.map_optima, self.optimal_arm,
+                            self.map_singular, surface_singular, self.legend)
 
     def _panel_blanks(self) -> dict:
         """For the surface's and the arm's panel, a rectangle of the figure's colour covering
@@ -257,11 +229,11 @@ class SurfaceExplorer(live.Explorer):
         self._lengths = lengths
         self.arm = Planar3R(*lengths)
         t0 = time.perf_counter()
-        q_map, H = manipulability_grid(*lengths, self.map_step)
+        q_map, H = manipulability_grid(*lengths, self.step)
         qs = self.surface_axis
         H_surface = manipulability(*lengths, qs[:, None], qs[None, :])
         t1 = time.perf_counter()
-        self.best = best = max_manipulability(*lengths, step=self.map_step)
+        self.best = best = max_manipulability(*lengths, step=self.step)
         t2 = time.perf_counter()
         h_star = best.value
         d = np.degrees
@@ -269,7 +241,8 @@ class SurfaceExplorer(live.Explorer):
                                   plotting.manipulability_levels(1.0, self.levels))
         t3 = time.perf_counter()
         old = self._limits or (None, None)
-        limits = (snap_limit(1.05 * h_star, old[0]), snap_limit(1.1 * sum(lengths), old[1]))
+        limits = (plotting.snap_limit(1.05 * h_star, old[0]),
+                  plotting.snap_limit(1.1 * sum(lengths), old[1]))
         self._limits = limits
         if limits[0] != old[0]:  # the decorations of a panel change: redrawn (layer 0)
             self.ax_surface.set_zlim(0.0, limits[0])
@@ -287,20 +260,33 @@ class SurfaceExplorer(live.Explorer):
             self.surface_optima[k].set_data_3d([q2], [q3], [h_star])
             self.map_optima[k].set_data([q2], [q3])
         plotting.set_arm(self.optimal_arm, self.arm, [0.0, *best.configurations[0]])
-        self.surface_title.set_text(f"H(q2, q3), H* = {h_star:.4g} m²")
+        self._h_star_title = f"H(q2, q3), H* = {h_star:.4g} m²"
 
     def update(self, q2, q3, l1, l2, l3) -> str:
         lengths = (float(l1), float(l2), float(l3))
         if lengths != self._lengths:
             self._set_lengths(lengths)
-        q = live.degrees_to_radians(0.0, q2, q3)
+        q = np.radians([0.0, q2, q3])
         H = float(self.arm.manipulability(q[1], q[2]))
         plotting.set_arm(self.arm_line, self.arm, q)
         self.map_marker.set_data([float(q2)], [float(q3)])
         self.surface_marker.set_data_3d([float(q2)], [float(q3)], [H])
         fraction = H / self.best.value
+        if not self.answers_shown:
+            self.surface_title.set_text("H(q2, q3): where is it largest?")
+            self.h_text.set_text(f"arm at q1 = 0\nH = {H:.4g} m²")
+            return self._question(q, H)
+        self.surface_title.set_text(self._h_star_title)
         self.h_text.set_text(f"arm at q1 = 0\nH = {H:.4g} m² = {100 * fraction:.1f}% of H*")
         return self._readout(q, H, fraction)
+
+    def _question(self, q, H: float) -> str:
+        rows = [("(q2, q3)", f"({np.degrees(q[1]):.0f}°, {np.degrees(q[2]):.0f}°)"),
+                ("H = √det(J Jᵀ)", f"{H:.4f} m²"),
+                ("ℓ", "(" + ", ".join(f"{v:.2f}" for v in self._lengths) + ") m")]
+        return live.html_table(rows) + live.question_html(
+            "which configuration (q2*, q3*) makes H largest, and what is its value H*? How many "
+            "such configurations are there?")
 
     def _readout(self, q, H: float, fraction: float) -> str:
         best, lengths = self.best, self._lengths
@@ -314,7 +300,7 @@ class SurfaceExplorer(live.Explorer):
             ("", f"± {best.accuracy:.1e} m²"),
             ("maximisers (q2*, q3*)", f"({q2s:.2f}°, {q3s:.2f}°)"),
             ("", f"({-q2s:.2f}°, {-q3s:.2f}°)"),
-            (f"grid max ({self.map_step:g} rad)",
+            (f"grid max ({self.step:g} rad)",
              f"{best.grid_value:.4f} m² at ({g2:.2f}, {g3:.2f}) rad"),
             ("ℓ", "(" + ", ".join(f"{v:.2f}" for v in lengths) + ") m"),
         ]
@@ -322,10 +308,10 @@ class SurfaceExplorer(live.Explorer):
             rows.append(("equal links: H*/ℓ²", f"{best.value / lengths[0] ** 2:.4f}"))
         table = live.html_table(rows)
         if fraction < SINGULAR_FRACTION:
-            kind = SINGULAR_KINDS[(1 if np.cos(q[1]) > 0 else -1, 1 if np.cos(q[2]) > 0 else -1)]
-            note = (f"<p><b style='color:#c00'>singular</b>: H = 0 ({kind}).<br>"
-                    "All links lie on one line through the base: the tip cannot move along "
-                    "it, whatever the joint velocities.</p>")
+            singular = answers.nearest_singular(q[1], q[2])
+            note = (f"<p><b style='color:#c00'>singular</b>: H = 0, "
+                    f"{live.text(singular.reason)}.<br>"
+                    f"Here {answers.SINGULAR_REASON}.</p>")
         elif fraction >= 0.999:
             note = "<p><b>at the maximum</b>, to the sliders' 1° resolution.</p>"
         else:
@@ -335,3 +321,18 @@ class SurfaceExplorer(live.Explorer):
             note += ("<p>Equal links: the maximisers do not depend on ℓ and H* = "
                      f"{best.value / lengths[0] ** 2:.4f} ℓ².</p>")
         return table + note
+
+    # -- the worked solution -------------------------------------------------------------------
+    def solution_html(self, k: int) -> str:
+        best = self.best
+        (q2s, q3s), _ = np.degrees(best.configurations)
+        g2, g3 = np.degrees(best.grid_configuration)
+        fig = plotting.plot_manipulability(self.arm)
+        steps = [f"H on the exam's grid (step {self.step:g} rad over [−180°, 180°]²): its "
+                 f"largest value is {best.grid_value:.4f} m² at ({g2:.1f}°, {g3:.1f}°).",
+                 f"Climbing from there (quasi-Newton on H²): H* = {best.value:.6f} m² at "
+                 f"(q2*, q3*) = ({q2s:.2f}°, {q3s:.2f}°), to ±{best.accuracy:.1e} m².",
+                 f"H(q2, q3) = H(−q2, −q3) (sines are odd, squares even): the mirror "
+                 f"({-q2s:.2f}°, {-q3s:.2f}°) is a maximum too, for any q1."]
+        items = "".join(f"<li>{live.text(step)}</li>" for step in steps)
+        return f"<ol>{items}</ol>{live.figure_html(fig, '720px')}"

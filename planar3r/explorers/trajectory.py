@@ -2,19 +2,27 @@
 
 Sliders set the joint bounds ``V1..V3`` (deg/s) and ``A1..A3`` (deg/s^2) and the goal pose
 ``(x_B, y_B, phi_B)`` (m, m, deg); on every change :func:`planar3r.plan_rest_to_rest` plans every
-inverse-kinematics candidate again. The figure shows the arm at the start and at the goal, the
-end-effector's path and where a goal with orientation ``phi_B`` can be reached (left), and the
-velocity and acceleration of each joint of the fastest candidate (or of a chosen one) with their
-bounds (right). The readout lists the candidates with their times and cases and explains the
-special ones: a joint that does not move (case d), a bang-bang joint (case b), joints that finish
-early, ties, and a goal (or start) out of reach -- none of them raises.
+inverse-kinematics candidate again, and :func:`planar3r.answers.choose` names them, picks the
+fastest and finds ties. The figure shows the arm at the start and at the goal, the end-effector's
+path and where a goal with orientation ``phi_B`` can be reached (left), and the velocity and
+acceleration of each joint of the fastest candidate (or of a chosen one) with their bounds
+(right). The readout formats the answer objects: the candidates with their times and cases, each
+joint's case decided by ``Delta`` against ``V^2/A``, ties and why, joints that finish early, a
+free ``q1``, and a goal (or start) out of reach -- none of them raises. With the answers hidden,
+the figure shows the task and the bounds, and the readout the data and the question.
+
+Scales: each profile's axis holds its bound (1.15 times it, a round value kept while the bound
+fills 60 % of it, :func:`planar3r.plotting.snap_limit`), and the time axis the slowest
+candidate's time, whichever candidate is shown. When a scale must change, only the axes that
+changed are drawn again (:meth:`planar3r.live.Explorer.redraw_background`), never the whole
+figure.
 
 >>> from planar3r.explorers.trajectory import TrajectoryExplorer
->>> ex = TrajectoryExplorer()
->>> "T = 1.5000 s" in ex.readout.value
+>>> ex = TrajectoryExplorer(answers=True)
+>>> "T = min{T', T''} = 1.5 s" in ex.readout.value
 True
->>> ex.set(x_B=3.0)
->>> "unreachable goal" in ex.readout.value
+>>> ex.set(x_B=2.1)
+>>> "out of reach" in ex.readout.value
 True
 """
 
@@ -22,25 +30,24 @@ from __future__ import annotations
 
 import ipywidgets as widgets
 import numpy as np
+from matplotlib.patches import Rectangle
 from matplotlib.path import Path
 from matplotlib.ticker import MaxNLocator
+from matplotlib.transforms import Bbox, IdentityTransform
 
-from .. import exam, plotting
+from .. import answers, exam, plotting
 from ..arm import Planar3R
-from ..live import Explorer, angle_slider, bound_slider
+from ..live import (
+    Explorer,
+    angle_slider,
+    bound_slider,
+    figure_html,
+    question_html,
+    text,
+    triple,
+)
 from ..planning import RestToRestPlan, plan_rest_to_rest
-from ..trajectory import Motion
-
-#: Two candidate times closer than this (s) are a tie.
-TIE_S = 1e-9
-
-#: What each case means, for the readout.
-CASE_TEXT = {
-    "a": "accelerate at A, coast at V, decelerate",
-    "b": "bang-bang: V reached only at mid-time",
-    "c": "triangular: peak √(ΔA) below V",
-    "d": "no displacement: the joint stays still (flat line)",
-}
+from ..trajectory import Motion, coordinated_motion
 
 _RED = "#c0392b"
 
@@ -53,27 +60,6 @@ def _coordinate_slider(name: str, value: float, reach: float) -> widgets.FloatSl
                                continuous_update=True, style={"description_width": "initial"})
 
 
-#: Axis limits snap up to these values (times a power of ten): while a slider moves within a
-#: step of the ladder, the axes stay put and only the curves and the bound lines move.
-LIMIT_LADDER = (1.0, 1.25, 1.5, 2.0, 2.5, 3.0, 4.0, 5.0, 6.0, 8.0, 10.0)
-
-
-def snap_up(x: float) -> float:
-    """The smallest value of :data:`LIMIT_LADDER` times a power of ten that is ``>= x > 0``.
-
-    >>> snap_up(103.5), snap_up(1.575), snap_up(0.3)
-    (125.0, 2.0, 0.3)
-    """
-    exponent = int(np.floor(np.log10(x)))
-    step = next(v for v in LIMIT_LADDER if v * 10.0**exponent >= x * (1 - 1e-12))
-    return round(step * 10.0**exponent, 12 - exponent)
-
-
-def _index(candidates, motion) -> int:
-    """1-based position of ``motion`` among ``candidates`` (by identity: motions hold arrays)."""
-    return next(k for k, m in enumerate(candidates, start=1) if m is motion)
-
-
 def _deg(values) -> str:
     return "(" + ", ".join(f"{v:.2f}°" for v in np.degrees(values)) + ")"
 
@@ -83,8 +69,11 @@ class TrajectoryExplorer(Explorer):
 
     Parameters
     ----------
-    V, A : sequence of 3 float, optional
-        Initial velocity (deg/s) and acceleration (deg/s^2) bounds; the exam's by default.
+    V_deg_s, A_deg_s2 : sequence of 3 float, optional
+        Initial velocity (deg/s) and acceleration (deg/s^2) bounds, positive; the exam's by
+        default. ``V`` and ``A`` are accepted for them too (the names of the first release, in
+        instructors' scripts; in deg/s and deg/s^2 here, unlike the rad/s of
+        :func:`planar3r.min_time_motion`).
     goal : (float, float, float), optional
         Initial goal pose ``(x_B, y_B, phi_B)`` in m, m, deg; the exam's ``(1.25, 0.5, 0)``.
     start : (float, float, float), optional
@@ -95,32 +84,47 @@ class TrajectoryExplorer(Explorer):
         Whose profiles are drawn: 0 the fastest candidate (default), ``k`` candidate ``k``.
     samples : int, optional
         Sample times per profile.
+    answers : bool, optional
+        Whether the answers are shown at first (default: not in app mode).
     width, height, dpi
         Size of the live figure (in, in, dots per inch).
 
     Examples
     --------
-    >>> ex = TrajectoryExplorer(V=(30, 120, 60))  # a slow joint 1: the other elbow wins
+    >>> ex = TrajectoryExplorer(V_deg_s=(30, 120, 60))  # a slow joint 1: the other elbow wins
     >>> ex.shown.cases, round(ex.shown.T, 4)
     (('d', 'b', 'a'), 1.75)
     """
 
-    #: Every control only moves animated artists (one layer), unless axis limits change.
+    #: Every control only moves animated artists (one layer); a scale that must change redraws
+    #: its axes only.
     layers = dict.fromkeys(["V1", "V2", "V3", "A1", "A2", "A3",
                             "x_B", "y_B", "phi_B", "show"], 1)
 
-    def __init__(self, V=exam.V_DEG_S, A=exam.A_DEG_S2, goal=exam.GOAL, start=exam.START,
-                 lengths=exam.LENGTHS, show: int = 0, samples: int = 241, width: float = 10.0,
-                 height: float = 4.4, dpi: float = 80) -> None:
-        self.arm = Planar3R(*lengths)
+    questions = ("Question 1 — the minimum-time trajectory and T",
+                 "Question 2 — the velocity and acceleration profiles",
+                 "Question 3 — is it unique?")
+
+    def __init__(self, V_deg_s=exam.V_DEG_S, A_deg_s2=exam.A_DEG_S2, goal=exam.GOAL,
+                 start=exam.START, lengths=exam.LENGTHS, show: int = 0, samples: int = 241,
+                 answers: bool | None = None, width: float = 10.0, height: float = 4.4,
+                 dpi: float = 80, V=None, A=None) -> None:
+        V_deg_s = triple("V", V, "deg/s") if V is not None else triple("V_deg_s", V_deg_s,
+                                                                       "deg/s")
+        A_deg_s2 = triple("A", A, "deg/s^2") if A is not None else triple("A_deg_s2", A_deg_s2,
+                                                                          "deg/s^2")
+        goal, start = triple("goal", goal, "(m, m, deg)"), triple("start", start, "(m, m, deg)")
+        self.arm = Planar3R(*triple("lengths", lengths, "m"))
+        if show not in range(5):
+            raise ValueError(f"show must be 0 (the fastest) or a candidate 1 to 4, got {show!r}")
         self.r_start = np.array([start[0], start[1], np.radians(start[2])], dtype=float)
         self.samples = int(samples)
         reach = sum(self.arm.lengths)
         controls: dict[str, widgets.ValueWidget] = {}
-        for i, v in enumerate(V):
-            controls[f"V{i + 1}"] = bound_slider(f"V{i + 1}", v, "deg/s", high=max(360.0, v))
-        for i, a in enumerate(A):
-            controls[f"A{i + 1}"] = bound_slider(f"A{i + 1}", a, "deg/s²", high=max(360.0, a))
+        for i, v in enumerate(V_deg_s):
+            controls[f"V{i + 1}"] = bound_slider(f"V{i + 1}", v, "deg/s")
+        for i, a in enumerate(A_deg_s2):
+            controls[f"A{i + 1}"] = bound_slider(f"A{i + 1}", a, "deg/s²")
         controls["x_B"] = _coordinate_slider("x_B", goal[0], reach)
         controls["y_B"] = _coordinate_slider("y_B", goal[1], reach)
         controls["phi_B"] = angle_slider("φ_B", goal[2])
@@ -129,8 +133,12 @@ class TrajectoryExplorer(Explorer):
             value=show, description="profiles of", style={"description_width": "initial"},
             layout=widgets.Layout(width="14em"))
         self.plan: RestToRestPlan | None = None
+        self.choice: answers.Choice | None = None
         self.shown: Motion | None = None
-        super().__init__(controls, width=width, height=height, dpi=dpi)
+        self._tops = [None] * 6  # the profiles' y-limits (deg/s, deg/s^2), by axes
+        self._span: float | None = None  # the time axis' limit, s
+        self._blanks: dict | None = None  # by axes: the pixels its redraw covers (once laid out)
+        super().__init__(controls, width=width, height=height, dpi=dpi, answers=answers)
         # The layout is computed once, at the first draw: later tick labels have the same
         # widths, and skipping the layout engine halves the cost of every redraw.
         self.fig.set_layout_engine("none")
@@ -192,8 +200,7 @@ class TrajectoryExplorer(Explorer):
         fig.suptitle("Velocity (top) and acceleration (bottom) of each joint: bounds dashed, "
                      "T dotted", fontsize="medium")
         # Everything a slider moves is animated (one layer, see `layers`): drawn over a cached
-        # background that holds the axes, their ticks and the legend. Only when axis limits
-        # change is all redrawn (_draw_profiles).
+        # background that holds the axes, their ticks and the legend.
         self.animate(self.reachable_patch, self.other_line, self.start_line, self.path_line,
                      self.goal_line, self.goal_heading, self.goal_marker, self.time_text,
                      self.unreachable_text)
@@ -201,34 +208,40 @@ class TrajectoryExplorer(Explorer):
             self.animate(*self.bound_lines[row, i], self.end_lines[3 * row + i],
                          self.profile_lines[row, i])
         self.animate(*self.titles)
+        # The answers: which goal solution is fastest, its path, its profiles and times.
+        self.answer_artists(self.goal_line, self.other_line, self.path_line, self.time_text,
+                            *self.profile_lines.flat, *self.end_lines)
 
     def update(self, V1, V2, V3, A1, A2, A3, x_B, y_B, phi_B, show) -> str:
         V = np.radians([V1, V2, V3])
         A = np.radians([A1, A2, A3])
         r_goal = np.array([x_B, y_B, np.radians(phi_B)])
         plan = self.plan = plan_rest_to_rest(self.arm, self.r_start, r_goal, V, A)
-        shown, note = self._choose(plan, int(show))
-        self.shown = shown
-        self._draw_task(plan, shown)
-        self._draw_profiles(shown, V, A)
-        return self._readout(plan, shown, note, V, A)
+        choice = self.choice = answers.choose(plan)
+        shown, note = self._choose(choice, int(show))
+        self.shown = shown.motion if shown is not None else None
+        self._draw_task(plan, self.shown)
+        self._scale(choice, V, A)
+        self._draw_profiles(shown)
+        if not self.answers_shown:
+            return self._question(plan)
+        return self._readout(plan, choice, shown, note)
 
-    def _choose(self, plan: RestToRestPlan, show: int) -> tuple[Motion | None, str]:
-        if not plan.reachable:
+    def _choose(self, choice: answers.Choice, show: int) -> tuple[answers.Candidate | None, str]:
+        if choice.fastest is None:
             return None, ""
         if show == 0:
-            return plan.best, ""
-        if show <= len(plan.candidates):
-            return plan.candidates[show - 1], ""
-        n = len(plan.candidates)
-        return plan.best, (f"There is no candidate {show} here (only {n}): "
-                           "the fastest is shown.")
+            return choice.fastest, ""
+        if show <= len(choice.candidates):
+            return choice.candidates[show - 1], ""
+        n = len(choice.candidates)
+        return choice.fastest, (f"There is no candidate {show} here (only {n}): "
+                                "the fastest is shown.")
 
     def _draw_task(self, plan: RestToRestPlan, shown: Motion | None) -> None:
         arm = self.arm
         x, y, phi = plan.r_goal
-        l3 = arm.l3
-        offset = l3 * np.array([np.cos(phi), np.sin(phi)])
+        offset = arm.l3 * np.array([np.cos(phi), np.sin(phi)])
         self.reachable_patch.set_path(Path(self._aux_path.vertices + offset,
                                            self._aux_path.codes))
         ok = plan.reachable
@@ -243,7 +256,8 @@ class TrajectoryExplorer(Explorer):
         self.unreachable_text.set_text("unreachable start" if not len(plan.q_start_solutions)
                                        else "unreachable goal")
         if len(plan.q_start_solutions):
-            plotting.set_arm(self.start_line, arm, plan.q_start_solutions[0])
+            q_start = shown.q_start if shown is not None else plan.q_start_solutions[0]
+            plotting.set_arm(self.start_line, arm, q_start)
         else:
             self.start_line.set_data([], [])
         if shown is None:
@@ -259,119 +273,178 @@ class TrajectoryExplorer(Explorer):
         tip = arm.fk(q)
         self.path_line.set_data(tip[:, 0], tip[:, 1])
 
-    def _draw_profiles(self, shown: Motion | None, V, A) -> None:
-        before = [axis.get_ylim() for axis in self.axes.flat] + [self.axes[0, 0].get_xlim()]
-        plotting.set_bounds(self.bound_lines, V, A)
+    # -- scales ------------------------------------------------------------------------------
+    def _scale(self, choice: answers.Choice, V, A) -> None:
+        """Each profile axis holds its bound, the time axis the slowest candidate; an axis whose
+        limits must change is drawn again, alone (with any axes its redraw would cover)."""
+        plotting.set_bounds(self.bound_lines, V, A)  # also sets y-limits: restored below
         bounds = np.degrees(np.concatenate([V, A]))
-        for axis, b in zip(self.axes.flat, bounds, strict=True):
-            top = snap_up(1.15 * b)
+        tops = [plotting.snap_limit(1.15 * b, old) for b, old in zip(bounds, self._tops,
+                                                                        strict=True)]
+        slowest = max((c.T for c in choice.candidates), default=0.0)
+        span = (plotting.snap_limit(1.05 * slowest, self._span) if slowest > 0
+                else self._span or 1.0)
+        changed = [axis for axis, top, old in zip(self.axes.flat, tops, self._tops, strict=True)
+                   if top != old]
+        if span != self._span:
+            changed = list(self.axes.flat)
+        before = self._extents(changed)
+        for axis, top in zip(self.axes.flat, tops, strict=True):
             axis.set_ylim(-top, top)
-        T = shown.T if shown is not None else 0.0
-        span = snap_up(1.05 * T) if T > 0 else 1.0
         self.axes[0, 0].set_xlim(0, span)
-        after = [axis.get_ylim() for axis in self.axes.flat] + [self.axes[0, 0].get_xlim()]
-        if after != before:  # new ticks: the whole figure is drawn, and cached anew
-            self.request_full_redraw()
+        self._tops, self._span = tops, span
         self.t = np.linspace(0, span, self.samples)
-        plotting.set_profiles(self.profile_lines, shown, self.t)
+        if changed and before is not None:
+            self._redraw_axes(changed, before)
+
+    def _extents(self, axes) -> dict | None:
+        """Pixel boxes of ``axes`` (with their tick labels and titles), before the first draw
+        ``None``."""
+        if not self._backgrounds:
+            return None
+        renderer = self.fig.canvas.get_renderer()
+        return {axis: axis.get_tightbbox(renderer) for axis in axes}
+
+    def _redraw_axes(self, changed, before: dict) -> None:
+        """Blank what ``changed`` covered and will cover, and draw those axes again into the
+        cached background -- with every other axes whose box the blank reaches."""
+        renderer = self.fig.canvas.get_renderer()
+        boxes = {axis: axis.get_tightbbox(renderer) for axis in self.fig.axes
+                 if axis.get_visible() and axis.axison}
+        todo = list(changed)
+        areas = [Bbox.union([before[a], boxes[a]]) for a in todo]
+        grown = True
+        while grown:  # the axes that a blank reaches are drawn again too
+            grown = False
+            for axis, box in boxes.items():
+                if axis not in todo and any(box.overlaps(area) for area in areas):
+                    todo.append(axis)
+                    areas.append(Bbox.union([before.get(axis, box), box]))
+                    grown = True
+        color = self.fig.get_facecolor()
+        for area in areas:
+            blank = Rectangle((area.x0 - 1, area.y0 - 1), area.width + 2, area.height + 2,
+                              transform=IdentityTransform(), facecolor=color, edgecolor="none")
+            blank.set_figure(self.fig)
+            self.redraw_background(blank)
+        self.redraw_background(*todo)
+
+    def _draw_profiles(self, shown: answers.Candidate | None) -> None:
+        motion = shown.motion if shown is not None else None
+        plotting.set_profiles(self.profile_lines, motion, self.t)
+        T = motion.T if motion is not None else 0.0
         for line in self.end_lines:
             line.set_xdata([T, T])
-            line.set_visible(shown is not None)
+            line.set_visible(motion is not None and self.answers_shown)
         for i, title in enumerate(self.titles):
-            if shown is None:
-                title.set_text(f"joint {i + 1}: no motion")
+            if motion is None or not self.answers_shown:
+                title.set_text(f"joint {i + 1}" + ("" if motion is not None else ": no motion"))
             else:
-                p = shown.profiles[i]
-                title.set_text(f"joint {i + 1}: case {p.case}, $T_{i + 1}$ = {p.T:.3g} s")
-        self.time_text.set_visible(shown is not None)
+                j = shown.times.joints[i]
+                title.set_text(f"joint {i + 1}: case {j.case}, $T_{i + 1}$ = {j.profile.T:.3g} s")
         self.time_text.set_text(f"T = {T:.4g} s")
 
     # -- readout -----------------------------------------------------------------------------
-    def _readout(self, plan: RestToRestPlan, shown: Motion | None, note: str, V, A) -> str:
+    def _goal_line(self, plan: RestToRestPlan) -> str:
         x, y, phi = plan.r_goal
-        head = (f"<b>Goal</b> r<sub>B</sub> = ({x:.2f} m, {y:.2f} m, {np.degrees(phi):.0f}°): "
+        return (f"<b>Goal</b> r<sub>B</sub> = ({x:.2f} m, {y:.2f} m, {np.degrees(phi):.0f}°): "
                 f"{len(plan.q_goal_solutions)} IK solution(s)<br>")
-        if not len(plan.q_start_solutions):
-            xa, ya, pa = plan.r_start
-            return head + self._unreachable("start", xa, ya, pa)
-        if not plan.reachable:
-            return head + self._unreachable("goal", x, y, phi)
-        best = plan.best
+
+    def _question(self, plan: RestToRestPlan) -> str:
+        head = self._goal_line(plan)
+        for which, r in (("start", plan.r_start), ("goal", plan.r_goal)):
+            reach = answers.reachability(*self.arm.lengths, *r)
+            if not reach.reachable:
+                return head + (f"<b style='color:{_RED}'>unreachable {which}</b>: "
+                               f"{text(reach.reason)}.")
+        return head + question_html(
+            "which goal configuration gives the fastest rest-to-rest motion under these bounds, "
+            "and in what minimum time T? What do the joints' velocity and acceleration profiles "
+            "look like? Is the trajectory unique?")
+
+    def _readout(self, plan: RestToRestPlan, choice: answers.Choice,
+                 shown: answers.Candidate | None, note: str) -> str:
+        head = self._goal_line(plan)
+        for which, r in (("start", plan.r_start), ("goal", plan.r_goal)):
+            reach = answers.reachability(*self.arm.lengths, *r)
+            if not reach.reachable:
+                action = (": move the goal into the shaded region or change φ<sub>B</sub>."
+                          if which == "goal" else ".")
+                return head + (f"<b style='color:{_RED}'>unreachable {which}</b>: "
+                               f"{text(reach.reason)}. No motion to plan{action}")
         rows = []
-        for k, m in enumerate(plan.candidates, start=1):
-            mark = " ★" if m is best else ""
-            style = ' style="font-weight:bold"' if m is best else ""
-            times = " / ".join(f"{t:.4f}{c}" for t, c in zip(m.joint_times, m.cases,
-                                                            strict=True))
-            rows.append(f"<tr{style}><td>{k}{mark}</td><td>{_deg(m.q_goal)}</td>"
-                        f"<td>{times}</td><td>{m.T:.4f}</td></tr>")
-        candidates = ("<table><tr><th>#</th><th>q<sub>B</sub></th>"
-                      "<th>T<sub>i</sub> [s] and case</th><th>T [s]</th></tr>"
-                      + "".join(rows) + "</table>")
-        k_best = _index(plan.candidates, best)
-        lines = [head, candidates,
-                 f"<b>Minimum time T = {plan.T:.4f} s</b> (candidate {k_best})<br>"]
-        ties = [k for k, m in enumerate(plan.candidates, start=1)
-                if abs(m.T - best.T) <= TIE_S and m is not best]
-        if ties:
-            lines.append(f"Candidate(s) {', '.join(map(str, ties))} tie with it: either is a "
-                         "minimum-time solution.<br>")
+        for k, c in enumerate(choice.candidates, start=1):
+            best = k - 1 == choice.best
+            mark = " ★" if best else ""
+            style = ' style="font-weight:bold"' if best else ""
+            times = " / ".join(f"{j.profile.T:.4f}{j.case}" for j in c.times.joints)
+            rows.append(f"<tr{style}><td>{k}{mark}</td><td>{_deg(c.motion.q_goal)}</td>"
+                        f"<td>{times}</td><td>{c.T:.4f}</td></tr>")
+        table = ("<table><tr><th>#</th><th>q<sub>B</sub></th>"
+                 "<th>T<sub>i</sub> [s] and case</th><th>T [s]</th></tr>"
+                 + "".join(rows) + "</table>")
+        lines = [head, table,
+                 f"<b>Minimum time T = {choice.T:.4f} s</b> (candidate {choice.best + 1}): "
+                 f"{choice.formula}<br>"]
+        if choice.tie_reason:
+            lines.append(f"{text(choice.tie_reason)}.<br>")
+        for pose, end in ((plan.start_free_q1, "start"), (plan.goal_free_q1, "goal")):
+            if pose:
+                lines.append(f"The {end}'s q1 is free (any q1: the wrist is on the base): each "
+                             "candidate uses the value that makes it fastest.<br>")
         if note:
             lines.append(f"<i>{note}</i><br>")
-        lines.append(self._joints(shown, _index(plan.candidates, shown), V, A))
+        lines.append(self._joints(shown, choice.candidates.index(shown) + 1))
         return "".join(lines)
 
-    def _joints(self, m: Motion, k: int, V, A) -> str:
-        """Per joint of the shown candidate: Delta, V^2/A, case, T_i, and what is special."""
-        rows = []
-        notes = []
-        for i, p in enumerate(m.profiles):
-            rows.append(f"<tr><td>{i + 1}</td><td>{np.degrees(p.delta):.2f}</td>"
-                        f"<td>{np.degrees(V[i] ** 2 / A[i]):.2f}</td><td>{p.case}</td>"
-                        f"<td>{p.T:.4f}</td></tr>")
-            if p.case == "d":
-                notes.append(f"joint {i + 1} does not move (Δ = 0): case d, T<sub>{i + 1}</sub>"
-                             " = 0, its velocity and acceleration stay 0 (flat lines).")
-            elif p.case == "b":
-                notes.append(f"joint {i + 1}: Δ = V²/A exactly, case b: it reaches "
-                             f"V<sub>{i + 1}</sub> only at mid-time (no coast).")
-            elif p.case == "c":
-                notes.append(f"joint {i + 1}: Δ &lt; V²/A, case c: peak "
-                             f"{np.degrees(p.peak_velocity):.1f}°/s &lt; "
-                             f"V<sub>{i + 1}</sub> = {np.degrees(V[i]):.0f}°/s.")
-        slack = [str(i + 1) for i, p in enumerate(m.profiles) if p.T < m.T - TIE_S]
-        if slack and m.T > 0:
-            notes.append(f"joint(s) {', '.join(slack)} finish before T: their slack allows "
-                         "other minimum-time trajectories.")
-        if m.T == 0:
-            notes.append("the goal is the start: no joint moves, T = 0.")
-        table = ("<table><tr><th>joint</th><th>Δ [deg]</th><th>V²/A [deg]</th><th>case</th>"
-                 "<th>T<sub>i</sub> [s]</th></tr>" + "".join(rows) + "</table>")
-        items = "".join(f"<li>{n}</li>" for n in notes)
-        return (f"<b>Profiles shown: candidate {k}</b>{table}"
-                + (f"<ul style='margin:0;padding-left:1.2em'>{items}</ul>" if items else ""))
+    def _joints(self, c: answers.Candidate, k: int) -> str:
+        """Per joint of the shown candidate: its case, decided by Delta against V^2/A, and its
+        time; then the joints that set T and those that finish early."""
+        items = "".join(f"<li>{text(j.reason)}</li>" for j in c.times.joints)
+        return (f"<b>Profiles shown: candidate {k}</b>"
+                f"<ul style='margin:0;padding-left:1.2em'>{items}</ul>"
+                f"<p style='margin:0'>{text(c.times.explain(c.time_name))}.</p>")
 
-    def _unreachable(self, which: str, x: float, y: float, phi: float) -> str:
-        arm = self.arm
-        wx, wy = x - arm.l3 * np.cos(phi), y - arm.l3 * np.sin(phi)
-        ra, Ra = abs(arm.l1 - arm.l2), arm.l1 + arm.l2
-        where = "outside" if np.hypot(wx, wy) > Ra else "inside the hole of"
-        return (f"<b style='color:{_RED}'>unreachable {which}</b>: for φ = "
-                f"{np.degrees(phi):.0f}° the wrist would be at distance "
-                f"{np.hypot(wx, wy):.3f} m from the base, {where} the annulus "
-                f"[{ra:.3g}, {Ra:.3g}] m that links 1 and 2 reach. No inverse kinematics "
-                "solution, so no motion to plan"
-                + (": move the goal into the shaded region or change φ<sub>B</sub>."
-                   if which == "goal" else "."))
+    # -- the worked solution -----------------------------------------------------------------
+    def solution_html(self, k: int) -> str:
+        choice, plan = self.choice, self.plan
+        if choice is None or choice.fastest is None:
+            return "<p>A pose is out of reach: no motion to plan.</p>"
+        best = choice.fastest
+        V = np.radians([self.controls[f"V{i}"].value for i in (1, 2, 3)])
+        A = np.radians([self.controls[f"A{i}"].value for i in (1, 2, 3)])
+        if k == 0:
+            steps = []
+            for name, r in (("r_A", plan.r_start), ("r_B", plan.r_goal)):
+                reach = answers.reachability(*self.arm.lengths, *r)
+                solutions = "; ".join(_deg(q) for q in reach.solutions)
+                steps.append(f"{name}: {reach.reason}: {solutions}.")
+            for c in choice.candidates:
+                cases = "; ".join(j.reason for j in c.times.joints)
+                steps.append(f"{c.label}: {cases}; {c.times.explain(c.time_name)}.")
+            steps.append(f"{choice.formula}, going to {_deg(best.motion.q_goal)}."
+                         + (f" {choice.tie_reason}." if choice.tie_reason else ""))
+            fig = plotting.plot_configurations(
+                self.arm, [best.motion.q_start, *plan.q_goal_solutions],
+                ["start", *(f"goal {c.goal_name}" for c in choice.candidates[:len(
+                    plan.q_goal_solutions)])],
+                title="Start and goal configurations")
+        elif k == 1:
+            steps = [f"{j.reason}." for j in best.times.joints]
+            fig = plotting.plot_profiles(best.motion, V, A)
+        else:
+            steps = [answers.uniqueness(choice).reason]
+            coordinated = coordinated_motion(best.motion.q_start, best.motion.q_goal, V, A)
+            fig = plotting.plot_profiles_compared(
+                [best.motion, coordinated],
+                ["each joint as fast as it can", "all joints ending together at T"], V, A)
+        items = "".join(f"<li>{text(step)}</li>" for step in steps)
+        return f"<ol>{items}</ol>{figure_html(fig, '720px')}"
 
     # -- layout ------------------------------------------------------------------------------
-    @property
-    def widget(self) -> widgets.Widget:
-        """Three rows of sliders (V, A, goal), then the figure and the readout (wrapping below
-        the figure on a narrow screen)."""
+    def controls_box(self) -> widgets.Widget:
+        """Three rows of sliders: V, A, and the goal with the candidate shown."""
         c = self.controls
         rows = [widgets.HBox([c[f"{k}{i}"] for i in (1, 2, 3)]) for k in ("V", "A")]
         rows.append(widgets.HBox([c["x_B"], c["y_B"], c["phi_B"], c["show"]]))
-        body = widgets.HBox([self.fig.canvas, self.readout],
-                            layout=widgets.Layout(flex_flow="row wrap"))
-        return widgets.VBox([*rows, body])
+        return widgets.VBox(rows)

@@ -3,18 +3,20 @@
 Left panel: the primary workspace with the arm stretched (outer rim) and folded (inner rim).
 Right panel: the secondary workspace over the primary, the two-link sub-arm's annulus dashed,
 and the arm on each rim of the secondary workspace with the circle of its wrist positions dotted.
-The readout prints the radii, the shapes, and which of the two conditions of the secondary
-workspace hold, so an empty secondary workspace is explained rather than just drawn empty.
+The readout formats the answer objects of :mod:`planar3r.answers` (the radii, the two candidate
+pieces of the secondary workspace with the condition that decides each, the shape), so an empty
+secondary workspace is explained rather than just drawn empty. With the answers hidden the
+panels show only the arm and the readout only the lengths and the questions.
 
 Every artist is made once and moved in place (``set_path`` for the regions, ``set_data`` for
 circles and arms); the axis limits are fixed once for the longest reach the sliders allow.
 
 >>> from planar3r.explorers.workspaces import WorkspaceExplorer
->>> explorer = WorkspaceExplorer()
->>> explorer.secondary.annuli
+>>> explorer = WorkspaceExplorer(answers=True)
+>>> explorer.secondary.region.annuli
 ((0.75, 1.25),)
 >>> explorer.set(l1=1.0, l2=1.0, l3=0.5)
->>> explorer.secondary.describe()
+>>> explorer.secondary.shape
 'disk'
 """
 
@@ -22,9 +24,17 @@ from __future__ import annotations
 
 import numpy as np
 
-from .. import exam
+from .. import answers, exam, plotting
 from ..arm import Planar3R
-from ..live import Explorer, html_table, length_slider
+from ..live import (
+    Explorer,
+    figure_html,
+    html_table,
+    length_slider,
+    question_html,
+    text,
+    triple,
+)
 from ..plotting import (
     SECONDARY_COLOR,
     circle_xy,
@@ -45,61 +55,14 @@ PRESETS = {
     "l3 > l1 + l2: empty": (0.5, 0.25, 1.0),
 }
 
+#: Names of the presets while the answers are hidden (they would give the shapes away).
+PRESET_QUESTIONS = ("arm A (the exam's)", "arm B", "arm C", "arm D", "arm E")
+
 #: Colours of the arms drawn on the rims of the secondary workspace, outermost rim first.
 _RIM_COLORS = ("tab:blue", "tab:orange", "tab:green")
 
-
-def pieces_text(region: Region) -> str:
-    """The pieces of a region as radius intervals in m, e.g. ``'[0.750, 1.250] m'``."""
-    if region.is_empty:
-        return "none"
-    return " ∪ ".join(f"[{a:.3f}, {b:.3f}]" for a, b in region.annuli) + " m"
-
-
-def secondary_conditions(l1: float, l2: float, l3: float) -> list[tuple[str, str]]:
-    """The two ways a point can be reached with every orientation, each checked for the lengths
-    (m), as readout rows ``(condition, verdict)``.
-
-    The wrist circle of radius ``l3`` must lie inside the sub-arm's annulus
-    ``[|l1 - l2|, l1 + l2]``: either between its rims, possible iff its diameter ``2 l3`` is at
-    most the ring's width ``2 min(l1, l2)`` (the annulus piece), or around its hole, possible
-    iff ``|l1 - l2| <= l3 <= l1 + l2`` (the disk piece).
-
-    >>> [verdict for _, verdict in secondary_conditions(1, 0.25, 0.5)]
-    ['no: 0.500 > 0.250', 'no: 0.500 < 0.750']
-    """
-    ra, Ra, width = abs(l1 - l2), l1 + l2, min(l1, l2)
-    if l3 <= width:
-        ring = f"yes: {l3:.3f} ≤ {width:.3f}"
-    else:
-        ring = f"no: {l3:.3f} > {width:.3f}"
-    if l3 < ra:
-        hole = f"no: {l3:.3f} < {ra:.3f}"
-    elif l3 > Ra:
-        hole = f"no: {l3:.3f} > {Ra:.3f}"
-    else:
-        hole = f"yes: {ra:.3f} ≤ {l3:.3f} ≤ {Ra:.3f}"
-    return [("annulus piece: l3 ≤ min(l1, l2)?", ring),
-            ("disk piece: |l1 − l2| ≤ l3 ≤ l1 + l2?", hole)]
-
-
-def why_empty(l1: float, l2: float, l3: float) -> str:
-    """A sentence explaining an empty secondary workspace for the lengths (m).
-
-    >>> why_empty(0.5, 0.25, 1.0).startswith("No point is reached with every orientation")
-    True
-    """
-    ra, Ra, width = abs(l1 - l2), l1 + l2, min(l1, l2)
-    if l3 < ra:
-        around = (f"and it is too small to go round the sub-arm's hole "
-                  f"(l3 = {l3:.2f} m < |l1 − l2| = {ra:.2f} m)")
-    else:
-        around = (f"and going round the hole would put its far side out of the sub-arm's reach "
-                  f"(l3 = {l3:.2f} m > l1 + l2 = {Ra:.2f} m)")
-    return (f"No point is reached with every orientation: the circle of wrist positions "
-            f"(diameter 2·l3 = {2 * l3:.2f} m) is wider than the sub-arm's ring "
-            f"(width 2·min(l1, l2) = {2 * width:.2f} m), so it never fits between the rims, "
-            f"{around}.")
+#: A configuration (rad) that shows the arm's three links while the answers are hidden.
+_SAMPLE_Q = np.radians([35.0, 60.0, -75.0])
 
 
 class WorkspaceExplorer(Explorer):
@@ -113,7 +76,9 @@ class WorkspaceExplorer(Explorer):
         Largest length a slider offers, m (raised to the longest initial length if needed). The
         axes are fixed once to the reach ``3 * max_length``, so nothing jumps while sliding.
     step : float
-        Slider step and smallest length, m.
+        Slider step and smallest length, m, positive.
+    answers : bool, optional
+        Whether the answers are shown at first (default: not in app mode).
     width, height, dpi
         Size of the live figure (inches, dots per inch).
 
@@ -121,21 +86,32 @@ class WorkspaceExplorer(Explorer):
     ----------
     arm : Planar3R
         The arm for the current slider values.
-    primary, secondary, auxiliary : Region
-        Its workspaces, and the two-link sub-arm's annulus.
+    primary, secondary : answers.PrimaryWorkspace, answers.SecondaryWorkspace
+        Its workspaces, with what decides them.
+    auxiliary : Region
+        The two-link sub-arm's annulus.
     """
 
     #: The axes never change (fixed limits), so every slider only moves animated artists (one
     #: layer): the axes, ticks and the legend are a cached background and each change is blitted.
     layers = {"l1": 1, "l2": 1, "l3": 1}
 
+    questions = ("Question 1 — the primary workspace", "Question 2 — the secondary workspace")
+
     def __init__(self, lengths=exam.LENGTHS, max_length: float = 1.0, step: float = 0.05,
-                 width: float = 8.0, height: float = 4.6, dpi: float = 80) -> None:
-        self.arm = Planar3R(*lengths)  # validates the lengths
+                 answers: bool | None = None, width: float = 8.0, height: float = 4.6,
+                 dpi: float = 80) -> None:
+        self.arm = Planar3R(*triple("lengths", lengths, "m"))  # validates the lengths
+        try:
+            step = float(step)
+        except (TypeError, ValueError):
+            step = float("nan")
+        if not (np.isfinite(step) and step > 0):
+            raise ValueError(f"step must be a positive length in m, got {step!r}")
         self.max_length = max(float(max_length), *self.arm.lengths)
         controls = {name: length_slider(name, value, low=step, high=self.max_length, step=step)
                     for name, value in zip(("l1", "l2", "l3"), self.arm.lengths, strict=True)}
-        super().__init__(controls, width=width, height=height, dpi=dpi)
+        super().__init__(controls, width=width, height=height, dpi=dpi, answers=answers)
         # The layout was computed by the first draw and nothing resizes: keep it, so a full
         # redraw (a new view of the widget) does not run the layout engine again.
         self.fig.set_layout_engine("none")
@@ -171,32 +147,51 @@ class WorkspaceExplorer(Explorer):
                                   transform=ax.transAxes, ha="center", va="top",
                                   fontsize="small", color="tab:red", visible=False,
                                   bbox={"facecolor": "white", "edgecolor": "tab:red"})
+        # While the answers are hidden: the arm in some configuration, and the question.
+        self.samples = [draw_arm(axis, self.arm, _SAMPLE_Q, color="0.35", linewidth=2,
+                                 markersize=4) for axis in (self.ax_primary, self.ax_secondary)]
+        self.question_notes = [
+            axis.text(0.5, 0.97, text, transform=axis.transAxes, ha="center", va="top",
+                      fontsize="small", bbox={"facecolor": "white", "edgecolor": "0.5"})
+            for axis, text in ((self.ax_primary, "Which points can the tip reach?"),
+                               (self.ax_secondary, "Which ones with every orientation φ?"))]
         # One legend below both panels, outside the axes: it is part of the cached background
         # and no workspace, however large, can cover it.
-        self.fig.legend(loc="outside lower center", ncols=4, fontsize="x-small")
+        self.legend = self.fig.legend(loc="outside lower center", ncols=4, fontsize="x-small")
         self.animate(self.primary_patch, self.stretched, self.folded, self.primary_shadow,
                      self.secondary_patch, *self.aux_circles, *self.rim_arms,
-                     *self.wrist_circles, self.empty_note, self.ax_primary.title,
-                     self.ax_secondary.title)
+                     *self.wrist_circles, self.empty_note, *self.samples, *self.question_notes,
+                     self.ax_primary.title, self.ax_secondary.title)
+        self.answer_artists(self.primary_patch, self.stretched, self.folded, self.primary_shadow,
+                            self.secondary_patch, *self.aux_circles, *self.rim_arms,
+                            *self.wrist_circles, self.legend)
 
     # -- moving in place -----------------------------------------------------------------------
     def update(self, l1: float, l2: float, l3: float) -> str:
         arm = self.arm = Planar3R(l1, l2, l3)
-        self.primary = arm.primary_workspace()
-        self.secondary = arm.secondary_workspace()
+        self.primary = answers.primary_workspace(l1, l2, l3)
+        self.secondary = answers.secondary_workspace(l1, l2, l3)
         self.auxiliary = arm.auxiliary_workspace()
-        r1, R1 = self.primary.annuli[0]
-        ra, Ra = self.auxiliary.annuli[0]
+        shown = self.answers_shown
+        for artist in (*self.samples, *self.question_notes):
+            artist.set_visible(not shown)
+        for line in self.samples:
+            set_arm(line, arm, _SAMPLE_Q)
+        if not shown:
+            self.empty_note.set_visible(False)
+            self.ax_primary.set_title("Primary workspace: ?")
+            self.ax_secondary.set_title("Secondary workspace: ?")
+            return self._question(l1, l2, l3)
 
-        primary_path = region_path(self.primary)
+        primary_path = region_path(self.primary.region)
         self.primary_patch.set_path(primary_path)
         self.primary_shadow.set_path(primary_path)
-        self.secondary_patch.set_path(region_path(self.secondary))
+        self.secondary_patch.set_path(region_path(self.secondary.region))
         set_arm(self.stretched, arm, [0.0, 0.0, 0.0])
         set_arm(self.folded, arm, arm.innermost_configuration())
-        for line, radius in zip(self.aux_circles, (ra, Ra), strict=True):
+        for line, radius in zip(self.aux_circles, (self.secondary.ra, self.secondary.Ra),
+                                strict=True):
             line.set_data(*circle_xy(radius))
-
         poses = arm.secondary_rim_configurations()
         for k, (line, circle) in enumerate(zip(self.rim_arms, self.wrist_circles, strict=True)):
             if k < len(poses):
@@ -205,56 +200,96 @@ class WorkspaceExplorer(Explorer):
             else:
                 line.set_data([], [])
                 circle.set_data([], [])
-
-        shape = self.secondary.describe()
-        self.ax_primary.set_title(f"Primary workspace: [{r1:.2f}, {R1:.2f}] m")
-        self.ax_secondary.set_title(f"Secondary workspace: {shape}")
-        self.empty_note.set_visible(self.secondary.is_empty)
+        self.ax_primary.set_title(f"Primary workspace: [{self.primary.r1:.2f}, "
+                                  f"{self.primary.R1:.2f}] m")
+        self.ax_secondary.set_title(f"Secondary workspace: {self.secondary.shape}")
+        self.empty_note.set_visible(self.secondary.region.is_empty)
         return self._readout(l1, l2, l3)
 
+    def _question(self, l1: float, l2: float, l3: float) -> str:
+        rows = [("l1, l2, l3", f"{l1:.2f}, {l2:.2f}, {l3:.2f} m"),
+                ("l1 + l2 + l3", f"{l1 + l2 + l3:.2f} m")]
+        return html_table(rows) + question_html(
+            "which points of the plane can the end-effector reach (the primary workspace), and "
+            "which ones with every orientation φ (the secondary workspace)? Give their radii.")
+
     def _readout(self, l1: float, l2: float, l3: float) -> str:
-        r1, R1 = self.primary.annuli[0]
-        ra, Ra = self.auxiliary.annuli[0]
-        longest = int(np.argmax([l1, l2, l3]))
-        hole = (f"by l{longest + 1}: 2·max − sum = {r1:.3f} m" if r1 > 0
-                else "none: longest ≤ sum of the others")
+        primary, secondary = self.primary, self.secondary
+        annulus, disk = secondary.pieces
         exam_r2, exam_R2 = l1 - l2 + l3, l1 + l2 - l3
-        exam_agrees = (len(self.secondary.annuli) == 1
-                       and np.allclose(self.secondary.annuli[0], (exam_r2, exam_R2), atol=1e-12))
+        annuli = secondary.region.annuli
+        exam_agrees = len(annuli) == 1 and np.allclose(annuli[0], (exam_r2, exam_R2),
+                                                       atol=1e-12)
+
+        def piece(p: answers.SecondaryPiece) -> str:
+            interval = f"[{answers.fmt(p.lo, 3)}, {answers.fmt(p.hi, 3)}] m"
+            return f"{interval}: " + ("empty" if p.empty else "holds points")
+
         rows = [
             ("l1, l2, l3", f"{l1:.2f}, {l2:.2f}, {l3:.2f} m"),
-            ("primary [r1, R1]", f"[{r1:.3f}, {R1:.3f}] m"),
-            ("primary shape", self.primary.describe()),
-            ("hole", hole),
-            ("sub-arm [|l1 − l2|, l1 + l2]", f"[{ra:.3f}, {Ra:.3f}] m"),
-            *secondary_conditions(l1, l2, l3),
-            ("secondary", pieces_text(self.secondary)),
-            ("secondary shape", self.secondary.describe()),
-            ("secondary area", f"{self.secondary.area:.3f} m² of {self.primary.area:.3f} m²"),
+            ("primary [r1, R1]", f"[{primary.r1:.3f}, {primary.R1:.3f}] m"),
+            ("primary shape", primary.region.describe()),
+            ("hole", f"by link {primary.longest}" if primary.has_hole else "none"),
+            ("sub-arm [|l1 − l2|, l1 + l2]", f"[{secondary.ra:.3f}, {secondary.Ra:.3f}] m"),
+            ("annulus piece", piece(annulus)),
+            ("disk piece", piece(disk)),
+            ("secondary", " ∪ ".join(f"[{a:.3f}, {b:.3f}]" for a, b in annuli) + " m"
+             if annuli else "none"),
+            ("secondary shape", secondary.shape),
+            ("secondary area", f"{secondary.region.area:.3f} m² of "
+                               f"{primary.region.area:.3f} m²"),
             ("exam's [l1 − l2 + l3, l1 + l2 − l3]",
              f"[{exam_r2:.3f}, {exam_R2:.3f}] m: " + ("agrees" if exam_agrees else "does not")),
         ]
-        note = f"<p style='color:#b00'>{why_empty(l1, l2, l3)}</p>" if self.secondary.is_empty \
-            else ""
-        return html_table(rows) + note
+        why = "".join(f"<li>{text(p.reason)}</li>" for p in secondary.pieces)
+        color = " style='color:#b00'" if secondary.region.is_empty else ""
+        return (html_table(rows) + f"<p>Primary: {text(primary.reason)}.</p>"
+                f"<ul style='margin:0;padding-left:1.2em'>{why}</ul>"
+                f"<p{color}>Secondary: {text(secondary.reason)}.</p>")
+
+    # -- the worked solution -------------------------------------------------------------------
+    def solution_html(self, k: int) -> str:
+        from matplotlib.figure import Figure
+
+        fig = Figure(figsize=(4.6, 4.6), layout="constrained")
+        ax = fig.subplots()
+        if k == 0:
+            p = self.primary
+            plotting.plot_primary_workspace(self.arm, ax)
+            steps = [f"{p.formula}.", f"{p.reason[0].upper()}{p.reason[1:]}.",
+                     f"Primary workspace: {p.region.describe()}, "
+                     f"{answers.region_text(p.region)}."]
+        else:
+            s = self.secondary
+            plotting.plot_secondary_workspace(self.arm, ax, wrist_circles=True)
+            steps = [f"{s.construction}.", *(p.reason for p in s.pieces),
+                     f"Secondary workspace: {s.shape}: {answers.region_text(s.region)} "
+                     f"({s.reason})."]
+        items = "".join(f"<li>{text(step)}</li>" for step in steps)
+        return f"<ol>{items}</ol>{figure_html(fig, '420px')}"
 
     # -- presets -------------------------------------------------------------------------------
     def use_preset(self, name: str) -> None:
         """Set the three sliders to one of :data:`PRESETS` (a single redraw)."""
         self.set(**dict(zip(("l1", "l2", "l3"), PRESETS[name], strict=True)))
 
-    @property
-    def widget(self):
-        """The sliders, a row of preset buttons, and the figure beside the readout."""
+    def controls_box(self):
+        """The sliders and a row of preset buttons (named by their shapes only while the
+        answers are shown)."""
         import ipywidgets as widgets
 
         buttons = []
-        for name in PRESETS:
-            button = widgets.Button(description=name, layout=widgets.Layout(width="auto"))
+        for name, hidden_name in zip(PRESETS, PRESET_QUESTIONS, strict=True):
+            button = widgets.Button(description=name if self.answers_shown else hidden_name,
+                                    layout=widgets.Layout(width="auto"))
             button.on_click(lambda _, name=name: self.use_preset(name))
             buttons.append(button)
-        base = super().widget
-        return widgets.VBox([base.children[0], widgets.HBox(buttons), *base.children[1:]])
+
+            def rename(change, button=button, name=name, hidden_name=hidden_name):
+                button.description = name if change["new"] else hidden_name
+
+            self.answers_button.observe(rename, names="value")
+        return widgets.VBox([super().controls_box(), widgets.HBox(buttons)])
 
 
-__all__ = ["PRESETS", "WorkspaceExplorer", "why_empty"]
+__all__ = ["PRESETS", "WorkspaceExplorer"]

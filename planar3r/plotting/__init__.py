@@ -15,13 +15,16 @@ drawing lives with the arm (e.g. :meth:`planar3r.Planar3R.secondary_rim_configur
 
 from .basics import (
     ARM_COLOR,
+    ROUND_LIMITS,
     SECONDARY_COLOR,
     WORKSPACE_COLOR,
     circle_xy,
     draw_arm,
     ellipse_xy,
     plot_configurations,
+    round_up,
     set_arm,
+    snap_limit,
     square_axes,
 )
 from .manipulability import (
@@ -63,13 +66,14 @@ from .workspaces import (
 )
 
 __all__ = [
-    "ARM_COLOR", "BOUND_STYLE", "MANIPULABILITY_CMAP", "OPTIMUM_COLORS", "SECONDARY_COLOR",
-    "WORKSPACE_COLOR", "circle_xy", "draw_arm", "draw_bounds", "draw_level_curves",
-    "draw_profiles", "draw_region", "draw_surface", "ellipse_xy", "joint_title", "level_curves",
-    "manipulability_axes", "manipulability_levels", "motion_animation", "plot_configurations",
-    "plot_joint_positions", "plot_manipulability", "plot_primary_workspace", "plot_profiles",
-    "plot_profiles_compared", "plot_secondary_workspace", "plot_tip_path", "plot_workspaces",
-    "profile_grid", "profile_times", "region_path", "set_arm", "set_bounds", "set_level_curves",
-    "set_profiles", "set_surface", "square_axes", "surface_axes", "surface_quads",
+    "ARM_COLOR", "BOUND_STYLE", "MANIPULABILITY_CMAP", "OPTIMUM_COLORS", "ROUND_LIMITS",
+    "SECONDARY_COLOR", "WORKSPACE_COLOR", "circle_xy", "draw_arm", "draw_bounds",
+    "draw_level_curves", "draw_profiles", "draw_region", "draw_surface", "ellipse_xy",
+    "joint_title", "level_curves", "manipulability_axes", "manipulability_levels",
+    "motion_animation", "plot_configurations", "plot_joint_positions", "plot_manipulability",
+    "plot_primary_workspace", "plot_profiles", "plot_profiles_compared",
+    "plot_secondary_workspace", "plot_tip_path", "plot_workspaces", "profile_grid",
+    "profile_times", "region_path", "round_up", "set_arm", "set_bounds", "set_level_curves",
+    "set_profiles", "set_surface", "snap_limit", "square_axes", "surface_axes", "surface_quads",
     "zoom_on_motion",
 ]

@@ -72,3 +72,37 @@ def plot_configurations(arm: Planar3R, qs, labels, colors=None, title: str = "")
     square_axes(ax, sum(arm.lengths), title)
     ax.legend(loc="lower left", fontsize="small")
     return fig
+
+
+#: Round values (times a power of 10) to which axis limits are rounded up: consecutive ones
+#: differ by at most a third, so a new limit is filled to at least three quarters, and a limit
+#: that follows a slider changes only every few steps.
+ROUND_LIMITS = (1.0, 1.25, 1.5, 2.0, 2.5, 3.0, 4.0, 5.0, 6.0, 8.0, 10.0)
+
+#: A limit is kept while what it holds fills at least this fraction of it (hysteresis: a drag
+#: back and forth across a round value does not change the limit at every step).
+MIN_FILL = 0.6
+
+
+def round_up(x: float) -> float:
+    """The smallest ``v * 10**k`` (``v`` in :data:`ROUND_LIMITS`) not below ``x > 0``.
+
+    >>> round_up(0.835), round_up(1.925), round_up(0.0041), round_up(103.5)
+    (1.0, 2.0, 0.005, 125.0)
+    """
+    exponent = int(np.floor(np.log10(x)))
+    power = 10.0**exponent
+    step = next(v for v in ROUND_LIMITS if v * power >= x * (1 - 1e-12))
+    return round(step * power, 12 - exponent)
+
+
+def snap_limit(needed: float, current: float | None, min_fill: float = MIN_FILL) -> float:
+    """The limit of an axis that must hold ``needed``: ``current`` while ``needed`` is between
+    ``min_fill`` times it and it, else :func:`round_up` of ``needed``.
+
+    >>> snap_limit(0.835, None), snap_limit(0.9, 1.0), snap_limit(1.1, 1.0), snap_limit(0.5, 1.0)
+    (1.0, 1.0, 1.25, 0.5)
+    """
+    if current is not None and min_fill * current <= needed <= current:
+        return current
+    return round_up(needed)
