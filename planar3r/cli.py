@@ -18,12 +18,15 @@ In a shell (``python -m planar3r`` is the same command)::
     planar3r solve --figures figs/                    # also figs/*.png
     planar3r variant --seed 7 --solution              # a new exam and its solution
     planar3r variant --seed 7 --json > variant7.json
+    planar3r practice --seed 7 --out practice/       # practice/practice-7.ipynb, checked answers
+    planar3r practice --roster class.csv --out class/ # class/<id>.ipynb and class/key.csv
 """
 
 from __future__ import annotations
 
 import argparse
 import json
+import os
 import re
 import sys
 from collections.abc import Sequence
@@ -129,6 +132,7 @@ def build_parser() -> argparse.ArgumentParser:
     variant.add_argument("--solution", action="store_true",
                          help="print the solution after the statement (as 'planar3r solve' would)")
     _add_output_options(variant, '{"seed", "data", "solution"}')
+    _add_practice_command(commands)
     return parser
 
 
@@ -229,6 +233,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     parser = build_parser()
     args = parser.parse_args(argv)
     prog = f"{parser.prog} {args.command}"
+    if args.command == "practice":
+        return _run_practice(prog, args)
     if args.command == "solve":
         try:
             data = ExamData(args.lengths, args.start, args.goal, args.vmax, args.amax)
@@ -253,4 +259,99 @@ def main(argv: Sequence[str] | None = None) -> int:
         sys.stdout.write("\n" + solution_markdown(solution))
     if paths:
         sys.stdout.write(_figures_markdown(paths))
+    return 0
+
+
+# --- planar3r practice ----------------------------------------------------------------------
+
+
+def _add_practice_command(commands) -> None:
+    """The ``practice`` subcommand's parser (see :mod:`planar3r.practice`)."""
+    practice = commands.add_parser(
+        "practice", help="write a practice notebook whose answers check themselves",
+        description="Write a practice notebook: the statement of the variant that 'planar3r "
+                    "variant --seed N' draws, its questions, and after each one an answer cell "
+                    "and a check cell that says whether the answer is right (with a hint when "
+                    "it is not). For a class, one notebook per student id of a roster, each "
+                    "with its own exam.")
+    source = practice.add_mutually_exclusive_group(required=True)
+    source.add_argument("--seed", metavar="N",
+                        help="seed of the variant, a non-negative integer: writes "
+                             "DIR/practice-N.ipynb")
+    source.add_argument("--roster", metavar="FILE.csv", type=Path,
+                        help="student ids in the first column of a CSV file (a header row such "
+                             "as 'id' or 'student' is skipped): writes DIR/<id>.ipynb for each, "
+                             "the exam's seed derived from the id by SHA-256 (same id, same "
+                             "exam), and DIR/key.csv with every id's seed and answers")
+    practice.add_argument("--out", metavar="DIR", type=Path,
+                          help="where to write the notebooks (created if missing)")
+    practice.add_argument("--key", action="store_true",
+                          help="with --seed: print the answers as JSON (lengths in m, angles "
+                               "in deg, H_max in m^2, T in s)")
+    practice.add_argument("--markdown", action="store_true",
+                          help="with --key: print the worked solution instead, as 'planar3r "
+                               "solve' prints it")
+    practice.add_argument("--force", action="store_true",
+                          help="replace notebooks that exist in DIR (the answers written in "
+                               "them are lost)")
+
+
+def _prepare_out(prog: str, folder: Path, targets: list[Path], force: bool) -> None:
+    """Create ``folder``; refuse to overwrite ``targets`` (a student's answers) unless forced."""
+    try:
+        folder.mkdir(parents=True, exist_ok=True)
+    except OSError as error:
+        _fail(prog, f"--out: cannot create the folder {folder}: {error.strerror or error}")
+    if not os.access(folder, os.W_OK):
+        _fail(prog, f"--out: cannot write to {folder}: permission denied")
+    existing = [path for path in targets if path.exists()]
+    if existing and not force:
+        more = f" (and {len(existing) - 1} more)" if len(existing) > 1 else ""
+        _fail(prog, f"--out: {existing[0]}{more} exists, and the answers in it would be lost; "
+                    f"--force replaces it")
+
+
+def _run_practice(prog: str, args: argparse.Namespace) -> int:
+    """``planar3r practice``: a notebook for a seed (or its key), or one per id of a roster."""
+    from . import practice
+
+    if args.markdown and not args.key:
+        _fail(prog, "--markdown goes with --key (the worked solution instead of the JSON key)")
+    if args.roster is not None:
+        if args.key:
+            _fail(prog, "--key goes with --seed; a roster's answers are written to DIR/key.csv")
+        if args.out is None:
+            _fail(prog, "--roster needs --out DIR, the folder for the notebooks and key.csv")
+        try:
+            ids = practice.read_roster(args.roster)
+        except practice.RosterError as error:
+            _fail(prog, f"--roster: {error}")
+        except OSError as error:
+            _fail(prog, f"--roster: cannot read {args.roster}: {error.strerror or error}")
+        _prepare_out(prog, args.out, [args.out / f"{i}.ipynb" for i in ids], args.force)
+        try:
+            notebooks, key = practice.write_roster(ids, args.out)
+        except OSError as error:
+            _fail(prog, f"--out: cannot write to {args.out}: {error.strerror or error}")
+        sys.stdout.write(f"wrote {len(notebooks)} practice notebooks to {args.out}, and the "
+                         f"key {key}\n")
+        return 0
+    seed = _seed(prog, args.seed)
+    if args.out is None and not args.key:
+        _fail(prog, "--seed N needs --out DIR (to write the notebook) or --key (to print the "
+                    "answers)")
+    data = draw_variant(seed)
+    if args.out is not None:
+        path = args.out / practice.notebook_name(seed)
+        _prepare_out(prog, args.out, [path], args.force)
+        try:
+            practice.write_notebook(path, data, seed)
+        except OSError as error:
+            _fail(prog, f"--out: cannot write {path}: {error.strerror or error}")
+        if not args.key:
+            sys.stdout.write(f"wrote {path}\n")
+    if args.key and args.markdown:
+        sys.stdout.write(solution_markdown(build_solution(data)))
+    elif args.key:
+        _print_json(practice.answer_key(data).as_json())
     return 0

@@ -76,33 +76,42 @@ CHECK_TAG = "check"
 #: The name of the exam's data in a practice notebook (given to :func:`check`).
 EXAM_VARIABLE = "my_exam"
 
-#: The line of an answer cell that is not answered yet: ``NAME = ...`` (and a comment).
-UNANSWERED_LINE = re.compile(r"^(?P<name>\w+) = \.\.\.(?P<comment>\s+#.*)?$")
-
 
 class Answer(NamedTuple):
-    """What one answer is: its meaning, its unit, how it is written, and a note for the notebook
-    (``form`` is also what a wrong kind of value hears was expected, so it holds no number)."""
+    """What one answer is, for the notebook and for the checker.
+
+    ``form`` is what a value of the wrong kind hears was expected, so it holds no number (it
+    could be a correct value); ``note`` completes it in the notebook; ``comment`` follows
+    ``NAME = ...`` in the answer cell.
+    """
 
     what: str
     unit: str
     form: str
+    comment: str
     note: str = ""
 
 
-#: Every answer of a practice exam, in the order of the exam: name -> what, unit, form. The
-#: notebook's table, its answer cells' comments and the checker's "expected ..." come from here.
+#: Every answer of a practice exam, in the order of the exam. The notebook's table, its answer
+#: cells' comments and the checker's "expected ..." all come from here.
 ANSWERS: dict[str, Answer] = {
-    "r1": Answer("inner radius of the primary workspace", "m", "a number"),
-    "R1": Answer("outer radius of the primary workspace", "m", "a number"),
-    "secondary": Answer("the secondary workspace: the distances ρ from the base it holds", "m",
-                        "a list of (lo, hi) intervals of ρ", "a disk is (0, hi), empty is []"),
-    "singular": Answer("every singular configuration", "deg", "a list of (q2, q3) pairs"),
-    "H_max": Answer("the maximum H* of the manipulability index", "m²", "a number"),
-    "q_max": Answer("one configuration that gives H*", "deg", "a pair (q2, q3)"),
-    "T": Answer("the minimum time of the rest-to-rest motion", "s", "a number"),
-    "q_goal": Answer("the goal configuration that this minimum-time motion reaches", "deg",
-                     "a triple (q1, q2, q3)"),
+    "r1": Answer("inner radius of the primary workspace", "m", "a number",
+                 "inner radius of the primary workspace"),
+    "R1": Answer("outer radius of the primary workspace", "m", "a number",
+                 "outer radius of the primary workspace"),
+    "secondary": Answer("the secondary workspace, as the distances ρ from the base it holds", "m",
+                        "a list of (lo, hi) intervals of ρ", "a list of (lo, hi) intervals of ρ; "
+                        "a disk is (0, hi), empty is []", "a disk is (0, hi), empty is []"),
+    "singular": Answer("every singular configuration", "deg", "a list of (q2, q3) pairs",
+                       "a list of (q2, q3) pairs"),
+    "H_max": Answer("the maximum H* of the manipulability index H", "m²", "a number",
+                    "the maximum of H"),
+    "q_max": Answer("a configuration where H = H* (either of the two)", "deg", "a pair (q2, q3)",
+                    "a pair (q2, q3) where H = H_max"),
+    "T": Answer("the minimum time of the rest-to-rest motion", "s", "a number",
+                "the minimum time"),
+    "q_goal": Answer("the goal configuration that the minimum-time motion reaches", "deg",
+                     "a triple (q1, q2, q3)", "a triple (q1, q2, q3): the goal configuration"),
 }
 
 #: The answer names, in the order of the exam.
@@ -741,14 +750,15 @@ def setup_source(data: ExamData) -> str:
 
 
 def answer_source(names: Sequence[str]) -> str:
-    """An answer cell: one line ``NAME = ...`` per answer, with its unit in a comment.
+    """An answer cell: one line ``NAME = ...`` per answer, its unit and form in a comment.
 
-    >>> print(answer_source(["T"]))
-    T = ...  # s: the minimum time of the rest-to-rest motion (a number)
+    >>> print(answer_source(["T", "q_goal"]))
+    T      = ...  # [s] the minimum time
+    q_goal = ...  # [deg] a triple (q1, q2, q3): the goal configuration
     """
     width = max(len(n) for n in names)
-    return "\n".join(f"{n:<{width}} = ...  # {ANSWERS[n].unit}: {ANSWERS[n].what} "
-                     f"({ANSWERS[n].form})" for n in names)
+    return "\n".join(f"{n:<{width}} = ...  # [{ANSWERS[n].unit}] {ANSWERS[n].comment}"
+                     for n in names)
 
 
 def check_source(names: Sequence[str]) -> str:
@@ -758,7 +768,8 @@ def check_source(names: Sequence[str]) -> str:
 
 def _answers_table() -> str:
     rows = ["| name | what | unit | how to write it |", "|---|---|---|---|"]
-    rows += [f"| `{n}` | {a.what} | {a.unit} | {a.form} |" for n, a in ANSWERS.items()]
+    rows += [f"| `{n}` | {a.what} | {a.unit} | {a.form}{'; ' + a.note if a.note else ''} |"
+             for n, a in ANSWERS.items()]
     return "\n".join(rows)
 
 
@@ -779,7 +790,8 @@ def _introduction(seed: int, student: str | None) -> str:
         "3. In the answer cell under the question, replace each `...` by your answer, in the "
         "unit its comment names, then run it.",
         "4. Run the check cell below it. It prints one line per answer: `✓` right, `✗` not yet "
-        "(with a hint), `…` not answered yet.",
+        "(with a hint), `…` not answered yet. (A `NameError` there: run the set-up cell and "
+        "the answer cell first.)",
         "",
         "Change an answer and check again as often as you like: the check says whether an answer "
         "is right, never what it is. Numbers are checked, not strings: lengths to "
@@ -1048,13 +1060,3 @@ def write_roster(ids: Sequence[str], folder: Path) -> tuple[list[Path], Path]:
 def notebook_name(seed: int) -> str:
     """The file name of the practice notebook for a seed: ``practice-N.ipynb``."""
     return f"practice-{int(seed)}.ipynb"
-
-
-def unanswered_names(source: str) -> list[str]:
-    """The names still ``...`` in an answer cell's source.
-
-    >>> unanswered_names(answer_source(["r1", "R1"]))
-    ['r1', 'R1']
-    """
-    return [m.group("name") for line in source.splitlines()
-            if (m := UNANSWERED_LINE.match(line))]
