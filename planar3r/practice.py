@@ -544,7 +544,7 @@ def _check_singular(name: str, value: Any, truth: _Truth) -> Verdict:
             "(q2, q3) where they do, each once modulo a full turn.")
     if extra:
         which = _ordinal(extra[0])
-        return _wrong(name, f"your {which} pair is not singular (H ≠ 0 there); {rule}")
+        return _wrong(name, f"your {which} pair is not singular (H does not vanish there); {rule}")
     lead = "a singular pair is missing" if missing == 1 else "some singular pairs are missing"
     return _wrong(name, f"{lead}: {rule}")
 
