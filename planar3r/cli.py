@@ -298,6 +298,8 @@ def _add_practice_command(commands) -> None:
 
 def _prepare_out(prog: str, folder: Path, targets: list[Path], force: bool) -> None:
     """Create ``folder``; refuse to overwrite ``targets`` (a student's answers) unless forced."""
+    if folder.exists() and not folder.is_dir():
+        _fail(prog, f"--out: {folder} is a file, not a folder")
     try:
         folder.mkdir(parents=True, exist_ok=True)
     except OSError as error:
