@@ -12,7 +12,13 @@ PRESENTED = $(firstword $(wildcard notebooks/$(NB)_*.ipynb))
 # More options for Voila, e.g. VOILA_ARGS=--token=s3cret when exposing it with IP=0.0.0.0.
 VOILA_ARGS ?=
 
-.PHONY: help venv lab test lint bench present figures notebooks clean
+# make practice SEED=N: the practice notebook of variant N, written once into PRACTICE_DIR (your
+# answers in it are kept when you come back) and opened in JupyterLab.
+SEED         ?=
+PRACTICE_DIR ?= practice
+PRACTICE_NB   = $(PRACTICE_DIR)/practice-$(SEED).ipynb
+
+.PHONY: help venv lab practice test lint bench present figures notebooks clean
 
 help:  ## list the targets
 	@grep -E '^[a-z]+:.*## ' $(MAKEFILE_LIST) | sed 's/:.*## /\t/'
@@ -30,6 +36,11 @@ LAB_ARGS ?= $(if $(filter 0,$(shell id -u)),--allow-root)
 
 lab: venv  ## open the notebook collection in JupyterLab
 	$(BIN)/jupyter lab --ServerApp.root_dir=$(CURDIR) --LabApp.default_url=/lab/tree/notebooks $(LAB_ARGS)
+
+practice: venv  ## your own exam, answers checked as you go: make practice SEED=N (any whole number)
+	@case "$(SEED)" in ''|*[!0-9]*) echo "make practice SEED=N: N is your own number, a non-negative integer (e.g. make practice SEED=2027); the same N always gives the same exam"; exit 2;; esac
+	test -f $(PRACTICE_NB) || $(BIN)/planar3r practice --seed $(SEED) --out $(PRACTICE_DIR)
+	$(BIN)/jupyter lab --ServerApp.root_dir=$(CURDIR) --LabApp.default_url=/lab/tree/$(PRACTICE_NB) $(LAB_ARGS)
 
 test: venv  ## run the whole test suite: unit tests, doctests, notebooks (nbval), browser tests
 	$(BIN)/python -m pytest
