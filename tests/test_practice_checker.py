@@ -6,6 +6,8 @@ value, values of the wrong kind never raise)."""
 from __future__ import annotations
 
 import math
+import re
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -231,3 +233,12 @@ def test_check_prints_one_line_per_answer_in_the_order_given(capsys):
 def test_an_unknown_answer_name_is_a_type_error_naming_the_names():
     with pytest.raises(TypeError, match="unknown answer name 'r2'.*r1, R1, secondary"):
         verdicts(EXAM, r2=1.0)
+
+
+def test_the_readmes_example_is_what_the_checker_prints():
+    readme = (Path(__file__).resolve().parents[1] / "README.md").read_text()
+    example = re.search(r"For the exam's own numbers, `r1 = 0.25` and `R1 = 2` with `T` not "
+                        r"answered yet print\s+```text\n(.*?)```", readme, re.DOTALL)
+    assert example, "the README's example of a check cell's output"
+    lines = [v.line for v in verdicts(EXAM, r1=0.25, R1=2, T=...)]
+    assert example.group(1).splitlines() == lines
