@@ -309,10 +309,10 @@ def _describe(value: Any) -> str:
     if isinstance(value, complex):
         return "a complex number"
     if isinstance(value, (list, tuple)) or (isinstance(value, np.ndarray) and value.ndim > 0):
-        kind = "list" if isinstance(value, list) else \
-            "tuple" if isinstance(value, tuple) else "array"
+        kind = "a list" if isinstance(value, list) else \
+            "a tuple" if isinstance(value, tuple) else "an array"
         n = len(value)
-        return f"a {kind} of {_count(n)} item{'' if n == 1 else 's'}"
+        return f"{kind} of {_count(n)} item{'' if n == 1 else 's'}"
     if isinstance(value, (numbers.Number, np.number)):
         return "a number"
     return f"an object of type {type(value).__name__}"
@@ -327,7 +327,9 @@ def _number(value: Any) -> float:
         raise _WrongKindError(_describe(value))
     try:
         x = float(value)
-    except Exception:  # noqa: BLE001 - any object: what it is, not a traceback
+    except OverflowError:
+        raise _WrongKindError("a number too large for a float") from None
+    except Exception:  # any object at all: say what it is, never a traceback
         raise _WrongKindError(_describe(value)) from None
     if math.isnan(x):
         raise _WrongKindError("NaN")
@@ -368,8 +370,8 @@ def _pairs(value: Any, allow_bare: bool) -> list[np.ndarray]:
         try:
             pairs.append(_numbers(item, 2))
         except _WrongKindError as error:
-            raise _WrongKindError(f"{_describe(value)}, whose {_ordinal(k)} item is {error} "
-                             f"instead of a pair of numbers") from None
+            raise _WrongKindError(f"{_describe(value)}; its {_ordinal(k)} item is not a pair "
+                                  f"of numbers ({error})") from None
     return pairs
 
 
