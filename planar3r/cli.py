@@ -107,7 +107,8 @@ def _add_output_options(parser: argparse.ArgumentParser, what: str) -> None:
 
 
 def build_parser() -> argparse.ArgumentParser:
-    """The ``planar3r`` argument parser with its subcommands ``solve`` and ``variant``."""
+    """The ``planar3r`` argument parser with its subcommands ``solve``, ``variant`` and
+    ``practice``."""
     parser = _Parser(
         prog="planar3r",
         description="Solve any variant of the planar 3R exam (Robotics I, January 11, 2012), "

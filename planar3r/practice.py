@@ -208,9 +208,19 @@ class PracticeKey:
         return {name: getattr(self, name) for name in NAMES}
 
 
+#: Decimals kept in the key: round-off below this (a radius of 1e-16 m for a zero one, 0.4 m
+#: printed 0.4000000000000001) is left out, far below every tolerance.
+KEY_DECIMALS = 12
+
+
+def _clean(x: float) -> float:
+    """``x`` as a plain float to :data:`KEY_DECIMALS` decimals (and no ``-0.0``)."""
+    return round(float(x), KEY_DECIMALS) + 0.0
+
+
 def _deg(angles) -> tuple[float, ...]:
-    """Radians to degrees in (-180, 180], as a tuple of plain floats (no ``-0.0``)."""
-    return tuple(float(a) + 0.0 for a in np.degrees(wrap(np.asarray(angles, dtype=float))))
+    """Radians to degrees in (-180, 180], as a tuple of clean floats."""
+    return tuple(_clean(a) for a in np.degrees(wrap(np.asarray(angles, dtype=float))))
 
 
 @dataclass(frozen=True)
@@ -227,17 +237,16 @@ class _Truth:
 def _truth(data: ExamData) -> _Truth:
     arm = data.arm
     ((r1, R1),) = arm.primary_workspace().annuli
-    secondary = tuple((float(lo), float(hi)) for lo, hi in arm.secondary_workspace().annuli)
-    singular = tuple(tuple(float(a) + 0.0 for a in np.degrees(pair))
-                     for pair in arm.singular_configurations())
+    secondary = tuple((_clean(lo), _clean(hi)) for lo, hi in arm.secondary_workspace().annuli)
+    singular = tuple(_deg(pair) for pair in arm.singular_configurations())
     best_h = arm.max_manipulability(grid_step=GRID_STEP)
     maximisers = tuple(_deg(q) for q in best_h.configurations)
     plan = data.plan()
     if plan.best is None:
         option = "start" if len(plan.q_start_solutions) == 0 else "goal"
         raise DataError(option, "the pose is out of reach: it has no inverse-kinematics solution")
-    key = PracticeKey(float(r1), float(R1), secondary, singular, float(best_h.value),
-                      maximisers[0], float(plan.T), _deg(plan.best.q_goal))
+    key = PracticeKey(_clean(r1), _clean(R1), secondary, singular, _clean(best_h.value),
+                      maximisers[0], _clean(plan.T), _deg(plan.best.q_goal))
     return _Truth(data, key, maximisers, plan)
 
 
