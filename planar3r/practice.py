@@ -569,11 +569,10 @@ def _check_H_max(name: str, value: Any, truth: _Truth) -> Verdict:
         return _wrong(name, "H = √det(J Jᵀ) is never negative.")
     if _close(math.sqrt(x), correct, AREA_TOL_M2):
         return _wrong(name, "that looks like det(J Jᵀ) = H²: take its square root.")
-    if x > correct:
-        return _wrong(name, "no configuration has an H that large: H* is the largest value of "
-                            "H(q2, q3) = √det(J Jᵀ) — check your formula.")
-    return _wrong(name, "some configuration has a larger H: search H(q2, q3) = √det(J Jᵀ) on a "
-                        "finer grid of (q2, q3), then refine around its best point.")
+    # No "too large" or "too small": a direction would let the answer be found by bisection.
+    return _wrong(name, "H* is the largest value of H(q2, q3) = √det(J Jᵀ): check your formula "
+                        "for H, search it on a fine grid of (q2, q3), then refine around the "
+                        "grid's best point.")
 
 
 def _check_q_max(name: str, value: Any, truth: _Truth) -> Verdict:
@@ -617,7 +616,7 @@ def _check_T(name: str, value: Any, truth: _Truth) -> Verdict:
     if moving and _close(x, min(moving), TIME_TOL_S):
         return _wrong(name, "a motion ends when its slowest joint arrives: a candidate takes the "
                             "largest of its joints' times.")
-    return _wrong(name, f"too {'short' if x < correct else 'long'} — {rule}")
+    return _wrong(name, rule)  # no "too short" or "too long": that would allow bisection
 
 
 def _fastest_goal(q: np.ndarray, truth: _Truth) -> tuple[bool, bool]:

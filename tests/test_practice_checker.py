@@ -204,7 +204,8 @@ def test_the_other_goal_solution_is_wrong_and_told_it_is_slower():
     ("R1", 1.9, ["stretched arm", "add up"]),
     ("R1", 175.0, ["metres"]),
     ("T", 1.75, ["slower candidate"]),
-    ("T", 1.2, ["too short", "compare Δ with V²/A"]),
+    ("T", 1.2, ["which joint is the slowest? compare Δ with V²/A"]),
+    ("H_max", 0.6, ["check your formula"]),
     ("T", 1500.0, ["seconds"]),
     ("H_max", 0.7955370837652548**2, ["square root"]),
     ("q_max", list(np.radians([84.2373, 14.1721])), ["degrees"]),
@@ -242,3 +243,12 @@ def test_the_readmes_example_is_what_the_checker_prints():
     assert example, "the README's example of a check cell's output"
     lines = [v.line for v in verdicts(EXAM, r1=0.25, R1=2, T=...)]
     assert example.group(1).splitlines() == lines
+
+
+@pytest.mark.parametrize("name, below, above", [("T", 1.2, 1.9), ("H_max", 0.5, 0.9),
+                                                ("R1", 1.5, 2.0), ("r1", 0.1, 0.4)])
+def test_a_hint_does_not_say_which_way_the_answer_lies(name, below, above):
+    # "too small" / "too large" would let a student find the answer by bisection
+    (low,), (high,) = verdicts(EXAM, **{name: below}), verdicts(EXAM, **{name: above})
+    assert low.status == high.status == "wrong"
+    assert low.line == high.line
