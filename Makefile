@@ -16,7 +16,7 @@ VOILA_ARGS ?=
 # answers in it are kept when you come back) and opened in JupyterLab.
 SEED         ?=
 PRACTICE_DIR ?= practice
-PRACTICE_NB   = $(PRACTICE_DIR)/practice-$(SEED).ipynb
+PRACTICE_NB   = $(PRACTICE_DIR)/practice-$(shell echo '$(SEED)' | sed 's/^0*\([0-9]\)/\1/').ipynb
 
 .PHONY: help venv lab practice test lint bench present figures notebooks clean
 
