@@ -239,7 +239,7 @@ def _truth(data: ExamData) -> _Truth:
     ((r1, R1),) = arm.primary_workspace().annuli
     secondary = tuple((_clean(lo), _clean(hi)) for lo, hi in arm.secondary_workspace().annuli)
     singular = tuple(_deg(pair) for pair in arm.singular_configurations())
-    best_h = arm.max_manipulability(grid_step=GRID_STEP)
+    best_h = arm.max_manipulability(step=GRID_STEP)
     maximisers = tuple(_deg(q) for q in best_h.configurations)
     plan = data.plan()
     if plan.best is None:
