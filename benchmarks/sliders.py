@@ -19,13 +19,15 @@ from the start, so headless and in a browser a step costs the same. The PNG enco
 :func:`planar3r.live.png_bytes`. Not included: the comm's trip to the browser and the browser
 decoding and painting the PNG.
 
-A step alternates values around the initial one, as a drag does (one slider step at a time, out
-and back), cycling through the sliders of the kind.
+Each control is dragged as a student drags it, in steps of one and of three increments in both
+directions (:data:`DRAG`: +1, +3, -1, -3, -1, -3, +1, +3, +1, +3 increments), each control of a
+kind in turn; a row reports the median, the 90th percentile (which the budgets are on) and the
+worst step of all of them, and says how the steps drew: blitted, with some axes drawn again
+(their limits moved), or the whole figure.
 """
 
 from __future__ import annotations
 
-import importlib
 import re
 import time
 from dataclasses import dataclass
@@ -33,16 +35,14 @@ from dataclasses import dataclass
 import ipywidgets as widgets
 import numpy as np
 
+from planar3r.collection import NOTEBOOKS
+
 from .timing import Budget, Row
 
-#: (notebook, module in planar3r.explorers, class, {kind: budget in ms}); kinds without a budget
-#: in the issue are measured and reported all the same.
-EXPLORERS = [
-    ("01", "workspaces", "WorkspaceExplorer", {"link lengths": 100.0}),
-    ("02", "singularities", "SingularityExplorer", {"pose": 50.0}),
-    ("03", "surface", "SurfaceExplorer", {"pose": 50.0, "link lengths": 250.0}),
-    ("04", "trajectory", "TrajectoryExplorer", {"bounds": 150.0}),
-]
+#: Budgets in ms, on the 90th percentile of the steps, by kind of slider: pose sliders 30 ms,
+#: every other slider and choice 100 ms, except notebook 03's link lengths 150 ms.
+POSE_BUDGET, OTHER_BUDGET = 30.0, 100.0
+EXCEPTIONS = {("03", "link lengths"): 150.0}
 
 #: Kinds of slider, by the controls' names.
 KINDS = {
@@ -53,8 +53,8 @@ KINDS = {
     "candidate shown": re.compile(r"show"),
 }
 
-#: Slider steps away from the initial value, in the order a drag goes out and back.
-DRAG = (1, 2, 3, 2, 1, 0, -1, -2, -3, -2, -1, 0)
+#: A drag, as moves of one and of three increments in both directions (summing to zero).
+DRAG = (1, 3, -1, -3, -1, -3, 1, 3, 1, 3, -1, -3)
 
 
 @dataclass
@@ -66,6 +66,7 @@ class _Transfer:
     cpu_ms: float = 0.0
     draws: int = 0  # full Agg renders of the figure (canvas.draw)
     blits: int = 0  # blitted frames (canvas.blit)
+    patches: int = 0  # blits that drew some axes again (Explorer.redraw_background)
 
 
 def _instrument(canvas) -> _Transfer:
@@ -102,39 +103,49 @@ def connect_as_browser(canvas) -> None:
 
 
 def _values(control: widgets.ValueWidget) -> list:
-    """The values a drag of ``control`` visits, each different from the one before."""
+    """The values a drag of ``control`` visits (:data:`DRAG`), each different from the one
+    before; a move past an end of the range goes the other way."""
     if isinstance(control, widgets.Dropdown):
         options = [value for _, value in control.options] if isinstance(
             control.options[0], tuple) else list(control.options)
         return options[1:] + options[:1]
-    start, step = control.value, control.step
-    values, previous = [], start
+    step = control.step
+    values, value = [], control.value
     for k in DRAG:
-        value = start + k * step
-        if not control.min <= value <= control.max:
-            value = start - k * step  # at an end of the range: drag the other way
-        value = min(max(value, control.min), control.max)
-        if value != previous:
-            values.append(value)
-            previous = value
-    return values or [start]
+        target = value + k * step
+        if not control.min <= target <= control.max:
+            target = value - k * step
+        target = round(min(max(target, control.min), control.max), 12)
+        if target != value:
+            values.append(target)
+            value = target
+    return values or [control.value]
 
 
-def measure(explorer, names: list[str], steps: int,
-            warmup: int = 3) -> tuple[list[float], list[float], tuple[float, float], str]:
-    """Time ``steps`` slider changes cycling over ``names``; return the wall and CPU times (ms),
-    the median PNG encode + send time per step (wall and CPU, ms) and how the steps drew."""
+def measure(explorer, names: list[str], rounds: int,
+            warmup: int = 3) -> tuple[list[float], list[float], tuple[float, float], str, str]:
+    """Drag each of ``names`` through :func:`_values` ``rounds`` times, in turn, timing every
+    step; return the wall and CPU times (ms), the median PNG encode + send time per step (wall
+    and CPU, ms), how the steps drew, and the control with the slowest step."""
     transfer = _instrument(explorer.fig.canvas)
-    plans = {name: _values(explorer.controls[name]) for name in names}
-    samples, cpu, png_ms, png_cpu, frames, draws, blits = [], [], [], [], 0, 0, 0
-    for i in range(warmup + steps):
-        name = names[i % len(names)]
-        values = plans[name]
-        value = values[(i // len(names)) % len(values)]
+    patch = explorer.redraw_background
+
+    def counted_patch(*artists):
+        transfer.patches += 1
+        return patch(*artists)
+
+    explorer.redraw_background = counted_patch
+    plan = [(name, value) for _ in range(rounds) for name in names
+            for value in _values(explorer.controls[name])]
+    samples, cpu, png_ms, png_cpu = [], [], [], []
+    frames = draws = blits = patched = 0
+    worst, worst_name = -1.0, ""
+    for i, (name, value) in enumerate(plan[-warmup:] + plan):
         control = explorer.controls[name]
         if control.value == value:
-            value = values[(i // len(names) + 1) % len(values)]
-        transfer.calls, transfer.ms, transfer.cpu_ms, transfer.draws, transfer.blits = 0, 0, 0, 0, 0
+            continue
+        transfer.calls, transfer.ms, transfer.cpu_ms = 0, 0.0, 0.0
+        transfer.draws, transfer.blits, transfer.patches = 0, 0, 0
         start, start_cpu = time.perf_counter(), time.process_time()
         control.value = value
         elapsed = 1e3 * (time.perf_counter() - start)
@@ -147,25 +158,28 @@ def measure(explorer, names: list[str], steps: int,
             frames += transfer.calls
             draws += transfer.draws
             blits += transfer.blits
+            patched += transfer.blits and transfer.patches > 0
+            if elapsed > worst:
+                worst, worst_name = elapsed, name
+    del explorer.redraw_background
     png = (float(np.median(png_ms)), float(np.median(png_cpu)))
-    steps = max(steps, 1)
-    if draws == 0:
-        how = "blit"
-    elif blits == 0:
-        how = "full draw"
-    else:
-        how = f"blit, {100 * draws / steps:.0f}% of the steps a full draw"
-    return samples, cpu, png, f"{how}; {frames / steps:g} frame/step"
+    steps = max(len(samples), 1)
+    parts = [f"{100 * (blits - patched) / steps:.0f}% blits"]
+    if patched:
+        parts.append(f"{100 * patched / steps:.0f}% with axes drawn again")
+    if draws:
+        parts.append(f"{100 * draws / steps:.0f}% full draws")
+    return samples, cpu, png, f"{', '.join(parts)}; {frames / steps:g} frame/step", worst_name
 
 
 def rows(quick: bool = False) -> list[Row]:
     """One row per explorer and kind of slider."""
-    steps, warmup = (3, 1) if quick else (30, 3)
+    rounds, warmup = (1, 1) if quick else (2, 3)
     out = []
-    for notebook, module, cls, budgets in EXPLORERS:
-        label = f"{notebook} `{cls}`"
+    for entry in NOTEBOOKS:
+        label = f"{entry.number} `{entry.explorer.split(':')[1]}`"
         try:
-            explorer_class = getattr(importlib.import_module(f"planar3r.explorers.{module}"), cls)
+            explorer_class = entry.explorer_class()
         except (ImportError, AttributeError) as error:
             out.append(Row(f"{label}: sliders", [], "ms", note=f"not measured: {error}"))
             continue
@@ -179,10 +193,12 @@ def rows(quick: bool = False) -> list[Row]:
             names = [n for n in explorer.controls if pattern.fullmatch(n)]
             if not names:
                 continue
-            samples, cpu, png, how = measure(explorer, names, steps, warmup)
-            budget = Budget(budgets[kind]) if kind in budgets else None
+            samples, cpu, png, how, slowest = measure(explorer, names, rounds, warmup)
+            limit = EXCEPTIONS.get((entry.number, kind),
+                                   POSE_BUDGET if kind == "pose" else OTHER_BUDGET)
+            budget = Budget(limit, statistic="p90")
             note = (f"{how}; of which PNG encode + send {png[0]:.1f} ms "
-                    f"(CPU {png[1]:.1f} ms)")
+                    f"(CPU {png[1]:.1f} ms); slowest step: {slowest}")
             out.append(Row(f"{label}: {kind} ({', '.join(names)})", samples, "ms", budget, note,
                            cpu=cpu))
         out.append(Row(f"{label}: construction and first draw", [built], "ms",

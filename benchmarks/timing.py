@@ -11,16 +11,23 @@ import numpy as np
 
 @dataclass(frozen=True)
 class Budget:
-    """A limit from the issue: ``value`` in the row's unit, ``at_most`` (``<=``) or at least."""
+    """A limit from the issue: ``value`` in the row's unit, ``at_most`` (``<=``) or at least,
+    on the row's ``statistic``: ``'median'`` or ``'p90'`` (the 90th percentile)."""
 
     value: float
     at_most: bool = True
+    statistic: str = "median"
 
-    def holds(self, median: float) -> bool:
-        return median <= self.value if self.at_most else median >= self.value
+    def holds(self, value: float) -> bool:
+        return value <= self.value if self.at_most else value >= self.value
 
     def __str__(self) -> str:
         return f"{'≤' if self.at_most else '≥'} {_number(self.value)}"
+
+    def describe(self, unit: str) -> str:
+        """E.g. ``'≤ 100 ms (p90)'``."""
+        where = "" if self.statistic == "median" else f" ({self.statistic})"
+        return f"{self} {unit}{where}"
 
 
 @dataclass(frozen=True)
@@ -43,6 +50,19 @@ class Row:
     def median(self) -> float:
         return float(np.median(self.samples)) if len(self.samples) else float("nan")
 
+    @property
+    def p90(self) -> float:
+        """The 90th percentile of the samples."""
+        return float(np.percentile(self.samples, 90)) if len(self.samples) else float("nan")
+
+    @property
+    def worst(self) -> float:
+        """The largest sample (the smallest for an at-least budget)."""
+        if not len(self.samples):
+            return float("nan")
+        return float(min(self.samples) if self.budget and not self.budget.at_most
+                     else max(self.samples))
+
     def spread(self) -> str:
         """The interquartile range p25–p75 (min–max below 4 samples)."""
         if not len(self.samples):
@@ -53,25 +73,32 @@ class Row:
             low, high = np.percentile(self.samples, [25, 75])
         return f"{_number(low)}–{_number(high)}"
 
+    def within(self) -> bool | None:
+        """Whether the budget holds for its statistic; ``None`` without a budget."""
+        if self.budget is None or not len(self.samples):
+            return None
+        return self.budget.holds(self.p90 if self.budget.statistic == "p90" else self.median)
+
     def cells(self) -> list[str]:
-        budget = f"{self.budget} {self.unit}" if self.budget else "—"
+        budget = self.budget.describe(self.unit) if self.budget else "—"
         if not len(self.samples):
-            return [self.name, "—", "—", "—", "0", budget, "—", self.note]
-        within = "—" if self.budget is None else ("yes" if self.budget.holds(self.median)
-                                                   else "**no**")
+            return [self.name, "—", "—", "—", "—", "—", "0", budget, "—", self.note]
+        within = {None: "—", True: "yes", False: "**no**"}[self.within()]
         cpu = f"{_number(float(np.median(self.cpu)))} {self.unit}" if len(self.cpu) else "—"
         return [self.name, f"{_number(self.median)} {self.unit}", f"{self.spread()} {self.unit}",
-                cpu, str(len(self.samples)), budget, within, self.note]
+                f"{_number(self.p90)} {self.unit}", f"{_number(self.worst)} {self.unit}", cpu,
+                str(len(self.samples)), budget, within, self.note]
 
 
-HEADER = ["row", "median", "spread (p25–p75)", "CPU time (median)", "n", "budget",
-          "within budget", "includes / note"]
+HEADER = ["row", "median", "spread (p25–p75)", "p90", "worst", "CPU time (median)", "n",
+          "budget", "within budget", "includes / note"]
 
 
 def markdown_table(rows: Sequence[Row]) -> str:
     """The rows as a GitHub Markdown table."""
     lines = ["| " + " | ".join(HEADER) + " |",
-             "|" + "|".join(["---", "--:", "--:", "--:", "--:", "--:", ":-:", "---"]) + "|"]
+             "|" + "|".join(["---", "--:", "--:", "--:", "--:", "--:", "--:", "--:", ":-:",
+                             "---"]) + "|"]
     lines += ["| " + " | ".join(row.cells()) + " |" for row in rows]
     return "\n".join(lines)
 

@@ -301,6 +301,46 @@ class Explorer:
         when the change redraws the whole figure anyway."""
         self._background_patch.extend(artists)
 
+    def axes_extents(self, axes: Iterable) -> dict | None:
+        """Pixel boxes of ``axes`` with their tick labels and titles, to pass to
+        :meth:`redraw_axes` after their limits change; ``None`` before the first draw (then
+        nothing needs patching)."""
+        if not self._backgrounds:
+            return None
+        renderer = self.fig.canvas.get_renderer()
+        return {axis: axis.get_tightbbox(renderer) for axis in axes}
+
+    def redraw_axes(self, changed: Iterable, before: dict | None) -> None:
+        """From :meth:`update`: the limits of the axes ``changed`` moved (their extents
+        ``before`` from :meth:`axes_extents`). Blank what they covered and will cover, and draw
+        them again into the cached static picture -- with every other axes whose box a blank
+        reaches -- instead of redrawing the whole figure (:meth:`redraw_background`)."""
+        from matplotlib.patches import Rectangle
+        from matplotlib.transforms import Bbox, IdentityTransform
+
+        if before is None:
+            return
+        renderer = self.fig.canvas.get_renderer()
+        boxes = {axis: axis.get_tightbbox(renderer) for axis in self.fig.axes
+                 if axis.get_visible() and axis.axison}
+        todo = [axis for axis in changed if axis in boxes]
+        areas = [Bbox.union([before.get(a, boxes[a]), boxes[a]]) for a in todo]
+        grown = True
+        while grown:  # the axes that a blank reaches are drawn again too
+            grown = False
+            for axis, box in boxes.items():
+                if axis not in todo and any(box.overlaps(area) for area in areas):
+                    todo.append(axis)
+                    areas.append(Bbox.union([before.get(axis, box), box]))
+                    grown = True
+        color = self.fig.get_facecolor()
+        for area in areas:
+            blank = Rectangle((area.x0 - 1, area.y0 - 1), area.width + 2, area.height + 2,
+                              transform=IdentityTransform(), facecolor=color, edgecolor="none")
+            blank.set_figure(self.fig)
+            self.redraw_background(blank)
+        self.redraw_background(*todo)
+
     @property
     def answers_shown(self) -> bool:
         """Whether the answers are shown (the toggle is on)."""

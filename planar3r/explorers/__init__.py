@@ -7,5 +7,5 @@
 - :mod:`planar3r.explorers.trajectory` (04): bound sliders replan the minimum-time motion.
 
 They live in the package, not in the notebooks, so that the benchmark and the tests call the
-same callbacks the sliders do.
+same callbacks the sliders do. :mod:`planar3r.collection` says which notebook shows which.
 """

@@ -8,9 +8,9 @@ The readout prints ``H``, ``H*``, the semi-axes and, at a singularity, which one
 
 Every slider change is blitted, in two layers (:class:`planar3r.live.Explorer`): the map
 (layer 1) changes only with the lengths, the arm, ellipse and marker (layer 2) with every slider.
-A length change that needs a wider or narrower view of the arm redraws the whole figure: the
-view's half-width snaps to a few round values (:func:`view_half_width`), so that happens rarely,
-and the map is normalised by ``H*`` so that its colour bar never changes.
+A length change that needs a wider or narrower view of the arm draws the arm's axes again (not
+the whole figure): the view's half-width snaps to round values (:func:`view_half_width`), so
+that happens rarely, and the map is normalised by ``H*`` so that its colour bar never changes.
 
 >>> from planar3r.explorers.singularities import SingularityExplorer
 >>> explorer = SingularityExplorer(q=(30, 0, 0))
@@ -131,11 +131,12 @@ class SingularityExplorer(live.Explorer):
         self._lengths = lengths
         self.arm = Planar3R(*lengths)
         view = view_half_width(lengths)
-        if view != self._view:  # the axes change: the whole figure is redrawn
+        if view != self._view:  # the arm's axes change: drawn again, alone
             self._view = view
-            self.request_full_redraw()
+            before = self.axes_extents([self.ax_arm])
             self.ax_arm.set_xlim(-view, view)
             self.ax_arm.set_ylim(-view, view)
+            self.redraw_axes([self.ax_arm], before)
         self.H_max = self.arm.max_manipulability().value
         _, H = manipulability_grid(*lengths, MAP_STEP)
         self.image.set_data(H.T / self.H_max)  # rows are q3, columns q2

@@ -30,10 +30,8 @@ from __future__ import annotations
 
 import ipywidgets as widgets
 import numpy as np
-from matplotlib.patches import Rectangle
 from matplotlib.path import Path
 from matplotlib.ticker import MaxNLocator
-from matplotlib.transforms import Bbox, IdentityTransform
 
 from .. import answers, exam, plotting
 from ..arm import Planar3R
@@ -137,7 +135,6 @@ class TrajectoryExplorer(Explorer):
         self.shown: Motion | None = None
         self._tops = [None] * 6  # the profiles' y-limits (deg/s, deg/s^2), by axes
         self._span: float | None = None  # the time axis' limit, s
-        self._blanks: dict | None = None  # by axes: the pixels its redraw covers (once laid out)
         super().__init__(controls, width=width, height=height, dpi=dpi, answers=answers)
         # The layout is computed once, at the first draw: later tick labels have the same
         # widths, and skipping the layout engine halves the cost of every redraw.
@@ -288,46 +285,14 @@ class TrajectoryExplorer(Explorer):
                    if top != old]
         if span != self._span:
             changed = list(self.axes.flat)
-        before = self._extents(changed)
+        before = self.axes_extents(changed)
         for axis, top in zip(self.axes.flat, tops, strict=True):
             axis.set_ylim(-top, top)
         self.axes[0, 0].set_xlim(0, span)
         self._tops, self._span = tops, span
         self.t = np.linspace(0, span, self.samples)
-        if changed and before is not None:
-            self._redraw_axes(changed, before)
-
-    def _extents(self, axes) -> dict | None:
-        """Pixel boxes of ``axes`` (with their tick labels and titles), before the first draw
-        ``None``."""
-        if not self._backgrounds:
-            return None
-        renderer = self.fig.canvas.get_renderer()
-        return {axis: axis.get_tightbbox(renderer) for axis in axes}
-
-    def _redraw_axes(self, changed, before: dict) -> None:
-        """Blank what ``changed`` covered and will cover, and draw those axes again into the
-        cached background -- with every other axes whose box the blank reaches."""
-        renderer = self.fig.canvas.get_renderer()
-        boxes = {axis: axis.get_tightbbox(renderer) for axis in self.fig.axes
-                 if axis.get_visible() and axis.axison}
-        todo = list(changed)
-        areas = [Bbox.union([before[a], boxes[a]]) for a in todo]
-        grown = True
-        while grown:  # the axes that a blank reaches are drawn again too
-            grown = False
-            for axis, box in boxes.items():
-                if axis not in todo and any(box.overlaps(area) for area in areas):
-                    todo.append(axis)
-                    areas.append(Bbox.union([before.get(axis, box), box]))
-                    grown = True
-        color = self.fig.get_facecolor()
-        for area in areas:
-            blank = Rectangle((area.x0 - 1, area.y0 - 1), area.width + 2, area.height + 2,
-                              transform=IdentityTransform(), facecolor=color, edgecolor="none")
-            blank.set_figure(self.fig)
-            self.redraw_background(blank)
-        self.redraw_background(*todo)
+        if changed:
+            self.redraw_axes(changed, before)
 
     def _draw_profiles(self, shown: answers.Candidate | None) -> None:
         motion = shown.motion if shown is not None else None
