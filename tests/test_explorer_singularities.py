@@ -88,7 +88,7 @@ def test_singular_pose_is_reported_with_its_kind_and_a_collapsed_ellipse(explore
     assert np.abs(cross).max() < 1e-12  # every joint lies on the dashed line
 
 
-def test_changes_are_blitted_unless_the_view_of_the_arm_must_change(explorer):
+def test_changes_are_blitted_and_a_new_view_of_the_arm_redraws_only_its_axes(explorer):
     fig = explorer.fig
     explorer.set(q1=10, q2=20, q3=30, l1=1.0, l2=0.5, l3=0.25)
     full_draws = []
@@ -97,12 +97,15 @@ def test_changes_are_blitted_unless_the_view_of_the_arm_must_change(explorer):
         explorer.set(q2=25)
         explorer.set(l2=0.4)  # reach 1.65 m: still fits the 2 m view
         assert full_draws == []  # both blitted over a cached background
-        explorer.set(l2=0.8)  # reach 2.05 m: a wider view, so one full redraw
-        assert len(full_draws) == 1
+        explorer.set(l2=0.8)  # reach 2.05 m: a wider view, its axes alone drawn again
+        assert full_draws == []
     finally:
         fig.canvas.mpl_disconnect(connection)
     assert explorer.fig is fig and explorer.fig.canvas.figure is fig
     assert explorer.ax_arm.get_xlim() == (-2.5, 2.5)
+    shown = np.asarray(fig.canvas.get_renderer().buffer_rgba()).copy()
+    fig.canvas.draw()  # the patched picture is what a full redraw gives
+    assert np.array_equal(shown, np.asarray(fig.canvas.get_renderer().buffer_rgba()))
 
 
 def test_blitted_canvas_equals_a_full_redraw_also_after_png():
