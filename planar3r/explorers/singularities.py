@@ -169,8 +169,8 @@ class SingularityExplorer(live.Explorer):
                 ("l1, l2, l3", ", ".join(f"{v:.2f}" for v in self._lengths) + " m"),
                 ("tip (x, y)", f"({tip[0]:.3f}, {tip[1]:.3f}) m")]
         return live.html_table(rows) + live.question_html(
-            "is this configuration singular? For which (q2, q3) does the Jacobian lose rank? "
-            "Write H = √det(J Jᵀ) so that it shows it does not depend on q1.")
+            "can the tip move in every direction here? For which (q2, q3) does the Jacobian "
+            "lose rank? Write H = √det(J Jᵀ) so that it shows it does not depend on q1.")
 
     def _readout(self, q, tip, H: float, semi_axes) -> str:
         s1, s2 = (float(s) for s in semi_axes)

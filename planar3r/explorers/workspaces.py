@@ -207,8 +207,7 @@ class WorkspaceExplorer(Explorer):
         return self._readout(l1, l2, l3)
 
     def _question(self, l1: float, l2: float, l3: float) -> str:
-        rows = [("l1, l2, l3", f"{l1:.2f}, {l2:.2f}, {l3:.2f} m"),
-                ("l1 + l2 + l3", f"{l1 + l2 + l3:.2f} m")]
+        rows = [("l1, l2, l3", f"{l1:.2f}, {l2:.2f}, {l3:.2f} m")]
         return html_table(rows) + question_html(
             "which points of the plane can the end-effector reach (the primary workspace), and "
             "which ones with every orientation φ (the secondary workspace)? Give their radii.")
