@@ -52,6 +52,7 @@ from collections.abc import Iterable, Mapping, Sequence
 import ipywidgets as widgets
 from matplotlib.artist import Artist
 
+from ._checks import positive_scalar
 from .canvas import live_figure
 from .notebook import app_mode, display_scale
 
@@ -64,20 +65,10 @@ SHOW_SOLUTION, HIDE_SOLUTION = "{question} â€” show the solution", "{question} â
 _STYLE = {"description_width": "initial"}
 
 
-def _positive(name: str, value, unit: str) -> float:
-    try:
-        x = float(value)
-    except (TypeError, ValueError):
-        x = math.nan
-    if not (math.isfinite(x) and x > 0):
-        raise ValueError(f"{name} must be a positive finite number in {unit}, got {value!r}")
-    return x
-
-
 def _range(name: str, value: float, low: float, high: float, step: float,
            unit: str) -> tuple[float, float, float]:
     """The slider's ``(low, high, step)``, widened to hold ``value``."""
-    low, high, step = (_positive(f"{name}'s {what}", v, unit)
+    low, high, step = (positive_scalar(f"{name}'s {what}", v, unit)
                        for what, v in (("minimum", low), ("maximum", high), ("step", step)))
     return min(low, value), max(high, value), step
 
@@ -89,7 +80,7 @@ def length_slider(name: str, value: float, low: float = 0.05, high: float = 2.0,
     >>> length_slider("l1", 3.0).max, length_slider("l1", 0.01).min
     (3.0, 0.01)
     """
-    value = _positive(name, value, "m")
+    value = positive_scalar(name, value, "m")
     low, high, step = _range(name, value, low, high, step, "m")
     return widgets.FloatSlider(value=value, min=low, max=high, step=step,
                                description=f"{name} [m]", readout_format=".2f",
@@ -123,7 +114,7 @@ def angle_slider(name: str, value_deg: float, low: float = -180.0, high: float =
         value = wrap_degrees(value_deg)
     except ValueError:
         raise ValueError(f"{name} must be a finite angle in deg, got {value_deg!r}") from None
-    step = _positive(f"{name}'s step", step, "deg")
+    step = positive_scalar(f"{name}'s step", step, "deg")
     return widgets.FloatSlider(value=value, min=min(low, value), max=max(high, value), step=step,
                                description=f"{name} [deg]", readout_format=".0f",
                                continuous_update=True, style=_STYLE)
@@ -137,7 +128,7 @@ def bound_slider(name: str, value: float, unit: str, low: float = 10.0, high: fl
     >>> bound_slider("V1", 720, "deg/s").max
     720.0
     """
-    value = _positive(name, value, unit)
+    value = positive_scalar(name, value, unit)
     low, high, step = _range(name, value, low, high, step, unit)
     return widgets.FloatSlider(value=value, min=low, max=high, step=step,
                                description=f"{name} [{unit}]", readout_format=".0f",

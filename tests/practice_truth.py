@@ -72,17 +72,6 @@ def candidate_times(data) -> list[tuple[float, np.ndarray]]:
     return out
 
 
-def reach_by_sampling(lengths, n: int = 1201) -> tuple[float, float]:
-    """Smallest and largest distance of the tip from the base over a grid of (q2, q3)."""
-    l1, l2, l3 = lengths
-    q = np.linspace(-np.pi, np.pi, n)
-    q2, q3 = q[:, None], q[None, :]
-    x = l1 + l2 * np.cos(q2) + l3 * np.cos(q2 + q3)
-    y = l2 * np.sin(q2) + l3 * np.sin(q2 + q3)
-    rho = np.hypot(x, y)
-    return float(rho.min()), float(rho.max())
-
-
 def secondary_by_sampling(lengths, step: float = 1e-3) -> list[tuple[float, float]]:
     """The runs of distances (m) reached with every orientation, on a grid of ``step``."""
     rho = np.arange(0.0, sum(lengths) + step, step)

@@ -108,3 +108,15 @@ def runs_of_true(flags) -> list[tuple[int, int]]:
     padded = np.concatenate([[False], flags, [False]]).astype(int)
     edges = np.flatnonzero(np.diff(padded))
     return [(int(a), int(b) - 1) for a, b in zip(edges[::2], edges[1::2], strict=True)]
+
+
+def reach_by_sampling(lengths, n: int = 1500) -> tuple[float, float]:
+    """Smallest and largest distance of the tip from the base over a grid of (q2, q3) (``q1``
+    only turns the arm): the primary workspace's radii, by brute force."""
+    l1, l2, l3 = lengths
+    q = np.linspace(-np.pi, np.pi, n)
+    q2, q3 = q[:, None], q[None, :]
+    x = l1 + l2 * np.cos(q2) + l3 * np.cos(q2 + q3)
+    y = l2 * np.sin(q2) + l3 * np.sin(q2 + q3)
+    rho = np.hypot(x, y)
+    return float(rho.min()), float(rho.max())

@@ -17,6 +17,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from support import reach_by_sampling
 
 SCRIPT = Path(sys.executable).with_name("planar3r")
 _RUNS: dict[tuple[str, ...], subprocess.CompletedProcess] = {}
@@ -109,17 +110,6 @@ def min_time(delta_deg, V_deg, A_deg):
     if delta > V * V / A:
         return delta / V + V / A, "a"
     return 2 * math.sqrt(delta / A), "c"
-
-
-def reach_by_sampling(lengths, n=1500):
-    """Smallest and largest distance of the end-effector from the base over a grid of q2, q3."""
-    l1, l2, l3 = lengths
-    q = np.linspace(-np.pi, np.pi, n)
-    q2, q3 = q[:, None], q[None, :]
-    x = l1 + l2 * np.cos(q2) + l3 * np.cos(q2 + q3)
-    y = l2 * np.sin(q2) + l3 * np.sin(q2 + q3)
-    rho = np.hypot(x, y)
-    return float(rho.min()), float(rho.max())
 
 
 def every_orientation_by_sampling(lengths, rho):

@@ -23,10 +23,9 @@ from practice_truth import (
     leaks,
     max_H_by_grid,
     perturbations,
-    reach_by_sampling,
     secondary_by_sampling,
 )
-from support import exam_H
+from support import exam_H, reach_by_sampling
 
 from planar3r.exam import EXAM, DataError, ExamData
 from planar3r.practice import ANSWERS, answer_key, check, verdicts
