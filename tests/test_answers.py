@@ -216,8 +216,9 @@ def test_no_second_copy_of_a_case_description_a_tie_tolerance_or_a_reachability_
     from pathlib import Path
 
     package = Path(answers.__file__).parent
-    phrases = [r"coast at V", r"bang-bang", r"triangular", r"out of reach:", r"wrist circle",
-               r"TIE_S\b", r"TIME_TOL", r"CASE_TEXT", r"CASE_MEANING", r"too long"]
+    phrases = [r"coast at V", r"bang-bang", r"triangular", r"peak √", r"out of reach:",
+               r"wrist point .* is .* from the base", r"TIE_S\b", r"TIME_RTOL\s*=", r"TIME_TOL",
+               r"CASE_TEXT", r"CASE_MEANING", r"same time T"]
     offenders = []
     for path in package.rglob("*.py"):
         if path.name in ("answers.py", "trajectory.py", "workspace.py"):
