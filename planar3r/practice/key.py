@@ -1,0 +1,240 @@
+"""The answer key of a practice exam: the names students answer with, their units, and the
+correct values computed by the package."""
+
+from __future__ import annotations
+
+import functools
+from dataclasses import dataclass
+from typing import Any, NamedTuple
+
+import numpy as np
+
+from .. import answers
+from ..angles import wrap
+from ..exam import GRID_STEP, DataError, ExamData
+from ..planning import RestToRestPlan
+
+#: Radii and interval ends are right to within this, in m.
+LENGTH_TOL_M = 1e-3
+
+#: ``H_max`` is right to within this, in m^2.
+AREA_TOL_M2 = 1e-3
+
+#: Angles are right to within this, modulo 360 deg, in deg.
+ANGLE_TOL_DEG = 0.5
+
+#: ``T`` is right to within this, in s.
+T_TOL_S = 1e-3
+
+#: The tag of the cells that hold the answers (``NAME = ...``), and of those that check them.
+ANSWER_TAG = "answer"
+CHECK_TAG = "check"
+
+#: The name of the exam's data in a practice notebook (given to :func:`check`).
+EXAM_VARIABLE = "my_exam"
+
+
+class Answer(NamedTuple):
+    """What one answer is, for the notebook and for the checker.
+
+    ``form`` is what a value of the wrong kind hears was expected, so it holds no number (it
+    could be a correct value); ``note`` completes it in the notebook; ``comment`` follows
+    ``NAME = ...`` in the answer cell.
+    """
+
+    what: str
+    unit: str
+    form: str
+    comment: str
+    note: str = ""
+
+
+#: Every answer of a practice exam, in the order of the exam. The notebook's table, its answer
+#: cells' comments and the checker's "expected ..." all come from here.
+ANSWERS: dict[str, Answer] = {
+    "r1": Answer("inner radius of the primary workspace", "m", "a number",
+                 "inner radius of the primary workspace"),
+    "R1": Answer("outer radius of the primary workspace", "m", "a number",
+                 "outer radius of the primary workspace"),
+    "secondary": Answer("the secondary workspace, as the distances ρ from the base it holds", "m",
+                        "a list of (lo, hi) intervals of ρ", "a list of (lo, hi) intervals of ρ; "
+                        "a disk is (0, hi), empty is []", "a disk is (0, hi), empty is []"),
+    "singular": Answer("every singular configuration", "deg", "a list of (q2, q3) pairs",
+                       "a list of (q2, q3) pairs"),
+    "H_max": Answer("the maximum H* of the manipulability index H", "m²", "a number",
+                    "the maximum of H"),
+    "q_max": Answer("a configuration where H = H* (either of the two)", "deg", "a pair (q2, q3)",
+                    "a pair (q2, q3) where H = H_max"),
+    "T": Answer("the minimum time of the rest-to-rest motion", "s", "a number",
+                "the minimum time"),
+    "q_goal": Answer("the goal configuration that the minimum-time motion reaches", "deg",
+                     "a triple (q1, q2, q3)", "a triple (q1, q2, q3): the goal configuration"),
+}
+
+#: The answer names, in the order of the exam.
+NAMES = tuple(ANSWERS)
+
+
+class Question(NamedTuple):
+    """One question of a practice notebook: its heading, its text, and the answers it asks."""
+
+    title: str
+    text: str
+    names: tuple[str, ...]
+
+
+#: The questions of a practice notebook, with their place in the exam's statement.
+QUESTIONS = (
+    Question("primary workspace",
+             "Exercise 1, question 1: the radii of the primary workspace, the annulus (or disk) "
+             "of the points the end-effector reaches with at least one orientation.",
+             ("r1", "R1")),
+    Question("secondary workspace",
+             "Exercise 1, question 2: the secondary workspace, the points reached with every "
+             "orientation φ. It is a union of annuli around the base: give the intervals of the "
+             "distance ρ = √(x² + y²) it holds, outwards.",
+             ("secondary",)),
+    Question("singular configurations",
+             "Exercise 1, question 3: every configuration where the 2×3 Jacobian J(q) loses rank. "
+             "They do not depend on q1: give the pairs (q2, q3), each once (angles modulo a full "
+             "turn, in any order).",
+             ("singular",)),
+    Question("maximum manipulability",
+             "The bonus exercise: the maximum H* of H = √det(J Jᵀ) over all configurations, and "
+             "a configuration (q2, q3) where it is reached (either of the two).",
+             ("H_max", "q_max")),
+    Question("minimum time",
+             "Exercise 2, question 1: the minimum time T of the rest-to-rest motion from r_A to "
+             "r_B (joints not coordinated, each turning the shorter way round), and the goal "
+             "configuration (q1, q2, q3) that the fastest motion ends in.",
+             ("T", "q_goal")),
+)
+
+
+# --- the answer key ---------------------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class PracticeKey:
+    """The answers of one practice exam, in the units of the notebook.
+
+    Attributes
+    ----------
+    r1, R1 : float
+        Radii of the primary workspace in m.
+    secondary : tuple of (float, float)
+        The secondary workspace as intervals ``(lo, hi)`` of ``rho`` in m, outwards.
+    singular : tuple of (float, float)
+        The singular ``(q2, q3)`` in deg.
+    H_max : float
+        The maximum manipulability in m^2.
+    q_max : (float, float)
+        One maximiser ``(q2, q3)`` in deg (the one with ``q2 > 0``).
+    T : float
+        The minimum time in s.
+    q_goal : (float, float, float)
+        The goal configuration of the fastest candidate, in deg, each in (-180, 180].
+    """
+
+    r1: float
+    R1: float
+    secondary: tuple[tuple[float, float], ...]
+    singular: tuple[tuple[float, float], ...]
+    H_max: float
+    q_max: tuple[float, float]
+    T: float
+    q_goal: tuple[float, float, float]
+
+    def as_json(self) -> dict[str, Any]:
+        """The answers as JSON-ready data: numbers, and lists for the pairs and intervals.
+
+        >>> from planar3r.exam import EXAM
+        >>> answer_key(EXAM).as_json()["secondary"]
+        [[0.75, 1.25]]
+        """
+        return {
+            "r1": self.r1, "R1": self.R1,
+            "secondary": [list(piece) for piece in self.secondary],
+            "singular": [list(pair) for pair in self.singular],
+            "H_max": self.H_max, "q_max": list(self.q_max),
+            "T": self.T, "q_goal": list(self.q_goal),
+        }
+
+    def answers(self) -> dict[str, Any]:
+        """The answers as a student writes them: ``{name: value}``, pairs as tuples."""
+        return {name: getattr(self, name) for name in NAMES}
+
+
+#: Decimals kept in the key: round-off below this (a radius of 1e-16 m for a zero one, 0.4 m
+#: printed 0.4000000000000001) is left out, far below every tolerance.
+KEY_DECIMALS = 12
+
+
+def _clean(x: float) -> float:
+    """``x`` as a plain float to :data:`KEY_DECIMALS` decimals (and no ``-0.0``)."""
+    return round(float(x), KEY_DECIMALS) + 0.0
+
+
+def _deg(angles) -> tuple[float, ...]:
+    """Radians to degrees in (-180, 180], as a tuple of clean floats."""
+    return tuple(_clean(a) for a in np.degrees(wrap(np.asarray(angles, dtype=float))))
+
+
+@dataclass(frozen=True)
+class _Truth:
+    """What the checker needs: the key, both maximisers, and the candidate motions."""
+
+    data: ExamData
+    key: PracticeKey
+    maximisers: tuple[tuple[float, float], ...]
+    plan: RestToRestPlan
+
+
+@functools.lru_cache(maxsize=64)
+def _truth(data: ExamData) -> _Truth:
+    arm = data.arm
+    ((r1, R1),) = arm.primary_workspace().annuli
+    secondary = tuple((_clean(lo), _clean(hi)) for lo, hi in arm.secondary_workspace().annuli)
+    singular = tuple(_deg(pair) for pair in arm.singular_configurations())
+    best_h = arm.max_manipulability(step=GRID_STEP)
+    maximisers = tuple(_deg(q) for q in best_h.configurations)
+    plan = data.plan()
+    for option, r in (("start", data.r_start), ("goal", data.r_goal)):
+        reach = answers.reachability(*data.lengths_m, *r)
+        if not reach.reachable:
+            raise DataError(option, f"the pose is {reach.reason}")
+    key = PracticeKey(_clean(r1), _clean(R1), secondary, singular, _clean(best_h.value),
+                      maximisers[0], _clean(plan.T), _deg(plan.best.q_goal))
+    return _Truth(data, key, maximisers, plan)
+
+
+def answer_key(data: ExamData) -> PracticeKey:
+    """The answers of the practice exam for ``data``, computed by the package.
+
+    Parameters
+    ----------
+    data : ExamData
+        A variant whose poses are reachable.
+
+    Returns
+    -------
+    PracticeKey
+        ``r1, R1`` (m) from :meth:`Planar3R.primary_workspace`, ``secondary`` (m) from
+        :meth:`Planar3R.secondary_workspace`, ``singular`` (deg) from
+        :meth:`Planar3R.singular_configurations`, ``H_max`` (m^2) and ``q_max`` (deg) from
+        :meth:`Planar3R.max_manipulability` on the exam's grid, ``T`` (s) and ``q_goal`` (deg)
+        from the best candidate of :meth:`ExamData.plan`.
+
+    Raises
+    ------
+    DataError
+        If the start or the goal pose is out of reach.
+
+    Examples
+    --------
+    >>> from planar3r.exam import EXAM
+    >>> key = answer_key(EXAM)
+    >>> key.r1, round(key.H_max, 4), [round(q, 2) for q in key.q_goal]
+    (0.25, 0.7955, [53.13, -90.0, 36.87])
+    """
+    return _truth(data).key
