@@ -118,6 +118,7 @@ def test_jacobian_in_the_frame_of_link_1_does_not_depend_on_q1():
 @example((1.0, 0.5, 0.25), (0.0, np.pi / 2, -np.pi / 2))
 @example((1.0, 0.5, 0.25), (2 * np.arctan(0.5), -np.pi / 2, np.pi / 2 - 2 * np.arctan(0.5)))
 @example((0.3, 0.4, 1.0), (2.0, 1.0, -2.5))
+@example((0.0732, 0.3417, 1.25), (np.pi - 2e-16, -0.75, 0.0))  # once gave -pi (round-off)
 def test_ik_of_fk_returns_the_pose_and_includes_the_original_configuration(l, q):
     l1, l2, l3 = l
     # away from the sub-arm's singularities (q2 = 0 or pi: tested separately below), where the
