@@ -13,7 +13,7 @@ radians throughout.
 
 from .angles import wrap
 from .arm import Planar3R
-from .manipulability import ManipulabilityMaximum
+from .manipulability import CriticalPoints, ManipulabilityMaximum
 from .planning import RestToRestPlan, plan_rest_to_rest
 from .trajectory import (
     JointProfile,
@@ -26,6 +26,7 @@ from .trajectory import (
 from .workspace import Region
 
 __all__ = [
+    "CriticalPoints",
     "JointProfile",
     "ManipulabilityMaximum",
     "Motion",

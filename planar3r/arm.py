@@ -88,6 +88,11 @@ class Planar3R:
         See :func:`planar3r.manipulability.max_manipulability`."""
         return manipulability.max_manipulability(*self.lengths, grid_step=grid_step)
 
+    def manipulability_critical_points(self) -> manipulability.CriticalPoints:
+        """Every critical point of ``H(q2, q3)``: maxima, saddles, minima (the singular zeros).
+        See :func:`planar3r.manipulability.critical_points`."""
+        return manipulability.critical_points(*self.lengths)
+
     def primary_workspace(self) -> workspace.Region:
         """Points reachable with some orientation.
         See :func:`planar3r.workspace.primary_workspace`."""
