@@ -1,26 +1,37 @@
-"""The first cell of every notebook: the same set-up in JupyterLab, Voila, VS Code and Colab.
+"""What the notebooks need besides the package's mathematics: the first cell's set-up (the same in
+JupyterLab, Voila, VS Code and Colab), tables with units in their header, and the arm's animation.
 
->>> from planar3r.notebook import setup
+>>> from planar3r.notebook import setup, table
+>>> print(table(["joint", "T_i [s]"], [[1, 1.19029], [2, 1.5]], formats=[None, ".4f"]))
+joint  T_i [s]
+1       1.1903
+2       1.5000
 """
 
 from __future__ import annotations
 
+import html
 import os
 import sys
+from collections.abc import Iterable, Sequence
+from dataclasses import dataclass
 
 #: True when a test (nbval, the benchmark) executes the notebook: long animations are shortened.
 UNDER_TEST = os.environ.get("PLANAR3R_UNDER_TEST", "") not in ("", "0")
 
 
 def setup() -> None:
-    """Static figures inline at a modest resolution, short numpy printing, and on Colab the
-    widget manager that ipympl and ipywidgets need."""
+    """Static figures inline at 100 dpi (the size the package's figures are drawn for: at most
+    960 px wide, text of at least 10 pt), short numpy printing, and on Colab the widget
+    manager that ipympl and ipywidgets need."""
     import matplotlib
     import numpy as np
 
+    from .plotting.basics import DPI
+
     matplotlib.rcParams.update({
-        "figure.dpi": 80,
-        "savefig.dpi": 80,
+        "figure.dpi": DPI,
+        "savefig.dpi": DPI,
         "figure.max_open_warning": 0,
         "axes.titlesize": "medium",
     })
@@ -36,3 +47,110 @@ def setup() -> None:
     shell = get_ipython()
     if shell is not None:
         shell.run_line_magic("matplotlib", "inline")
+
+
+def cell(value, spec: str | None = None) -> str:
+    """One table entry as text: ``spec`` formats a number (default ``'.4g'`` for floats), a
+    bool is 'yes' or 'no', anything else its ``str``; a number that rounds to zero shows no
+    minus sign.
+
+    >>> [cell(-0.0001, ".2f"), cell(True), cell(3), cell("q_B'"), cell(2.0 / 3)]
+    ['0.00', 'yes', '3', "q_B'", '0.6667']
+    """
+    if isinstance(value, bool):
+        return "yes" if value else "no"
+    if isinstance(value, str):
+        return value
+    if spec is None and isinstance(value, int):
+        return str(value)
+    try:
+        number = float(value)
+    except (TypeError, ValueError):
+        return str(value)
+    text = format(number, spec or ".4g")
+    if text.startswith("-") and float(text) == 0:
+        text = text[1:]
+    return text
+
+
+@dataclass(frozen=True)
+class Table:
+    """A small table of text, shown as HTML in a notebook and as aligned columns in plain text.
+
+    Attributes
+    ----------
+    header : tuple of str
+        Column names, each with its unit in brackets where it has one (``'T_i [s]'``).
+    rows : tuple of tuple of str
+        The entries, already formatted.
+    title : str
+        A caption above the table ('' for none).
+    """
+
+    header: tuple[str, ...]
+    rows: tuple[tuple[str, ...], ...]
+    title: str = ""
+
+    def __str__(self) -> str:
+        everything = (self.header, *self.rows)
+        widths = [max(len(r[k]) for r in everything) for k in range(len(self.header))]
+        lines = [self.title] if self.title else []
+        for row in (self.header, *self.rows):
+            parts = [text.ljust(w) if k == 0 else text.rjust(w)
+                     for k, (text, w) in enumerate(zip(row, widths, strict=True))]
+            lines.append("  ".join(parts).rstrip())
+        return "\n".join(lines)
+
+    __repr__ = __str__
+
+    def _repr_html_(self) -> str:
+        def row(cells, tag):
+            return "<tr>" + "".join(
+                f'<{tag} style="text-align:{"left" if k == 0 else "right"}">'
+                f"{html.escape(c)}</{tag}>" for k, c in enumerate(cells)) + "</tr>"
+
+        caption = f"<caption>{html.escape(self.title)}</caption>" if self.title else ""
+        body = "".join(row(r, "td") for r in self.rows)
+        head = row(self.header, "th")
+        return f"<table>{caption}<thead>{head}</thead><tbody>{body}</tbody></table>"
+
+
+def table(header: Sequence[str], rows: Iterable[Sequence], formats: Sequence | None = None,
+          title: str = "") -> Table:
+    """A :class:`Table` of ``rows`` under ``header``; ``formats`` gives one format spec per
+    column (``None``: the default of :func:`cell`).
+
+    Raises
+    ------
+    ValueError
+        If a row or ``formats`` does not have one entry per column.
+
+    Examples
+    --------
+    >>> t = table(["case", "Delta [deg]"], [["a", 90.0], ["c", 53.130102]], [None, ".2f"])
+    >>> t.rows
+    (('a', '90.00'), ('c', '53.13'))
+    """
+    header = tuple(str(h) for h in header)
+    formats = [None] * len(header) if formats is None else list(formats)
+    if len(formats) != len(header):
+        raise ValueError(f"formats must give one spec per column ({len(header)}), "
+                         f"got {len(formats)}")
+    out = []
+    for r in rows:
+        r = list(r)
+        if len(r) != len(header):
+            raise ValueError(f"every row must have {len(header)} entries, got {len(r)}: {r!r}")
+        out.append(tuple(cell(v, f) for v, f in zip(r, formats, strict=True)))
+    return Table(header, tuple(out), title)
+
+
+def animation(arm, motion, frames: int = 36):
+    """The arm moving along ``motion``, as an HTML player stored in the notebook (it plays on
+    GitHub and without a kernel too); under a test, 10 frames instead of ``frames``."""
+    from IPython.display import HTML
+
+    from .plotting import motion_animation
+
+    anim = motion_animation(arm, motion, frames=10 if UNDER_TEST else frames)
+    return HTML(anim.to_jshtml())

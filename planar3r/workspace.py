@@ -240,3 +240,36 @@ def secondary_rim_configurations(l1: float, l2: float, l3: float) -> list[RimPos
         if len(solutions):
             poses.append(RimPose(float(radius), float(angle), solutions[0]))
     return poses
+
+
+def orientations_reached(l1: float, l2: float, l3: float, rho, phis) -> np.ndarray:
+    """How many of the orientations ``phis`` the end-effector can take at distance ``rho`` from
+    the base, by asking the inverse kinematics (:func:`planar3r.kinematics.ik`) for each pose
+    ``(rho, 0, phi)``: a check of the secondary workspace that does not use its derivation.
+
+    Parameters
+    ----------
+    l1, l2, l3 : float
+        Link lengths in m.
+    rho : array_like, shape (n,) or scalar
+        Distances from the base in m (on the ``x0`` axis: by symmetry, any ray would do).
+    phis : array_like, shape (m,)
+        Orientations in rad.
+
+    Returns
+    -------
+    ndarray of int, shape of ``rho``
+        The number of orientations with at least one inverse-kinematics solution.
+
+    Examples
+    --------
+    >>> phis = np.radians(np.arange(-180, 180, 5))          # 72 orientations
+    >>> orientations_reached(1, 0.5, 0.25, [0.6, 1.0, 1.4], phis).tolist()
+    [51, 72, 43]
+    """
+    rho = np.asarray(rho, dtype=float)
+    phis = np.asarray(phis, dtype=float).ravel()
+    # ik solves one pose at a time: a loop over poses, as a student would check them
+    counts = [sum(len(kinematics.ik(l1, l2, l3, float(r), 0.0, float(phi))) > 0 for phi in phis)
+              for r in rho.ravel()]
+    return np.array(counts, dtype=int).reshape(rho.shape)

@@ -1,5 +1,10 @@
-"""Building blocks shared by every picture: the collection's colours, the arm as a line through its
-joints, circles, the velocity ellipse, and square axes in metres."""
+"""Building blocks shared by every picture: the collection's colours and sizes, the arm as a line
+through its joints (or link by link, with numbered joints), circles, the velocity ellipse, and
+square axes in metres.
+
+Static figures are sized for a notebook cell or a projector: at most :data:`MAX_WIDTH` inches
+wide at :data:`DPI` dots per inch (960 px), every text at least 10 pt.
+"""
 
 from __future__ import annotations
 
@@ -14,6 +19,21 @@ from ..manipulability import velocity_ellipse
 WORKSPACE_COLOR = "0.8"
 SECONDARY_COLOR = "0.45"
 ARM_COLOR = "tab:blue"
+
+#: One colour per link (1, 2, 3), in the pictures that tell the links apart.
+LINK_COLORS = ("tab:blue", "tab:orange", "tab:green")
+
+#: Resolution of the static figures (notebooks and README), dots per inch.
+DPI = 100
+
+#: The widest static figure, in inches: 960 px at :data:`DPI`, as wide as a notebook cell.
+MAX_WIDTH = 9.6
+
+
+def figure(width: float, height: float) -> Figure:
+    """An empty static figure of ``width`` x ``height`` inches (at most :data:`MAX_WIDTH` wide)
+    with constrained layout, at :data:`DPI`, made without pyplot."""
+    return Figure(figsize=(min(width, MAX_WIDTH), height), dpi=DPI, layout="constrained")
 
 
 def _circle(radius: float, n: int = 181, reverse: bool = False) -> np.ndarray:
@@ -40,6 +60,72 @@ def set_arm(line: Line2D, arm: Planar3R, q) -> None:
     points = arm.joint_positions(q)
     line.set_data(points[:, 0], points[:, 1])
 
+def _lanes(points: np.ndarray) -> list[int]:
+    """For each link (segment ``points[k] -> points[k + 1]``), the lowest "lane" (0, 1, ...) in
+    which it overlaps no earlier link lying in that lane: links folded back onto one another get
+    different lanes, so that they can be drawn side by side."""
+    lanes: list[int] = []
+    scale = max(float(np.abs(points).max()), 1e-12)
+    for k in range(len(points) - 1):
+        a, b = points[k], points[k + 1]
+        taken = set()
+        for j in range(k):
+            c, d = points[j], points[j + 1]
+            u = b - a
+            length = float(np.hypot(*u))
+            if length < 1e-12 * scale:
+                continue
+            u = u / length
+            cross = [abs(u[0] * (p[1] - a[1]) - u[1] * (p[0] - a[0])) for p in (c, d)]
+            if max(cross) > 1e-9 * scale:
+                continue  # not on the same line
+            s0, s1 = sorted(float(u @ (p - a)) for p in (c, d))
+            if min(s1, length) - max(s0, 0.0) > 1e-9 * scale:  # a common piece, not a point
+                taken.add(lanes[j])
+        lanes.append(next(n for n in range(len(points)) if n not in taken))
+    return lanes
+
+
+def draw_links(ax: Axes, arm: Planar3R, q, lane_width: float | None = None,
+               labels: bool = True, numbered: bool = True) -> list[Line2D]:
+    """Add the arm at ``q`` (rad) link by link, each in its colour of :data:`LINK_COLORS`, with
+    the joints numbered 1, 2, 3 and the end-effector dotted.
+
+    A link folded back onto an earlier one is drawn beside it, shifted by ``lane_width`` (m,
+    default 4 % of the reach) across the line and dashed, with thin ties to the joints it
+    actually connects: in a folded configuration one still sees which link goes where.
+    Returns the three links' lines (labelled 'link 1'... when ``labels``).
+    """
+    points = arm.joint_positions(q)
+    lane_width = 0.04 * sum(arm.lengths) if lane_width is None else lane_width
+    lanes = _lanes(points)
+    direction = points[1] - points[0]
+    normal = np.array([-direction[1], direction[0]]) / max(float(np.hypot(*direction)), 1e-12)
+    lines = []
+    for k in range(3):
+        shift = lanes[k] * lane_width * normal
+        a, b = points[k] + shift, points[k + 1] + shift
+        style = {"linestyle": (0, (4, 1.5))} if lanes[k] else {}
+        (line,) = ax.plot([a[0], b[0]], [a[1], b[1]], color=LINK_COLORS[k], linewidth=3.5,
+                          solid_capstyle="round", zorder=3 + k,
+                          label=f"link {k + 1} ($\\ell_{k + 1}$ = {arm.lengths[k]:g} m)"
+                          if labels else None, **style)
+        lines.append(line)
+        for end, shifted in ((points[k], a), (points[k + 1], b)):
+            if lanes[k]:
+                ax.plot([end[0], shifted[0]], [end[1], shifted[1]], color=LINK_COLORS[k],
+                        linewidth=1, zorder=3 + k)
+    if numbered:
+        for k in range(3):
+            at = points[k] + lanes[k] * lane_width * normal
+            ax.text(*at, str(k + 1), ha="center", va="center", fontsize=10, zorder=10,
+                    bbox={"boxstyle": "circle,pad=0.18", "facecolor": "white",
+                          "edgecolor": LINK_COLORS[k], "linewidth": 1.5})
+    ax.plot(*points[3], "o", color="k", markersize=5, zorder=10,
+            label="end-effector" if labels else None)
+    return lines
+
+
 def ellipse_xy(arm: Planar3R, q, scale: float = 1.0, n: int = 121) -> np.ndarray:
     """Outline of the velocity manipulability ellipse at ``q``, centred on the tip, shape (n, 2).
 
@@ -62,13 +148,88 @@ def square_axes(ax: Axes, reach: float, title: str = "") -> None:
     if title:
         ax.set_title(title)
 
+def legend_below(fig: Figure, axes=None, ncols: int = 2, **options):
+    """One legend for the labelled artists of ``axes`` (default: all of the figure's), under
+    the figure's axes, outside them so that it hides nothing; 10 pt, duplicates merged."""
+    axes = fig.axes if axes is None else np.atleast_1d(axes).ravel()
+    entries: dict[str, object] = {}
+    for ax in axes:
+        for handle, label in zip(*ax.get_legend_handles_labels(), strict=True):
+            entries.setdefault(label, handle)
+    return fig.legend(list(entries.values()), list(entries), loc="outside lower center",
+                      ncols=ncols, fontsize=10, frameon=False, **options)
+
+
 def plot_configurations(arm: Planar3R, qs, labels, colors=None, title: str = "") -> Figure:
-    """The arm drawn in several configurations (rad) on one plane."""
-    fig = Figure(figsize=(5, 5), layout="constrained")
+    """The arm drawn in several configurations (rad) on one plane, the legend below it."""
+    fig = figure(5.6, 6.2)
     ax = fig.subplots()
     colors = colors or [None] * len(qs)
     for q, label, color in zip(qs, labels, colors, strict=True):
         draw_arm(ax, arm, q, label=label, **({"color": color} if color else {}))
     square_axes(ax, sum(arm.lengths), title)
-    ax.legend(loc="lower left", fontsize="small")
+    legend_below(fig, ncols=1)
+    return fig
+
+
+def _angle_arc(ax: Axes, center, radius: float, start: float, end: float, label: str,
+               color: str, label_radius: float | None = None) -> None:
+    """An arc from the direction ``start`` to ``end`` (rad, anticlockwise if ``end > start``)
+    about ``center``, with an arrowhead at ``end`` and ``label`` beside its middle."""
+    t = np.linspace(start, end, 60)
+    xy = np.asarray(center) + radius * np.column_stack([np.cos(t), np.sin(t)])
+    ax.plot(xy[:-1, 0], xy[:-1, 1], color=color, linewidth=1.3)
+    ax.annotate("", xy=xy[-1], xytext=xy[-4],
+                arrowprops={"arrowstyle": "-|>", "color": color, "linewidth": 1.3,
+                            "mutation_scale": 12, "shrinkA": 0, "shrinkB": 0})
+    middle = (start + end) / 2
+    at = np.asarray(center) + (label_radius or 1.45 * radius) * np.array(
+        [np.cos(middle), np.sin(middle)])
+    ax.text(*at, label, color=color, fontsize=13, ha="center", va="center")
+
+
+def plot_dh_frames(arm: Planar3R, q, axis_length: float | None = None) -> Figure:
+    """The Denavit-Hartenberg frames of the arm at ``q`` (rad): frame 0 at the base, frame ``i``
+    at the end of link ``i`` with ``x_i`` along the link (``z_i`` out of the page); the joint
+    angle ``q_i`` turns ``x_{i-1}`` into ``x_i`` about ``z_{i-1}``, so that ``x_3`` points at
+    the end-effector's orientation ``phi = q1 + q2 + q3`` from ``x_0``."""
+    q = np.asarray(q, dtype=float)
+    points = arm.joint_positions(q)
+    heading = np.concatenate([[0.0], np.cumsum(q)])   # direction of x_0, x_1, x_2, x_3
+    reach = sum(arm.lengths)
+    axis_length = 0.07 * reach if axis_length is None else axis_length
+    fig = figure(7.2, 6.6)
+    ax = fig.subplots()
+    draw_links(ax, arm, q, labels=True, numbered=True)
+    for i in range(4):
+        origin, theta = points[i], heading[i]
+        for name, direction, color in (("x", theta, "tab:red"),
+                                       ("y", theta + np.pi / 2, "tab:purple")):
+            unit = np.array([np.cos(direction), np.sin(direction)])
+            ax.annotate("", xy=origin + axis_length * unit, xytext=origin, zorder=12,
+                        arrowprops={"arrowstyle": "-|>", "color": color, "linewidth": 1.6,
+                                    "mutation_scale": 14, "shrinkA": 0, "shrinkB": 0})
+            ax.text(*(origin + 1.3 * axis_length * unit), f"${name}_{i}$", color=color,
+                    fontsize=12, ha="center", va="center", zorder=12)
+    for i in range(3):  # q_{i+1} turns x_i (prolonged, dotted) into x_{i+1}, at joint i + 1
+        origin, theta = points[i], heading[i]
+        radius = max(0.55 * arm.lengths[i], 1.8 * axis_length)
+        unit = np.array([np.cos(theta), np.sin(theta)])
+        ax.plot(*np.column_stack([origin + 1.5 * axis_length * unit,
+                                  origin + 1.15 * radius * unit]), ":", color="tab:red",
+                linewidth=1)
+        _angle_arc(ax, origin, radius, theta, heading[i + 1], f"$q_{i + 1}$", "k",
+                   label_radius=radius + 0.05 * reach)
+    ax.set_aspect("equal")
+    margin = 0.2 * reach
+    low, high = points.min(axis=0) - margin, points.max(axis=0) + margin
+    ax.set_xlim(low[0], high[0])
+    ax.set_ylim(low[1], high[1])
+    ax.set_xlabel("$x_0$ [m]")
+    ax.set_ylabel("$y_0$ [m]")
+    ax.grid(True, linewidth=0.3)
+    d = np.degrees(q)
+    ax.set_title(f"Denavit–Hartenberg frames at q = ({d[0]:.0f}°, {d[1]:.0f}°, {d[2]:.0f}°)"
+                 "\n$z_0, \\dots, z_3$ point out of the page; $\\phi = q_1 + q_2 + q_3$")
+    legend_below(fig, ncols=2)
     return fig

@@ -1,5 +1,7 @@
-"""Pictures of the manipulability index H over (q2, q3): level curves and the 3D surface, drawn so
-that the live explorers can move them in place, and the whole figure of the bonus exercise."""
+"""Pictures of the manipulability index H: over (q2, q3) as level curves and a 3D surface (drawn so
+that the live explorers can move them in place) with its critical points, the whole figure of the
+bonus exercise, and the pictures of notebook 02 and 03 (the velocity ellipse, the singular
+configurations link by link, H along q1, the optimum for other proportions)."""
 
 from __future__ import annotations
 
@@ -13,15 +15,23 @@ from matplotlib.figure import Figure
 from matplotlib.ticker import MaxNLocator
 from mpl_toolkits.mplot3d.art3d import Poly3DCollection
 
+from ..angles import wrap
 from ..arm import Planar3R
-from ..manipulability import manipulability_grid, singular_points_deg
+from ..manipulability import manipulability_grid, singular_points_deg, velocity_ellipse
+from .basics import draw_arm, draw_links, ellipse_xy, figure, legend_below, square_axes
 
+#: Colour map of H everywhere (surface, level curves, colour bars).
 MANIPULABILITY_CMAP = "viridis"
 
 #: The two symmetric maximisers of H: the one with q2* > 0 in red, its mirror in blue.
-
-
 OPTIMUM_COLORS = ("tab:red", "tab:blue")
+
+#: How the saddles of H (the passes between its peaks) are marked.
+SADDLE_STYLE = {"marker": "D", "color": "white", "markeredgecolor": "k", "markersize": 7,
+                "markeredgewidth": 1.5, "linestyle": "none"}
+
+#: The colour of the velocity ellipse.
+ELLIPSE_COLOR = "tab:red"
 
 
 def manipulability_levels(h_max: float, n: int = 30) -> np.ndarray:
@@ -144,44 +154,224 @@ def surface_axes(ax, h_max: float, title: str = "") -> None:
     if title:
         ax.set_title(title)
 
+def wrapped_path_deg(path) -> tuple[np.ndarray, np.ndarray]:
+    """A path of ``(q2, q3)`` (rad, shape (n, 2), not wrapped) in degrees, wrapped into
+    [-180, 180]^2 and cut (NaN) where it leaves one side of the square to come in on the
+    other, for ``ax.plot(*wrapped_path_deg(path))``."""
+    d = np.degrees(wrap(np.asarray(path, dtype=float)))
+    jump = np.abs(np.diff(d, axis=0)).max(axis=1) > 180
+    cut = np.insert(d, np.flatnonzero(jump) + 1, np.nan, axis=0)
+    return cut[:, 0], cut[:, 1]
+
+
 def plot_manipulability(arm: Planar3R, step: float = 0.02, levels: int = 30,
-                        surface_step: float = 0.06) -> Figure:
-    """``H(q2, q3)`` as a 3D surface and as a contour map, with the maxima and singularities.
+                        surface_step: float = 0.06, saddles: bool = True,
+                        ridges: bool = True) -> Figure:
+    """``H(q2, q3)`` as a 3D surface and as a contour map, with its critical points.
 
     The contour map uses the grid of step ``step`` (rad) and ``levels`` evenly spaced levels
     between 0 and ``H*``; the surface a coarser grid of about ``surface_step`` (rad, rounded
     so that 0 and +-pi are nodes and the surface touches 0 at the singularities), enough for
-    the eye. Singular pairs are crossed, the two maximisers dotted (red, blue), on both.
+    the eye. On both, the singular pairs (``H = 0``) are crossed and the two maximisers dotted
+    (red, blue); with ``saddles`` the saddle points of
+    :func:`planar3r.manipulability.critical_points` are marked by diamonds, and with ``ridges``
+    the contour map shows the lines of steepest ascent from each saddle to the peaks (the
+    ridges whose lowest points the saddles are).
     """
     q, H = manipulability_grid(*arm.lengths, step)
     qs = np.linspace(-np.pi, np.pi, 2 * round(np.pi / surface_step) + 1)
     Hs = arm.manipulability(qs[:, None], qs[None, :])
     best = arm.max_manipulability()
+    critical = arm.manipulability_critical_points() if saddles or ridges else None
     norm = Normalize(0.0, best.value)
     d = np.degrees
     sing = singular_points_deg()
     optima = d(best.configurations)
-    fig = Figure(figsize=(12, 5), layout="constrained")
+    fig = figure(9.6, 5.3)
+    fig.get_layout_engine().set(wspace=0.1)
+    grid = fig.add_gridspec(1, 2, width_ratios=(1.05, 1))
 
     # Drawn in zorder, not by depth: the crosses under the surface (seen only where nothing
-    # hides them), the maxima, on the peaks, over it.
-    ax3 = fig.add_subplot(1, 2, 1, projection="3d", computed_zorder=False)
+    # hides them), the maxima and saddles, on the surface, over it.
+    ax3 = fig.add_subplot(grid[0], projection="3d", computed_zorder=False)
     ax3.plot(sing[:, 0], sing[:, 1], np.zeros(len(sing)), "kx", markersize=7,
              markeredgewidth=2, zorder=1)
     draw_surface(ax3, d(qs), d(qs), Hs.T, norm=norm, zorder=2)
     for (q2, q3), color in zip(optima, OPTIMUM_COLORS, strict=True):
-        ax3.plot([q2], [q3], [best.value], "o", color=color, markeredgecolor="white", zorder=3)
+        ax3.plot([q2], [q3], [best.value], "o", color=color, markeredgecolor="white",
+                 markersize=8, zorder=3)
+    if saddles:
+        for p in critical.saddles:
+            ax3.plot(*d(p.q)[:, None], [p.value], zorder=3, **SADDLE_STYLE)
     surface_axes(ax3, best.value, "Manipulability $H(q_2, q_3)$")
+    # Where the two horizontal axes meet, -180 of one would touch 180 of the other: q3 starts
+    # at -90. The H label is upright and the axis labels kept clear of the tick labels.
+    ax3.set_yticks(np.arange(-90, 181, 90))
+    ax3.view_init(elev=30, azim=-60)
+    ax3.zaxis.set_rotate_label(False)
+    ax3.xaxis.labelpad = ax3.yaxis.labelpad = 12
+    ax3.zaxis.labelpad = 10
 
-    ax = fig.add_subplot(1, 2, 2)
+    ax = fig.add_subplot(grid[1])
     draw_level_curves(ax, d(q), d(q), H.T, manipulability_levels(best.value, levels),
                       norm=norm)
-    fig.colorbar(ScalarMappable(norm, MANIPULABILITY_CMAP), ax=ax, label="$H$ [m$^2$]")
+    fig.colorbar(ScalarMappable(norm, MANIPULABILITY_CMAP), ax=ax, label="$H$ [m$^2$]",
+                 shrink=0.85)
+    if ridges:
+        for k, ridge in enumerate(critical.ridges()):
+            for path in ridge.paths:
+                ax.plot(*wrapped_path_deg(path), "--", color="0.25", linewidth=1.1,
+                        label="ridges: steepest ascent from a saddle" if k == 0 else None)
     ax.plot(sing[:, 0], sing[:, 1], "kx", markersize=8, markeredgewidth=2, clip_on=False,
-            label="singular: $H = 0$")
+            label="singular: $H = 0$", zorder=5)
+    if saddles:
+        points = d(np.array([p.q for p in critical.saddles]))
+        ax.plot(points[:, 0], points[:, 1], zorder=5, label="saddles", **SADDLE_STYLE)
     for (q2, q3), color in zip(optima, OPTIMUM_COLORS, strict=True):
-        ax.plot(q2, q3, "o", color=color, markersize=8, markeredgecolor="white",
+        ax.plot(q2, q3, "o", color=color, markersize=9, markeredgecolor="white", zorder=6,
                 label=f"$H^* = {best.value:.4f}$ m$^2$ at ({q2:.1f}°, {q3:.1f}°)")
-    manipulability_axes(ax, f"Level curves of $H$ ({levels} levels)", tick_step=45)
-    ax.legend(loc="lower left", fontsize="small", framealpha=0.9)
+    manipulability_axes(ax, f"Level curves of $H$ ({levels} levels)")
+    legend_below(fig, ax, ncols=2)
+    return fig
+
+
+def plot_H_along_q1(arm: Planar3R, shapes_deg) -> Figure:
+    """``sqrt(det(J J^T))`` from the full Jacobian while ``q1`` turns a full circle, for a few
+    shapes ``(q2, q3)`` (deg), each next to eq. (1)'s value (dashed): flat lines."""
+    q1 = np.radians(np.linspace(-180, 180, 73))
+    fig = figure(9.0, 4.0)
+    ax = fig.subplots()
+    for k, (q2, q3) in enumerate(shapes_deg):
+        color = f"C{k}"
+        qs = np.column_stack([q1, np.full_like(q1, np.radians(q2)),
+                              np.full_like(q1, np.radians(q3))])
+        J = arm.jacobian(qs)
+        ax.plot(np.degrees(q1), np.sqrt(np.linalg.det(J @ J.swapaxes(-1, -2))), "o",
+                color=color, markersize=4,
+                label=f"$\\sqrt{{\\det JJ^T}}$ at $(q_2, q_3)$ = ({q2:g}°, {q3:g}°)")
+        ax.axhline(float(arm.manipulability(np.radians(q2), np.radians(q3))), color=color,
+                   linewidth=1.2, linestyle="--")
+    ax.plot([], [], "k--", linewidth=1.2, label="eq. (1), no $q_1$ in it")
+    ax.set_xlabel("$q_1$ [deg]")
+    ax.set_ylabel("$H$ [m$^2$]")
+    ax.set_xticks(np.arange(-180, 181, 90))
+    ax.set_xlim(-185, 185)
+    ax.set_ylim(0, 1.0)
+    ax.grid(True, linewidth=0.3)
+    ax.set_title("H does not change when the whole arm turns with $q_1$")
+    legend_below(fig, ncols=2)
+    return fig
+
+
+def plot_ellipses(arm: Planar3R, qs_deg, scale: float = 0.3, title: str = "") -> Figure:
+    """The arm in a few configurations (deg) with its velocity manipulability ellipse
+    ``{J qd : |qd| <= 1 rad/s}`` around the tip, drawn at ``scale`` m per m/s; the legend gives
+    each one's semi-axes ``sigma1``, ``sigma2`` (m/s) and ``H = sigma1 sigma2`` (m^2)."""
+    fig = figure(6.4, 7.4)
+    ax = fig.subplots()
+    for k, q_deg in enumerate(qs_deg):
+        color = f"C{k}"
+        q = np.radians(q_deg)
+        sigma, _ = velocity_ellipse(arm.jacobian(q))
+        draw_arm(ax, arm, q, color=color, markersize=5,
+                 label=f"q = ({q_deg[0]:g}°, {q_deg[1]:g}°, {q_deg[2]:g}°): "
+                       f"σ = {sigma[0]:.3f}, {sigma[1]:.3f} m/s, H = {sigma[0] * sigma[1]:.3f} m²")
+        ax.plot(*ellipse_xy(arm, q, scale=scale).T, color=color, linewidth=2)
+    square_axes(ax, sum(arm.lengths),
+                title or f"Velocity manipulability ellipses (drawn ×{scale:g})")
+    legend_below(fig, ncols=1)
+    return fig
+
+
+def _pair_label(q2: float, q3: float) -> str:
+    """``'(0°, ±180°)'``: a singular pair (rad) in degrees, +-180 for the angle pi."""
+    parts = []
+    for a in (q2, q3):
+        deg = round(float(np.degrees(wrap(a))))
+        parts.append("±180°" if abs(deg) == 180 else f"{deg}°")
+    return f"({parts[0]}, {parts[1]})"
+
+
+def plot_singular_configurations(arm: Planar3R, q1: float = 0.0,
+                                 ellipse_scale: float = 0.2) -> Figure:
+    """The four singular configurations of :func:`planar3r.manipulability.singular_configurations`
+    at the base angle ``q1`` (rad), link by link (:func:`~.basics.draw_links`: each link in
+    its colour, joints numbered, a link folded back onto another drawn beside it, dashed), with
+    the line through the base dashed and the velocity ellipse -- a segment across that line."""
+    reach = sum(arm.lengths)
+    fig = figure(9.0, 5.6)
+    axes = fig.subplots(2, 2, sharex=True, sharey=True).ravel()
+    c1, s1 = np.cos(q1), np.sin(q1)
+    extent = []
+    for ax, (q2, q3) in zip(axes, arm.singular_configurations(), strict=True):
+        q = np.array([q1, q2, q3])
+        ax.plot([-1.2 * reach * c1, 1.2 * reach * c1], [-1.2 * reach * s1, 1.2 * reach * s1],
+                "k--", linewidth=1, label="line through the base")
+        outline = ellipse_xy(arm, q, scale=ellipse_scale)
+        ax.plot(outline[:, 0], outline[:, 1], color=ELLIPSE_COLOR, linewidth=2.5,
+                label=f"velocity ellipse (×{ellipse_scale:g}): a segment")
+        draw_links(ax, arm, q, lane_width=0.045 * reach)
+        H = float(arm.manipulability(q2, q3))
+        ax.set_title(f"$(q_2, q_3)$ = {_pair_label(q2, q3)}: H = {H:.4f} m²")
+        ax.set_aspect("equal")
+        ax.grid(True, linewidth=0.3)
+        extent.append(np.vstack([arm.joint_positions(q), outline]))
+    extent = np.vstack(extent)
+    low, high = extent.min(axis=0) - 0.08 * reach, extent.max(axis=0) + 0.08 * reach
+    axes[0].set_xlim(low[0], high[0])
+    axes[0].set_ylim(low[1], high[1])
+    for ax in axes[2:]:
+        ax.set_xlabel("$x_0$ [m]")
+    for ax in axes[::2]:
+        ax.set_ylabel("$y_0$ [m]")
+    fig.suptitle("$\\ell$ = ({:g}, {:g}, {:g}) m, $q_1$ = {:g}°: the four singular "
+                 "configurations".format(*arm.lengths, np.degrees(q1)))
+    legend_below(fig, axes[:1], ncols=3)
+    return fig
+
+
+def plot_equal_link_optima(ells) -> Figure:
+    """The optimal configuration (at ``q1 = 0``) of arms with three equal links of each length
+    in ``ells`` (m): scaled copies of one another."""
+    fig = figure(6.0, 6.6)
+    ax = fig.subplots()
+    for k, ell in enumerate(ells):
+        equal = Planar3R(ell, ell, ell)
+        best = equal.max_manipulability()
+        q2, q3 = np.degrees(best.configurations[0])
+        draw_arm(ax, equal, [0.0, *best.configurations[0]], color=f"C{k + 2}",
+                 label=f"$\\ell$ = {ell:g} m: ({q2:.1f}°, {q3:.1f}°), $H^*$ = {best.value:.3f} m²")
+    square_axes(ax, 3 * max(ells), "Optimal arms with equal links, at $q_1 = 0$")
+    legend_below(fig, ncols=1)
+    return fig
+
+
+def plot_maximiser_path(l1: float, l2: float, l3_values, mark_l3: float | None = None) -> Figure:
+    """Where the maximiser ``(q2*, q3*)`` (deg) goes as ``l3`` runs over ``l3_values`` (m) with
+    ``l1``, ``l2`` fixed, coloured by ``l3``; ``mark_l3`` (e.g. the exam's) is ringed, and the
+    optimum of equal links is a square for comparison."""
+    l3_values = np.asarray(l3_values, dtype=float)
+    path = np.degrees([Planar3R(l1, l2, l3).max_manipulability().configurations[0]
+                       for l3 in l3_values])
+    fig = figure(6.6, 6.0)
+    ax = fig.subplots()
+    points = ax.scatter(path[:, 0], path[:, 1], c=l3_values, cmap="plasma", s=28,
+                        label=f"$(q_2^*, q_3^*)$ for $\\ell$ = ({l1:g}, {l2:g}, $\\ell_3$) m")
+    fig.colorbar(points, ax=ax, label="$\\ell_3$ [m]")
+    if mark_l3 is not None:
+        mark = np.degrees(Planar3R(l1, l2, mark_l3).max_manipulability().configurations[0])
+        ax.plot(*mark, "o", color=OPTIMUM_COLORS[0], markersize=11, markeredgecolor="white",
+                label=f"$\\ell_3$ = {mark_l3:g} m")
+    unit = np.degrees(Planar3R(1, 1, 1).max_manipulability().configurations[0])
+    ax.plot(*unit, "s", color="tab:orange", markersize=9, label="equal links, any length")
+    ax.set_xlim(0, 120)
+    ax.set_ylim(0, 120)
+    ax.set_xticks(np.arange(0, 121, 30))
+    ax.set_yticks(np.arange(0, 121, 30))
+    ax.set_aspect("equal")
+    ax.set_xlabel("$q_2^*$ [deg]")
+    ax.set_ylabel("$q_3^*$ [deg]")
+    ax.grid(True, linewidth=0.3)
+    ax.set_title("The maximiser moves with the proportions")
+    legend_below(fig, ncols=1)
     return fig

@@ -9,8 +9,8 @@ from matplotlib.axes import Axes
 from matplotlib.figure import Figure
 
 from ..arm import Planar3R
-from ..trajectory import Motion
-from .basics import draw_arm, set_arm, square_axes
+from ..trajectory import Motion, min_time_profile
+from .basics import draw_arm, figure, legend_below, set_arm, square_axes
 
 BOUND_STYLE = {"color": "tab:red", "linestyle": "--", "linewidth": 0.8}
 
@@ -86,10 +86,34 @@ def joint_title(motion: Motion, i: int) -> str:
     """``'joint 1: case c, $T_1$ = 1.19 s'``: joint ``i`` (0-based) of a motion."""
     return f"joint {i + 1}: case {motion.cases[i]}, $T_{i + 1}$ = {motion.profiles[i].T:.4g} s"
 
+def plot_profile_cases(deltas_deg, V: float, A: float) -> Figure:
+    """The fastest rest-to-rest velocity profile of one joint with bounds ``V`` (rad/s) and
+    ``A`` (rad/s^2) for each displacement in ``deltas_deg`` (deg), side by side, each titled
+    with its case (a, b, c, d) and time, the bound ``V`` dashed."""
+    deltas_deg = list(deltas_deg)
+    profiles = [min_time_profile(np.radians(d), V, A) for d in deltas_deg]
+    fig = figure(9.6, 3.6)
+    axes = np.atleast_1d(fig.subplots(1, len(profiles), sharey=True))
+    t = np.linspace(0, 1.1 * max(max(p.T for p in profiles), 1e-9), 721)
+    for ax, delta, p in zip(axes, deltas_deg, profiles, strict=True):
+        _, qd, _ = p.sample(t)
+        ax.plot(t, np.degrees(qd), label="velocity $\\dot q(t)$")
+        ax.axhline(np.degrees(V), label="bound $V$", **BOUND_STYLE)
+        ax.set_title(f"case {p.case}: $\\Delta$ = {delta:g}°\nT = {p.T:.3g} s")
+        ax.set_xlabel("t [s]")
+        ax.grid(True, linewidth=0.3)
+    axes[0].set_ylabel("velocity [deg/s]")
+    axes[0].set_ylim(-0.05 * np.degrees(V), 1.15 * np.degrees(V))
+    legend_below(fig, axes[:1], ncols=2)
+    fig.suptitle(f"One joint, V = {np.degrees(V):g} deg/s, A = {np.degrees(A):g} deg/s², "
+                 f"$V^2/A$ = {np.degrees(V ** 2 / A):g}°")
+    return fig
+
+
 def plot_profiles(motion: Motion, V, A, n: int = 601, title: str = "") -> Figure:
     """Velocity (top row) and acceleration (bottom row) of each joint, one column per joint,
     in deg/s and deg/s^2, with the bounds dashed."""
-    fig = Figure(figsize=(12, 5.5), layout="constrained")
+    fig = figure(9.6, 5.6)
     axes = profile_grid(fig)
     draw_profiles(axes, motion, profile_times(motion, n))
     draw_bounds(axes, V, A)
@@ -100,9 +124,10 @@ def plot_profiles(motion: Motion, V, A, n: int = 601, title: str = "") -> Figure
 
 def plot_profiles_compared(motions, labels, V, A, n: int = 601, title: str = "") -> Figure:
     """The profiles of several motions overlaid on one :func:`profile_grid` (the first solid,
-    the others dashed), each joint's case and time per motion in its column's title."""
+    the second dashed, the others dotted), each joint's case and time per motion in its
+    column's title."""
     motions, labels = list(motions), list(labels)
-    fig = Figure(figsize=(12, 5.8), layout="constrained")
+    fig = figure(9.6, 6.0)
     axes = profile_grid(fig)
     t = profile_times(max(motions, key=lambda m: m.T), n)
     styles = [{"linewidth": 2.2}, {"linestyle": "--", "linewidth": 1.6}, {"linestyle": ":"}]
@@ -110,16 +135,18 @@ def plot_profiles_compared(motions, labels, V, A, n: int = 601, title: str = "")
         lines = draw_profiles(axes, motion, t, color=f"C{k}", **styles[min(k, 2)])
         lines[0, 0].set_label(label)
     draw_bounds(axes, V, A)
+    names = ["solid", "dashed", "dotted"]
     for i in range(3):
-        parts = [f"case {m.cases[i]}, {m.profiles[i].T:.4g} s" for m in motions]
-        axes[0, i].set_title(f"joint {i + 1}: " + " | ".join(parts), fontsize="small")
-    fig.legend(loc="outside lower center", ncols=len(motions), fontsize="small")
-    fig.suptitle(title or "Profiles compared (bounds dashed); titles: case, $T_i$ per motion")
+        parts = [f"{names[min(k, 2)]}: case {m.cases[i]}, {m.profiles[i].T:.4g} s"
+                 for k, m in enumerate(motions)]
+        axes[0, i].set_title(f"joint {i + 1}\n" + "\n".join(parts))
+    fig.legend(loc="outside lower center", ncols=len(motions), fontsize=10, frameon=False)
+    fig.suptitle(title or "Profiles compared (bounds: thin red dashes)")
     return fig
 
 def plot_joint_positions(motion: Motion, n: int = 301, title: str = "") -> Figure:
     """Each joint's position over time (deg), with its goal dotted and its end time marked."""
-    fig = Figure(figsize=(7, 3.8), layout="constrained")
+    fig = figure(8.0, 4.6)
     ax = fig.subplots()
     t = profile_times(motion, n)
     q, _, _ = motion.sample(t)
@@ -132,15 +159,20 @@ def plot_joint_positions(motion: Motion, n: int = 301, title: str = "") -> Figur
         ax.plot([T_i], [np.degrees(end[i])], "o", color=color, markersize=5)
     ax.set_xlabel("t [s]")
     ax.set_ylabel("joint angle [deg]")
+    low, high = np.degrees(q).min(), np.degrees(q).max()
+    ax.set_yticks(np.arange(90 * np.floor(low / 90), 90 * np.ceil(high / 90) + 1, 90))
+    ax.set_yticks(np.arange(30 * np.floor(low / 30), 30 * np.ceil(high / 30) + 1, 30),
+                  minor=True)
     ax.grid(True, linewidth=0.3)
-    ax.legend(loc="best", fontsize="small")
+    ax.grid(True, which="minor", linewidth=0.2, linestyle=":")
+    legend_below(fig, ncols=3)
     ax.set_title(title or "Joint positions (dots: each joint's end time $T_i$)")
     return fig
 
 def plot_tip_path(arm: Planar3R, motion: Motion, n: int = 301, ghosts: int = 6) -> Figure:
     """Where the motion takes the end-effector: its path in the plane (with the arm at a few
     instants) and its orientation ``phi(t)`` in degrees."""
-    fig = Figure(figsize=(10, 4.2), layout="constrained")
+    fig = figure(9.6, 5.0)
     plane, orient = fig.subplots(1, 2)
     t = profile_times(motion, n)
     q, _, _ = motion.sample(t)
@@ -157,7 +189,6 @@ def plot_tip_path(arm: Planar3R, motion: Motion, n: int = 301, ghosts: int = 6) 
     plane.plot(*pose[-1, :2], "s", color="tab:red", label="goal $p_B$")
     square_axes(plane, sum(arm.lengths), "End-effector path")
     zoom_on_motion(plane, arm, q)
-    plane.legend(loc="lower left", fontsize="small")
     phi = np.degrees(np.unwrap(pose[:, 2]))
     orient.plot(t, phi, color="tab:purple", label="$\\phi(t) = q_1 + q_2 + q_3$")
     orient.axhline(np.degrees(pose[0, 2]), color="0.4", linestyle=":", label="$\\phi_A$")
@@ -167,8 +198,8 @@ def plot_tip_path(arm: Planar3R, motion: Motion, n: int = 301, ghosts: int = 6) 
     orient.set_xlabel("t [s]")
     orient.set_ylabel("$\\phi$ [deg]")
     orient.grid(True, linewidth=0.3)
-    orient.legend(loc="best", fontsize="small")
     orient.set_title("End-effector orientation")
+    legend_below(fig, ncols=3)
     return fig
 
 def zoom_on_motion(ax: Axes, arm: Planar3R, q, margin: float = 0.1) -> None:
@@ -180,8 +211,8 @@ def zoom_on_motion(ax: Axes, arm: Planar3R, q, margin: float = 0.1) -> None:
     ax.set_xlim(center[0] - half, center[0] + half)
     ax.set_ylim(center[1] - half, center[1] + half)
 
-def motion_animation(arm: Planar3R, motion: Motion, frames: int = 40, dpi: float = 60,
-                     size: float = 4.0):
+def motion_animation(arm: Planar3R, motion: Motion, frames: int = 40, dpi: float = 100,
+                     size: float = 4.6):
     """A :class:`~matplotlib.animation.FuncAnimation` of the arm moving (``frames`` instants over
     ``[0, T]``), on a figure without pyplot; in a notebook show ``HTML(anim.to_jshtml())``.
 
@@ -199,7 +230,7 @@ def motion_animation(arm: Planar3R, motion: Motion, frames: int = 40, dpi: float
     line = draw_arm(ax, arm, q[0], label="arm")
     (trace,) = ax.plot([], [], color="tab:orange", linewidth=1.5, label="end-effector path")
     title = ax.set_title("")
-    ax.legend(loc="upper left", fontsize="x-small")
+    ax.legend(loc="upper left", fontsize=10)
 
     def frame(k: int):
         set_arm(line, arm, q[k])

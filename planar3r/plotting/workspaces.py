@@ -1,5 +1,6 @@
-"""Pictures of the workspaces: regions as filled patches, and the primary and secondary workspaces
-with the arm on their rims."""
+"""Pictures of the workspaces: regions as filled patches, the primary and secondary workspaces
+with the arm on their rims, and the checks of notebook 01 (sampled configurations, the circle of
+wrist positions, the share of orientations reached along a ray)."""
 
 from __future__ import annotations
 
@@ -10,8 +11,20 @@ from matplotlib.patches import PathPatch
 from matplotlib.path import Path
 
 from ..arm import Planar3R
-from ..workspace import Region
-from .basics import SECONDARY_COLOR, WORKSPACE_COLOR, _circle, circle_xy, draw_arm, square_axes
+from ..workspace import Region, orientations_reached
+from .basics import (
+    SECONDARY_COLOR,
+    WORKSPACE_COLOR,
+    _circle,
+    circle_xy,
+    draw_arm,
+    figure,
+    legend_below,
+    square_axes,
+)
+
+#: The colours of the arm on successive rims of a workspace.
+RIM_COLORS = ("tab:blue", "tab:orange", "tab:green", "tab:red")
 
 
 def region_path(region: Region) -> Path:
@@ -29,60 +42,203 @@ def region_path(region: Region) -> Path:
         return Path(np.zeros((1, 2)), [Path.MOVETO])
     return Path(np.concatenate(vertices), np.concatenate(codes))
 
+
 def draw_region(ax: Axes, region: Region, **style) -> PathPatch:
     """Add a region as one filled patch; ``style`` goes to :class:`PathPatch`."""
     style = {"facecolor": WORKSPACE_COLOR, "edgecolor": "0.3", "linewidth": 0.8} | style
     return ax.add_patch(PathPatch(region_path(region), **style))
+
 
 def _radius_label(region: Region) -> str:
     if region.is_empty:
         return "empty"
     return ", ".join(f"[{a:.3g}, {b:.3g}] m" for a, b in region.annuli)
 
-def plot_primary_workspace(arm: Planar3R, ax: Axes) -> None:
-    """The primary workspace with the arm stretched (outer rim) and folded (inner rim)."""
-    region = arm.primary_workspace()
-    draw_region(ax, region, label=f"primary workspace {_radius_label(region)}")
-    draw_arm(ax, arm, [0.0, 0.0, 0.0], label="stretched: outer rim")
-    draw_arm(ax, arm, arm.innermost_configuration(), color="tab:orange", label="folded: inner rim")
-    square_axes(ax, sum(arm.lengths), "Primary workspace")
-    ax.legend(loc="lower left", fontsize="small")
 
-def plot_secondary_workspace(arm: Planar3R, ax: Axes, wrist_circles: bool = False) -> None:
+def _lengths_label(arm: Planar3R) -> str:
+    return "$\\ell$ = ({:.3g}, {:.3g}, {:.3g}) m".format(*arm.lengths)
+
+
+def plot_primary_workspace(arm: Planar3R, ax: Axes, title: str = "Primary workspace",
+                           legend: bool = True) -> None:
+    """The primary workspace with the arm stretched (outer rim) and folded (inner rim).
+
+    With ``legend`` the legend goes under the figure (:func:`~.basics.legend_below`)."""
+    region = arm.primary_workspace()
+    draw_region(ax, region, label="primary workspace")
+    draw_arm(ax, arm, [0.0, 0.0, 0.0], label="stretched: outer rim")
+    draw_arm(ax, arm, arm.innermost_configuration(), color="tab:orange",
+             label="folded: inner rim")
+    square_axes(ax, sum(arm.lengths), title)
+    if legend:
+        legend_below(ax.figure, ax, ncols=3)
+
+
+def plot_primary_workspaces(lengths) -> Figure:
+    """The primary workspaces of several arms side by side (two per row), each titled with its
+    lengths and its radii ``r1``, ``R1``."""
+    arms = [Planar3R(*l) for l in lengths]
+    rows = (len(arms) + 1) // 2
+    fig = figure(8.2, 3.9 * rows + 0.5)
+    axes = np.atleast_1d(fig.subplots(rows, 2)).ravel()
+    for ax, arm in zip(axes, arms, strict=False):
+        (r1, R1), = arm.primary_workspace().annuli
+        plot_primary_workspace(arm, ax, f"{_lengths_label(arm)}\n$r_1$ = {r1:.3g} m, "
+                               f"$R_1$ = {R1:.3g} m", legend=False)
+    for ax in axes[len(arms):]:
+        ax.set_visible(False)
+    legend_below(fig, axes[:len(arms)], ncols=3)
+    return fig
+
+
+def plot_sampled_workspace(arm: Planar3R, q) -> Figure:
+    """End-effector positions of the configurations ``q`` (rad, shape (n, 3)) over the primary
+    workspace, with its rims ``r1``, ``R1``."""
+    region = arm.primary_workspace()
+    (r1, R1), = region.annuli
+    tips = arm.fk(q)[..., :2].reshape(-1, 2)
+    fig = figure(5.8, 6.4)
+    ax = fig.subplots()
+    draw_region(ax, region, label=f"primary workspace [{r1:.2f}, {R1:.2f}] m")
+    ax.scatter(tips[:, 0], tips[:, 1], s=0.6, color="tab:blue", alpha=0.4, linewidths=0,
+               label=f"{len(tips):,} random configurations".replace(",", " "), rasterized=True)
+    for k, radius in enumerate((r1, R1)):
+        ax.plot(*circle_xy(radius), "r-", linewidth=1, label="$r_1$, $R_1$" if k == 0 else None)
+    square_axes(ax, R1, "Sampled end-effector positions")
+    legend_below(fig, ncols=2, markerscale=12)
+    return fig
+
+
+def plot_wrist_circles(arm: Planar3R, rhos, phis) -> Figure:
+    """The construction of the secondary workspace: candidate points on the ``x0`` axis at the
+    distances ``rhos`` (m), each with the circle of its wrist positions (radius ``l3``), green
+    where the sub-arm ``(l1, l2)`` holds the wrist, red where it cannot; each title counts the
+    orientations ``phis`` (rad) that have an inverse-kinematics solution there."""
+    auxiliary = arm.auxiliary_workspace()
+    (ra, Ra), = auxiliary.annuli
+    rhos = list(rhos)
+    rows = (len(rhos) + 1) // 2
+    fig = figure(9.0, 2.3 * rows + 1.0)
+    axes = np.atleast_1d(fig.subplots(rows, 2, sharex=True, sharey=True)).ravel()
+    reached = orientations_reached(*arm.lengths, rhos, phis)
+    for ax, rho, count in zip(axes, rhos, reached, strict=False):
+        draw_region(ax, auxiliary, facecolor="0.9", label="where the sub-arm puts the wrist")
+        for k, radius in enumerate(sorted({ra, Ra})):
+            ax.plot(*circle_xy(radius, n=721), "k--", linewidth=1,
+                    label="its rims $r_a$, $R_a$" if k == 0 else None)
+        wx, wy = circle_xy(arm.l3, (rho, 0.0), n=721)
+        held = auxiliary.contains(wx, wy)
+        ax.plot(np.where(held, wx, np.nan), np.where(held, wy, np.nan), "-",
+                color="tab:green", linewidth=3, label="wrist reachable")
+        ax.plot(np.where(held, np.nan, wx), np.where(held, np.nan, wy), "-",
+                color="tab:red", linewidth=3, label="wrist out of reach")
+        ax.plot(rho, 0.0, "ko", markersize=5, label="candidate point")
+        ax.set_title(f"ρ = {rho:.2f} m: {count} of {len(phis)} orientations")
+        ax.set_aspect("equal")
+        ax.grid(True, linewidth=0.3)
+    for ax in axes[len(rhos):]:
+        ax.set_visible(False)
+    axes[0].set_xlim(max(0.0, min(rhos) - arm.l3 - 0.25), max(rhos) + arm.l3 + 0.25)
+    axes[0].set_ylim(-arm.l3 - 0.2, arm.l3 + 0.2)
+    for ax in axes[-2:]:
+        ax.set_xlabel("$x_0$ [m]")
+    for ax in axes[::2]:
+        ax.set_ylabel("$y_0$ [m]")
+    legend_below(fig, axes[:len(rhos)], ncols=3)
+    return fig
+
+
+def plot_secondary_workspace(arm: Planar3R, ax: Axes, wrist_circles: bool = False,
+                             legend: bool = True, title: str | None = None) -> None:
     """The secondary workspace over the primary, with the auxiliary two-link annulus dashed and
     the arm on each rim of the secondary workspace, its last link along the ray (see
     :meth:`planar3r.Planar3R.secondary_rim_configurations`).
 
     With ``wrist_circles``, the circle of radius ``l3`` around each rim point is drawn dotted:
-    the wrist positions for all orientations there, touching a dashed circle from inside.
+    the wrist positions for all orientations there, touching a dashed circle from inside. With
+    ``legend`` the legend goes under the figure; the title (default: the shape) names the radii.
     """
     primary, secondary = arm.primary_workspace(), arm.secondary_workspace()
-    draw_region(ax, primary, alpha=0.5, label="primary")
-    draw_region(ax, secondary, facecolor=SECONDARY_COLOR,
-                label=f"secondary {_radius_label(secondary)}")
+    draw_region(ax, primary, alpha=0.5, label="primary workspace")
+    draw_region(ax, secondary, facecolor=SECONDARY_COLOR, label="secondary workspace")
     for k, radius in enumerate(sorted(set(arm.auxiliary_workspace().annuli[0]))):
         ax.plot(*circle_xy(radius), "k--", linewidth=1,
-                label="two-link sub-arm $(\\ell_1, \\ell_2)$" if k == 0 else None)
-    colors = ["tab:blue", "tab:orange", "tab:green", "tab:red"]
+                label="rims of the sub-arm $(\\ell_1, \\ell_2)$" if k == 0 else None)
     for k, pose in enumerate(arm.secondary_rim_configurations()):
-        color = colors[k % len(colors)]
-        draw_arm(ax, arm, pose.q, color=color, linewidth=2, label=f"rim at {pose.radius:.3g} m")
+        color = RIM_COLORS[k % len(RIM_COLORS)]
+        draw_arm(ax, arm, pose.q, color=color, linewidth=2.5,
+                 label=f"arm on the rim at {pose.radius:.3g} m" if legend else
+                 ("arm on a rim" if k == 0 else None))
         if wrist_circles:
             tip = arm.fk(pose.q)[:2]
-            ax.plot(*circle_xy(arm.l3, tip), ":", color=color, linewidth=1.2,
-                    label="wrist for every $\\phi$" if k == 0 else None)
-    square_axes(ax, sum(arm.lengths), f"Secondary workspace: {secondary.describe()}")
-    ax.legend(loc="lower left", fontsize="small")
+            ax.plot(*circle_xy(arm.l3, tip), ":", color=color, linewidth=2,
+                    label="its wrist for every $\\phi$" if k == 0 else None)
+    if title is None:
+        title = f"Secondary workspace: {secondary.describe()}\n{_radius_label(secondary)}"
+    square_axes(ax, sum(arm.lengths), title)
+    if legend:
+        legend_below(ax.figure, ax, ncols=2)
 
-def plot_workspaces(arm: Planar3R) -> Figure:
-    """Primary and secondary workspace side by side."""
-    fig = Figure(figsize=(10, 5), layout="constrained")
-    left, right = fig.subplots(1, 2)
-    plot_primary_workspace(arm, left)
-    plot_secondary_workspace(arm, right)
-    l1, l2, l3 = arm.lengths
-    fig.suptitle(f"Planar 3R arm, $\\ell$ = ({l1:g}, {l2:g}, {l3:g}) m")
+
+def plot_secondary_shapes(shapes: dict) -> Figure:
+    """The secondary workspace of several arms, two per row: ``shapes`` maps a name (the
+    shape, for the title) to link lengths in m."""
+    rows = (len(shapes) + 1) // 2
+    fig = figure(8.4, 4.0 * rows + 0.7)
+    axes = np.atleast_1d(fig.subplots(rows, 2)).ravel()
+    for ax, (name, lengths) in zip(axes, shapes.items(), strict=False):
+        arm = Planar3R(*lengths)
+        secondary = arm.secondary_workspace()
+        plot_secondary_workspace(arm, ax, wrist_circles=True, legend=False,
+                                 title=f"{_lengths_label(arm)}: {name}\n"
+                                       f"{_radius_label(secondary)}")
+        if secondary.is_empty:  # a wrist circle in the middle of the sub-arm's ring
+            (ra, Ra), = arm.auxiliary_workspace().annuli
+            ax.plot(*circle_xy(arm.l3, ((ra + Ra) / 2, 0.0)), ":", color="tab:red",
+                    linewidth=2, label="a wrist circle that fits nowhere")
+    for ax in axes[len(shapes):]:
+        ax.set_visible(False)
+    legend_below(fig, axes[:len(shapes)], ncols=3)
     return fig
 
 
-#: Colour map of H everywhere (surface, level curves, colour bars).
+def plot_orientation_coverage(shapes: dict, phis, n: int = 121) -> Figure:
+    """Along a ray, the share of the orientations ``phis`` (rad) that have an inverse-kinematics
+    solution, for each arm of ``shapes`` (name -> lengths in m), over its secondary workspace
+    shaded: 100 % exactly on the shaded pieces."""
+    rows = (len(shapes) + 1) // 2
+    fig = figure(9.0, 2.9 * rows + 0.7)
+    axes = np.atleast_1d(fig.subplots(rows, 2, sharey=True)).ravel()
+    for ax, (name, lengths) in zip(axes, shapes.items(), strict=False):
+        arm = Planar3R(*lengths)
+        rhos = np.linspace(0, sum(lengths) + 0.1, n)
+        share = 100 * orientations_reached(*lengths, rhos, phis) / len(phis)
+        for k, (inner, outer) in enumerate(arm.secondary_workspace().annuli):
+            ax.axvspan(inner, max(outer, inner + 0.005), color=SECONDARY_COLOR, alpha=0.5,
+                       label="secondary workspace" if k == 0 else None)
+        ax.plot(rhos, share, ".-", color="tab:blue", markersize=4,
+                label="orientations reached")
+        ax.set_title(f"{_lengths_label(arm)}: {name}")
+        ax.set_ylim(-5, 105)
+        ax.set_yticks([0, 50, 100])
+        ax.grid(True, linewidth=0.3)
+    for ax in axes[len(shapes):]:
+        ax.set_visible(False)
+    for ax in axes[-2:]:
+        ax.set_xlabel("distance from the base ρ [m]")
+    for ax in axes[::2]:
+        ax.set_ylabel("reached [%]")
+    legend_below(fig, axes[:len(shapes)], ncols=2)
+    return fig
+
+
+def plot_workspaces(arm: Planar3R) -> Figure:
+    """Primary and secondary workspace side by side."""
+    fig = figure(9.6, 5.6)
+    left, right = fig.subplots(1, 2)
+    plot_primary_workspace(arm, left, legend=False)
+    plot_secondary_workspace(arm, right, legend=False)
+    legend_below(fig, ncols=3)
+    l1, l2, l3 = arm.lengths
+    fig.suptitle(f"Planar 3R arm, $\\ell$ = ({l1:g}, {l2:g}, {l3:g}) m")
+    return fig
