@@ -4,8 +4,8 @@ JupyterLab, Voila, VS Code and Colab), tables with units in their header, and th
 >>> from planar3r.notebook import setup, table
 >>> print(table(["joint", "T_i [s]"], [[1, 1.19029], [2, 1.5]], formats=[None, ".4f"]))
 joint  T_i [s]
-1       1.1903
-2       1.5000
+    1   1.1903
+    2   1.5000
 """
 
 from __future__ import annotations
@@ -16,6 +16,8 @@ import sys
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 
+import numpy as np
+
 #: True when a test (nbval, the benchmark) executes the notebook: long animations are shortened.
 UNDER_TEST = os.environ.get("PLANAR3R_UNDER_TEST", "") not in ("", "0")
 
@@ -25,7 +27,6 @@ def setup() -> None:
     960 px wide, text of at least 10 pt), short numpy printing, and on Colab the widget
     manager that ipympl and ipywidgets need."""
     import matplotlib
-    import numpy as np
 
     from .plotting.basics import DPI
 
@@ -54,10 +55,10 @@ def cell(value, spec: str | None = None) -> str:
     bool is 'yes' or 'no', anything else its ``str``; a number that rounds to zero shows no
     minus sign.
 
-    >>> [cell(-0.0001, ".2f"), cell(True), cell(3), cell("q_B'"), cell(2.0 / 3)]
+    >>> [cell(-0.0001, ".2f"), cell(np.True_), cell(3), cell("q_B'"), cell(2.0 / 3)]
     ['0.00', 'yes', '3', "q_B'", '0.6667']
     """
-    if isinstance(value, bool):
+    if isinstance(value, (bool, np.bool_)):
         return "yes" if value else "no"
     if isinstance(value, str):
         return value
@@ -95,18 +96,33 @@ class Table:
         everything = (self.header, *self.rows)
         widths = [max(len(r[k]) for r in everything) for k in range(len(self.header))]
         lines = [self.title] if self.title else []
+        right = self._right()
         for row in (self.header, *self.rows):
-            parts = [text.ljust(w) if k == 0 else text.rjust(w)
+            parts = [text.rjust(w) if right[k] else text.ljust(w)
                      for k, (text, w) in enumerate(zip(row, widths, strict=True))]
             lines.append("  ".join(parts).rstrip())
         return "\n".join(lines)
 
     __repr__ = __str__
 
+    def _right(self) -> list[bool]:
+        """Which columns are aligned right: those holding only numbers (and 'a/b' counts)."""
+        def number(text: str) -> bool:
+            try:
+                [float(part) for part in text.split("/")]
+            except ValueError:
+                return False
+            return True
+
+        return [bool(self.rows) and all(number(r[k]) for r in self.rows)
+                for k in range(len(self.header))]
+
     def _repr_html_(self) -> str:
+        right = self._right()
+
         def row(cells, tag):
             return "<tr>" + "".join(
-                f'<{tag} style="text-align:{"left" if k == 0 else "right"}">'
+                f'<{tag} style="text-align:{"right" if right[k] else "left"}">'
                 f"{html.escape(c)}</{tag}>" for k, c in enumerate(cells)) + "</tr>"
 
         caption = f"<caption>{html.escape(self.title)}</caption>" if self.title else ""
@@ -145,7 +161,7 @@ def table(header: Sequence[str], rows: Iterable[Sequence], formats: Sequence | N
     return Table(header, tuple(out), title)
 
 
-def animation(arm, motion, frames: int = 36):
+def animation(arm, motion, frames: int = 31):
     """The arm moving along ``motion``, as an HTML player stored in the notebook (it plays on
     GitHub and without a kernel too); under a test, 10 frames instead of ``frames``."""
     from IPython.display import HTML

@@ -36,6 +36,13 @@ def figure(width: float, height: float) -> Figure:
     return Figure(figsize=(min(width, MAX_WIDTH), height), dpi=DPI, layout="constrained")
 
 
+def finish(fig: Figure) -> Figure:
+    """Lay the figure out once before it is shown: constrained layout needs the size of a legend
+    placed outside the axes, known only after a first draw (a notebook draws a figure once)."""
+    fig.draw_without_rendering()
+    return fig
+
+
 def _circle(radius: float, n: int = 181, reverse: bool = False) -> np.ndarray:
     t = np.linspace(0, 2 * np.pi, n)
     if reverse:
@@ -87,14 +94,15 @@ def _lanes(points: np.ndarray) -> list[int]:
 
 
 def draw_links(ax: Axes, arm: Planar3R, q, lane_width: float | None = None,
-               labels: bool = True, numbered: bool = True) -> list[Line2D]:
+               labels: bool = True, numbered=True) -> list[Line2D]:
     """Add the arm at ``q`` (rad) link by link, each in its colour of :data:`LINK_COLORS`, with
     the joints numbered 1, 2, 3 and the end-effector dotted.
 
     A link folded back onto an earlier one is drawn beside it, shifted by ``lane_width`` (m,
     default 4 % of the reach) across the line and dashed, with thin ties to the joints it
     actually connects: in a folded configuration one still sees which link goes where.
-    Returns the three links' lines (labelled 'link 1'... when ``labels``).
+    ``numbered`` is True (all joints), False, or the joint numbers to mark, e.g. ``(2, 3)``.
+    Returns the three links' lines (labelled 'link 1', 'link 2', 'link 3' when ``labels``).
     """
     points = arm.joint_positions(q)
     lane_width = 0.04 * sum(arm.lengths) if lane_width is None else lane_width
@@ -108,15 +116,15 @@ def draw_links(ax: Axes, arm: Planar3R, q, lane_width: float | None = None,
         style = {"linestyle": (0, (4, 1.5))} if lanes[k] else {}
         (line,) = ax.plot([a[0], b[0]], [a[1], b[1]], color=LINK_COLORS[k], linewidth=3.5,
                           solid_capstyle="round", zorder=3 + k,
-                          label=f"link {k + 1} ($\\ell_{k + 1}$ = {arm.lengths[k]:g} m)"
-                          if labels else None, **style)
+                          label=f"link {k + 1}" if labels else None, **style)
         lines.append(line)
         for end, shifted in ((points[k], a), (points[k + 1], b)):
             if lanes[k]:
                 ax.plot([end[0], shifted[0]], [end[1], shifted[1]], color=LINK_COLORS[k],
                         linewidth=1, zorder=3 + k)
-    if numbered:
-        for k in range(3):
+    marked = (1, 2, 3) if numbered is True else tuple(numbered or ())
+    for k in range(3):
+        if k + 1 in marked:
             at = points[k] + lanes[k] * lane_width * normal
             ax.text(*at, str(k + 1), ha="center", va="center", fontsize=10, zorder=10,
                     bbox={"boxstyle": "circle,pad=0.18", "facecolor": "white",
@@ -169,7 +177,7 @@ def plot_configurations(arm: Planar3R, qs, labels, colors=None, title: str = "")
         draw_arm(ax, arm, q, label=label, **({"color": color} if color else {}))
     square_axes(ax, sum(arm.lengths), title)
     legend_below(fig, ncols=1)
-    return fig
+    return finish(fig)
 
 
 def _angle_arc(ax: Axes, center, radius: float, start: float, end: float, label: str,
@@ -229,7 +237,8 @@ def plot_dh_frames(arm: Planar3R, q, axis_length: float | None = None) -> Figure
     ax.set_ylabel("$y_0$ [m]")
     ax.grid(True, linewidth=0.3)
     d = np.degrees(q)
-    ax.set_title(f"Denavit–Hartenberg frames at q = ({d[0]:.0f}°, {d[1]:.0f}°, {d[2]:.0f}°)"
+    ax.set_title("Denavit–Hartenberg frames, $\\ell$ = ({:g}, {:g}, {:g}) m, ".format(*arm.lengths)
+                 + f"q = ({d[0]:.0f}°, {d[1]:.0f}°, {d[2]:.0f}°)"
                  "\n$z_0, \\dots, z_3$ point out of the page; $\\phi = q_1 + q_2 + q_3$")
     legend_below(fig, ncols=2)
-    return fig
+    return finish(fig)

@@ -18,7 +18,15 @@ from mpl_toolkits.mplot3d.art3d import Poly3DCollection
 from ..angles import wrap
 from ..arm import Planar3R
 from ..manipulability import manipulability_grid, singular_points_deg, velocity_ellipse
-from .basics import draw_arm, draw_links, ellipse_xy, figure, legend_below, square_axes
+from .basics import (
+    draw_arm,
+    draw_links,
+    ellipse_xy,
+    figure,
+    finish,
+    legend_below,
+    square_axes,
+)
 
 #: Colour map of H everywhere (surface, level curves, colour bars).
 MANIPULABILITY_CMAP = "viridis"
@@ -27,7 +35,7 @@ MANIPULABILITY_CMAP = "viridis"
 OPTIMUM_COLORS = ("tab:red", "tab:blue")
 
 #: How the saddles of H (the passes between its peaks) are marked.
-SADDLE_STYLE = {"marker": "D", "color": "white", "markeredgecolor": "k", "markersize": 7,
+SADDLE_STYLE = {"marker": "^", "color": "white", "markeredgecolor": "k", "markersize": 8,
                 "markeredgewidth": 1.5, "linestyle": "none"}
 
 #: The colour of the velocity ellipse.
@@ -232,7 +240,7 @@ def plot_manipulability(arm: Planar3R, step: float = 0.02, levels: int = 30,
                 label=f"$H^* = {best.value:.4f}$ m$^2$ at ({q2:.1f}°, {q3:.1f}°)")
     manipulability_axes(ax, f"Level curves of $H$ ({levels} levels)")
     legend_below(fig, ax, ncols=2)
-    return fig
+    return finish(fig)
 
 
 def plot_H_along_q1(arm: Planar3R, shapes_deg) -> Figure:
@@ -260,7 +268,7 @@ def plot_H_along_q1(arm: Planar3R, shapes_deg) -> Figure:
     ax.grid(True, linewidth=0.3)
     ax.set_title("H does not change when the whole arm turns with $q_1$")
     legend_below(fig, ncols=2)
-    return fig
+    return finish(fig)
 
 
 def plot_ellipses(arm: Planar3R, qs_deg, scale: float = 0.3, title: str = "") -> Figure:
@@ -280,11 +288,15 @@ def plot_ellipses(arm: Planar3R, qs_deg, scale: float = 0.3, title: str = "") ->
     square_axes(ax, sum(arm.lengths),
                 title or f"Velocity manipulability ellipses (drawn ×{scale:g})")
     legend_below(fig, ncols=1)
-    return fig
+    return finish(fig)
 
 
-def _pair_label(q2: float, q3: float) -> str:
-    """``'(0°, ±180°)'``: a singular pair (rad) in degrees, +-180 for the angle pi."""
+def pair_label(q2: float, q3: float) -> str:
+    """A pair of angles (rad) in whole degrees, +-180 for the angle pi (the same as -pi).
+
+    >>> pair_label(0.0, np.pi)
+    '(0°, ±180°)'
+    """
     parts = []
     for a in (q2, q3):
         deg = round(float(np.degrees(wrap(a))))
@@ -312,7 +324,7 @@ def plot_singular_configurations(arm: Planar3R, q1: float = 0.0,
                 label=f"velocity ellipse (×{ellipse_scale:g}): a segment")
         draw_links(ax, arm, q, lane_width=0.045 * reach)
         H = float(arm.manipulability(q2, q3))
-        ax.set_title(f"$(q_2, q_3)$ = {_pair_label(q2, q3)}: H = {H:.4f} m²")
+        ax.set_title(f"$(q_2, q_3)$ = {pair_label(q2, q3)}: H = {H:.4f} m²")
         ax.set_aspect("equal")
         ax.grid(True, linewidth=0.3)
         extent.append(np.vstack([arm.joint_positions(q), outline]))
@@ -327,7 +339,7 @@ def plot_singular_configurations(arm: Planar3R, q1: float = 0.0,
     fig.suptitle("$\\ell$ = ({:g}, {:g}, {:g}) m, $q_1$ = {:g}°: the four singular "
                  "configurations".format(*arm.lengths, np.degrees(q1)))
     legend_below(fig, axes[:1], ncols=3)
-    return fig
+    return finish(fig)
 
 
 def plot_equal_link_optima(ells) -> Figure:
@@ -343,7 +355,7 @@ def plot_equal_link_optima(ells) -> Figure:
                  label=f"$\\ell$ = {ell:g} m: ({q2:.1f}°, {q3:.1f}°), $H^*$ = {best.value:.3f} m²")
     square_axes(ax, 3 * max(ells), "Optimal arms with equal links, at $q_1 = 0$")
     legend_below(fig, ncols=1)
-    return fig
+    return finish(fig)
 
 
 def plot_maximiser_path(l1: float, l2: float, l3_values, mark_l3: float | None = None) -> Figure:
@@ -374,4 +386,4 @@ def plot_maximiser_path(l1: float, l2: float, l3_values, mark_l3: float | None =
     ax.grid(True, linewidth=0.3)
     ax.set_title("The maximiser moves with the proportions")
     legend_below(fig, ncols=1)
-    return fig
+    return finish(fig)

@@ -10,7 +10,7 @@ from matplotlib.figure import Figure
 
 from ..arm import Planar3R
 from ..trajectory import Motion, min_time_profile
-from .basics import draw_arm, figure, legend_below, set_arm, square_axes
+from .basics import draw_arm, figure, finish, legend_below, set_arm, square_axes
 
 BOUND_STYLE = {"color": "tab:red", "linestyle": "--", "linewidth": 0.8}
 
@@ -107,7 +107,7 @@ def plot_profile_cases(deltas_deg, V: float, A: float) -> Figure:
     legend_below(fig, axes[:1], ncols=2)
     fig.suptitle(f"One joint, V = {np.degrees(V):g} deg/s, A = {np.degrees(A):g} deg/s², "
                  f"$V^2/A$ = {np.degrees(V ** 2 / A):g}°")
-    return fig
+    return finish(fig)
 
 
 def plot_profiles(motion: Motion, V, A, n: int = 601, title: str = "") -> Figure:
@@ -120,7 +120,7 @@ def plot_profiles(motion: Motion, V, A, n: int = 601, title: str = "") -> Figure
     for i in range(3):
         axes[0, i].set_title(joint_title(motion, i))
     fig.suptitle(title or f"Minimum-time motion, T = {motion.T:.4g} s (bounds dashed)")
-    return fig
+    return finish(fig)
 
 def plot_profiles_compared(motions, labels, V, A, n: int = 601, title: str = "") -> Figure:
     """The profiles of several motions overlaid on one :func:`profile_grid` (the first solid,
@@ -142,7 +142,7 @@ def plot_profiles_compared(motions, labels, V, A, n: int = 601, title: str = "")
         axes[0, i].set_title(f"joint {i + 1}\n" + "\n".join(parts))
     fig.legend(loc="outside lower center", ncols=len(motions), fontsize=10, frameon=False)
     fig.suptitle(title or "Profiles compared (bounds: thin red dashes)")
-    return fig
+    return finish(fig)
 
 def plot_joint_positions(motion: Motion, n: int = 301, title: str = "") -> Figure:
     """Each joint's position over time (deg), with its goal dotted and its end time marked."""
@@ -167,7 +167,7 @@ def plot_joint_positions(motion: Motion, n: int = 301, title: str = "") -> Figur
     ax.grid(True, which="minor", linewidth=0.2, linestyle=":")
     legend_below(fig, ncols=3)
     ax.set_title(title or "Joint positions (dots: each joint's end time $T_i$)")
-    return fig
+    return finish(fig)
 
 def plot_tip_path(arm: Planar3R, motion: Motion, n: int = 301, ghosts: int = 6) -> Figure:
     """Where the motion takes the end-effector: its path in the plane (with the arm at a few
@@ -200,7 +200,7 @@ def plot_tip_path(arm: Planar3R, motion: Motion, n: int = 301, ghosts: int = 6) 
     orient.grid(True, linewidth=0.3)
     orient.set_title("End-effector orientation")
     legend_below(fig, ncols=3)
-    return fig
+    return finish(fig)
 
 def zoom_on_motion(ax: Axes, arm: Planar3R, q, margin: float = 0.1) -> None:
     """Square limits around everything the arm touches at the configurations ``q`` (rad,

@@ -18,7 +18,9 @@ from .basics import (
     _circle,
     circle_xy,
     draw_arm,
+    draw_links,
     figure,
+    finish,
     legend_below,
     square_axes,
 )
@@ -59,16 +61,22 @@ def _lengths_label(arm: Planar3R) -> str:
     return "$\\ell$ = ({:.3g}, {:.3g}, {:.3g}) m".format(*arm.lengths)
 
 
-def plot_primary_workspace(arm: Planar3R, ax: Axes, title: str = "Primary workspace",
+def plot_primary_workspace(arm: Planar3R, ax: Axes,
+                           title: str = "Primary workspace\nstretched: outer rim; "
+                                        "folded: inner rim",
                            legend: bool = True) -> None:
-    """The primary workspace with the arm stretched (outer rim) and folded (inner rim).
+    """The primary workspace with the arm stretched onto its outer rim (along ``+x0``) and
+    folded onto its inner rim, link by link (:func:`~.basics.draw_links`: a link folded back
+    onto another is drawn beside it, dashed).
 
     With ``legend`` the legend goes under the figure (:func:`~.basics.legend_below`)."""
     region = arm.primary_workspace()
     draw_region(ax, region, label="primary workspace")
-    draw_arm(ax, arm, [0.0, 0.0, 0.0], label="stretched: outer rim")
-    draw_arm(ax, arm, arm.innermost_configuration(), color="tab:orange",
-             label="folded: inner rim")
+    draw_links(ax, arm, [0.0, 0.0, 0.0])
+    folded = np.array(arm.innermost_configuration(), dtype=float)
+    if region.annuli[0][0] == 0:   # tip on the base: turn the triangle away from the other arm
+        folded[0] += np.pi
+    draw_links(ax, arm, folded, labels=False, numbered=(2, 3))
     square_axes(ax, sum(arm.lengths), title)
     if legend:
         legend_below(ax.figure, ax, ncols=3)
@@ -76,7 +84,7 @@ def plot_primary_workspace(arm: Planar3R, ax: Axes, title: str = "Primary worksp
 
 def plot_primary_workspaces(lengths) -> Figure:
     """The primary workspaces of several arms side by side (two per row), each titled with its
-    lengths and its radii ``r1``, ``R1``."""
+    lengths and its radii ``r1``, ``R1``, the arm stretched (outer rim) and folded (inner)."""
     arms = [Planar3R(*l) for l in lengths]
     rows = (len(arms) + 1) // 2
     fig = figure(8.2, 3.9 * rows + 0.5)
@@ -88,7 +96,7 @@ def plot_primary_workspaces(lengths) -> Figure:
     for ax in axes[len(arms):]:
         ax.set_visible(False)
     legend_below(fig, axes[:len(arms)], ncols=3)
-    return fig
+    return finish(fig)
 
 
 def plot_sampled_workspace(arm: Planar3R, q) -> Figure:
@@ -106,7 +114,7 @@ def plot_sampled_workspace(arm: Planar3R, q) -> Figure:
         ax.plot(*circle_xy(radius), "r-", linewidth=1, label="$r_1$, $R_1$" if k == 0 else None)
     square_axes(ax, R1, "Sampled end-effector positions")
     legend_below(fig, ncols=2, markerscale=12)
-    return fig
+    return finish(fig)
 
 
 def plot_wrist_circles(arm: Planar3R, rhos, phis) -> Figure:
@@ -145,7 +153,7 @@ def plot_wrist_circles(arm: Planar3R, rhos, phis) -> Figure:
     for ax in axes[::2]:
         ax.set_ylabel("$y_0$ [m]")
     legend_below(fig, axes[:len(rhos)], ncols=3)
-    return fig
+    return finish(fig)
 
 
 def plot_secondary_workspace(arm: Planar3R, ax: Axes, wrist_circles: bool = False,
@@ -199,7 +207,7 @@ def plot_secondary_shapes(shapes: dict) -> Figure:
     for ax in axes[len(shapes):]:
         ax.set_visible(False)
     legend_below(fig, axes[:len(shapes)], ncols=3)
-    return fig
+    return finish(fig)
 
 
 def plot_orientation_coverage(shapes: dict, phis, n: int = 121) -> Figure:
@@ -229,7 +237,7 @@ def plot_orientation_coverage(shapes: dict, phis, n: int = 121) -> Figure:
     for ax in axes[::2]:
         ax.set_ylabel("reached [%]")
     legend_below(fig, axes[:len(shapes)], ncols=2)
-    return fig
+    return finish(fig)
 
 
 def plot_workspaces(arm: Planar3R) -> Figure:
@@ -241,4 +249,4 @@ def plot_workspaces(arm: Planar3R) -> Figure:
     legend_below(fig, ncols=3)
     l1, l2, l3 = arm.lengths
     fig.suptitle(f"Planar 3R arm, $\\ell$ = ({l1:g}, {l2:g}, {l3:g}) m")
-    return fig
+    return finish(fig)
