@@ -13,8 +13,14 @@ from typing import NamedTuple
 
 import numpy as np
 
-from ._checks import positive_length, positive_scalar
+from ._checks import finite_array, link_lengths, positive_scalar
 from .angles import wrap
+
+#: The exam's grid step for the bonus exercise, rad (its Matlab program's ``delta``).
+GRID_STEP = 0.02
+
+#: Finest grid step accepted, rad: a grid of at most 8001 x 8001 points (half a GB of float64).
+MIN_GRID_STEP = 2 * np.pi / 8000
 
 #: Grids of more points than this are evaluated by :func:`_grid_squared`, in blocks of rows of
 #: about this many points (small enough to stay in the processor's cache).
@@ -56,8 +62,9 @@ def manipulability(l1: float, l2: float, l3: float, q2, q3) -> np.ndarray:
 
 def _squared_or_root(l1: float, l2: float, l3: float, q2, q3, root: bool) -> np.ndarray:
     """``H^2`` (or ``H`` if ``root``) by eq. (1); a large grid by :func:`_grid_squared`."""
-    q2 = np.asarray(q2, dtype=float)
-    q3 = np.asarray(q3, dtype=float)
+    l1, l2, l3 = link_lengths(l1, l2, l3)
+    q2 = finite_array("q2", q2, "rad")
+    q3 = finite_array("q3", q3, "rad")
     if q2.size * q3.size > _BLOCK:
         if q2.shape == (q2.size, 1) and q3.shape in ((1, q3.size), (q3.size,)):
             return _grid_squared(l1, l2, l3, q2[:, 0], q3.ravel(), root)
@@ -146,10 +153,25 @@ def singular_points_deg() -> np.ndarray:
     return np.unique(sing, axis=0)
 
 
+def _grid_step(step: float) -> float:
+    step = positive_scalar("step", step, "rad")
+    if not MIN_GRID_STEP <= step <= np.pi:
+        raise ValueError(f"step must be in [{MIN_GRID_STEP:.6g}, pi] rad (a grid of at most "
+                         f"8001 x 8001 points), got {step!r}")
+    return step
+
+
 def manipulability_grid(
-    l1: float, l2: float, l3: float, step: float = 0.02
+    l1: float, l2: float, l3: float, step: float = GRID_STEP
 ) -> tuple[np.ndarray, np.ndarray]:
     """``H`` on the exam's grid: ``q = -pi, -pi + step, ...`` up to ``pi`` on both axes.
+
+    Parameters
+    ----------
+    l1, l2, l3 : float
+        Link lengths in m.
+    step : float
+        Grid step in rad, in [:data:`MIN_GRID_STEP`, pi]; the exam's 0.02 by default.
 
     Returns
     -------
@@ -164,6 +186,7 @@ def manipulability_grid(
     >>> q.shape, H.shape, round(float(H.max()), 2)
     ((315,), (315, 315), 0.8)
     """
+    step = _grid_step(step)
     q = np.arange(-np.pi, np.pi + step / 2, step)
     q = q[q <= np.pi + 1e-12]
     return q, manipulability(l1, l2, l3, q[:, None], q[None, :])
@@ -226,11 +249,11 @@ class ManipulabilityMaximum:
 
 
 def max_manipulability(
-    l1: float, l2: float, l3: float, grid_step: float = 0.02
+    l1: float, l2: float, l3: float, step: float = GRID_STEP
 ) -> ManipulabilityMaximum:
     """Global maximum of ``H(q2, q3)``: the best point of a grid, refined by ``scipy.optimize``.
 
-    The grid (step ``grid_step`` rad over [-pi, pi]^2, the exam's 0.02 by default) finds the basin
+    The grid (step ``step`` rad over [-pi, pi]^2, the exam's 0.02 by default) finds the basin
     of the global maximum; a quasi-Newton ascent on ``H^2`` with its analytic gradient then
     converges to the maximiser to machine precision. Symmetry ``H(q2, q3) = H(-q2, -q3)`` gives
     the second maximiser.
@@ -239,8 +262,8 @@ def max_manipulability(
     ----------
     l1, l2, l3 : float
         Link lengths in m.
-    grid_step : float
-        Spacing of the starting grid in rad, positive and at most pi.
+    step : float
+        Spacing of the starting grid in rad, in [:data:`MIN_GRID_STEP`, pi].
 
     Returns
     -------
@@ -249,7 +272,7 @@ def max_manipulability(
     Raises
     ------
     ValueError
-        If ``grid_step`` is not in (0, pi].
+        If a length is not positive and finite, or ``step`` is out of its range.
 
     Examples
     --------
@@ -261,10 +284,8 @@ def max_manipulability(
     """
     from scipy import optimize  # here, not at import: it is most of a command's start-up time
 
-    grid_step = positive_scalar("grid_step", grid_step, "rad")
-    if grid_step > np.pi:
-        raise ValueError(f"grid_step must be in (0, pi] rad, got {grid_step!r}")
-    axis, grid = manipulability_grid(l1, l2, l3, grid_step)
+    l1, l2, l3 = link_lengths(l1, l2, l3)
+    axis, grid = manipulability_grid(l1, l2, l3, step)
     grid = grid**2
     i, j = np.unravel_index(np.argmax(grid), grid.shape)
     start = np.array([axis[i], axis[j]])
@@ -531,7 +552,7 @@ def critical_points(l1: float, l2: float, l3: float, starts: int = 48) -> Critic
     >>> [(np.degrees(p.q).round(2).tolist(), round(p.value, 3)) for p in points.saddles[::2]]
     [([35.65, -110.19], 0.38), ([84.44, 156.39], 0.33), ([150.92, 123.27], 0.179)]
     """
-    l1, l2, l3 = (positive_length(n, v) for n, v in (("l1", l1), ("l2", l2), ("l3", l3)))
+    l1, l2, l3 = link_lengths(l1, l2, l3)
     if int(starts) != starts or starts < 8:
         raise ValueError(f"starts must be an integer of at least 8, got {starts!r}")
     starts = int(starts)

@@ -17,7 +17,7 @@ from mpl_toolkits.mplot3d.art3d import Poly3DCollection
 
 from ..angles import wrap
 from ..arm import Planar3R
-from ..manipulability import manipulability_grid, singular_points_deg, velocity_ellipse
+from ..manipulability import GRID_STEP, manipulability_grid, singular_points_deg, velocity_ellipse
 from .basics import (
     draw_arm,
     draw_links,
@@ -172,7 +172,7 @@ def wrapped_path_deg(path) -> tuple[np.ndarray, np.ndarray]:
     return cut[:, 0], cut[:, 1]
 
 
-def plot_manipulability(arm: Planar3R, step: float = 0.02, levels: int = 30,
+def plot_manipulability(arm: Planar3R, step: float = GRID_STEP, levels: int = 30,
                         surface_step: float = 0.06, saddles: bool = True,
                         ridges: bool = True) -> Figure:
     """``H(q2, q3)`` as a 3D surface and as a contour map, with its critical points.
