@@ -200,10 +200,10 @@ def plot_secondary_shapes(shapes: dict) -> Figure:
         plot_secondary_workspace(arm, ax, wrist_circles=True, legend=False,
                                  title=f"{_lengths_label(arm)}: {name}\n"
                                        f"{_radius_label(secondary)}")
-        if secondary.is_empty:  # a wrist circle in the middle of the sub-arm's ring
+        if secondary.is_empty:  # the wrist positions about the middle of the sub-arm's ring
             (ra, Ra), = arm.auxiliary_workspace().annuli
             ax.plot(*circle_xy(arm.l3, ((ra + Ra) / 2, 0.0)), ":", color="tab:red",
-                    linewidth=2, label="a wrist circle that fits nowhere")
+                    linewidth=2, label="wrist positions at mid-ring: too wide")
     for ax in axes[len(shapes):]:
         ax.set_visible(False)
     legend_below(fig, axes[:len(shapes)], ncols=3)
