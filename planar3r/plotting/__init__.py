@@ -18,6 +18,7 @@ from .basics import (
     DPI,
     LINK_COLORS,
     MAX_WIDTH,
+    ROUND_LIMITS,
     SECONDARY_COLOR,
     WORKSPACE_COLOR,
     circle_xy,
@@ -29,7 +30,9 @@ from .basics import (
     legend_below,
     plot_configurations,
     plot_dh_frames,
+    round_up,
     set_arm,
+    snap_limit,
     square_axes,
 )
 from .manipulability import (
@@ -88,17 +91,17 @@ from .workspaces import (
 
 __all__ = [
     "ARM_COLOR", "BOUND_STYLE", "DPI", "ELLIPSE_COLOR", "LINK_COLORS", "MANIPULABILITY_CMAP",
-    "MAX_WIDTH", "OPTIMUM_COLORS", "RIM_COLORS", "SADDLE_STYLE", "SECONDARY_COLOR",
+    "MAX_WIDTH", "OPTIMUM_COLORS", "RIM_COLORS", "ROUND_LIMITS", "SADDLE_STYLE", "SECONDARY_COLOR",
     "WORKSPACE_COLOR", "circle_xy", "draw_arm", "draw_bounds", "draw_level_curves", "draw_links",
-    "draw_profiles", "draw_region", "draw_surface", "ellipse_xy", "figure", "finish", "joint_title",
-    "legend_below", "level_curves", "manipulability_axes", "manipulability_levels", "pair_label",
-    "motion_animation", "plot_configurations", "plot_dh_frames", "plot_ellipses",
+    "draw_profiles", "draw_region", "draw_surface", "ellipse_xy", "figure", "finish",
+    "joint_title", "legend_below", "level_curves", "manipulability_axes", "manipulability_levels",
+    "motion_animation", "pair_label", "plot_configurations", "plot_dh_frames", "plot_ellipses",
     "plot_equal_link_optima", "plot_H_along_q1", "plot_joint_positions", "plot_manipulability",
     "plot_maximiser_path", "plot_orientation_coverage", "plot_primary_workspace",
     "plot_primary_workspaces", "plot_profile_cases", "plot_profiles", "plot_profiles_compared",
     "plot_sampled_workspace", "plot_secondary_shapes", "plot_secondary_workspace",
     "plot_singular_configurations", "plot_tip_path", "plot_workspaces", "plot_wrist_circles",
-    "profile_grid", "profile_times", "region_path", "set_arm", "set_bounds", "set_level_curves",
-    "set_profiles", "set_surface", "square_axes", "surface_axes", "surface_quads",
-    "wrapped_path_deg", "zoom_on_motion",
+    "profile_grid", "profile_times", "region_path", "round_up", "set_arm", "set_bounds",
+    "set_level_curves", "set_profiles", "set_surface", "snap_limit", "square_axes", "surface_axes",
+    "surface_quads", "wrapped_path_deg", "zoom_on_motion",
 ]
