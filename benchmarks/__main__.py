@@ -9,20 +9,23 @@ import argparse
 import sys
 import time
 
-from . import grid, machine, notebooks, sliders
+from . import grid, machine, notebooks, present, sliders
 from .timing import markdown_table
 
 
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(prog="python -m benchmarks", description=__doc__)
     parser.add_argument("--quick", action="store_true",
-                        help="fewer repeats, no 2000 x 2000 grid and no nbval run (a smoke test)")
-    parser.add_argument("--only", choices=["grid", "sliders", "notebooks"], action="append",
+                        help="fewer repeats, no 2000 x 2000 grid, no nbval run and no browser "
+                             "(a smoke test; with --only present: notebook 01 only)")
+    parser.add_argument("--only", choices=["grid", "sliders", "notebooks", "present"],
+                        action="append",
                         help="measure only these groups of rows (repeatable)")
     parser.add_argument("--nbval-repeats", type=int, default=1, metavar="N",
                         help="how many times to re-execute the notebooks (default 1)")
     args = parser.parse_args(argv)
-    groups = args.only or ["grid", "sliders"] + ([] if args.quick else ["notebooks"])
+    groups = args.only or ["grid", "sliders"] + ([] if args.quick else ["notebooks",
+                                                                          "present"])
 
     command = "python -m benchmarks" + "".join(f" {a}" for a in (argv or sys.argv[1:]))
     header = ["## planar3r benchmark", "", f"`{command}`", "", *machine.describe(), ""]
@@ -35,11 +38,15 @@ def main(argv: list[str] | None = None) -> int:
         rows += sliders.rows(quick=args.quick)
     if "notebooks" in groups:
         rows += notebooks.rows(repeats=args.nbval_repeats)
+    if "present" in groups:
+        rows += present.rows(quick=args.quick)
     print(markdown_table(rows))
     print(f"\nload average at the end: {machine.load_average()}; "
           f"benchmark wall time {time.perf_counter() - start:.0f} s. Times are medians of the "
           "n samples; slider rows: the callback a slider change triggers, recomputation, "
-          "Agg render and ipympl's PNG encode + send included (see benchmarks/sliders.py).")
+          "Agg render and ipympl's PNG encode + send included (see benchmarks/sliders.py)"
+          + ("; time-to-interactive rows: a page in Chromium, from its address to a slider's "
+             "first changed frame (see benchmarks/present.py)." if "present" in groups else "."))
     return 0
 
 

@@ -118,7 +118,8 @@ def token_option(voila_args: list[str]) -> tuple[str | None, list[str]]:
 
 def machine_addresses() -> list[str]:
     """This machine's IPv4 addresses other than loopback, as other machines may reach it: from
-    ``ip -o -4 addr show up`` (Linux), else from what the host name resolves to and from the
+    ``ip -o -4 addr show up``, else from the kernel's table of local addresses
+    (``/proc/net/fib_trie``; both Linux), else from what the host name resolves to and the
     address a datagram to a private network would leave from (no packet is sent)."""
     found: list[str] = []
     ip = shutil.which("ip")
@@ -128,6 +129,12 @@ def machine_addresses() -> list[str]:
                                  text=True, timeout=5).stdout
             found += re.findall(r"\binet (\d+\.\d+\.\d+\.\d+)/", out)
         except (OSError, subprocess.SubprocessError):
+            pass
+    if not found:
+        try:
+            trie = Path("/proc/net/fib_trie").read_text()
+            found += re.findall(r"\|-- (\d+\.\d+\.\d+\.\d+)\n\s+/32 host LOCAL", trie)
+        except OSError:
             pass
     if not [a for a in found if not a.startswith("127.")]:
         try:
@@ -180,18 +187,76 @@ def check_port_free(ip: str, port: int) -> None:
                              f"choose another port, e.g. make present PORT={port + 1}") from None
 
 
+def room_kernel_manager() -> type:
+    """Jupyter Server's kernel manager, which Voila turns into its pool of preheated kernels,
+    with one change to culling: a kernel that no page has connected to yet counts as idle from
+    the first time the culler sees it outside the pool, not from its last message.
+
+    Voila hands a preheated kernel to a page when it serves the page's HTML; the page connects
+    to it a second or two later, once its scripts have loaded. A kernel that had waited in the
+    pool longer than the idle timeout could be culled in that gap (when the culler's round falls
+    in it), leaving the page without widgets. Kernels with a page connected are never culled
+    (``cull_connected`` stays False), and Voila itself keeps the pool's out of reach.
+    """
+    from jupyter_server.services.kernels.kernelmanager import AsyncMappingKernelManager
+
+    class RoomKernelManager(AsyncMappingKernelManager):
+        def __init__(self, **kwargs):
+            super().__init__(**kwargs)
+            self._ever_connected: set[str] = set()
+            self._unclaimed_since: dict[str, float] = {}
+
+        def notify_connect(self, kernel_id):
+            self._ever_connected.add(kernel_id)
+            self._unclaimed_since.pop(kernel_id, None)
+            return super().notify_connect(kernel_id)
+
+        async def cull_kernel_if_idle(self, kernel_id):
+            if kernel_id not in self._ever_connected:
+                since = self._unclaimed_since.setdefault(kernel_id, time.monotonic())
+                if time.monotonic() - since < self.cull_idle_timeout:
+                    return None
+            try:
+                return await super().cull_kernel_if_idle(kernel_id)
+            finally:
+                if kernel_id not in self:
+                    self._ever_connected.discard(kernel_id)
+                    self._unclaimed_since.pop(kernel_id, None)
+
+    return RoomKernelManager
+
+
+def serve(voila_args: list[str]) -> int:
+    """Run Voila in this process with :func:`room_kernel_manager` as its kernel manager (what
+    ``present.py --serve`` does, in the child process that :func:`main` starts)."""
+    from voila.app import Voila
+
+    module = sys.modules[__name__]
+    module.RoomKernelManager = room_kernel_manager()
+    Voila.launch_instance(argv=[
+        f"--VoilaConfiguration.multi_kernel_manager_class={__name__}.RoomKernelManager",
+        *voila_args])
+    return 0
+
+
 def voila_argv(notebook: str, ip: str, port: int, token: str | None, pool: int,
                cull_idle: int, voila_args: list[str]) -> list[str]:
     """Voila's command line: the notebook, where it listens, the token, the pool of preheated
-    kernels and the culling of idle ones; ``voila_args`` last, so that they can override.
+    kernels and the culling of idle ones; ``voila_args`` last, so that they can override. Voila
+    runs through ``present.py --serve`` (:func:`serve`), for its kernel manager.
 
     The options are those Voila 0.5 honours: ``--token`` (``Voila.token``, which Voila hands to
     its identity provider), ``--preheat_kernel`` and ``--pool_size``
     (``VoilaConfiguration``), and the culling options of its kernel manager, a subclass of
     Jupyter Server's ``MappingKernelManager`` that never culls a kernel waiting in the pool.
     """
-    argv = [sys.executable, "-m", "voila", notebook, "--no-browser", f"--port={port}",
-            "--Voila.port_retries=0", f"--Voila.ip={ip}"]
+    argv = [sys.executable, str(Path(__file__).resolve()), "--serve", notebook, "--no-browser",
+            f"--port={port}", "--Voila.port_retries=0", f"--Voila.ip={ip}",
+            # A page being closed or reloaded asks Voila to shut its kernel down (a beacon);
+            # Voila 0.5 sets no XSRF cookie and so refuses the request (voila#1458), and the
+            # kernel would stay until culled. The check only ever concerns that request (which
+            # names the kernel's secret id) and the token's login form.
+            "--Voila.tornado_settings=disable_check_xsrf=True"]
     if token:
         argv.append(f"--token={token}")
     if pool > 0:
@@ -274,11 +339,15 @@ def banner(notebook: str, urls: list[tuple[str, str]], token: str | None, scale:
         lines.append(f"token: {token}   (a page asked for without it gets a login page)")
     else:
         lines.append("no token: bound to loopback, only this machine can connect")
-    kernels = (f"{pool} kernels preheated" if pool > 0 else "a kernel started per page")
+    kernels = (f"{_kernels(pool)} preheated" if pool > 0 else "a kernel started per page")
     culled = f", idle ones culled after {cull_idle} s" if cull_idle > 0 else ""
     lines.append(f"figures and readouts x {scale:g}; {kernels}{culled}. Stop with Ctrl-C.")
     lines.append(lines[0])
     return "\n".join(lines)
+
+
+def _kernels(n: int) -> str:
+    return f"{n} kernel{'s' if n != 1 else ''}"
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -296,6 +365,8 @@ def main(argv: list[str] | None = None) -> int:
                         help="shut down kernels idle this long with no page (0: never)")
     parser.epilog = "Options after -- are Voila's (VOILA_ARGS)."
     argv = list(sys.argv[1:] if argv is None else argv)
+    if argv[:1] == ["--serve"]:
+        return serve(argv[1:])
     split = argv.index("--") if "--" in argv else len(argv)
     args = parser.parse_args(argv[:split])
     args.voila_args = argv[split + 1:]
@@ -337,7 +408,7 @@ def main(argv: list[str] | None = None) -> int:
     def announce_when_warm(kernel_ids: list[str]) -> None:
         start = time.monotonic()
         if wait_until_warm(local_url(args.ip, args.port), token, kernel_ids):
-            say(f"present: ready, {len(kernel_ids)} kernels warm (the notebook ran in each, "
+            say(f"present: ready, {_kernels(len(kernel_ids))} warm (the notebook ran in each, "
                 f"{time.monotonic() - start:.0f} s): a page opened now is live at once\n")
 
     listening = announced = False

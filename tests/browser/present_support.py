@@ -13,6 +13,8 @@ change, the key being pressed as soon as the slider, a drawn figure and a readou
 
 from __future__ import annotations
 
+import functools
+import importlib.util
 import re
 import subprocess
 import time
@@ -31,8 +33,19 @@ LIVE_SLIDER = {
 
 #: What present.py prints: an address and who may use it; its "ready" line; Voila's kernels.
 URL_LINE = re.compile(r"^\s+(http://\S+)\s+\((the room|this machine(?: only)?)\)\s*$", re.M)
-READY_LINE = re.compile(r"^present: ready, (\d+) kernels warm", re.M)
+READY_LINE = re.compile(r"^present: ready, (\d+) kernels? warm", re.M)
 KERNEL_STARTED = re.compile(r"Kernel started: ([0-9a-f-]{36})")
+KERNEL_USED = re.compile(r"Using pre-heated kernel: ([0-9a-f-]{36})")
+KERNEL_SHUT_DOWN = re.compile(r"Kernel shutdown: ([0-9a-f-]{36})")
+
+
+@functools.cache
+def present_tool():
+    """``tools/present.py`` as a module (it is a script, not part of the package)."""
+    spec = importlib.util.spec_from_file_location("present_tool", ROOT / "tools" / "present.py")
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
 
 
 @dataclass
@@ -73,6 +86,17 @@ class Present(Server):
 
     def kernels_started(self) -> list[str]:
         return KERNEL_STARTED.findall(self.log_text())
+
+    def wait_pool_warm(self, timeout: float = SERVER_START_TIMEOUT) -> None:
+        """Until every kernel waiting in the pool (started, not used by a page, not shut down)
+        has run the notebook, e.g. the one that replaced a kernel a page took."""
+        time.sleep(2.0)  # Voila starts a replacement a second after a kernel is taken
+        log = self.log_text()
+        waiting = [k for k in KERNEL_STARTED.findall(log)
+                   if k not in KERNEL_USED.findall(log) + KERNEL_SHUT_DOWN.findall(log)]
+        base = f"http://127.0.0.1:{self.port}/"
+        if not present_tool().wait_until_warm(base, self.token or None, waiting, timeout):
+            raise RuntimeError(f"the pool's kernels {waiting} not warm after {timeout:.0f} s")
 
 
 def start_present(nb: str, env: dict[str, str], logdir: Path, *make_vars: str,
@@ -119,20 +143,42 @@ def slider_scope(page, slider: str):
         has=page.locator(".jupyter-matplotlib")).filter(has=label).last
 
 
+#: In the page: the explorer output that has the slider, and whether it is shown (the slider's
+#: handle laid out, the figure drawn, a readout printed) with the readout's text.
+_EXPLORER_STATE = """slider => {
+    const outputs = [...document.querySelectorAll('.jp-OutputArea-output')].filter(out =>
+        out.querySelector('.jupyter-matplotlib') && [...out.querySelectorAll(
+            '.widget-slider .widget-label')].some(l => l.textContent.trim() === slider));
+    const out = outputs[outputs.length - 1];
+    if (!out) return {shown: false, text: ''};
+    const label = [...out.querySelectorAll('.widget-slider .widget-label')].find(
+        l => l.textContent.trim() === slider);
+    const handle = label.closest('.widget-slider').querySelector('.noUi-handle');
+    const canvas = out.querySelector('.jupyter-matplotlib-canvas-div canvas');
+    const readouts = out.querySelectorAll('.widget-html-content');
+    const text = readouts.length ? readouts[readouts.length - 1].innerText : '';
+    const shown = !!handle && handle.getBoundingClientRect().width > 0 && !!canvas
+        && canvas.width > 0 && text.trim().length > 0;
+    return {shown, text};
+}"""
+
+
 class LiveProbe:
     """One page, from its address to a live slider, watched without blocking (so that many pages
     load at once while one script looks at each in turn): :meth:`step` until :attr:`live_s`.
 
+    The page is sent to ``url`` by script, which returns at once: probes made one after the
+    other ask for their pages within milliseconds, as a class clicking a link together does.
+    Without ``url`` the page stays where it is (to check that a page shown is still live).
     Times are seconds from :attr:`start` (when the address was asked for): :attr:`shown_s` when
     the slider, a drawn figure and a readout were there (the key is pressed then), and
     :attr:`live_s` when the figure's pixels and the readout had both changed.
     """
 
-    def __init__(self, watch, url: str, slider: str, key: str):
+    def __init__(self, watch, url: str | None, slider: str, key: str):
         self.watch, self.page, self.slider, self.key = watch, watch.page, slider, key
         self.scope = slider_scope(self.page, slider)
         self.canvas = self.scope.locator(".jupyter-matplotlib-canvas-div").first
-        self.readout = self.scope.locator(".widget-html-content").last
         self.handle = self.scope.locator(".widget-slider").filter(
             has=self.page.locator(".widget-label").filter(
                 has_text=re.compile(rf"^{re.escape(slider)}$"))).locator(".noUi-handle")
@@ -140,30 +186,32 @@ class LiveProbe:
         self.live_s: float | None = None
         self._before: tuple[bytes, str] | None = None
         self.start = time.monotonic()
-        self.page.goto(url, wait_until="commit")
+        if url is not None:  # else: the page already shown, e.g. to check it is still live
+            self.page.evaluate("url => { window.location.href = url; }", url)
 
-    def _shown(self) -> bool:
-        if self.handle.count() == 0 or not self.handle.first.is_visible():
-            return False
-        if self.readout.count() == 0 or not self.readout.inner_text(timeout=5000).strip():
-            return False
-        return bool(self.canvas.count()) and self.canvas.evaluate(
-            "el => { const c = el.querySelector('canvas'); return !!c && c.width > 0; }")
+    def _state(self) -> dict:
+        from playwright.sync_api import Error
+
+        try:
+            return self.page.evaluate(_EXPLORER_STATE, self.slider)
+        except Error:  # still navigating: no document to look at yet
+            return {"shown": False, "text": ""}
 
     def step(self) -> bool:
         """Look once (a fraction of a second at most); press the key once the slider is shown.
         True once the page is live."""
         if self.live_s is not None:
             return True
+        state = self._state()
         if self._before is None:
-            if self._shown():
+            if state["shown"]:
                 self.shown_s = time.monotonic() - self.start
-                self._before = (self.canvas.screenshot(), self.readout.inner_text())
+                self._before = (self.canvas.screenshot(), state["text"])
                 self.handle.first.focus()
                 self.page.keyboard.press(self.key)
             return False
         png, text = self._before
-        if self.readout.inner_text() != text and images_differ(self.canvas.screenshot(), png):
+        if state["text"] != text and images_differ(self.canvas.screenshot(), png):
             self.live_s = time.monotonic() - self.start
         return self.live_s is not None
 
@@ -182,7 +230,7 @@ def wait_all_live(probes: list[LiveProbe], timeout: float) -> float:
     while time.monotonic() - start < timeout:
         if all([p.step() for p in probes]):
             break
-        time.sleep(0.02)
+        time.sleep(0.1)
     return time.monotonic() - start
 
 
@@ -192,3 +240,11 @@ def time_to_interactive(watch, url: str, slider: str, key: str,
     probe = LiveProbe(watch, url, slider, key)
     wait_all_live([probe], timeout)
     return probe
+
+
+def close_page(watch, grace: float = 1.0) -> None:
+    """Close a page as a person closes a tab: its unload handlers run (Voila's asks the server
+    to shut the page's kernel down), then its browser context goes."""
+    watch.page.close(run_before_unload=True)
+    time.sleep(grace)  # the unload's request leaves before the context is gone
+    watch.close()

@@ -1,5 +1,6 @@
 """The instructors' command, ``make present NB=NN``, serves that notebook as an app on 127.0.0.1:
-the exercise and the interactive section, not the cells tagged ``hide-in-app``, and no code."""
+the exercise and the interactive section, not the cells tagged ``hide-in-app``, and no code, also
+from a preheated kernel; a token given to it is the one it asks for."""
 
 from __future__ import annotations
 
@@ -7,12 +8,14 @@ import os
 import re
 import shutil
 import subprocess
+import urllib.parse
 import urllib.request
 
 import nbformat
 import pytest
 
-from .browser_support import NOTEBOOKS, ROOT, Server, free_port
+from .browser_support import NOTEBOOKS, ROOT, Server, free_port, isolated_env
+from .present_support import present_env, start_present
 
 pytestmark = pytest.mark.slow
 
@@ -24,7 +27,8 @@ def test_make_present_serves_the_notebook_as_an_app_on_localhost(tmp_path):
     port = free_port()
     log = tmp_path / "present.log"
     # -o: take the virtual environment as installed (the test runs inside it)
-    argv = ["make", "-s", "-o", ".venv/bin/.installed", "present", "NB=02", f"PORT={port}"]
+    argv = ["make", "-s", "-o", ".venv/bin/.installed", "present", "NB=02", f"PORT={port}",
+            "POOL=1"]  # the page comes from the preheated kernel
     env = {k: v for k, v in os.environ.items() if k not in ("MPLBACKEND", "PLANAR3R_UNDER_TEST")}
     with open(log, "wb") as out:
         process = subprocess.Popen(argv, cwd=ROOT, env=env, stdout=out, stderr=subprocess.STDOUT,
@@ -36,6 +40,7 @@ def test_make_present_serves_the_notebook_as_an_app_on_localhost(tmp_path):
             html = response.read().decode()
     finally:
         server.stop()
+    assert "Using pre-heated kernel" in log.read_text(), log.read_text()
     assert re.search(rf"Voil\S* is running at:\s+http://127\.0\.0\.1:{port}/", log.read_text()), \
         log.read_text()
 
@@ -46,3 +51,21 @@ def test_make_present_serves_the_notebook_as_an_app_on_localhost(tmp_path):
             f"cell {cell.id} ({'hidden' if hidden else 'shown'} in app mode): {cell.source[:60]}"
     assert "SingularityExplorer()" not in html, "the app shows code"
     assert "application/vnd.jupyter.widget-view+json" in html, "no widget in the app"
+
+
+@pytest.mark.parametrize("given", ["TOKEN=given-secret-1", "VOILA_ARGS=--token=given-secret-1"])
+def test_make_present_asks_for_the_token_it_is_given(given, tmp_path):
+    if shutil.which("make") is None or not (ROOT / ".venv" / "bin" / "voila").exists():
+        pytest.skip("needs make and the project's .venv (make venv)")
+    env = present_env(isolated_env(tmp_path))
+    server = start_present("01", env, tmp_path, "IP=0.0.0.0", "POOL=0", given, port=free_port())
+    try:
+        assert server.token == "given-secret-1", server.log_text()
+        assert all(url.endswith("?token=given-secret-1") for url, _ in server.urls)
+        base = f"http://127.0.0.1:{server.port}/"
+        with urllib.request.urlopen(f"{base}?token=given-secret-1", timeout=120) as response:
+            assert "widget-view+json" in response.read().decode()
+        with urllib.request.urlopen(base, timeout=120) as response:  # redirected to log in
+            assert urllib.parse.urlparse(response.url).path == "/login"
+    finally:
+        server.stop()

@@ -1,0 +1,224 @@
+"""``make present`` for a room (issue #12), driven as an instructor and a class would: the server
+exposed with ``IP=0.0.0.0`` makes a token and refuses requests without it, ten pages opened at
+once all get a live slider, figures and readouts are drawn ``SCALE`` times larger, and kernels
+left without a page are culled while those of open pages and of the pool are kept.
+
+Every server listens on a free port; clients only ever connect through 127.0.0.1, also to the
+server that listens on every interface. Timings are printed (``pytest -s``) and asserted only
+where the issue sets a limit (ten pages live within 45 s).
+"""
+
+from __future__ import annotations
+
+import ipaddress
+import re
+import socket
+import time
+import urllib.error
+import urllib.parse
+import urllib.request
+
+import pytest
+
+from .browser_support import (
+    PageWatch,
+    assert_no_errors_on_page,
+    free_port,
+)
+from .present_support import (
+    KERNEL_SHUT_DOWN,
+    KERNEL_USED,
+    LIVE_SLIDER,
+    LiveProbe,
+    close_page,
+    present_env,
+    slider_scope,
+    start_present,
+    time_to_interactive,
+    wait_all_live,
+)
+
+pytestmark = [pytest.mark.browser, pytest.mark.slow]
+
+#: The issue's limit for ten pages opened at once on a 2-core machine, in seconds.
+TEN_PAGES_LIVE_WITHIN = 45.0
+
+
+@pytest.fixture
+def present(chromium_path, jupyter_dirs):
+    """Start ``make present`` (see :func:`start_present`); every server is stopped at the end."""
+    base, env = jupyter_dirs
+    servers = []
+
+    def start(nb: str, *make_vars: str):
+        server = start_present(nb, present_env(env), base, *make_vars, port=free_port())
+        servers.append(server)
+        return server
+
+    yield start
+    for server in servers:
+        server.stop()
+
+
+def fetch(url: str, headers: dict[str, str] | None = None) -> tuple[int, str, str]:
+    """Status, final address (redirects followed) and body of a GET."""
+    request = urllib.request.Request(url, headers=headers or {})
+    try:
+        with urllib.request.urlopen(request, timeout=120) as response:
+            return response.status, response.url, response.read().decode(errors="replace")
+    except urllib.error.HTTPError as error:
+        return error.code, url, error.read().decode(errors="replace")
+
+
+def is_this_machines_address(address: str) -> bool:
+    """Whether a socket can be bound to ``address``: only this machine's own addresses allow it."""
+    with socket.socket(socket.AF_INET, socket.SOCK_STREAM) as sock:
+        try:
+            sock.bind((address, 0))
+        except OSError:
+            return False
+    return True
+
+
+def assert_refused(status: int, url: str, body: str) -> None:
+    """A 403, or Voila's login page asking for the token, and no notebook content."""
+    login = status == 200 and urllib.parse.urlparse(url).path.endswith("/login") \
+        and re.search(r"<form[^>]+login", body)
+    assert status == 403 or login, f"not refused: {status} {url}\n{body[:500]}"
+    assert "jupyter-matplotlib" not in body and "widget-view+json" not in body, \
+        "the refused request shows the notebook"
+
+
+def test_make_present_on_every_interface_makes_a_token_prints_it_and_refuses_requests_without_it(
+        present, browser):
+    server = present("01", "IP=0.0.0.0", "POOL=1")
+    log = server.log_text()
+    assert server.token, f"no token in the printed addresses:\n{log}"
+    assert re.fullmatch(r"[a-z0-9-]{12,}", server.token), server.token
+    assert f"token: {server.token}" in log, "the token is not printed on its own"
+    room = [url for url, who in server.urls if who == "the room"]
+    assert room, f"no address for the room among {server.urls}"
+    for url in [u for u, _ in server.urls]:
+        parts = urllib.parse.urlparse(url)
+        assert parts.port == server.port and parts.query == f"token={server.token}", url
+    for url in room:
+        host = urllib.parse.urlparse(url).hostname
+        assert not ipaddress.ip_address(host).is_loopback and is_this_machines_address(host), \
+            f"{host} is not an address of this machine"
+    local = server.local_url()
+    assert urllib.parse.urlparse(local).hostname == "127.0.0.1"
+    base = f"http://127.0.0.1:{server.port}/"
+
+    # without the token, with a wrong one, and the kernels' API: refused
+    assert_refused(*fetch(base))
+    assert_refused(*fetch(f"{base}?token=not-{server.token}"))
+    kernel = server.kernels_started()[0]
+    status, _, _ = fetch(f"{base}api/kernels/{kernel}")
+    assert status == 403, f"the kernel API answers without the token: {status}"
+    status, _, _ = fetch(f"{base}api/kernels/{kernel}",
+                         {"Authorization": f"token {server.token}"})
+    assert status == 200, "the kernel API refuses the right token"
+
+    # the printed address works in a browser: a live slider, no error
+    watch = PageWatch(browser)
+    try:
+        slider, key = LIVE_SLIDER["01"]
+        probe = time_to_interactive(watch, local, slider, key)
+        print(f"make present IP=0.0.0.0, printed URL: {probe.state()}")
+        assert probe.live_s is not None, probe.state()
+        assert_no_errors_on_page(watch, watch.page.locator("body"))
+    finally:
+        watch.close()
+
+
+def test_ten_pages_opened_at_once_on_make_present_all_get_a_live_slider(present, browser):
+    server = present("01")
+    server.wait_ready()
+    slider, key = LIVE_SLIDER["01"]
+
+    # one page alone first: the time to interactive on a warm server, reported
+    watch = PageWatch(browser)
+    single = time_to_interactive(watch, server.local_url(), slider, key)
+    print(f"\none page on a warm server: {single.state()}")
+    close_page(watch)
+    server.wait_pool_warm()  # the kernel that replaced its kernel ran the notebook
+
+    watches = [PageWatch(browser) for _ in range(10)]
+    try:
+        probes = [LiveProbe(w, server.local_url(), slider, key) for w in watches]
+        elapsed = wait_all_live(probes, timeout=4 * TEN_PAGES_LIVE_WITHIN)
+        report = "\n".join(f"  page {k + 1}: {p.state()}" for k, p in enumerate(probes))
+        print(f"ten pages opened at once ({elapsed:.1f} s until the last was live or given up):"
+              f"\n{report}")
+        for watch in watches:
+            assert_no_errors_on_page(watch, watch.page.locator("body"))
+        late = [k + 1 for k, p in enumerate(probes)
+                if p.live_s is None or p.live_s > TEN_PAGES_LIVE_WITHIN]
+        assert not late, f"pages {late} not live within {TEN_PAGES_LIVE_WITHIN:.0f} s:\n{report}"
+    finally:
+        for watch in watches:
+            close_page(watch, grace=0.2)
+
+
+def test_make_present_draws_figures_and_readouts_scale_times_larger(present, voila, browser):
+    scale = 2.0
+    server = present("02", f"SCALE={scale:g}", "POOL=1")
+    slider, key = LIVE_SLIDER["02"]
+    sizes = {}
+    for name, url in [("notebook", voila.url("voila/render/02_singularities.ipynb")),
+                      ("make present", server.local_url())]:
+        watch = PageWatch(browser, width=1600, height=1000)
+        try:
+            probe = time_to_interactive(watch, url, slider, key)
+            assert probe.live_s is not None, f"{name}: {probe.state()}"
+            scope = slider_scope(watch.page, slider)
+            canvas = scope.locator(".jupyter-matplotlib-canvas-div canvas").first.bounding_box()
+            font = scope.locator(".widget-html-content").last.evaluate(
+                "el => parseFloat(getComputedStyle(el).fontSize)")
+            sizes[name] = (canvas["width"], canvas["height"], font)
+            assert_no_errors_on_page(watch, watch.page.locator("body"))
+        finally:
+            watch.close()
+    (w1, h1, f1), (w2, h2, f2) = sizes["notebook"], sizes["make present"]
+    print(f"figure {w1:.0f} x {h1:.0f} px, readout {f1:g} px in the notebook; "
+          f"{w2:.0f} x {h2:.0f} px, {f2:g} px with SCALE={scale:g}")
+    assert w2 == pytest.approx(scale * w1, abs=2) and h2 == pytest.approx(scale * h1, abs=2)
+    assert f2 == pytest.approx(scale * f1, rel=0.02)
+
+
+def test_make_present_frees_the_kernels_of_closed_and_abandoned_pages_but_not_open_ones(
+        present, browser):
+    """A closed tab's kernel is shut down at once; a page gone without closing (a laptop shut)
+    has its kernel culled after CULL s; an open page's kernel and the pool's are kept."""
+    server = present("01", "POOL=1", "CULL=4")
+    server.wait_ready()
+    slider, key = LIVE_SLIDER["01"]
+    culled = re.compile(r"Culling '\w+' kernel '\w+' \(([0-9a-f-]{36})\)")
+
+    kept, closed, abandoned = PageWatch(browser), PageWatch(browser), PageWatch(browser)
+    try:
+        for watch in (kept, closed, abandoned):
+            probe = time_to_interactive(watch, server.local_url(), slider, key)
+            assert probe.live_s is not None, probe.state()
+            server.wait_pool_warm()
+        kept_id, closed_id, abandoned_id = KERNEL_USED.findall(server.log_text())[:3]
+
+        close_page(closed)
+        server.wait_for(re.compile(rf"Kernel shutdown: {closed_id}"), timeout=30)
+        abandoned.context.close()  # no unload: the server only sees the connection drop
+        server.wait_for(re.compile(rf"Culling '\w+' kernel '\w+' \({abandoned_id}\)"),
+                        timeout=120)
+        time.sleep(9)  # two more rounds of the culler (every 4 s)
+
+        log = server.log_text()
+        gone = set(culled.findall(log)) | set(KERNEL_SHUT_DOWN.findall(log))
+        assert kept_id not in gone, "the kernel of an open page was shut down"
+        pool = set(server.kernels_started()) - {kept_id, closed_id, abandoned_id}
+        assert pool and not pool & gone, "a kernel waiting in the pool was shut down"
+
+        still = LiveProbe(kept, None, slider, key)  # the open page is still live
+        wait_all_live([still], timeout=60)
+        assert still.live_s is not None, f"the open page: {still.state()}"
+        assert_no_errors_on_page(kept, kept.page.locator("body"))
+    finally:
+        kept.close()
