@@ -14,14 +14,16 @@ so that ``notebooks/voila.json`` applies and the cells tagged ``hide-in-app`` ar
   projector or to type; then a line once the preheated kernels are ready.
 - **Preheated kernels.** Voila's ``preheat_kernel`` pool: ``--pool`` kernels (10 unless told)
   run the notebook before anyone asks for it, so that a page opened then is live at once; each
-  one used is replaced a second later. Kernels idle for ``--cull-idle`` seconds with no page
-  connected (a tab closed without saying so, a laptop asleep) are shut down; those of open pages,
-  and the pool's, are kept.
+  one a page takes is replaced a second later. A page closed or reloaded has its kernel shut
+  down; a kernel idle for ``--cull-idle`` seconds with no page connected (a laptop shut, a
+  browser gone) is culled; those of open pages, and the pool's, are kept (see
+  :func:`room_kernel_manager` and :func:`voila_argv` for the two Voila issues this works around).
 - **Scale.** ``PLANAR3R_SCALE`` is set for the kernels: :mod:`planar3r.live` draws the figures
   and readouts that much larger (:func:`planar3r.notebook.display_scale`).
 
 The port is checked before Voila starts, and Voila is told not to move to another one: the
-printed address is the one that works. Ctrl-C (or SIGTERM) stops Voila and its kernels.
+printed address is the one that works. Ctrl-C (or SIGTERM, or the terminal closing) stops Voila
+and its kernels. Voila runs in a child process (``present.py --serve``), whose log is passed on.
 """
 
 from __future__ import annotations
@@ -233,6 +235,9 @@ def serve(voila_args: list[str]) -> int:
 
     module = sys.modules[__name__]
     module.RoomKernelManager = room_kernel_manager()
+    # A closed terminal: stop as on SIGTERM (Voila's handler shuts the kernels down), not dead
+    # at once with the kernels left running.
+    signal.signal(signal.SIGHUP, lambda signum, frame: signal.raise_signal(signal.SIGTERM))
     Voila.launch_instance(argv=[
         f"--VoilaConfiguration.multi_kernel_manager_class={__name__}.RoomKernelManager",
         *voila_args])
@@ -254,8 +259,9 @@ def voila_argv(notebook: str, ip: str, port: int, token: str | None, pool: int,
             f"--port={port}", "--Voila.port_retries=0", f"--Voila.ip={ip}",
             # A page being closed or reloaded asks Voila to shut its kernel down (a beacon);
             # Voila 0.5 sets no XSRF cookie and so refuses the request (voila#1458), and the
-            # kernel would stay until culled. The check only ever concerns that request (which
-            # names the kernel's secret id) and the token's login form.
+            # kernel would stay until culled. Besides it, the check guards only requests that
+            # no other site can make anyway (they name a kernel's secret id, or are a DELETE)
+            # and the token's login form.
             "--Voila.tornado_settings=disable_check_xsrf=True"]
     if token:
         argv.append(f"--token={token}")
@@ -390,6 +396,7 @@ def main(argv: list[str] | None = None) -> int:
                          voila_args)
     text = banner(args.notebook, app_urls(args.ip, args.port, token), token, scale, args.pool,
                   args.cull_idle)
+    launched = time.monotonic()
     child = subprocess.Popen(command, env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
                              stdin=subprocess.DEVNULL)
     # Ctrl-C reaches Voila from the terminal itself (same process group): a second SIGINT from
@@ -406,10 +413,15 @@ def main(argv: list[str] | None = None) -> int:
             out.flush()
 
     def announce_when_warm(kernel_ids: list[str]) -> None:
-        start = time.monotonic()
-        if wait_until_warm(local_url(args.ip, args.port), token, kernel_ids):
+        try:
+            warm = wait_until_warm(local_url(args.ip, args.port), token, kernel_ids)
+        except (OSError, ValueError) as error:  # the server's answers: not worth a traceback
+            say(f"present: cannot tell whether the kernels are warm ({error})\n")
+            return
+        if warm:
             say(f"present: ready, {_kernels(len(kernel_ids))} warm (the notebook ran in each, "
-                f"{time.monotonic() - start:.0f} s): a page opened now is live at once\n")
+                f"{time.monotonic() - launched:.0f} s after the start): a page opened now is "
+                "live at once\n")
 
     listening = announced = False
     pool_ids: list[str] = []
