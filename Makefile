@@ -44,7 +44,7 @@ test: venv  ## run the whole test suite: unit tests, doctests, notebooks (nbval)
 lint: venv  ## ruff over the package, the tests and the notebooks
 	$(BIN)/ruff check .
 
-bench: venv  ## print the benchmark table (slider costs, H on large grids, nbval wall time)
+bench: venv  ## print the benchmark table (slider costs, H on large grids, nbval wall time, time to interactive)
 	$(BIN)/python -m benchmarks
 
 present: venv  ## notebook NB as a classroom app under Voila, e.g. make present NB=03 (IP=0.0.0.0 for the room)

@@ -32,3 +32,22 @@ def test_quick_benchmark_prints_a_markdown_row_for_every_measurement():
     measured = [line for line in rows[1:] if " | — | — | — | 0 | " not in line]
     assert len(measured) == len(rows) - 1, "a row was not measured"
     assert result.stderr == "", result.stderr
+
+
+@pytest.mark.slow
+@pytest.mark.browser
+def test_quick_present_benchmark_times_a_page_of_make_present_warm_and_cold():
+    from browser.browser_support import chromium_or_skip
+
+    chromium_or_skip()
+    result = subprocess.run([sys.executable, "-m", "benchmarks", "--quick", "--only", "present"],
+                            cwd=ROOT, capture_output=True, text=True, timeout=900)
+    assert result.returncode == 0, result.stderr
+    rows = {line.split(" | ")[0].removeprefix("| "): line.split(" | ")
+            for line in result.stdout.splitlines() if line.startswith("| time to interactive")}
+    for name in ["`make present NB=01`: cold start", "`make present NB=01`: warm server",
+                 "`make present NB=01 POOL=0`: a kernel per page"]:
+        cells = rows.get(f"time to interactive, {name}")
+        assert cells, f"no row {name!r}:\n{result.stdout}"
+        assert cells[1].endswith(" s") and float(cells[1].removesuffix(" s")) > 0, cells
+    assert "≤ 2.50 s" in rows["time to interactive, `make present NB=01`: warm server"][5]

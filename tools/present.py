@@ -191,22 +191,61 @@ def check_port_free(ip: str, port: int) -> None:
 
 def room_kernel_manager() -> type:
     """Jupyter Server's kernel manager, which Voila turns into its pool of preheated kernels,
-    with one change to culling: a kernel that no page has connected to yet counts as idle from
-    the first time the culler sees it outside the pool, not from its last message.
+    with two changes, both about kernels that no page has connected to yet (the pool's, and
+    those just handed to a page):
 
-    Voila hands a preheated kernel to a page when it serves the page's HTML; the page connects
-    to it a second or two later, once its scripts have loaded. A kernel that had waited in the
-    pool longer than the idle timeout could be culled in that gap (when the culler's round falls
-    in it), leaving the page without widgets. Kernels with a page connected are never culled
-    (``cull_connected`` stays False), and Voila itself keeps the pool's out of reach.
+    - **A few notebook runs at a time in the pool.** A kernel for the pool starts only while
+      fewer than ``runs_at_once`` of those kernels are still running their notebook (not yet
+      idle and silent for a second; it waits a minute at most): half the machine's cores, one
+      on two. Voila would start the whole pool at once: the first page of a cold start then
+      waits for every notebook run instead of one, and a pool refilling while a class opens its
+      pages takes every core. A kernel started for a page (the pool empty, or not filled yet)
+      starts at once; kernels that a page is connected to are never waited for.
+    - **Culling.** Such a kernel counts as idle from the first time the culler sees it outside
+      the pool, not from its last message. Voila hands a preheated kernel to a page when it
+      serves the page's HTML, and the page connects a second or two later, once its scripts
+      have loaded: a kernel that had waited in the pool longer than the idle timeout could be
+      culled in that gap, leaving the page without widgets. Kernels with a page connected are
+      never culled (``cull_connected`` stays False), and Voila keeps the pool's out of reach.
     """
+    import asyncio
+
     from jupyter_server.services.kernels.kernelmanager import AsyncMappingKernelManager
 
     class RoomKernelManager(AsyncMappingKernelManager):
+        runs_at_once = max(1, (os.cpu_count() or 2) // 2)
+
         def __init__(self, **kwargs):
             super().__init__(**kwargs)
             self._ever_connected: set[str] = set()
             self._unclaimed_since: dict[str, float] = {}
+            self._one_run_at_a_time: asyncio.Lock | None = None
+            self._closing = False
+
+        def _running_its_notebook(self, kernel_id: str) -> bool:
+            kernel = self._kernels.get(kernel_id)
+            if kernel is None or kernel_id in self._ever_connected:
+                return False
+            last = getattr(kernel, "last_activity", None)
+            return (getattr(kernel, "execution_state", "") != "idle" or last is None
+                    or (datetime.datetime.now(datetime.timezone.utc) - last).total_seconds() < 1)
+
+        async def start_kernel(self, *args, **kwargs):
+            if kwargs.get("env", {}).get("VOILA_PREHEAT") != "True":  # for a page: at once
+                return await super().start_kernel(*args, **kwargs)
+            if self._one_run_at_a_time is None:
+                self._one_run_at_a_time = asyncio.Lock()
+            async with self._one_run_at_a_time:  # pool kernels queue here, in order
+                deadline = time.monotonic() + 60.0
+                while (not self._closing and time.monotonic() < deadline
+                       and sum(map(self._running_its_notebook, list(self._kernels)))
+                       >= self.runs_at_once):
+                    await asyncio.sleep(0.2)
+                return await super().start_kernel(*args, **kwargs)
+
+        async def shutdown_all(self, *args, **kwargs):
+            self._closing = True  # kernels Voila still starts to shut them down: at once
+            return await super().shutdown_all(*args, **kwargs)
 
         def notify_connect(self, kernel_id):
             self._ever_connected.add(kernel_id)

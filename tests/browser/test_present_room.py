@@ -1,7 +1,8 @@
 """``make present`` for a room (issue #12), driven as an instructor and a class would: the server
 exposed with ``IP=0.0.0.0`` makes a token and refuses requests without it, ten pages opened at
-once all get a live slider, figures and readouts are drawn ``SCALE`` times larger, and kernels
-left without a page are culled while those of open pages and of the pool are kept.
+once all get a live slider, figures and readouts are drawn ``SCALE`` times larger, and the
+kernels of closed pages are shut down and those of abandoned ones culled, while those of open
+pages and of the pool are kept.
 
 Every server listens on a free port; clients only ever connect through 127.0.0.1, also to the
 server that listens on every interface. Timings are printed (``pytest -s``) and asserted only
