@@ -14,14 +14,16 @@ so that ``notebooks/voila.json`` applies and the cells tagged ``hide-in-app`` ar
   projector or to type; then a line once the preheated kernels are ready.
 - **Preheated kernels.** Voila's ``preheat_kernel`` pool: ``--pool`` kernels (10 unless told)
   run the notebook before anyone asks for it, so that a page opened then is live at once; each
-  one used is replaced a second later. Kernels idle for ``--cull-idle`` seconds with no page
-  connected (a tab closed without saying so, a laptop asleep) are shut down; those of open pages,
-  and the pool's, are kept.
+  one a page takes is replaced a second later. A page closed or reloaded has its kernel shut
+  down; a kernel idle for ``--cull-idle`` seconds with no page connected (a laptop shut, a
+  browser gone) is culled; those of open pages, and the pool's, are kept (see
+  :func:`room_kernel_manager` and :func:`voila_argv` for the two Voila issues this works around).
 - **Scale.** ``PLANAR3R_SCALE`` is set for the kernels: :mod:`planar3r.live` draws the figures
   and readouts that much larger (:func:`planar3r.notebook.display_scale`).
 
 The port is checked before Voila starts, and Voila is told not to move to another one: the
-printed address is the one that works. Ctrl-C (or SIGTERM) stops Voila and its kernels.
+printed address is the one that works. Ctrl-C (or SIGTERM, or the terminal closing) stops Voila
+and its kernels. Voila runs in a child process (``present.py --serve``), whose log is passed on.
 """
 
 from __future__ import annotations
@@ -118,7 +120,8 @@ def token_option(voila_args: list[str]) -> tuple[str | None, list[str]]:
 
 def machine_addresses() -> list[str]:
     """This machine's IPv4 addresses other than loopback, as other machines may reach it: from
-    ``ip -o -4 addr show up`` (Linux), else from what the host name resolves to and from the
+    ``ip -o -4 addr show up``, else from the kernel's table of local addresses
+    (``/proc/net/fib_trie``; both Linux), else from what the host name resolves to and the
     address a datagram to a private network would leave from (no packet is sent)."""
     found: list[str] = []
     ip = shutil.which("ip")
@@ -128,6 +131,12 @@ def machine_addresses() -> list[str]:
                                  text=True, timeout=5).stdout
             found += re.findall(r"\binet (\d+\.\d+\.\d+\.\d+)/", out)
         except (OSError, subprocess.SubprocessError):
+            pass
+    if not found:
+        try:
+            trie = Path("/proc/net/fib_trie").read_text()
+            found += re.findall(r"\|-- (\d+\.\d+\.\d+\.\d+)\n\s+/32 host LOCAL", trie)
+        except OSError:
             pass
     if not [a for a in found if not a.startswith("127.")]:
         try:
@@ -180,18 +189,119 @@ def check_port_free(ip: str, port: int) -> None:
                              f"choose another port, e.g. make present PORT={port + 1}") from None
 
 
+def room_kernel_manager() -> type:
+    """Jupyter Server's kernel manager, which Voila turns into its pool of preheated kernels,
+    with two changes, both about kernels that no page has connected to yet (the pool's, and
+    those just handed to a page):
+
+    - **A few notebook runs at a time in the pool.** A kernel for the pool starts only while
+      fewer than ``runs_at_once`` of those kernels are still running their notebook (not yet
+      idle and silent for a second; it waits a minute at most): half the machine's cores, one
+      on two. Voila would start the whole pool at once: the first page of a cold start then
+      waits for every notebook run instead of one, and a pool refilling while a class opens its
+      pages takes every core. A kernel started for a page (the pool empty, or not filled yet)
+      starts at once; kernels that a page is connected to are never waited for.
+    - **Culling.** Such a kernel counts as idle from the first time the culler sees it outside
+      the pool, not from its last message. Voila hands a preheated kernel to a page when it
+      serves the page's HTML, and the page connects a second or two later, once its scripts
+      have loaded: a kernel that had waited in the pool longer than the idle timeout could be
+      culled in that gap, leaving the page without widgets. Kernels with a page connected are
+      never culled (``cull_connected`` stays False), and Voila keeps the pool's out of reach.
+    """
+    import asyncio
+
+    from jupyter_server.services.kernels.kernelmanager import AsyncMappingKernelManager
+
+    class RoomKernelManager(AsyncMappingKernelManager):
+        runs_at_once = max(1, (os.cpu_count() or 2) // 2)
+
+        def __init__(self, **kwargs):
+            super().__init__(**kwargs)
+            self._ever_connected: set[str] = set()
+            self._unclaimed_since: dict[str, float] = {}
+            self._one_run_at_a_time: asyncio.Lock | None = None
+            self._closing = False
+
+        def _running_its_notebook(self, kernel_id: str) -> bool:
+            kernel = self._kernels.get(kernel_id)
+            if kernel is None or kernel_id in self._ever_connected:
+                return False
+            last = getattr(kernel, "last_activity", None)
+            return (getattr(kernel, "execution_state", "") != "idle" or last is None
+                    or (datetime.datetime.now(datetime.timezone.utc) - last).total_seconds() < 1)
+
+        async def start_kernel(self, *args, **kwargs):
+            if kwargs.get("env", {}).get("VOILA_PREHEAT") != "True":  # for a page: at once
+                return await super().start_kernel(*args, **kwargs)
+            if self._one_run_at_a_time is None:
+                self._one_run_at_a_time = asyncio.Lock()
+            async with self._one_run_at_a_time:  # pool kernels queue here, in order
+                deadline = time.monotonic() + 60.0
+                while (not self._closing and time.monotonic() < deadline
+                       and sum(map(self._running_its_notebook, list(self._kernels)))
+                       >= self.runs_at_once):
+                    await asyncio.sleep(0.2)
+                return await super().start_kernel(*args, **kwargs)
+
+        async def shutdown_all(self, *args, **kwargs):
+            self._closing = True  # kernels Voila still starts to shut them down: at once
+            return await super().shutdown_all(*args, **kwargs)
+
+        def notify_connect(self, kernel_id):
+            self._ever_connected.add(kernel_id)
+            self._unclaimed_since.pop(kernel_id, None)
+            return super().notify_connect(kernel_id)
+
+        async def cull_kernel_if_idle(self, kernel_id):
+            if kernel_id not in self._ever_connected:
+                since = self._unclaimed_since.setdefault(kernel_id, time.monotonic())
+                if time.monotonic() - since < self.cull_idle_timeout:
+                    return None
+            try:
+                return await super().cull_kernel_if_idle(kernel_id)
+            finally:
+                if kernel_id not in self:
+                    self._ever_connected.discard(kernel_id)
+                    self._unclaimed_since.pop(kernel_id, None)
+
+    return RoomKernelManager
+
+
+def serve(voila_args: list[str]) -> int:
+    """Run Voila in this process with :func:`room_kernel_manager` as its kernel manager (what
+    ``present.py --serve`` does, in the child process that :func:`main` starts)."""
+    from voila.app import Voila
+
+    module = sys.modules[__name__]
+    module.RoomKernelManager = room_kernel_manager()
+    # A closed terminal: stop as on SIGTERM (Voila's handler shuts the kernels down), not dead
+    # at once with the kernels left running.
+    signal.signal(signal.SIGHUP, lambda signum, frame: signal.raise_signal(signal.SIGTERM))
+    Voila.launch_instance(argv=[
+        f"--VoilaConfiguration.multi_kernel_manager_class={__name__}.RoomKernelManager",
+        *voila_args])
+    return 0
+
+
 def voila_argv(notebook: str, ip: str, port: int, token: str | None, pool: int,
                cull_idle: int, voila_args: list[str]) -> list[str]:
     """Voila's command line: the notebook, where it listens, the token, the pool of preheated
-    kernels and the culling of idle ones; ``voila_args`` last, so that they can override.
+    kernels and the culling of idle ones; ``voila_args`` last, so that they can override. Voila
+    runs through ``present.py --serve`` (:func:`serve`), for its kernel manager.
 
     The options are those Voila 0.5 honours: ``--token`` (``Voila.token``, which Voila hands to
     its identity provider), ``--preheat_kernel`` and ``--pool_size``
     (``VoilaConfiguration``), and the culling options of its kernel manager, a subclass of
     Jupyter Server's ``MappingKernelManager`` that never culls a kernel waiting in the pool.
     """
-    argv = [sys.executable, "-m", "voila", notebook, "--no-browser", f"--port={port}",
-            "--Voila.port_retries=0", f"--Voila.ip={ip}"]
+    argv = [sys.executable, str(Path(__file__).resolve()), "--serve", notebook, "--no-browser",
+            f"--port={port}", "--Voila.port_retries=0", f"--Voila.ip={ip}",
+            # A page being closed or reloaded asks Voila to shut its kernel down (a beacon);
+            # Voila 0.5 sets no XSRF cookie and so refuses the request (voila#1458), and the
+            # kernel would stay until culled. Besides it, the check guards only requests that
+            # no other site can make anyway (they name a kernel's secret id, or are a DELETE)
+            # and the token's login form.
+            "--Voila.tornado_settings=disable_check_xsrf=True"]
     if token:
         argv.append(f"--token={token}")
     if pool > 0:
@@ -274,11 +384,15 @@ def banner(notebook: str, urls: list[tuple[str, str]], token: str | None, scale:
         lines.append(f"token: {token}   (a page asked for without it gets a login page)")
     else:
         lines.append("no token: bound to loopback, only this machine can connect")
-    kernels = (f"{pool} kernels preheated" if pool > 0 else "a kernel started per page")
+    kernels = (f"{_kernels(pool)} preheated" if pool > 0 else "a kernel started per page")
     culled = f", idle ones culled after {cull_idle} s" if cull_idle > 0 else ""
     lines.append(f"figures and readouts x {scale:g}; {kernels}{culled}. Stop with Ctrl-C.")
     lines.append(lines[0])
     return "\n".join(lines)
+
+
+def _kernels(n: int) -> str:
+    return f"{n} kernel{'s' if n != 1 else ''}"
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -296,6 +410,8 @@ def main(argv: list[str] | None = None) -> int:
                         help="shut down kernels idle this long with no page (0: never)")
     parser.epilog = "Options after -- are Voila's (VOILA_ARGS)."
     argv = list(sys.argv[1:] if argv is None else argv)
+    if argv[:1] == ["--serve"]:
+        return serve(argv[1:])
     split = argv.index("--") if "--" in argv else len(argv)
     args = parser.parse_args(argv[:split])
     args.voila_args = argv[split + 1:]
@@ -319,6 +435,7 @@ def main(argv: list[str] | None = None) -> int:
                          voila_args)
     text = banner(args.notebook, app_urls(args.ip, args.port, token), token, scale, args.pool,
                   args.cull_idle)
+    launched = time.monotonic()
     child = subprocess.Popen(command, env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
                              stdin=subprocess.DEVNULL)
     # Ctrl-C reaches Voila from the terminal itself (same process group): a second SIGINT from
@@ -335,10 +452,15 @@ def main(argv: list[str] | None = None) -> int:
             out.flush()
 
     def announce_when_warm(kernel_ids: list[str]) -> None:
-        start = time.monotonic()
-        if wait_until_warm(local_url(args.ip, args.port), token, kernel_ids):
-            say(f"present: ready, {len(kernel_ids)} kernels warm (the notebook ran in each, "
-                f"{time.monotonic() - start:.0f} s): a page opened now is live at once\n")
+        try:
+            warm = wait_until_warm(local_url(args.ip, args.port), token, kernel_ids)
+        except (OSError, ValueError) as error:  # the server's answers: not worth a traceback
+            say(f"present: cannot tell whether the kernels are warm ({error})\n")
+            return
+        if warm:
+            say(f"present: ready, {_kernels(len(kernel_ids))} warm (the notebook ran in each, "
+                f"{time.monotonic() - launched:.0f} s after the start): a page opened now is "
+                "live at once\n")
 
     listening = announced = False
     pool_ids: list[str] = []
