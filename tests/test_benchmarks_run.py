@@ -50,4 +50,4 @@ def test_quick_present_benchmark_times_a_page_of_make_present_warm_and_cold():
         cells = rows.get(f"time to interactive, {name}")
         assert cells, f"no row {name!r}:\n{result.stdout}"
         assert cells[1].endswith(" s") and float(cells[1].removesuffix(" s")) > 0, cells
-    assert "≤ 2.50 s" in rows["time to interactive, `make present NB=01`: warm server"][5]
+    assert "≤ 2.50 s" in rows["time to interactive, `make present NB=01`: warm server"][7]

@@ -155,8 +155,9 @@ _EXPLORER_STATE = """slider => {
         l => l.textContent.trim() === slider);
     const handle = label.closest('.widget-slider').querySelector('.noUi-handle');
     const canvas = out.querySelector('.jupyter-matplotlib-canvas-div canvas');
-    const readouts = out.querySelectorAll('.widget-html-content');
-    const text = readouts.length ? readouts[readouts.length - 1].innerText : '';
+    // the readout is the HTML widget beside the figure (the solution panels are HTML too)
+    const readout = out.querySelector('.jupyter-matplotlib + .widget-html .widget-html-content');
+    const text = readout ? readout.innerText : '';
     const shown = !!handle && handle.getBoundingClientRect().width > 0 && !!canvas
         && canvas.width > 0 && text.trim().length > 0;
     return {shown, text};
