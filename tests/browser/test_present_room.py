@@ -174,8 +174,8 @@ def test_make_present_draws_figures_and_readouts_scale_times_larger(present, voi
             assert probe.live_s is not None, f"{name}: {probe.state()}"
             scope = slider_scope(watch.page, slider)
             canvas = scope.locator(".jupyter-matplotlib-canvas-div canvas").first.bounding_box()
-            font = scope.locator(".jupyter-matplotlib + .widget-html .widget-html-content").evaluate(
-                "el => parseFloat(getComputedStyle(el).fontSize)")
+            readout = scope.locator(".jupyter-matplotlib + .widget-html .widget-html-content")
+            font = readout.evaluate("el => parseFloat(getComputedStyle(el).fontSize)")
             sizes[name] = (canvas["width"], canvas["height"], font)
             assert_no_errors_on_page(watch, watch.page.locator("body"))
         finally:
