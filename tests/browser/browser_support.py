@@ -339,18 +339,40 @@ def images_differ(a: bytes, b: bytes) -> bool:
     return pa.size != pb.size or ImageChops.difference(pa, pb).getbbox() is not None
 
 
+#: The answers toggle's two descriptions (issue #12: exact button labels).
+SHOW_ANSWERS, HIDE_ANSWERS = "Show answers", "Hide answers"
+#: How a question's button ends, closed and open: "<question> — show the solution".
+SHOW_SOLUTION, HIDE_SOLUTION = " — show the solution", " — hide the solution"
+
+
 class ExplorerView:
     """One explorer (planar3r.live.Explorer) as it is shown in a page: sliders labelled like
-    ``"l3 [m]"``, an ipympl canvas, and an HTML readout.
+    ``"l3 [m]"`` (with preset buttons, in 01), the answers toggle, an ipympl canvas with the
+    HTML readout beside it, and below them one toggle per question, each over the HTML panel of
+    its worked solution.
 
-    ``scope`` is a Playwright locator of the element that holds the explorer's output.
+    ``scope`` is a Playwright locator of the element that holds the explorer's output. Every
+    part is found by its place in the widget's layout (``VBox([controls, answers toggle,
+    HBox([canvas, readout]), VBox([VBox([question toggle, solution panel]), ...])])``), not by
+    its text, so that a wrong label fails the test that reads it rather than every test.
     """
 
     def __init__(self, page, scope):
         self.page = page
         self.scope = scope
         self.canvas = scope.locator(".jupyter-matplotlib-canvas-div").first
-        self.readout = scope.locator(".widget-html-content").last
+        #: The HTML widget next to the figure (the solution panels are HTML widgets too).
+        self.readout = scope.locator(".jupyter-matplotlib + .widget-html .widget-html-content")
+        #: The toggle just above the row of the figure and its readout.
+        self.answers_toggle = scope.locator(
+            "xpath=.//button[contains(@class, 'widget-toggle-button')][following-sibling::*[1]"
+            "[contains(@class, 'widget-hbox')][*[contains(@class, 'jupyter-matplotlib')]]]")
+        #: The questions' toggles, each just above its solution panel, in order.
+        self.solution_toggles = scope.locator(
+            "xpath=.//button[contains(@class, 'widget-toggle-button')][following-sibling::*[1]"
+            "[contains(@class, 'widget-html')]]")
+        self.solution_panels = scope.locator(
+            "button.widget-toggle-button + .widget-html .widget-html-content")
 
     def wait_shown(self) -> None:
         """Until the sliders, a drawn canvas and a readout are there."""
@@ -398,6 +420,30 @@ class ExplorerView:
 
     def canvas_png(self) -> bytes:
         return self.canvas.screenshot()
+
+    def answers_label(self) -> str:
+        """What the answers toggle reads now."""
+        return self.answers_toggle.inner_text().strip()
+
+    def answers_shown(self) -> bool:
+        """Whether the toggle is on (it reads ``Hide answers``): from the button's own state,
+        ipywidgets' ``mod-active`` class."""
+        return "mod-active" in (self.answers_toggle.get_attribute("class") or "")
+
+    def set_answers(self, shown: bool, timeout_ms: int = CHANGE_TIMEOUT_MS) -> None:
+        """Click the answers toggle unless it is already as asked; until it reads ``Hide
+        answers`` (shown) or ``Show answers`` (hidden) and the readout has changed."""
+        if self.answers_shown() == shown:
+            return
+        before = self.readout_text()
+        self.answers_toggle.click()
+        label = HIDE_ANSWERS if shown else SHOW_ANSWERS
+        self.page.wait_for_function(
+            "([button, readout, label, before]) => button.innerText.trim() === label"
+            " && readout.innerText !== before",
+            arg=[self.answers_toggle.element_handle(), self.readout.element_handle(), label,
+                 before], timeout=timeout_ms)
+        time.sleep(0.3)  # the figure's frame may follow the readout's message: settle
 
     def readout_text(self) -> str:
         return self.readout.inner_text()

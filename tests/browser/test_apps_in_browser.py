@@ -1,10 +1,13 @@
-"""Every notebook, driven in a real browser: as a Voila app (what ``make present`` serves) and, for
-one of them, in JupyterLab after Run → Run All Cells.
+"""Every notebook of the collection (:data:`planar3r.collection.NOTEBOOKS`), driven in a real
+browser: as a Voila app (what ``make present`` serves) and, for one of them, in JupyterLab after
+Run → Run All Cells.
 
-Each test waits for the explorer's widgets, moves a slider with real key presses, and checks that
-the live figure's pixels changed and that the readout prints what ``planar3r`` computes for the
-slider values now shown (read back from the page), with no JavaScript error and no Python
-traceback. A screenshot of each interactive section is kept in ``artifacts/screenshots/``.
+Each test waits for the explorer's widgets, shows the answers (a Voila app opens with them
+hidden: a click on ``Show answers``; JupyterLab shows them from the start), moves a slider with
+real key presses, and checks that the live figure's pixels changed and that the readout -- the
+HTML beside the figure -- prints what ``planar3r`` computes for the slider values now shown (read
+back from the page), with no JavaScript error and no Python traceback. A screenshot of each
+interactive section is kept in ``artifacts/screenshots/``.
 """
 
 from __future__ import annotations
@@ -20,9 +23,11 @@ from support import exam_H
 
 import planar3r
 from planar3r import exam
+from planar3r.collection import NOTEBOOKS as COLLECTION
 
 from .browser_support import (
     CHANGE_TIMEOUT_MS,
+    HIDE_ANSWERS,
     NOTEBOOKS,
     ExplorerView,
     assert_no_errors_on_page,
@@ -47,12 +52,17 @@ class Case:
     """How one notebook's explorer is exercised: which slider, which key, how often, and the
     numbers the readout must then print (a function of every slider's value, by label)."""
 
-    notebook: str
+    number: str
     slider: str
     key: str
     presses: int
     step: float
     expected: Callable[[dict[str, float]], Expected]
+
+    @property
+    def notebook(self) -> str:
+        """The notebook's file, from the collection."""
+        return next(n.filename for n in COLLECTION if n.number == self.number)
 
     @property
     def name(self) -> str:
@@ -98,17 +108,27 @@ def trajectory_expected(v: dict[str, float]) -> Expected:
     return [("Minimum time T =", [plan.T], 4)]
 
 
-CASES = [
+#: How each notebook of the collection is exercised, by its number.
+CASES = {
     # a longer last link shrinks the secondary annulus: radii l1 - l2 + l3 and l1 + l2 - l3
-    Case("01_workspaces.ipynb", "l3 [m]", "ArrowRight", 1, 0.05, workspaces_expected),
+    "01": Case("01", "l3 [m]", "ArrowRight", 1, 0.05, workspaces_expected),
     # the elbow moves off 90 deg: tip and H (blitted pose path)
-    Case("02_singularities.ipynb", "q2 [deg]", "ArrowRight", 1, 1.0, singularities_expected),
+    "02": Case("02", "q2 [deg]", "ArrowRight", 1, 1.0, singularities_expected),
     # a length change recomputes the surface, the level curves and the refined H*
-    Case("03_manipulability_surface.ipynb", "l3 [m]", "ArrowRight", 1, 0.05, surface_expected),
+    "03": Case("03", "l3 [m]", "ArrowRight", 1, 0.05, surface_expected),
     # a slower joint 1 (90 -> 30 deg/s) makes the other elbow the fastest: T = 1.75 s
-    Case("04_minimum_time_trajectory.ipynb", "V1 [deg/s]", "ArrowLeft", 12, -5.0,
-         trajectory_expected),
-]
+    "04": Case("04", "V1 [deg/s]", "ArrowLeft", 12, -5.0, trajectory_expected),
+}
+
+
+def case_of(number: str) -> Case:
+    """The case of notebook ``number``: every notebook of the collection must have one."""
+    assert number in CASES, f"notebook {number} of planar3r.collection has no browser case " \
+                            "(add one to CASES)"
+    return CASES[number]
+
+
+NUMBERS = [n.number for n in COLLECTION]
 
 
 def explorer_of(page, scope, slider: str) -> ExplorerView:
@@ -135,9 +155,12 @@ def readout_matches(text: str, expected: Expected) -> bool:
 
 
 def move_slider_and_check(case: Case, explorer: ExplorerView) -> tuple[bytes, float]:
-    """Press the case's key on its slider; check the slider, the readout and the picture.
-    Returns the new picture and the seconds from the last key press to changed pixels."""
+    """Show the answers; press the case's key on its slider; check the slider, the readout and
+    the picture. Returns the new picture and the seconds from the last key press to changed
+    pixels (a rough figure, Playwright's round trips included: ``benchmarks/browser.py``
+    measures it in the page)."""
     explorer.wait_shown()
+    explorer.set_answers(True)
     explorer.assert_laid_out()
     before = explorer.slider_values()
     before_png, before_text = explorer.canvas_png(), explorer.readout_text()
@@ -177,8 +200,9 @@ def app_hidden_cells(case: Case) -> tuple[list[str], list[str]]:
     return hidden, shown
 
 
-@pytest.mark.parametrize("case", CASES, ids=lambda case: case.name)
-def test_notebook_works_as_a_voila_app(case, voila, page_watch, screenshots):
+@pytest.mark.parametrize("number", NUMBERS)
+def test_notebook_works_as_a_voila_app(number, voila, page_watch, screenshots):
+    case = case_of(number)
     page = page_watch.page
     page.goto(voila.url(f"voila/render/{case.notebook}"))
     explorer = explorer_of(page, page.locator("body"), case.slider)
@@ -203,14 +227,18 @@ def test_notebook_works_as_a_voila_app(case, voila, page_watch, screenshots):
     assert_no_errors_on_page(page_watch, body)
 
 
-@pytest.mark.parametrize("case", CASES[:1], ids=lambda case: case.name)
-def test_notebook_runs_and_responds_in_jupyterlab(case, lab, page_watch, screenshots):
+@pytest.mark.parametrize("number", NUMBERS[:1])
+def test_notebook_runs_and_responds_in_jupyterlab(number, lab, page_watch, screenshots):
+    case = case_of(number)
     page = page_watch.page
     page.set_viewport_size({"width": 1280, "height": 1400})  # room for the whole explorer
     panel = lab_notebook(page, lab, case.notebook)
     lab_run_all(page, panel)
     explorer = explorer_of(page, panel, case.slider)
     explorer.scope.scroll_into_view_if_needed()
+    explorer.wait_shown()
+    # not an app: the answers are shown from the start
+    assert explorer.answers_label() == HIDE_ANSWERS and explorer.answers_shown()
     png, elapsed = move_slider_and_check(case, explorer)
     explorer.scope.screenshot(path=screenshots / f"{case.name}-jupyterlab.png")
     print(f"{case.name} in JupyterLab: key press -> new pixels in {elapsed:.2f} s")
