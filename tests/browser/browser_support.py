@@ -12,6 +12,7 @@ be started by hand when a test needs debugging (from ``tests/``)::
 
 from __future__ import annotations
 
+import base64
 import io
 import json
 import os
@@ -404,11 +405,13 @@ class ExplorerView:
         return self.scope.locator(".widget-slider").filter(has=label)
 
     def slider_values(self) -> dict[str, float]:
-        """Every slider's value as its readout shows it, by label."""
+        """Every slider's value as its readout shows it, by label (ipywidgets prints negative
+        values with a Unicode minus, −)."""
         values = {}
         for slider in self.scope.locator(".widget-slider").all():
             label = slider.locator(".widget-label").inner_text().strip()
-            values[label] = float(slider.locator(".widget-readout").inner_text().strip())
+            text = slider.locator(".widget-readout").inner_text().strip()
+            values[label] = float(text.replace("\u2212", "-"))
         return values
 
     def press(self, description: str, key: str = "ArrowRight", times: int = 1) -> None:
@@ -419,7 +422,15 @@ class ExplorerView:
             self.page.keyboard.press(key)
 
     def canvas_png(self) -> bytes:
+        """A screenshot of the figure, as a person sees it."""
         return self.canvas.screenshot()
+
+    def canvas_bitmap(self) -> bytes:
+        """The figure's canvas as ipympl drew it, as PNG bytes (``toDataURL``): unlike a
+        screenshot, not blended with its surroundings when the page's layout moves it by a
+        fraction of a pixel."""
+        url = self.canvas.locator("canvas").first.evaluate("c => c.toDataURL('image/png')")
+        return base64.b64decode(url.split(",", 1)[1])
 
     def answers_label(self) -> str:
         """What the answers toggle reads now."""
