@@ -167,6 +167,10 @@ class TrajectoryExplorer(Explorer):
         (self.goal_heading,) = ax.plot([], [], color="tab:green", linewidth=2)
         (self.goal_marker,) = ax.plot([], [], "o", color="tab:green", markersize=7,
                                       label="goal $p_B$, $\\phi_B$")
+        # Not snapped to whole pixels: a 0.01 m step of x_B or y_B moves the goal by 0.6 px,
+        # which a snapped marker (and a level heading) would not show every other step.
+        self.goal_marker.set_snap(False)
+        self.goal_heading.set_snap(False)
         self.unreachable_text = ax.text(0.5, 0.96, "unreachable goal", transform=ax.transAxes,
                                         ha="center", va="top", color=_RED, fontweight="bold",
                                         visible=False)
