@@ -9,7 +9,7 @@ import argparse
 import sys
 import time
 
-from . import grid, machine, notebooks, sliders
+from . import browser, grid, machine, notebooks, sliders
 from .timing import markdown_table
 
 
@@ -17,12 +17,13 @@ def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(prog="python -m benchmarks", description=__doc__)
     parser.add_argument("--quick", action="store_true",
                         help="fewer repeats, no 2000 x 2000 grid and no nbval run (a smoke test)")
-    parser.add_argument("--only", choices=["grid", "sliders", "notebooks"], action="append",
+    parser.add_argument("--only", action="append",
+                        choices=["grid", "sliders", "notebooks", "browser"],
                         help="measure only these groups of rows (repeatable)")
     parser.add_argument("--nbval-repeats", type=int, default=1, metavar="N",
                         help="how many times to re-execute the notebooks (default 1)")
     args = parser.parse_args(argv)
-    groups = args.only or ["grid", "sliders"] + ([] if args.quick else ["notebooks"])
+    groups = args.only or ["grid", "sliders"] + ([] if args.quick else ["notebooks", "browser"])
 
     command = "python -m benchmarks" + "".join(f" {a}" for a in (argv or sys.argv[1:]))
     header = ["## planar3r benchmark", "", f"`{command}`", "", *machine.describe(), ""]
@@ -35,6 +36,8 @@ def main(argv: list[str] | None = None) -> int:
         rows += sliders.rows(quick=args.quick)
     if "notebooks" in groups:
         rows += notebooks.rows(repeats=args.nbval_repeats)
+    if "browser" in groups:
+        rows += browser.rows(quick=args.quick)
     print(markdown_table(rows))
     print(f"\nload average at the end: {machine.load_average()}; "
           f"benchmark wall time {time.perf_counter() - start:.0f} s. Times are medians of the "
