@@ -316,7 +316,9 @@ def open_explorer(watch, server, entry) -> KeyToPixels:
     page.goto(server.url(f"voila/render/{entry.filename}"))
     scope = page.locator(".jp-OutputArea-output").filter(
         has=page.locator(".jupyter-matplotlib")).last
-    view = KeyToPixels(page, scope, server.kernel_marker)
+    # the kernels' command lines name their connection files in that folder (Voila's own names
+    # the folder alone)
+    view = KeyToPixels(page, scope, f"{server.kernel_marker}/" if server.kernel_marker else "")
     view.start()
     return view
 
