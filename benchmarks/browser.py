@@ -19,12 +19,16 @@ readout's HTML changed, how long ipympl's own ``canvas.toDataURL()`` took (ipymp
 its whole canvas as a PNG on every frame it receives), and the kernel's CPU time (the CPU
 column).
 
+The servers get this process's environment: ``PLANAR3R_SCALE=1.5 python -m benchmarks --only
+browser`` measures the figures as ``make present`` draws them by default (the rows say so).
+
 Goals (issue #14): median <= 100 ms and 90th percentile <= 150 ms for every explorer; the row's
 budget is the p90 one, and its note says whether the median goal holds.
 """
 
 from __future__ import annotations
 
+import os
 import re
 import sys
 import tempfile
@@ -284,8 +288,10 @@ def _row(label: str, mode: str, presses: list[Press], lost: int, sliders: list[s
     measured = [s for s in sliders if by_slider[s] == by_slider[s]]
     slowest = max(measured, key=lambda s: by_slider[s]) if measured else "—"
     received = [p for p in changed if p.frame is not None]
+    scale = os.environ.get("PLANAR3R_SCALE", "").strip()
     parts = [f"median goal ≤ {MEDIAN_GOAL:g} ms: "
              + ("yes" if median <= MEDIAN_GOAL else "**no**"),
+             *([f"figures and readouts at PLANAR3R_SCALE={scale}"] if scale else []),
              f"±1 increment on {', '.join(sliders)}",
              f"frame received {_median([p.frame for p in received]):.0f} ms (the kernel's CPU "
              f"{_median([p.kernel_cpu for p in changed]):.0f} ms), then decoded and drawn "
