@@ -9,7 +9,7 @@ import argparse
 import sys
 import time
 
-from . import grid, machine, notebooks, present, sliders
+from . import browser, grid, machine, notebooks, present, sliders
 from .timing import markdown_table
 
 
@@ -18,14 +18,14 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--quick", action="store_true",
                         help="fewer repeats, no 2000 x 2000 grid, no nbval run and no browser "
                              "(a smoke test; with --only present: notebook 01 only)")
-    parser.add_argument("--only", choices=["grid", "sliders", "notebooks", "present"],
+    parser.add_argument("--only", choices=["grid", "sliders", "notebooks", "present", "browser"],
                         action="append",
                         help="measure only these groups of rows (repeatable)")
     parser.add_argument("--nbval-repeats", type=int, default=1, metavar="N",
                         help="how many times to re-execute the notebooks (default 1)")
     args = parser.parse_args(argv)
     groups = args.only or ["grid", "sliders"] + ([] if args.quick else ["notebooks",
-                                                                          "present"])
+                                                                          "present", "browser"])
 
     command = "python -m benchmarks" + "".join(f" {a}" for a in (argv or sys.argv[1:]))
     header = ["## planar3r benchmark", "", f"`{command}`", "", *machine.describe(), ""]
@@ -40,6 +40,8 @@ def main(argv: list[str] | None = None) -> int:
         rows += notebooks.rows(repeats=args.nbval_repeats)
     if "present" in groups:
         rows += present.rows(quick=args.quick)
+    if "browser" in groups:
+        rows += browser.rows(quick=args.quick)
     print(markdown_table(rows))
     print(f"\nload average at the end: {machine.load_average()}; "
           f"benchmark wall time {time.perf_counter() - start:.0f} s. Times are medians of the "
