@@ -64,6 +64,9 @@ present: venv  ## notebook NB as a classroom app under Voila, e.g. make present 
 	    --ip=$(IP) --port=$(PORT) --token='$(TOKEN)' --scale=$(SCALE) --pool=$(POOL) \
 	    --cull-idle=$(CULL) -- $(VOILA_ARGS)
 
+screenshots: venv  ## the README's pictures of an app before and after Show answers (needs Chromium)
+	$(BIN)/python tools/app_screenshots.py $(NB)
+
 figures: venv  ## regenerate the README's pictures in docs/
 	$(BIN)/python -m planar3r.figures docs
 

@@ -11,7 +11,8 @@ figure is never rebuilt, so nothing flickers and no new figure piles up.
 the room first) and on elsewhere, or as ``answers=`` says. While off, :meth:`~Explorer.update`
 formats only the data, the current parameters and the question -- the answers come from the same
 answer objects (:mod:`planar3r.answers`) either way, so hiding is a matter of what is formatted --
-and the artists registered with :meth:`~Explorer.answer_artists` are not drawn. A slider moved
+the artists registered with :meth:`~Explorer.answer_artists` are not drawn, and those registered
+with :meth:`~Explorer.question_artists` (a question on the figure) are drawn instead. A slider moved
 with answers off keeps them off. Below the figure each of :attr:`Explorer.questions` has a
 button, "<question> — show the solution", that reveals :meth:`~Explorer.solution_html` for the
 current parameters.
@@ -233,6 +234,7 @@ class Explorer:
             for q in self.questions]
         self._layers: dict[int, list[Artist]] = {}  # the animated artists, by layer
         self._answer_artists: list[Artist] = []
+        self._question_artists: list[Artist] = []
         self._backgrounds: dict[int, object] = {}  # the picture below each layer
         self._full_redraw = False
         self._background_patch: list[Artist] = []
@@ -278,6 +280,11 @@ class Explorer:
     def answer_artists(self, *artists: Artist) -> None:
         """Register artists that show answers: drawn only while :attr:`answers_shown`."""
         self._answer_artists.extend(artists)
+
+    def question_artists(self, *artists: Artist) -> None:
+        """Register artists that stand in for the answers while they are hidden (a question, a
+        legend without the answers' entries): drawn only while :attr:`answers_shown` is off."""
+        self._question_artists.extend(artists)
 
     def request_full_redraw(self) -> None:
         """From :meth:`update`: this change redraws the whole figure, whatever the sliders'
@@ -416,6 +423,8 @@ class Explorer:
     def _show_answer_artists(self) -> None:
         for artist in self._answer_artists:
             artist.set_visible(self.answers_shown)
+        for artist in self._question_artists:
+            artist.set_visible(not self.answers_shown)
 
     def _on_answers(self, change) -> None:
         self.answers_button.description = HIDE_ANSWERS if self.answers_shown else SHOW_ANSWERS

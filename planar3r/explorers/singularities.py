@@ -125,6 +125,7 @@ class SingularityExplorer(live.Explorer):
         # The map, its zeros and the collapsing ellipse are the answers of question 3.
         self.answer_artists(self.image, self.singular, legend, self.marker, self.radial_line,
                             self.ellipse, arm_legend, colorbar.ax)
+        self.question_artists(self.hidden_note)
 
     def _set_lengths(self, lengths: tuple[float, float, float]) -> None:
         """Work done only when a link length changed: the arm, the view and the H map."""
@@ -150,7 +151,6 @@ class SingularityExplorer(live.Explorer):
         points = arm.joint_positions(q)
         tip = points[-1]
         self.arm_line.set_data(points[:, 0], points[:, 1])
-        self.hidden_note.set_visible(not self.answers_shown)
         if not self.answers_shown:
             return self._question(q, tip)
         distance = float(np.hypot(*tip))

@@ -13,9 +13,10 @@ the figure shows the task and the bounds, and the readout the data and the quest
 
 Scales: each profile's axis holds its bound (1.15 times it, a round value kept while the bound
 fills 60 % of it, :func:`planar3r.plotting.snap_limit`), and the time axis the slowest
-candidate's time, whichever candidate is shown. When a scale must change, only the axes that
-changed are drawn again (:meth:`planar3r.live.Explorer.redraw_background`), never the whole
-figure.
+candidate's time, whichever candidate is shown (with the answers hidden, the time of the
+slowest joint turning half a turn, which answers nothing). When a scale must change, only the
+axes that changed are drawn again (:meth:`planar3r.live.Explorer.redraw_axes`), never the
+whole figure.
 
 >>> from planar3r.explorers.trajectory import TrajectoryExplorer
 >>> ex = TrajectoryExplorer(answers=True)
@@ -45,7 +46,7 @@ from ..live import (
     triple,
 )
 from ..planning import RestToRestPlan, plan_rest_to_rest
-from ..trajectory import Motion, coordinated_motion
+from ..trajectory import Motion, coordinated_motion, min_time_profile
 
 _RED = "#c0392b"
 
@@ -180,8 +181,13 @@ class TrajectoryExplorer(Explorer):
         view = max(1.1 * reach, self.controls["x_B"].max, self.controls["y_B"].max) + 0.1
         ax.set_xlim(-view, view)
         ax.set_ylim(-view, view)
-        key.legend(*ax.get_legend_handles_labels(), loc="center", ncols=2, fontsize="x-small",
-                   handlelength=1.5, columnspacing=0.8, frameon=False)
+        legend_style = {"loc": "center", "ncols": 2, "fontsize": "x-small", "handlelength": 1.5,
+                        "columnspacing": 0.8, "frameon": False}
+        legend = key.legend(*ax.get_legend_handles_labels(), **legend_style)
+        # While the answers are hidden: the same key without the answers' entries.
+        shown = [self.reachable_patch, self.start_line, self.goal_marker]
+        question_legend = key.legend(shown, [h.get_label() for h in shown], **legend_style)
+        key.add_artist(legend)
         ax.xaxis.set_major_locator(MaxNLocator(nbins=4, symmetric=True))
         ax.yaxis.set_major_locator(MaxNLocator(nbins=4, symmetric=True))
         self.axes = plotting.profile_grid(fig, grid[0, 1])
@@ -211,7 +217,8 @@ class TrajectoryExplorer(Explorer):
         self.animate(*self.titles)
         # The answers: which goal solution is fastest, its path, its profiles and times.
         self.answer_artists(self.goal_line, self.other_line, self.path_line, self.time_text,
-                            *self.profile_lines.flat, *self.end_lines)
+                            *self.profile_lines.flat, *self.end_lines, legend)
+        self.question_artists(question_legend)
 
     def update(self, V1, V2, V3, A1, A2, A3, x_B, y_B, phi_B, show) -> str:
         V = np.radians([V1, V2, V3])
@@ -282,7 +289,10 @@ class TrajectoryExplorer(Explorer):
         bounds = np.degrees(np.concatenate([V, A]))
         tops = [plotting.snap_limit(1.15 * b, old) for b, old in zip(bounds, self._tops,
                                                                         strict=True)]
-        slowest = max((c.T for c in choice.candidates), default=0.0)
+        if self.answers_shown:  # the slowest candidate: any is shown on the same scale
+            slowest = max((c.T for c in choice.candidates), default=0.0)
+        else:  # no time that answers: the slowest joint turning half a turn
+            slowest = max(min_time_profile(np.pi, v, a).T for v, a in zip(V, A, strict=True))
         span = (plotting.snap_limit(1.05 * slowest, self._span) if slowest > 0
                 else self._span or 1.0)
         changed = [axis for axis, top, old in zip(self.axes.flat, tops, self._tops, strict=True)

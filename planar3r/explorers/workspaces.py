@@ -165,6 +165,7 @@ class WorkspaceExplorer(Explorer):
         self.answer_artists(self.primary_patch, self.stretched, self.folded, self.primary_shadow,
                             self.secondary_patch, *self.aux_circles, *self.rim_arms,
                             *self.wrist_circles, self.legend)
+        self.question_artists(*self.samples, *self.question_notes)
 
     # -- moving in place -----------------------------------------------------------------------
     def update(self, l1: float, l2: float, l3: float) -> str:
@@ -172,12 +173,9 @@ class WorkspaceExplorer(Explorer):
         self.primary = answers.primary_workspace(l1, l2, l3)
         self.secondary = answers.secondary_workspace(l1, l2, l3)
         self.auxiliary = arm.auxiliary_workspace()
-        shown = self.answers_shown
-        for artist in (*self.samples, *self.question_notes):
-            artist.set_visible(not shown)
         for line in self.samples:
             set_arm(line, arm, _SAMPLE_Q)
-        if not shown:
+        if not self.answers_shown:
             self.empty_note.set_visible(False)
             self.ax_primary.set_title("Primary workspace: ?")
             self.ax_secondary.set_title("Secondary workspace: ?")

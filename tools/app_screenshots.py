@@ -1,0 +1,61 @@
+"""The README's pictures of an app before and after "Show answers":
+python tools/app_screenshots.py [NN]   (make screenshots; NN = 04 by default)
+
+Serves the notebooks as the browser tests do (Voila on 127.0.0.1, an isolated Jupyter
+environment, Debian's Chromium through Playwright), opens notebook NN as an app, and saves its
+explorer as docs/app_NN_question.png (as the app opens: answers held back) and
+docs/app_NN_answers.png (after a click on "Show answers").
+"""
+
+from __future__ import annotations
+
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT / "tests"))
+
+from browser import browser_support as support  # noqa: E402
+
+from planar3r.collection import notebook  # noqa: E402
+
+
+def main(argv: list[str]) -> None:
+    entry = notebook(argv[0] if argv else "04")
+    chromium = support.chromium_executable()
+    if chromium is None:
+        raise SystemExit(support.HOW_TO_GET_CHROMIUM)
+    from playwright.sync_api import sync_playwright
+
+    with tempfile.TemporaryDirectory(prefix="planar3r-screenshots-") as folder:
+        base = Path(folder)
+        server = support.start_voila(support.NOTEBOOKS, support.isolated_env(base), base)
+        try:
+            with sync_playwright() as playwright:
+                browser = playwright.chromium.launch(executable_path=chromium, headless=True,
+                                                     args=support.CHROMIUM_ARGS)
+                watch = support.PageWatch(browser, width=1500, height=1100)
+                page = watch.page
+                page.goto(server.url(f"voila/render/{entry.filename}"))
+                scope = page.locator(".jp-OutputArea-output").filter(
+                    has=page.locator(".jupyter-matplotlib")).last
+                view = support.ExplorerView(page, scope)
+                view.wait_shown()
+                time.sleep(1.0)  # the first full frame
+                out = ROOT / "docs"
+                scope.screenshot(path=str(out / f"app_{entry.number}_question.png"))
+                view.set_answers(True)
+                time.sleep(1.0)
+                scope.screenshot(path=str(out / f"app_{entry.number}_answers.png"))
+                support.assert_no_errors_on_page(watch, scope)
+                watch.close()
+                browser.close()
+        finally:
+            server.stop()
+    print(f"wrote docs/app_{entry.number}_question.png and docs/app_{entry.number}_answers.png")
+
+
+if __name__ == "__main__":
+    main(sys.argv[1:])
