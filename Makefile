@@ -25,7 +25,7 @@ SEED         ?=
 PRACTICE_DIR ?= practice
 PRACTICE_NB   = $(PRACTICE_DIR)/practice-$(shell echo '$(SEED)' | sed 's/^0*\([0-9]\)/\1/').ipynb
 
-.PHONY: help venv lab practice test lint bench present figures notebooks clean
+.PHONY: help venv lab practice test lint bench present figures screenshots notebooks clean
 
 help:  ## list the targets
 	@grep -E '^[a-z]+:.*## ' $(MAKEFILE_LIST) | sed 's/:.*## /\t/'
