@@ -11,6 +11,7 @@ import sys
 from pathlib import Path
 
 from . import exam, plotting
+from .collection import NOTEBOOKS
 from .planning import plan_rest_to_rest
 
 #: The configurations (deg) of the README's velocity-ellipse picture, the last one singular.
@@ -22,15 +23,19 @@ def write_all(folder: Path) -> list[Path]:
     folder.mkdir(parents=True, exist_ok=True)
     arm = exam.ARM
     plan = plan_rest_to_rest(arm, exam.R_A, exam.R_B, exam.V, exam.A)
-    figures = {
-        "01_workspaces.png": lambda: plotting.plot_workspaces(arm),
-        "02_singularities.png": lambda: plotting.plot_ellipses(arm, ELLIPSE_POSES),
-        "03_manipulability.png": lambda: plotting.plot_manipulability(arm),
-        "04_profiles.png": lambda: plotting.plot_profiles(plan.best, exam.V, exam.A),
+    pictures = {  # by notebook (planar3r.collection names each picture's file)
+        "01": lambda: plotting.plot_workspaces(arm),
+        "02": lambda: plotting.plot_ellipses(arm, ELLIPSE_POSES),
+        "03": lambda: plotting.plot_manipulability(arm),
+        "04": lambda: plotting.plot_profiles(plan.best, exam.V, exam.A),
     }
+    missing = [n.number for n in NOTEBOOKS if n.number not in pictures]
+    if missing:
+        raise RuntimeError(f"no README picture is drawn for notebook(s) {', '.join(missing)}")
     paths = []
-    for name, draw in figures.items():
-        path = folder / name
+    for entry in NOTEBOOKS:
+        draw = pictures[entry.number]
+        path = folder / entry.picture
         draw().savefig(path, dpi=plotting.DPI, metadata={"Software": None})
         paths.append(path)
     return paths
