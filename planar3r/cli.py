@@ -1,13 +1,15 @@
-"""The instructors' command line: ``planar3r solve`` and ``planar3r variant``.
+"""The command line: ``planar3r solve``, ``planar3r variant`` and ``planar3r practice``.
 
 ``planar3r solve`` solves the exam for any numbers (the exam's own by default) and prints the
 solution sheet as Markdown, or as JSON with ``--json``; ``planar3r variant --seed N`` draws a new
-variant with a good exam in it and prints its statement (and, with ``--solution``, its solution).
-``--figures DIR`` adds the solution's figures as PNG files. All the computing is done by
-:mod:`planar3r.solution` and :mod:`planar3r.variant`; this module parses and prints.
+variant with a good exam in it and prints its statement (and, with ``--solution``, its solution);
+``planar3r practice`` writes practice notebooks with answers that check themselves, for one seed
+or a class's roster, and prints their key. ``--figures DIR`` adds the solution's figures as PNG
+files. All the computing is done by :mod:`planar3r.solution`, :mod:`planar3r.variant` and
+:mod:`planar3r.practice`; this module parses and prints.
 
-Bad input (a non-number, a non-positive length or bound, a pose out of reach) ends the command
-with a one-line message on stderr and exit status 2.
+Bad input (a non-number, a length or bound out of its range, a pose out of reach, a bad roster)
+ends the command with a one-line message on stderr and exit status 2.
 
 Examples
 --------
