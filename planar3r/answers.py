@@ -760,12 +760,13 @@ class Choice:
         names = " and ".join([best.label] + [c.label for c in others])
         shared = [j for j in best.times.deciding
                   if all(j in c.times.deciding for c in others)]
+        every = "both" if len(others) == 1 else "all"
         if shared:
             j = shared[0]
             deltas = {fmt_deg(abs(c.times.joints[j - 1].profile.delta)) for c in [best, *others]}
-            why = (f"both are set by joint {j}, which turns by {deltas.pop()} in each"
+            why = (f"{every} are set by joint {j}, which turns by {deltas.pop()} in each"
                    if len(deltas) == 1 else
-                   f"both are set by joint {j}, whose profiles take the same time")
+                   f"{every} are set by joint {j}, whose profiles take the same time")
         else:
             why = "their slowest joints take the same time"
         return (f"{names} take the same time T = {fmt(self.T)} s (within {TIME_RTOL:g} of it): "

@@ -331,6 +331,9 @@ class TrajectoryExplorer(Explorer):
 
     def _question(self, plan: RestToRestPlan) -> str:
         head = self._goal_line(plan)
+        V = ", ".join(f"{self.controls[f'V{i}'].value:g}" for i in (1, 2, 3))
+        A = ", ".join(f"{self.controls[f'A{i}'].value:g}" for i in (1, 2, 3))
+        head += f"Bounds V = ({V}) deg/s, A = ({A}) deg/s²<br>"
         for which, r in (("start", plan.r_start), ("goal", plan.r_goal)):
             reach = answers.reachability(*self.arm.lengths, *r)
             if not reach.reachable:
