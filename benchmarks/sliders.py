@@ -20,10 +20,10 @@ from the start, so headless and in a browser a step costs the same. The PNG enco
 decoding and painting the PNG.
 
 Each control is dragged as a student drags it, in steps of one and of three increments in both
-directions (:data:`DRAG`: +1, +3, -1, -3, -1, -3, +1, +3, +1, +3 increments), each control of a
-kind in turn; a row reports the median, the 90th percentile (which the budgets are on) and the
-worst step of all of them, and says how the steps drew: blitted, with some axes drawn again
-(their limits moved), or the whole figure.
+directions (:data:`DRAG`: +1, +3, -1, -3, -1, -3, +1, +3, +1, +3, -1, -3 increments), each
+control of a kind in turn; a row reports the median, the 90th percentile (which the budgets are
+on) and the worst step of all of them, and says how the steps drew: blitted, with some axes
+drawn again (their limits moved), or the whole figure.
 """
 
 from __future__ import annotations
@@ -39,10 +39,12 @@ from planar3r.collection import NOTEBOOKS
 
 from .timing import Budget, Row
 
-#: Budgets in ms, on the 90th percentile of the steps, by kind of slider: pose sliders 30 ms,
-#: every other slider and choice 100 ms, except notebook 03's link lengths 150 ms.
+#: Budgets in ms, on the 90th percentile of the steps, by kind of slider: pose sliders (the
+#: joint angles, and 04's goal pose) 30 ms, every other slider and choice 100 ms, except
+#: notebook 03's link lengths 150 ms.
 POSE_BUDGET, OTHER_BUDGET = 30.0, 100.0
 EXCEPTIONS = {("03", "link lengths"): 150.0}
+POSE_KINDS = ("pose", "goal pose")
 
 #: Kinds of slider, by the controls' names.
 KINDS = {
@@ -195,7 +197,7 @@ def rows(quick: bool = False) -> list[Row]:
                 continue
             samples, cpu, png, how, slowest = measure(explorer, names, rounds, warmup)
             limit = EXCEPTIONS.get((entry.number, kind),
-                                   POSE_BUDGET if kind == "pose" else OTHER_BUDGET)
+                                   POSE_BUDGET if kind in POSE_KINDS else OTHER_BUDGET)
             budget = Budget(limit, statistic="p90")
             note = (f"{how}; of which PNG encode + send {png[0]:.1f} ms "
                     f"(CPU {png[1]:.1f} ms); slowest step: {slowest}")

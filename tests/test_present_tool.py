@@ -106,3 +106,21 @@ def test_make_present_refuses_a_port_in_use_instead_of_moving_to_another():
     assert result.returncode != 0
     assert f"cannot listen on 127.0.0.1:{port}" in result.stderr
     assert f"PORT={port + 1}" in result.stderr
+
+
+def test_a_pool_kernel_still_being_set_up_counts_as_running_its_notebook(present):
+    """Found by the benchmark: a kernel that the pool had just created has no ``last_activity``
+    yet, and reading it raises a TraitError (not an AttributeError). Raised while the pool
+    counted its busy kernels, it failed the pool's next kernel, and the page handed that
+    kernel got a 500 instead of the app (one page in twenty or so)."""
+    from jupyter_server.services.kernels.kernelmanager import ServerKernelManager
+    from traitlets import TraitError
+
+    fresh = ServerKernelManager()
+    with pytest.raises(TraitError):
+        fresh.last_activity  # noqa: B018 -- the trait as a kernel being set up has it
+    manager = present.room_kernel_manager()()
+    manager._kernels["being-set-up"] = fresh
+    assert manager._running_its_notebook("being-set-up")
+    manager._ever_connected.add("being-set-up")  # a page's kernel is never waited for
+    assert not manager._running_its_notebook("being-set-up")

@@ -211,6 +211,7 @@ def room_kernel_manager() -> type:
     import asyncio
 
     from jupyter_server.services.kernels.kernelmanager import AsyncMappingKernelManager
+    from traitlets import TraitError
 
     class RoomKernelManager(AsyncMappingKernelManager):
         runs_at_once = max(1, (os.cpu_count() or 2) // 2)
@@ -226,7 +227,10 @@ def room_kernel_manager() -> type:
             kernel = self._kernels.get(kernel_id)
             if kernel is None or kernel_id in self._ever_connected:
                 return False
-            last = getattr(kernel, "last_activity", None)
+            try:  # a kernel still being set up has no last activity yet (a TraitError, which
+                last = kernel.last_activity  # getattr's default does not catch): it is busy
+            except (AttributeError, TraitError):
+                return True
             return (getattr(kernel, "execution_state", "") != "idle" or last is None
                     or (datetime.datetime.now(datetime.timezone.utc) - last).total_seconds() < 1)
 

@@ -150,7 +150,7 @@ _EXPLORER_STATE = """slider => {
         out.querySelector('.jupyter-matplotlib') && [...out.querySelectorAll(
             '.widget-slider .widget-label')].some(l => l.textContent.trim() === slider));
     const out = outputs[outputs.length - 1];
-    if (!out) return {shown: false, text: ''};
+    if (!out) return {shown: false, text: '', missing: 'no explorer output with that slider'};
     const label = [...out.querySelectorAll('.widget-slider .widget-label')].find(
         l => l.textContent.trim() === slider);
     const handle = label.closest('.widget-slider').querySelector('.noUi-handle');
@@ -158,9 +158,11 @@ _EXPLORER_STATE = """slider => {
     // the readout is the HTML widget beside the figure (the solution panels are HTML too)
     const readout = out.querySelector('.jupyter-matplotlib + .widget-html .widget-html-content');
     const text = readout ? readout.innerText : '';
-    const shown = !!handle && handle.getBoundingClientRect().width > 0 && !!canvas
-        && canvas.width > 0 && text.trim().length > 0;
-    return {shown, text};
+    const missing = [
+        !(handle && handle.getBoundingClientRect().width > 0) && 'slider handle not laid out',
+        !(canvas && canvas.width > 0) && 'no drawn canvas',
+        !text.trim() && 'empty readout'].filter(Boolean).join(', ');
+    return {shown: !missing, text, missing};
 }"""
 
 
@@ -185,6 +187,8 @@ class LiveProbe:
                 has_text=re.compile(rf"^{re.escape(slider)}$"))).locator(".noUi-handle")
         self.shown_s: float | None = None
         self.live_s: float | None = None
+        #: What the page lacked when last looked at, while the slider was not shown.
+        self.missing = "not looked at yet"
         self._before: tuple[bytes, str] | None = None
         self.start = time.monotonic()
         if url is not None:  # else: the page already shown, e.g. to check it is still live
@@ -196,7 +200,7 @@ class LiveProbe:
         try:
             return self.page.evaluate(_EXPLORER_STATE, self.slider)
         except Error:  # still navigating: no document to look at yet
-            return {"shown": False, "text": ""}
+            return {"shown": False, "text": "", "missing": "no document yet"}
 
     def step(self) -> bool:
         """Look once (a fraction of a second at most); press the key once the slider is shown.
@@ -204,6 +208,7 @@ class LiveProbe:
         if self.live_s is not None:
             return True
         state = self._state()
+        self.missing = state.get("missing", "")
         if self._before is None:
             if state["shown"]:
                 self.shown_s = time.monotonic() - self.start
@@ -221,7 +226,9 @@ class LiveProbe:
             return f"live after {self.live_s:.1f} s (shown after {self.shown_s:.1f} s)"
         if self.shown_s is not None:
             return f"shown after {self.shown_s:.1f} s, no change since the key press"
-        return "slider never shown"
+        errors = len(self.watch.js_errors) + len(self.watch.kernel_errors)
+        return (f"slider never shown ({self.missing}"
+                + (f"; {errors} JavaScript or kernel errors" if errors else "") + ")")
 
 
 def wait_all_live(probes: list[LiveProbe], timeout: float) -> float:
