@@ -110,3 +110,15 @@ def test_the_check_tag_makes_nbval_compare_and_a_corrupted_committed_number_fail
     corrupted = nbval("corrupted.ipynb")
     assert corrupted.returncode != 0, "nbval did not notice a changed number in a checked cell"
     assert "1.26" in corrupted.stdout and "1.25" in corrupted.stdout, corrupted.stdout
+
+
+def test_every_registered_explorer_is_importable_from_planar3r_explorers_and_is_its_notebooks():
+    import planar3r.explorers as explorers
+    from planar3r.collection import NOTEBOOKS as REGISTRY
+
+    assert sorted(explorers.__all__) == sorted(n.explorer.split(":")[1] for n in REGISTRY)
+    for entry in REGISTRY:
+        module, name = entry.explorer.split(":")
+        assert getattr(explorers, name) is entry.explorer_class()
+        source = (ROOT / "notebooks" / entry.filename).read_text()
+        assert f"from planar3r.explorers.{module} import {name}" in source, entry.filename

@@ -9,3 +9,19 @@
 They live in the package, not in the notebooks, so that the benchmark and the tests call the
 same callbacks the sliders do. :mod:`planar3r.collection` says which notebook shows which.
 """
+
+from __future__ import annotations
+
+from ..collection import NOTEBOOKS
+
+#: Each explorer class by name (from :mod:`planar3r.collection`): ``from planar3r.explorers
+#: import TrajectoryExplorer`` works too, and imports only that explorer's module.
+_BY_NAME = {entry.explorer.split(":")[1]: entry for entry in NOTEBOOKS}
+
+__all__ = list(_BY_NAME)
+
+
+def __getattr__(name: str):
+    if name in _BY_NAME:
+        return _BY_NAME[name].explorer_class()
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
