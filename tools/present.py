@@ -18,6 +18,9 @@ so that ``notebooks/voila.json`` applies and the cells tagged ``hide-in-app`` ar
   down; a kernel idle for ``--cull-idle`` seconds with no page connected (a laptop shut, a
   browser gone) is culled; those of open pages, and the pool's, are kept (see
   :func:`room_kernel_manager` and :func:`voila_argv` for the two Voila issues this works around).
+- **Compressed.** Responses are gzip-compressed (tornado's ``compress_response``, which
+  Voila's own ``tornado_settings`` come too late to turn on): a page's 5.3 MB, nearly all of it
+  Voila's and the widgets' JavaScript, travel as 1.7 MB, for thirty laptops on one Wi-Fi.
 - **Scale.** ``PLANAR3R_SCALE`` is set for the kernels: :mod:`planar3r.live` draws the figures
   and readouts that much larger (:func:`planar3r.notebook.display_scale`).
 
@@ -281,7 +284,11 @@ def serve(voila_args: list[str]) -> int:
     # A closed terminal: stop as on SIGTERM (Voila's handler shuts the kernels down), not dead
     # at once with the kernels left running.
     signal.signal(signal.SIGHUP, lambda signum, frame: signal.raise_signal(signal.SIGTERM))
-    Voila.launch_instance(argv=[
+    class RoomVoila(Voila):
+        def init_settings(self):  # Voila.start builds its tornado Application from these
+            return {**super().init_settings(), "compress_response": True}
+
+    RoomVoila.launch_instance(argv=[
         f"--VoilaConfiguration.multi_kernel_manager_class={__name__}.RoomKernelManager",
         *voila_args])
     return 0

@@ -128,6 +128,13 @@ def test_make_present_on_every_interface_makes_a_token_prints_it_and_refuses_req
         print(f"make present IP=0.0.0.0, printed URL: {probe.state()}")
         assert probe.live_s is not None, probe.state()
         assert_no_errors_on_page(watch, watch.page.locator("body"))
+        # over a room's network the page comes compressed: a third of its size, or less
+        sent, size = watch.page.evaluate("""() => {
+            const all = [...performance.getEntriesByType('navigation'),
+                         ...performance.getEntriesByType('resource')];
+            return [all.reduce((a, r) => a + r.transferSize, 0),
+                    all.reduce((a, r) => a + r.decodedBodySize, 0)]; }""")
+        assert size > 1e6 and sent < size / 2.5, f"{sent} bytes sent for a page of {size}"
     finally:
         watch.close()
 
