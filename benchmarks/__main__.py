@@ -43,12 +43,18 @@ def main(argv: list[str] | None = None) -> int:
     if "browser" in groups:
         rows += browser.rows(quick=args.quick)
     print(markdown_table(rows))
+    about = {
+        "sliders": "slider rows: the callback a slider change triggers, recomputation, Agg "
+                   "render and ipympl's PNG encode + send included (see benchmarks/sliders.py)",
+        "present": "time-to-interactive rows: a page in Chromium, from its address to a "
+                   "slider's first changed frame (see benchmarks/present.py)",
+        "browser": "browser rows: a key press to the first changed pixels, timed in the page "
+                   "(see benchmarks/browser.py)",
+    }
     print(f"\nload average at the end: {machine.load_average()}; "
-          f"benchmark wall time {time.perf_counter() - start:.0f} s. Times are medians of the "
-          "n samples; slider rows: the callback a slider change triggers, recomputation, "
-          "Agg render and ipympl's PNG encode + send included (see benchmarks/sliders.py)"
-          + ("; time-to-interactive rows: a page in Chromium, from its address to a slider's "
-             "first changed frame (see benchmarks/present.py)." if "present" in groups else "."))
+          f"benchmark wall time {time.perf_counter() - start:.0f} s. Every time column is "
+          "over a row's n samples, taken in this run"
+          + "".join(f"; {text}" for group, text in about.items() if group in groups) + ".")
     return 0
 
 
