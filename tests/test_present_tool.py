@@ -124,3 +124,12 @@ def test_a_pool_kernel_still_being_set_up_counts_as_running_its_notebook(present
     assert manager._running_its_notebook("being-set-up")
     manager._ever_connected.add("being-set-up")  # a page's kernel is never waited for
     assert not manager._running_its_notebook("being-set-up")
+    assert manager._runs_under_way() == 0  # connected: not waited for
+
+    class Broken:
+        @property
+        def last_activity(self):
+            raise RuntimeError("a kernel manager that changed")
+
+    manager._kernels["broken"] = Broken()
+    assert manager._runs_under_way() == 0, "looking failed: the pool's kernel starts anyway"

@@ -245,10 +245,18 @@ def room_kernel_manager() -> type:
             async with self._one_run_at_a_time:  # pool kernels queue here, in order
                 deadline = time.monotonic() + 60.0
                 while (not self._closing and time.monotonic() < deadline
-                       and sum(map(self._running_its_notebook, list(self._kernels)))
-                       >= self.runs_at_once):
+                       and self._runs_under_way() >= self.runs_at_once):
                     await asyncio.sleep(0.2)
                 return await super().start_kernel(*args, **kwargs)
+
+        def _runs_under_way(self) -> int:
+            """How many kernels are running their notebook. Waiting is only a courtesy to the
+            machine: should looking fail, the kernel starts (a failed start is a dead page)."""
+            try:
+                return sum(map(self._running_its_notebook, list(self._kernels)))
+            except Exception as error:  # noqa: BLE001
+                self.log.warning("present: not waiting for the pool's runs (%r)", error)
+                return 0
 
         async def shutdown_all(self, *args, **kwargs):
             self._closing = True  # kernels Voila still starts to shut them down: at once
