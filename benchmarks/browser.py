@@ -28,10 +28,10 @@ budget is the p90 one, and its note says whether the median goal holds.
 
 from __future__ import annotations
 
+import importlib.util
 import os
 import re
 import sys
-import tempfile
 import time
 from dataclasses import dataclass
 from pathlib import Path
@@ -365,31 +365,15 @@ def rows(quick: bool = False) -> list[Row]:
     """Two rows per explorer (answers hidden, shown); one unmeasured row saying why when there
     is no browser to drive."""
     support = _support()
-    chromium = support.chromium_executable()
-    try:
-        from playwright.sync_api import sync_playwright
-    except ImportError:
-        chromium = None
-    if chromium is None:
+    if importlib.util.find_spec("playwright") is None or support.chromium_executable() is None:
         return [Row("browser key → pixels", [], "ms", Budget(P90_GOAL, statistic="p90"),
                     note="not measured: " + support.HOW_TO_GET_CHROMIUM)]
     presses = QUICK_PRESSES if quick else PRESSES
     out = []
-    with tempfile.TemporaryDirectory(prefix="planar3r-bench-browser-") as folder:
-        base = Path(folder)
-        server = support.start_voila(support.NOTEBOOKS, support.isolated_env(base), base)
-        try:
-            with sync_playwright() as playwright:
-                browser = playwright.chromium.launch(executable_path=chromium, headless=True,
-                                                     args=support.CHROMIUM_ARGS)
-                try:
-                    for entry in NOTEBOOKS:
-                        start = time.perf_counter()
-                        out += measure(browser, server, entry, presses, quick)
-                        print(f"browser: {entry.number} measured in "
-                              f"{time.perf_counter() - start:.0f} s", file=sys.stderr)
-                finally:
-                    browser.close()
-        finally:
-            server.stop()
+    with support.collection_in_chromium("planar3r-bench-browser-") as (server, browser):
+        for entry in NOTEBOOKS:
+            start = time.perf_counter()
+            out += measure(browser, server, entry, presses, quick)
+            print(f"browser: {entry.number} measured in {time.perf_counter() - start:.0f} s",
+                  file=sys.stderr)
     return out

@@ -123,8 +123,7 @@ def rows(quick: bool = False) -> list[Row]:
     out = []
     with tempfile.TemporaryDirectory(prefix="planar3r-present-bench-") as tmp, \
             sync_playwright() as playwright:
-        browser = playwright.chromium.launch(executable_path=bs.chromium_executable(),
-                                             headless=True, args=bs.CHROMIUM_ARGS)
+        browser = bs.launch_chromium(playwright)
         try:
             for nb in notebooks:
                 out += _one_notebook(nb, browser, bs, ps, Path(tmp), 2 if quick else 5)

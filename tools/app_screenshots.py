@@ -10,7 +10,6 @@ docs/app_NN_answers.png (after a click on "Show answers").
 from __future__ import annotations
 
 import sys
-import tempfile
 import time
 from pathlib import Path
 
@@ -27,33 +26,22 @@ def main(argv: list[str]) -> None:
     chromium = support.chromium_executable()
     if chromium is None:
         raise SystemExit(support.HOW_TO_GET_CHROMIUM)
-    from playwright.sync_api import sync_playwright
-
-    with tempfile.TemporaryDirectory(prefix="planar3r-screenshots-") as folder:
-        base = Path(folder)
-        server = support.start_voila(support.NOTEBOOKS, support.isolated_env(base), base)
-        try:
-            with sync_playwright() as playwright:
-                browser = playwright.chromium.launch(executable_path=chromium, headless=True,
-                                                     args=support.CHROMIUM_ARGS)
-                watch = support.PageWatch(browser, width=1500, height=1100)
-                page = watch.page
-                page.goto(server.url(f"voila/render/{entry.filename}"))
-                scope = page.locator(".jp-OutputArea-output").filter(
-                    has=page.locator(".jupyter-matplotlib")).last
-                view = support.ExplorerView(page, scope)
-                view.wait_shown()
-                time.sleep(1.0)  # the first full frame
-                out = ROOT / "docs"
-                scope.screenshot(path=str(out / f"app_{entry.number}_question.png"))
-                view.set_answers(True)
-                time.sleep(1.0)
-                scope.screenshot(path=str(out / f"app_{entry.number}_answers.png"))
-                support.assert_no_errors_on_page(watch, scope)
-                watch.close()
-                browser.close()
-        finally:
-            server.stop()
+    with support.collection_in_chromium("planar3r-screenshots-") as (server, browser):
+        watch = support.PageWatch(browser, width=1500, height=1100)
+        page = watch.page
+        page.goto(server.url(f"voila/render/{entry.filename}"))
+        scope = page.locator(".jp-OutputArea-output").filter(
+            has=page.locator(".jupyter-matplotlib")).last
+        view = support.ExplorerView(page, scope)
+        view.wait_shown()
+        time.sleep(1.0)  # the first full frame
+        out = ROOT / "docs"
+        scope.screenshot(path=str(out / f"app_{entry.number}_question.png"))
+        view.set_answers(True)
+        time.sleep(1.0)
+        scope.screenshot(path=str(out / f"app_{entry.number}_answers.png"))
+        support.assert_no_errors_on_page(watch, scope)
+        watch.close()
     print(f"wrote docs/app_{entry.number}_question.png and docs/app_{entry.number}_answers.png")
 
 

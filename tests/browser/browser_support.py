@@ -13,6 +13,7 @@ be started by hand when a test needs debugging (from ``tests/``)::
 from __future__ import annotations
 
 import base64
+import contextlib
 import io
 import json
 import os
@@ -23,6 +24,7 @@ import signal
 import socket
 import subprocess
 import sys
+import tempfile
 import time
 import urllib.error
 import urllib.request
@@ -246,6 +248,34 @@ def start_voila(root: Path, env: dict[str, str], logdir: Path, *options: str) ->
             f"--Voila.connection_dir_root={kernels}", *options]
     return start_server("voila", argv, cwd=root, env=env, logdir=logdir, port=port, token=token,
                         ready_path="", kernel_marker=str(kernels))
+
+
+def launch_chromium(playwright, executable: str | None = None):
+    """Debian's Chromium (``executable``, else :func:`chromium_executable`), headless, with
+    :data:`CHROMIUM_ARGS`, from a running ``sync_playwright()``."""
+    return playwright.chromium.launch(executable_path=executable or chromium_executable(),
+                                      headless=True, args=CHROMIUM_ARGS)
+
+
+@contextlib.contextmanager
+def collection_in_chromium(prefix: str):
+    """Voila serving the notebooks (an isolated Jupyter environment in a temporary folder whose
+    name starts with ``prefix``) and a headless Chromium: ``(server, browser)``, both stopped
+    on leaving. For scripts (benchmark, screenshots); the tests use the fixtures."""
+    from playwright.sync_api import sync_playwright
+
+    with tempfile.TemporaryDirectory(prefix=prefix) as folder:
+        base = Path(folder)
+        server = start_voila(NOTEBOOKS, isolated_env(base), base)
+        try:
+            with sync_playwright() as playwright:
+                browser = launch_chromium(playwright)
+                try:
+                    yield server, browser
+                finally:
+                    browser.close()
+        finally:
+            server.stop()
 
 
 def start_lab(root: Path, env: dict[str, str], logdir: Path) -> Server:

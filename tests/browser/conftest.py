@@ -11,12 +11,12 @@ from __future__ import annotations
 import pytest
 
 from .browser_support import (
-    CHROMIUM_ARGS,
     NOTEBOOKS,
     SCREENSHOTS,
     PageWatch,
     chromium_or_skip,
     isolated_env,
+    launch_chromium,
     start_lab,
     start_voila,
 )
@@ -32,8 +32,7 @@ def browser(chromium_path):
     from playwright.sync_api import sync_playwright
 
     with sync_playwright() as playwright:
-        chromium = playwright.chromium.launch(executable_path=chromium_path, headless=True,
-                                              args=CHROMIUM_ARGS)
+        chromium = launch_chromium(playwright, chromium_path)
         yield chromium
         chromium.close()
 
