@@ -46,14 +46,20 @@ from ..plotting import (
 )
 from ..workspace import Region
 
-#: Link lengths (m) that show each shape of the secondary workspace, one click away.
-PRESETS = {
-    "exam: annulus": (1.0, 0.5, 0.25),
-    "l1 = l2: disk": (1.0, 1.0, 0.5),
-    "disk + annulus": (1.0, 0.8, 0.5),
-    "empty": (1.0, 0.25, 0.5),
-    "l3 > l1 + l2: empty": (0.5, 0.25, 1.0),
-}
+#: Link lengths (m) that show each shape of the secondary workspace, one click away, with what
+#: sets them apart (if anything besides their shape).
+_PRESET_ARMS = (
+    ("exam", (1.0, 0.5, 0.25)),
+    ("l1 = l2", (1.0, 1.0, 0.5)),
+    ("", (1.0, 0.8, 0.5)),
+    ("", (1.0, 0.25, 0.5)),
+    ("l3 > l1 + l2", (0.5, 0.25, 1.0)),
+)
+
+#: The presets by name, each named after the shape its secondary workspace has (computed), e.g.
+#: ``"l1 = l2: disk"``.
+PRESETS = {(f"{lead}: " if lead else "") + answers.secondary_workspace(*lengths).shape: lengths
+           for lead, lengths in _PRESET_ARMS}
 
 #: Names of the presets while the answers are hidden (they would give the shapes away).
 PRESET_QUESTIONS = ("arm A (the exam's)", "arm B", "arm C", "arm D", "arm E")
