@@ -20,7 +20,7 @@ def test_the_installed_ipympl_is_a_version_the_overrides_were_written_for():
     assert low <= _version(version("ipympl")) < high, (
         f"ipympl {version('ipympl')}: planar3r.canvas was written for {low} <= version < {high}; "
         "check LiveCanvas.get_diff_image and syncing_data_url against it, then widen the range "
-        "(and the bound in requirements.txt and pyproject.toml)")
+        "(and the bound in pyproject.toml)")
 
 
 def test_the_requirements_bound_ipympl_below_the_next_minor_version():
@@ -28,8 +28,7 @@ def test_the_requirements_bound_ipympl_below_the_next_minor_version():
 
     root = Path(canvas.__file__).resolve().parents[1]
     high = ".".join(str(v) for v in canvas.IPYMPL_TESTED[1])
-    for name in ("requirements.txt", "pyproject.toml"):
-        assert f"ipympl>=0.9.4,<{high}" in (root / name).read_text(), name
+    assert f"ipympl>=0.9.4,<{high}" in (root / "pyproject.toml").read_text()
 
 
 def test_matplotlibs_diff_image_still_keeps_the_state_the_override_uses():
