@@ -1,8 +1,20 @@
-"""Angle conventions: radians everywhere in the API, wrapped to the interval (-pi, pi]."""
+"""Angle conventions: radians everywhere in the API, wrapped to the interval (-pi, pi].
+
+Huge angles are reduced exactly, in the unit they were given, before any arithmetic: degrees by
+``math.fmod(x, 360)`` (exact for every float), radians by the correctly reduced sine and cosine
+(``2 pi`` is not a float, so ``x mod 2 pi`` in floats is off by ``x / 2 pi`` times its error:
+0.4 rad at ``x = 1e16``).
+"""
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
+
+#: Beyond this (rad) an angle is reduced through its sine and cosine, which the C library reduces
+#: exactly; below it ``pi - (pi - a) mod 2 pi`` errs by at most a few ulps of ``pi``.
+_EXACT_BEYOND = 4 * np.pi
 
 
 def wrap(angle):
@@ -16,7 +28,9 @@ def wrap(angle):
     Returns
     -------
     ndarray or float
-        The same angles shifted by multiples of 2*pi into (-pi, pi]; -pi maps to +pi.
+        The same angles shifted by multiples of 2*pi into (-pi, pi]; -pi maps to +pi. An angle
+        beyond 4 pi is reduced exactly (as ``atan2(sin a, cos a)``), so ``wrap(1e16)`` is the
+        angle whose sine and cosine are those of 1e16.
 
     Examples
     --------
@@ -24,10 +38,51 @@ def wrap(angle):
     -1.5707963267948966
     >>> float(wrap(-np.pi)), float(wrap(np.pi + 4e-16))
     (3.141592653589793, 3.141592653589793)
+    >>> round(float(wrap(1e16)), 12)   # 1e16 mod the float 2 pi would be 2.64...
+    2.247425249162
     """
     a = np.asarray(angle, dtype=float)
     w = np.pi - np.mod(np.pi - a, 2 * np.pi)
+    huge = np.abs(a) > _EXACT_BEYOND
+    if huge.any():
+        big = a[huge]
+        w = np.array(w, dtype=float, copy=True)
+        w[huge] = np.arctan2(np.sin(big), np.cos(big))
     # np.mod of a tiny negative number rounds up to 2 pi itself (pi + 4e-16 gave -pi): such
     # angles are pi, the end the interval keeps.
     w = np.where(w <= -np.pi, np.pi, w)
     return w if w.ndim else float(w)
+
+
+def wrap_degrees(value: float) -> float:
+    """An angle in deg wrapped to (-180, 180], reduced exactly (``math.fmod`` before any
+    arithmetic), so that ``3.6e17`` deg is 0 and ``1e20`` deg is -80.
+
+    Raises ``ValueError`` for a value that is not a finite number.
+
+    >>> wrap_degrees(400), wrap_degrees(-180), wrap_degrees(180)
+    (40.0, 180.0, 180.0)
+    >>> wrap_degrees(3.6e17), wrap_degrees(1e20)
+    (0.0, -80.0)
+    """
+    try:
+        x = float(value)
+    except (TypeError, ValueError):
+        x = math.nan
+    if not math.isfinite(x):
+        raise ValueError(f"angle must be a finite number in deg, got {value!r}")
+    x = math.fmod(x, 360.0)  # exact: now |x| < 360
+    if x > 180.0:
+        x -= 360.0  # exact (Sterbenz), as is the sum below
+    elif x <= -180.0:
+        x += 360.0
+    return x + 0.0  # no -0.0
+
+
+def radians_of_degrees(value: float) -> float:
+    """An angle in deg, reduced exactly to (-180, 180] (:func:`wrap_degrees`), in rad.
+
+    >>> radians_of_degrees(3.6e17), round(radians_of_degrees(-270), 12)
+    (0.0, 1.570796326795)
+    """
+    return math.radians(wrap_degrees(value))

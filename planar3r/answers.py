@@ -33,6 +33,7 @@ sub-arm's hole, since |l1 − l2| = 0 m ≤ l3 = 1.5 m ≤ l1 + l2 = 2 m.
 
 from __future__ import annotations
 
+import decimal
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass
@@ -400,7 +401,7 @@ class Reachability:
         r, ra, Ra = self.wrist_distance, self.ra, self.Ra
         if math.isinf(r):
             x, y, _ = self.pose
-            return (f"out of reach: the end-effector would be {fmt(math.hypot(x, y))} m from "
+            return (f"out of reach: the end-effector would be {_distance_text(x, y)} m from "
                     f"the base, beyond the stretched arm's l1 + l2 + l3 = "
                     f"{fmt(sum(self.lengths))} m")
         wrist = f"the wrist point (x − l3 cos φ, y − l3 sin φ) is {fmt(r)} m from the base"
@@ -421,6 +422,18 @@ class Reachability:
         stretched = where == "on the outer rim"
         return (f"one solution: {wrist}, on the {'outer' if stretched else 'inner'} rim of the "
                 f"annulus {annulus}, with links 1 and 2 {'stretched' if stretched else 'folded'}")
+
+
+def _distance_text(x: float, y: float) -> str:
+    """``fmt(hypot(x, y))``, also for a distance beyond the largest float (as a decimal).
+
+    >>> _distance_text(3, 4), _distance_text(1.7e308, 1.7e308)
+    ('5', '2.404e+308')
+    """
+    d = math.hypot(x, y)
+    if math.isfinite(d):
+        return fmt(d)
+    return f"{decimal.Decimal(math.hypot(x / 2, y / 2)) * 2:.4g}"
 
 
 def reachability(l1: float, l2: float, l3: float, x: float, y: float,

@@ -68,9 +68,7 @@ class Planar3R:
     def manipulability(self, q2, q3) -> np.ndarray:
         """``H = sqrt(det(J J^T))`` in m^2 by eq. (1) of the exam; ``q2``, ``q3`` in rad, broadcast.
         See :func:`planar3r.manipulability.manipulability`."""
-        q2 = finite_array("q2", q2, "rad")
-        q3 = finite_array("q3", q3, "rad")
-        return manipulability.manipulability(*self.lengths, q2, q3)
+        return manipulability.manipulability(*self.lengths, q2, q3)  # it checks q2, q3
 
     def singular_configurations(self) -> np.ndarray:
         """The ``(q2, q3)`` pairs where ``H = 0``, shape ``(4, 2)`` in rad (any ``q1``), the same

@@ -15,6 +15,7 @@ from typing import Any
 import numpy as np
 
 from . import manipulability
+from .angles import radians_of_degrees
 from .arm import Planar3R
 from .planning import RestToRestPlan, plan_rest_to_rest
 
@@ -183,12 +184,12 @@ class ExamData:
     @property
     def r_start(self) -> np.ndarray:
         """Start task vector ``(x, y, phi)`` in m, m, rad."""
-        return np.array([self.start[0], self.start[1], np.radians(self.start[2])])
+        return np.array([self.start[0], self.start[1], radians_of_degrees(self.start[2])])
 
     @property
     def r_goal(self) -> np.ndarray:
         """Goal task vector ``(x, y, phi)`` in m, m, rad."""
-        return np.array([self.goal[0], self.goal[1], np.radians(self.goal[2])])
+        return np.array([self.goal[0], self.goal[1], radians_of_degrees(self.goal[2])])
 
     @property
     def V(self) -> np.ndarray:

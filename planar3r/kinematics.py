@@ -10,6 +10,8 @@ These are the plain functions of the link lengths; :class:`planar3r.Planar3R` wr
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 from ._checks import finite_scalar, link_lengths
@@ -114,13 +116,32 @@ def jacobian(l1: float, l2: float, l3: float, q) -> np.ndarray:
 RIM_RTOL = 32 * np.finfo(float).eps
 
 
+def arm_scale(l1: float, l2: float, l3: float) -> float:
+    """The power of two nearest below ``l1 + l2 + l3`` (m) if the arm is far from size 1 (outside
+    [2^-64, 2^64] m), else 1: dividing lengths and positions by it is exact and brings the arm to
+    a size in [1, 2), where nothing in a formula overflows or underflows; a length is then the
+    size-1 result times the scale.
+
+    >>> arm_scale(1, 0.5, 0.25), arm_scale(1e155, 5e154, 2.5e154) == 2.0 ** 515
+    (1.0, True)
+    """
+    size = l1 + l2 + l3
+    if 2.0 ** -64 <= size <= 2.0 ** 64:
+        return 1.0
+    if math.isinf(size):  # three lengths near the largest float: their sum overflows
+        return math.ldexp(1.0, 1023)
+    return math.ldexp(1.0, math.frexp(size)[1] - 1)
+
+
 def _wrist(l1: float, l2: float, l3: float, x: float, y: float, phi: float):
     """The wrist point ``(wx, wy)``, its distance ``r`` from the base, and the tolerance ``tol``
     (m) within which ``r`` is on a rim; ``r = inf`` for a pose beyond the arm's reach (so that
     nothing overflows for a pose such as ``x = 1e200``)."""
     size = l1 + l2 + l3
     tol = RIM_RTOL * size
-    if np.hypot(x, y) > size + tol:  # farther than the stretched arm: no need for the wrist
+    with np.errstate(over="ignore"):  # |p| beyond the largest float: inf, out of reach
+        far = np.hypot(x, y) > size + tol
+    if far:  # farther than the stretched arm: no need for the wrist
         return np.nan, np.nan, np.inf, tol
     wx = x - l3 * np.cos(phi)
     wy = y - l3 * np.sin(phi)
@@ -138,9 +159,20 @@ def wrist_on_base(l1: float, l2: float, l3: float, x: float, y: float, phi: floa
     """
     l1, l2, l3 = link_lengths(l1, l2, l3)
     x, y = finite_scalar("x", x, "m"), finite_scalar("y", y, "m")
-    phi = finite_scalar("phi", phi, "rad")
+    phi = wrap(finite_scalar("phi", phi, "rad"))
+    l1, l2, l3, x, y = _scaled(l1, l2, l3, x, y)
     _, _, r, tol = _wrist(l1, l2, l3, x, y, phi)
     return bool(abs(l1 - l2) <= tol and r <= tol)
+
+
+def _scaled(l1: float, l2: float, l3: float, x: float, y: float):
+    """Lengths and position divided by :func:`arm_scale` (exactly: a power of two); a position
+    so far that it overflows is infinitely far, out of reach."""
+    s = arm_scale(l1, l2, l3)
+    if s == 1.0:
+        return l1, l2, l3, x, y
+    with np.errstate(over="ignore"):
+        return l1 / s, l2 / s, l3 / s, float(np.float64(x) / s), float(np.float64(y) / s)
 
 
 def ik(l1: float, l2: float, l3: float, x: float, y: float, phi: float) -> np.ndarray:
@@ -195,7 +227,10 @@ def ik(l1: float, l2: float, l3: float, x: float, y: float, phi: float) -> np.nd
     """
     l1, l2, l3 = link_lengths(l1, l2, l3)
     x, y = finite_scalar("x", x, "m"), finite_scalar("y", y, "m")
-    phi = finite_scalar("phi", phi, "rad")
+    # phi reduced exactly first (phi - q1 - q2 at phi = 1e16 would lose q1 + q2), and the arm
+    # brought to size 1 (angles do not depend on the scale; (Ra - r)(Ra + r) would overflow).
+    phi = wrap(finite_scalar("phi", phi, "rad"))
+    l1, l2, l3, x, y = _scaled(l1, l2, l3, x, y)
     wx, wy, r, tol = _wrist(l1, l2, l3, x, y, phi)
     ra, Ra = abs(l1 - l2), l1 + l2
     if r > Ra + tol or r < ra - tol:

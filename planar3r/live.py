@@ -47,12 +47,12 @@ from __future__ import annotations
 
 import base64
 import html
-import math
 from collections.abc import Iterable, Mapping, Sequence
 
 import ipywidgets as widgets
 from matplotlib.artist import Artist
 
+from . import angles
 from ._checks import positive_scalar
 from .canvas import live_figure
 from .notebook import app_mode, display_scale
@@ -89,18 +89,13 @@ def length_slider(name: str, value: float, low: float = 0.05, high: float = 2.0,
 
 
 def wrap_degrees(value: float) -> float:
-    """An angle in deg wrapped to (-180, 180].
+    """An angle in deg wrapped to (-180, 180], reduced exactly: see
+    :func:`planar3r.angles.wrap_degrees`.
 
     >>> wrap_degrees(400), wrap_degrees(-180), wrap_degrees(180)
     (40.0, 180.0, 180.0)
     """
-    try:
-        x = float(value)
-    except (TypeError, ValueError):
-        x = math.nan
-    if not math.isfinite(x):
-        raise ValueError(f"angle must be a finite number in deg, got {value!r}")
-    return 180.0 - (180.0 - x) % 360.0
+    return angles.wrap_degrees(value)
 
 
 def angle_slider(name: str, value_deg: float, low: float = -180.0, high: float = 180.0,

@@ -15,6 +15,7 @@ import numpy as np
 
 from ._checks import finite_array, link_lengths, positive_scalar
 from .angles import wrap
+from .kinematics import arm_scale
 
 #: The exam's grid step for the bonus exercise, rad (its Matlab program's ``delta``).
 GRID_STEP = 0.02
@@ -61,19 +62,92 @@ def manipulability(l1: float, l2: float, l3: float, q2, q3) -> np.ndarray:
 
 
 def _squared_or_root(l1: float, l2: float, l3: float, q2, q3, root: bool) -> np.ndarray:
-    """``H^2`` (or ``H`` if ``root``) by eq. (1); a large grid by :func:`_grid_squared`."""
+    """``H^2`` (or ``H`` if ``root``) by eq. (1); a large grid by :func:`_grid_squared`.
+
+    A grid is recognised whether it comes as two axes (``q2[:, None]``, ``q3[None, :]``) or as
+    the full arrays of ``np.meshgrid`` (either indexing): then only its axes are checked and
+    only their sines and cosines computed. An arm far from size 1 is computed at size 1
+    (:func:`planar3r.kinematics.arm_scale`, exact) and scaled back: ``H`` goes as length^2.
+    """
     l1, l2, l3 = link_lengths(l1, l2, l3)
-    q2 = finite_array("q2", q2, "rad")
-    q3 = finite_array("q3", q3, "rad")
-    if q2.size * q3.size > _BLOCK:
-        if q2.shape == (q2.size, 1) and q3.shape in ((1, q3.size), (q3.size,)):
-            return _grid_squared(l1, l2, l3, q2[:, 0], q3.ravel(), root)
-        if q3.shape == (q3.size, 1) and q2.shape in ((1, q2.size), (q2.size,)):
-            return _grid_squared(l1, l2, l3, q2.ravel(), q3[:, 0], root).T
-    s2, c2, s3, c3 = np.sin(q2), np.cos(q2), np.sin(q3), np.cos(q3)
-    s23 = s2 * c3 + c2 * s3
-    H2 = (l1 * (l2 * s2 + l3 * s23)) ** 2 + (l3 * (l1 * s23 + l2 * s3)) ** 2 + (l2 * l3 * s3) ** 2
-    return np.sqrt(H2) if root else H2
+    q2, q3 = _float_array("q2", q2), _float_array("q3", q3)
+    scale = arm_scale(l1, l2, l3)
+    if scale != 1.0:
+        l1, l2, l3 = l1 / scale, l2 / scale, l3 / scale
+    axes = _grid_axes(q2, q3)
+    if axes is not None:
+        a2, a3, transposed = axes
+        finite_array("q2", a2, "rad"), finite_array("q3", a3, "rad")
+        H2 = _grid_squared(l1, l2, l3, a2, a3, root)
+        H2 = H2.T if transposed else H2
+    else:
+        finite_array("q2", q2, "rad"), finite_array("q3", q3, "rad")
+        H2 = _formula(l1, l2, l3, q2, q3, root)
+    if scale != 1.0:
+        for _ in range(2 if root else 4):  # length^2 or length^4, without overflowing scale^4
+            H2 = H2 * scale
+    return H2
+
+
+def _float_array(name: str, value) -> np.ndarray:
+    try:
+        return np.asarray(value, dtype=float)
+    except (TypeError, ValueError):
+        raise ValueError(f"{name} must be finite numbers in rad, got {value!r}") from None
+
+
+def _grid_axes(q2: np.ndarray, q3: np.ndarray):
+    """``(axis2, axis3, transposed)`` if ``q2``, ``q3`` broadcast to a grid of more than
+    :data:`_BLOCK` points with ``q2`` varying along one axis only and ``q3`` along the other
+    (``H`` is then ``grid(axis2, axis3)``, transposed if ``transposed``), else ``None``.
+
+    The full arrays of ``np.meshgrid`` are recognised by comparing them with their first row or
+    column: one pass of comparisons, a fraction of the cost of the formula (NaN compares unequal,
+    so such an array takes the general path, whose check refuses it).
+    """
+    if q2.size * q3.size <= _BLOCK or q2.ndim > 2 or q3.ndim > 2:
+        return None
+    if q2.shape == (q2.size, 1) and q3.shape in ((1, q3.size), (q3.size,)):
+        return q2[:, 0], q3.ravel(), False
+    if q3.shape == (q3.size, 1) and q2.shape in ((1, q2.size), (q2.size,)):
+        return q2.ravel(), q3[:, 0], True
+    if q2.ndim != 2 or q2.shape != q3.shape or q2.size <= _BLOCK:
+        return None
+    # indexing="ij": q2[i, j] = a[i], q3[i, j] = b[j]; indexing="xy": q2[i, j] = a[j], q3 = b[i].
+    # The last row and column first: a cheap test before the full comparison.
+    if (q2[-1] == q2[-1, 0]).all() and (q3[:, -1] == q3[0, -1]).all():
+        if (q2 == q2[:, :1]).all() and (q3 == q3[:1, :]).all():
+            return q2[:, 0], q3[0, :], False
+    elif (q2[:, -1] == q2[0, -1]).all() and (q3[-1] == q3[-1, 0]).all():
+        if (q2 == q2[:1, :]).all() and (q3 == q3[:, :1]).all():
+            return q2[0, :], q3[:, 0], True
+    return None
+
+
+def _formula(l1: float, l2: float, l3: float, q2: np.ndarray, q3: np.ndarray,
+             root: bool) -> np.ndarray:
+    """Eq. (1) elementwise. Where ``q2``, ``q3`` broadcast to more points than they hold, ``s23``
+    is expanded as ``s2 c3 + c2 s3`` (trigonometry on the inputs only), else it is
+    ``sin(q2 + q3)`` (three trigonometric calls per point, as eq. (1) reads)."""
+    shape = np.broadcast_shapes(q2.shape, q3.shape)
+    s2, s3 = np.sin(q2), np.sin(q3)
+    if q2.size + q3.size < 2 * np.prod(shape, dtype=float):
+        s23 = s2 * np.cos(q3) + np.cos(q2) * s3
+    else:
+        s23 = np.sin(q2 + q3)
+    m12 = l2 * s2 + l3 * s23
+    m12 *= l1
+    m13 = l1 * s23 + l2 * s3
+    m13 *= l3
+    m12 *= m12
+    m13 *= m13
+    m12 += m13
+    m23 = (l2 * l3) * s3
+    m23 *= m23
+    if not isinstance(m12, np.ndarray):  # one point: numpy scalars
+        return np.sqrt(m12 + m23) if root else m12 + m23
+    H2 = np.add(m12, m23, out=m12)  # m12 has the broadcast shape (s23 has)
+    return np.sqrt(H2, out=H2) if root else H2
 
 
 def _grid_squared(l1: float, l2: float, l3: float, q2: np.ndarray, q3: np.ndarray,
@@ -285,6 +359,12 @@ def max_manipulability(
     from scipy import optimize  # here, not at import: it is most of a command's start-up time
 
     l1, l2, l3 = link_lengths(l1, l2, l3)
+    scale = arm_scale(l1, l2, l3)
+    if scale != 1.0:  # computed at size 1 (exactly: a power of two), H scaled back as length^2
+        unit = max_manipulability(l1 / scale, l2 / scale, l3 / scale, step)
+        return ManipulabilityMaximum(unit.value * scale * scale, unit.configurations,
+                                     unit.accuracy * scale * scale,
+                                     unit.grid_value * scale * scale, unit.grid_configuration)
     axis, grid = manipulability_grid(l1, l2, l3, step)
     grid = grid**2
     i, j = np.unravel_index(np.argmax(grid), grid.shape)

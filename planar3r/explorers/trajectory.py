@@ -35,6 +35,7 @@ from matplotlib.path import Path
 from matplotlib.ticker import MaxNLocator
 
 from .. import answers, exam, plotting
+from ..angles import radians_of_degrees
 from ..arm import Planar3R
 from ..live import (
     Explorer,
@@ -116,7 +117,7 @@ class TrajectoryExplorer(Explorer):
         self.arm = Planar3R(*triple("lengths", lengths, "m"))
         if show not in range(5):
             raise ValueError(f"show must be 0 (the fastest) or a candidate 1 to 4, got {show!r}")
-        self.r_start = np.array([start[0], start[1], np.radians(start[2])], dtype=float)
+        self.r_start = np.array([start[0], start[1], radians_of_degrees(start[2])], dtype=float)
         self.samples = int(samples)
         reach = sum(self.arm.lengths)
         controls: dict[str, widgets.ValueWidget] = {}
