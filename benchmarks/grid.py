@@ -13,7 +13,7 @@ import math
 
 import numpy as np
 
-from planar3r import exam
+from planar3r import Planar3R, exam
 from planar3r.manipulability import manipulability_grid
 
 from .timing import Budget, Row, repeat
@@ -31,6 +31,39 @@ def literal_double_loop(l1: float, l2: float, l3: float, q2: np.ndarray, q3: np.
                                 + (l3 * (l1 * math.sin(q2[J] + q3[K]) + l2 * math.sin(q3[K]))) ** 2
                                 + (l2 * l3 * math.sin(q3[K])) ** 2)
     return H
+
+
+def naive_numpy(l1: float, l2: float, l3: float, Q2: np.ndarray, Q3: np.ndarray) -> np.ndarray:
+    """Eq. (1) as a student writes it in numpy, on the full arrays of ``np.meshgrid``."""
+    s2, s3, s23 = np.sin(Q2), np.sin(Q3), np.sin(Q2 + Q3)
+    return np.sqrt((l1 * (l2 * s2 + l3 * s23)) ** 2 + (l3 * (l1 * s23 + l2 * s3)) ** 2
+                   + (l2 * l3 * s3) ** 2)
+
+
+def meshgrid_rows(n: int, repeats: int) -> list[Row]:
+    """``Planar3R.manipulability(Q2, Q3)`` on a full ``n x n`` meshgrid beside the naive numpy
+    eq. (1) on the same arrays, interleaved call by call, and their ratio call by call."""
+    l1, l2, l3 = exam.LENGTHS
+    arm = Planar3R(l1, l2, l3)
+    Q2, Q3 = np.meshgrid(*[np.linspace(-math.pi, math.pi, n)] * 2, indexing="ij")
+    if not np.allclose(arm.manipulability(Q2, Q3), naive_numpy(l1, l2, l3, Q2, Q3),
+                       rtol=1e-12, atol=1e-15):
+        raise RuntimeError("naive numpy and Planar3R.manipulability disagree on the meshgrid")
+    ours, naive, ratios = ([], []), ([], []), []
+    for _ in range(repeats):
+        for (wall, cpu), f in ((ours, lambda: arm.manipulability(Q2, Q3)),
+                               (naive, lambda: naive_numpy(l1, l2, l3, Q2, Q3))):
+            w, c = repeat(f, 1, warmup=0)
+            wall += w
+            cpu += c
+        ratios.append(ours[0][-1] / naive[0][-1])
+    where = f"full `np.meshgrid` arrays, {n} × {n}"
+    return [Row(f"H, `Planar3R.manipulability(Q2, Q3)`, {where}", ours[0], "ms",
+                note="angle checks included", cpu=ours[1]),
+            Row(f"H, naive numpy eq. (1) on the same {where}", naive[0], "ms",
+                note="3 `np.sin` per point, no checks", cpu=naive[1]),
+            Row(f"H, Planar3R / naive numpy on the meshgrid, {n} × {n}", ratios, "×",
+                Budget(1.0), note="call by call, interleaved, same run")]
 
 
 def rows(quick: bool = False) -> list[Row]:
@@ -71,4 +104,6 @@ def rows(quick: bool = False) -> list[Row]:
             out.append(Row("H, speed-up of planar3r over the double loop, 315 × 315", ratios,
                            "×", Budget(100.0, at_most=False),
                            note="loop / planar3r, repeat by repeat, same run", cpu=ratios_cpu))
+    for n in sizes[:2]:
+        out += meshgrid_rows(n, 7 if quick else 21)
     return out + per_point
