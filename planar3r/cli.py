@@ -31,6 +31,7 @@ import json
 import os
 import re
 import sys
+import urllib.parse
 from collections.abc import Sequence
 from pathlib import Path
 from typing import NoReturn
@@ -197,7 +198,8 @@ def write_figures(data: ExamData, directory: Path) -> list[Path]:
 
 def _figures_markdown(paths: list[Path]) -> str:
     lines = ["", "## Figures", ""]
-    lines += [f"![{p.stem}]({p.as_posix()})" for p in paths]
+    # The path percent-encoded: a space (or a parenthesis) would end a Markdown link.
+    lines += [f"![{p.stem}]({urllib.parse.quote(p.as_posix(), safe='/:')})" for p in paths]
     return "\n".join(lines) + "\n"
 
 

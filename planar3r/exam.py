@@ -165,16 +165,27 @@ class ExamData:
 
     @classmethod
     def from_dict(cls, data: dict) -> ExamData:
-        """The inverse of :meth:`as_dict` (the ``data`` of ``planar3r variant --json``)."""
-        return cls(data["lengths_m"], data["start"], data["goal"], data["vmax_deg_s"],
-                   data["amax_deg_s2"])
+        """The inverse of :meth:`as_dict` (the ``data`` of ``planar3r variant --json``); the
+        poses from ``start`` / ``goal`` or from their unit-named keys."""
+        poses = [data[end] if end in data else [*data[f"{end}_xy_m"], data[f"{end}_phi_deg"]]
+                 for end in ("start", "goal")]
+        return cls(data["lengths_m"], *poses, data["vmax_deg_s"], data["amax_deg_s2"])
 
-    def as_dict(self) -> dict[str, list[float]]:
-        """The data as JSON-ready lists, keyed with their units: ``lengths_m``, ``start`` and
-        ``goal`` (``[x_m, y_m, phi_deg]``), ``vmax_deg_s``, ``amax_deg_s2``."""
-        return {"lengths_m": list(self.lengths_m), "start": list(self.start),
-                "goal": list(self.goal), "vmax_deg_s": list(self.vmax_deg_s),
-                "amax_deg_s2": list(self.amax_deg_s2)}
+    def as_dict(self) -> dict[str, Any]:
+        """The data as JSON-ready lists, keyed with their units: ``lengths_m``, the poses as
+        ``start_xy_m`` / ``start_phi_deg`` and ``goal_xy_m`` / ``goal_phi_deg``, ``vmax_deg_s``,
+        ``amax_deg_s2``; and, for scripts written before those keys, ``start`` and ``goal``
+        (``[x_m, y_m, phi_deg]``).
+
+        >>> ExamData((1, 0.5, 0.25), (1.75, 0, 0), (1.25, 0.5, 0), (90,) * 3,
+        ...          (150,) * 3).as_dict()["goal_phi_deg"]
+        0.0
+        """
+        return {"lengths_m": list(self.lengths_m),
+                "start_xy_m": list(self.start[:2]), "start_phi_deg": self.start[2],
+                "goal_xy_m": list(self.goal[:2]), "goal_phi_deg": self.goal[2],
+                "vmax_deg_s": list(self.vmax_deg_s), "amax_deg_s2": list(self.amax_deg_s2),
+                "start": list(self.start), "goal": list(self.goal)}
 
     @property
     def arm(self) -> Planar3R:

@@ -85,8 +85,9 @@ class Solution:
           "disk", "interval_m": [lo, hi], "empty": bool, "reason": str}``, ``interval_m`` taken
           before emptiness is decided (``lo > hi``: empty);
         - ``singular_configurations_deg``: the ``[q2, q3]`` pairs with ``H = 0``;
-        - ``max_manipulability``: ``{"H": H*, "q2_q3_deg": [[q2*, q3*], [-q2*, -q3*]],
-          "accuracy": ..., "grid_step_rad": ..., "grid_H": ..., "grid_q2_q3_deg": [...]}``;
+        - ``max_manipulability``: ``{"H_m2": H*, "q2_q3_deg": [[q2*, q3*], [-q2*, -q3*]],
+          "accuracy_m2": ..., "grid_step_rad": ..., "grid_H_m2": ..., "grid_q2_q3_deg":
+          [...]}`` (and, for older scripts, the same numbers as ``H``, ``accuracy``, ``grid_H``);
         - ``ik_start_deg``, ``ik_goal_deg``: the inverse-kinematics solutions (with ``q1 = 0``
           for a free ``q1``), ``ik_start_free_q1``, ``ik_goal_free_q1`` and ``ik_start_reason``,
           ``ik_goal_reason``;
@@ -113,12 +114,15 @@ class Solution:
             "auxiliary_workspace_shape": self.auxiliary.describe(),
             "singular_configurations_deg": [_deg([s.q2, s.q3]) for s in self.singular],
             "max_manipulability": {
-                "H": mh.value,
+                "H_m2": mh.value,
                 "q2_q3_deg": _deg(mh.configurations),
-                "accuracy": mh.accuracy,
+                "accuracy_m2": mh.accuracy,
                 "grid_step_rad": GRID_STEP,
-                "grid_H": mh.grid_value,
+                "grid_H_m2": mh.grid_value,
                 "grid_q2_q3_deg": _deg(wrap(mh.grid_configuration)),
+                "H": mh.value,  # the keys without a unit, kept for scripts written before
+                "accuracy": mh.accuracy,
+                "grid_H": mh.grid_value,
             },
             "ik_start_deg": _deg(self.start.solutions),
             "ik_goal_deg": _deg(self.goal.solutions),

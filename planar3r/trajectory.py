@@ -95,13 +95,15 @@ class JointProfile:
         coasting = (t >= Ts) & (t < T - Ts)
         falling = (t >= max(T - Ts, 0.0)) & (t <= T)
         after = t > T
-        # Each phase's formula sees only times of its own phase (clipped), so none overflows.
+        # Each phase's formula sees only times of its own phase (clipped), and is written as
+        # products of factors each at most a velocity (a t <= v) or a time, so none overflows
+        # (t^2 would at t = 1e155 s, with a = 1e-300 rad/s^2).
         tr = np.clip(t, 0.0, Ts)
         tc = np.clip(t, Ts, max(T - Ts, Ts))
         tf = np.clip(T - t, 0.0, Ts)
         q = np.select([rising, coasting, falling, after],
-                      [a * tr**2 / 2, v * tc - v * Ts / 2, abs(self.delta) - a * tf**2 / 2,
-                       abs(self.delta)], 0.0)
+                      [(a * tr) * (tr / 2), v * (tc - Ts / 2),
+                       abs(self.delta) - (a * tf) * (tf / 2), abs(self.delta)], 0.0)
         qd = np.select([rising, coasting, falling], [a * tr, v, a * tf], 0.0)
         qdd = np.select([rising, coasting, falling], [a, 0.0, -a], 0.0)
         return sign * q, sign * qd, sign * qdd

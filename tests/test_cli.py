@@ -344,7 +344,10 @@ def test_variant_is_deterministic_and_depends_on_the_seed(variants):
 @pytest.mark.parametrize("seed", VARIANT_SEEDS)
 def test_variant_data_make_a_good_exam_by_independent_checks(variants, seed):
     data = variants[seed]["data"]
-    assert set(data) == {"lengths_m", "start", "goal", "vmax_deg_s", "amax_deg_s2"}
+    assert set(data) == {"lengths_m", "start", "goal", "vmax_deg_s", "amax_deg_s2",
+                         "start_xy_m", "start_phi_deg", "goal_xy_m", "goal_phi_deg"}
+    for end in ("start", "goal"):  # the unit-named keys hold the same numbers as the old ones
+        assert [*data[f"{end}_xy_m"], data[f"{end}_phi_deg"]] == data[end]
     lengths, V, A = data["lengths_m"], data["vmax_deg_s"], data["amax_deg_s2"]
     assert all(v > 0 and abs(v / 0.05 - round(v / 0.05)) < 1e-9 for v in lengths)
     assert all(b > 0 and b % 10 == 0 for b in V + A)
