@@ -12,10 +12,6 @@ import math
 
 import numpy as np
 
-#: Beyond this (rad) an angle is reduced through its sine and cosine, which the C library reduces
-#: exactly; below it ``pi - (pi - a) mod 2 pi`` errs by at most a few ulps of ``pi``.
-_EXACT_BEYOND = 4 * np.pi
-
 
 def wrap(angle):
     """Wrap angles to (-pi, pi], elementwise.
@@ -29,8 +25,9 @@ def wrap(angle):
     -------
     ndarray or float
         The same angles shifted by multiples of 2*pi into (-pi, pi]; -pi maps to +pi. An angle
-        beyond 4 pi is reduced exactly (as ``atan2(sin a, cos a)``), so ``wrap(1e16)`` is the
-        angle whose sine and cosine are those of 1e16.
+        in [-pi, pi] is kept as it is; one outside is reduced exactly, modulo the true 2 pi
+        (as ``atan2(sin a, cos a)``: the sine and cosine reduce exactly), so that ``wrap(1e16)``
+        is the angle whose sine and cosine are those of 1e16.
 
     Examples
     --------
@@ -42,14 +39,14 @@ def wrap(angle):
     2.247425249162
     """
     a = np.asarray(angle, dtype=float)
-    w = np.pi - np.mod(np.pi - a, 2 * np.pi)
-    huge = np.abs(a) > _EXACT_BEYOND
-    if huge.any():
-        big = a[huge]
-        w = np.array(w, dtype=float, copy=True)
-        w[huge] = np.arctan2(np.sin(big), np.cos(big))
-    # np.mod of a tiny negative number rounds up to 2 pi itself (pi + 4e-16 gave -pi): such
-    # angles are pi, the end the interval keeps.
+    outside = np.abs(a) > np.pi
+    w = a
+    if outside.any():
+        big = a[outside]
+        w = np.array(a, dtype=float, copy=True)
+        w[outside] = np.arctan2(np.sin(big), np.cos(big))  # the C library reduces exactly
+    # -pi itself (and an angle within round-off above pi, whose residue rounds to -pi) is pi,
+    # the end the interval keeps.
     w = np.where(w <= -np.pi, np.pi, w)
     return w if w.ndim else float(w)
 

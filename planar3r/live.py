@@ -40,7 +40,10 @@ are not rendered (GitHub).
 **Sliders take only valid values**: lengths and bounds have positive minimums, angles are in
 degrees (as a person reads them) and wrapped to (-180, 180]; an initial value outside a slider's
 range widens the range, and a value that no slider may hold (zero, negative, not finite) is
-refused with a ``ValueError`` naming it.
+refused with a ``ValueError`` naming it. A value set later outside a slider's range --
+``explorer.set(l1=5)`` or ``explorer.controls["l1"].value = 5`` -- is refused too (a
+:class:`SliderRangeError`, a ``ValueError``, naming the slider and its range), not clamped as
+ipywidgets would; widen the slider first (``controls["l1"].max = 5``).
 """
 
 from __future__ import annotations
@@ -51,6 +54,7 @@ from collections.abc import Iterable, Mapping, Sequence
 
 import ipywidgets as widgets
 from matplotlib.artist import Artist
+from traitlets import TraitError
 
 from . import angles
 from ._checks import positive_scalar
@@ -143,6 +147,29 @@ def triple(name: str, values, unit: str) -> tuple[float, float, float]:
     except (TypeError, ValueError):
         raise ValueError(f"{name} must be 3 numbers in {unit}, got {values!r}") from None
     return (a, b, c)
+
+
+class SliderRangeError(TraitError, ValueError):
+    """A value set outside a slider's range: refused (ipywidgets itself would clamp it)."""
+
+
+def _refuse_outside_range(name: str, control: widgets.ValueWidget) -> None:
+    """Make a bounded slider refuse, with :class:`SliderRangeError` naming it and its range, a
+    ``value`` outside ``[min, max]`` instead of silently clamping it (its range still moves the
+    value along, as ipywidgets does, when ``min`` or ``max`` is set past it)."""
+    if isinstance(control, widgets.FloatLogSlider) or not all(
+            hasattr(control, bound) for bound in ("min", "max")):
+        return
+
+    def refuse(owner, proposal):
+        value = proposal["value"]
+        if not owner.min <= value <= owner.max:  # NaN is refused too
+            raise SliderRangeError(
+                f"{name} must be within its slider's range [{owner.min:g}, {owner.max:g}], got "
+                f"{value!r} (set controls[{name!r}].min or .max first to widen it)")
+        return value
+
+    control._register_validator(refuse, ("value",))
 
 
 class Explorer:
@@ -240,6 +267,7 @@ class Explorer:
         self.readout.value = self.update(**self.values())
         self.fig.canvas.draw()
         for name, control in controls.items():
+            _refuse_outside_range(name, control)
             control.observe(lambda change, name=name: self._on_change(name), names="value")
         self.answers_button.observe(self._on_answers, names="value")
         for k, (button, _) in enumerate(self._solutions):
