@@ -303,7 +303,7 @@ class Motion:
 def _displacements(q_start, q_goal) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     q_start = configuration("q_start", q_start)
     q_goal = configuration("q_goal", q_goal)
-    delta = wrap(q_goal - q_start)
+    delta = wrap(wrap(q_goal) - wrap(q_start))  # each reduced first: exact for huge angles
     delta = np.where(np.abs(delta) < NO_MOTION_RAD, 0.0, delta)
     return q_start, q_goal, delta
 

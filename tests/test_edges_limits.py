@@ -108,6 +108,22 @@ def test_solve_reads_huge_degrees_as_the_angle_they_are():
     assert goal["T_s"] == pytest.approx(1.5, abs=1e-9)
 
 
+@pytest.mark.parametrize("huge", [1e8, 1e16, -3e17])
+def test_a_motion_between_huge_joint_angles_turns_by_their_exact_difference(huge):
+    from planar3r import min_time_motion
+
+    V, A = np.radians(EXAM_V), np.radians(EXAM_A)
+    motion = min_time_motion([huge, 0, 0], [0, huge, 0], V, A)
+    with mpmath.workdps(60):   # exact residues of -huge and +huge, then the shorter way round
+        d1 = abs(exact_wrap(-exact_wrap(huge)))
+        d2 = abs(exact_wrap(huge))
+    assert np.abs(motion.delta[:2]) == pytest.approx([d1, d2], abs=1e-15)
+    # eqs. (2)-(4) by hand for each joint
+    times = [d / v + v / a if d >= v * v / a else 2 * math.sqrt(d / a)
+             for d, v, a in ((d1, V[0], A[0]), (d2, V[1], A[1]))]
+    assert motion.T == pytest.approx(max(times), rel=1e-12)
+
+
 # -- arms of any size: the size-1 answers times the scale --------------------------------------
 
 @pytest.mark.parametrize("scale", [1e155, 1e-160, 1e-300, 1e300, 1e-307])
