@@ -12,6 +12,10 @@ import math
 
 import numpy as np
 
+#: Beyond this (rad) an angle is reduced modulo the true 2 pi, through its sine and cosine; up to
+#: it, modulo the float 2 pi (off by at most 2 * 2.4e-16 rad).
+_EXACT_BEYOND = 4 * np.pi
+
 
 def wrap(angle):
     """Wrap angles to (-pi, pi], elementwise.
@@ -25,9 +29,10 @@ def wrap(angle):
     -------
     ndarray or float
         The same angles shifted by multiples of 2*pi into (-pi, pi]; -pi maps to +pi. An angle
-        in [-pi, pi] is kept as it is; one outside is reduced exactly, modulo the true 2 pi
-        (as ``atan2(sin a, cos a)``: the sine and cosine reduce exactly), so that ``wrap(1e16)``
-        is the angle whose sine and cosine are those of 1e16.
+        in (-pi, pi] is kept as it is, one within two turns shifted by the float ``2 pi`` (so
+        that ``wrap(3 * np.pi)`` is ``np.pi``), and one beyond 4 pi reduced exactly, modulo the
+        true 2 pi (as ``atan2(sin a, cos a)``: the sine and cosine reduce exactly), so that
+        ``wrap(1e16)`` is the angle whose sine and cosine are those of 1e16.
 
     Examples
     --------
@@ -39,12 +44,14 @@ def wrap(angle):
     2.247425249162
     """
     a = np.asarray(angle, dtype=float)
-    outside = np.abs(a) > np.pi
-    w = a
-    if outside.any():
-        big = a[outside]
-        w = np.array(a, dtype=float, copy=True)
-        w[outside] = np.arctan2(np.sin(big), np.cos(big))  # the C library reduces exactly
+    size = np.abs(a)
+    # Within a few turns, multiples of the float 2 pi are what a user builds angles from
+    # (3 * np.pi is pi): the float residue; within [-pi, pi] the angle itself.
+    w = np.where(size <= np.pi, a, np.pi - np.mod(np.pi - a, 2 * np.pi))
+    huge = size > _EXACT_BEYOND
+    if huge.any():  # beyond, the float 2 pi drifts (0.4 rad at 1e16): the exact residue
+        big = a[huge]
+        w[huge] = np.arctan2(np.sin(big), np.cos(big))  # the C library reduces exactly
     # -pi itself (and an angle within round-off above pi, whose residue rounds to -pi) is pi,
     # the end the interval keeps.
     w = np.where(w <= -np.pi, np.pi, w)
