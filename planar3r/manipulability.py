@@ -8,7 +8,7 @@ position Jacobian, each a function of ``q2`` and ``q3`` only:
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import NamedTuple
 
 import numpy as np
@@ -636,6 +636,14 @@ def critical_points(l1: float, l2: float, l3: float, starts: int = 48) -> Critic
     if int(starts) != starts or starts < 8:
         raise ValueError(f"starts must be an integer of at least 8, got {starts!r}")
     starts = int(starts)
+    size = arm_scale(l1, l2, l3)
+    if size != 1.0:  # the same points as at size 1 (exactly: a power of two); H as length^2
+        unit = critical_points(l1 / size, l2 / size, l3 / size, starts)
+        with np.errstate(over="ignore", under="ignore"):
+            points = tuple(replace(p, value=p.value * size * size,
+                                   curvatures=p.curvatures * size * size * size * size)
+                           for p in unit.points)
+        return CriticalPoints((l1, l2, l3), points)
     scale = (l1 * l2 + l1 * l3 + l2 * l3) ** 2   # size of H^2, m^4
     axis = np.linspace(-np.pi, np.pi, starts, endpoint=False) + np.pi / starts
     q = np.stack(np.meshgrid(axis, axis, indexing="ij"), axis=-1).reshape(-1, 2)
@@ -710,6 +718,8 @@ def _ridges(l1: float, l2: float, l3: float, saddles, maxima, step: float) -> tu
     step = positive_scalar("step", step, "rad")
     if not saddles:
         return ()
+    size = arm_scale(l1, l2, l3)  # the lines depend on the lengths' ratios only
+    l1, l2, l3 = l1 / size, l2 / size, l3 / size
     peaks_q = np.array([p.q for p in maxima], dtype=float).reshape(-1, 2)
     centres = np.array([s.q for s in saddles], dtype=float)                    # (k, 2)
     w, v = np.linalg.eigh(_derivatives_of_squared(l1, l2, l3, centres[:, 0], centres[:, 1])[2])

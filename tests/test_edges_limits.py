@@ -184,6 +184,32 @@ def test_manipulability_of_a_huge_or_tiny_arm_is_finite_and_scaled(scale):
     assert np.allclose(H, size1 * scale**2, rtol=1e-12, atol=0)
 
 
+@pytest.mark.parametrize("scale", [1e150, 1e-150])
+def test_critical_points_of_a_huge_or_tiny_arm_are_those_of_eq_1(scale):
+    points = manipulability.critical_points(*(scale * v for v in EXAM_LENGTHS))
+    assert points.lengths == tuple(scale * v for v in EXAM_LENGTHS)
+    assert points.euler_characteristic == 0 and len(points.maxima) == 2   # the exam's two peaks
+    with mpmath.workdps(30):
+        def h2(q2, q3):   # eq. (1) at size 1
+            s23, s3 = mpmath.sin(q2 + q3), mpmath.sin(q3)
+            return ((0.5 * mpmath.sin(q2) + 0.25 * s23) ** 2 + (0.25 * (s23 + 0.5 * s3)) ** 2
+                    + (0.125 * s3) ** 2)
+
+        for p in points.points:
+            q2, q3 = (mpmath.mpf(float(v)) for v in p.q)
+            gradient = [mpmath.diff(h2, (q2, q3), order) for order in ((1, 0), (0, 1))]
+            assert max(abs(g) for g in gradient) < 1e-10
+            assert p.value == pytest.approx(float(mpmath.sqrt(h2(q2, q3))) * scale**2,
+                                            rel=1e-9, abs=1e-12 * scale**2)
+    ridges = points.ridges()
+    assert len(ridges) == len(points.saddles) and any(r.is_pass for r in ridges)
+    for ridge in ridges:   # each line climbs from its saddle onto the maximum it names
+        for path, peak in zip(ridge.paths, ridge.peaks, strict=True):
+            assert peak >= 0 and np.allclose(path[0], ridge.saddle.q)
+            end = np.angle(np.exp(1j * (path[-1] - points.maxima[peak].q)))
+            assert np.abs(end).max() < 1e-9
+
+
 # -- profiles sampled at huge times --------------------------------------------------------------
 
 @pytest.mark.parametrize("delta, V, A", [(1e10, 1.0, 1e-300), (math.pi, 1e308, 1e-308)])
