@@ -155,8 +155,9 @@ class SliderRangeError(TraitError, ValueError):
 
 def _refuse_outside_range(name: str, control: widgets.ValueWidget) -> None:
     """Make a bounded slider refuse, with :class:`SliderRangeError` naming it and its range, a
-    ``value`` outside ``[min, max]`` instead of silently clamping it (its range still moves the
-    value along, as ipywidgets does, when ``min`` or ``max`` is set past it)."""
+    ``value`` set from Python outside ``[min, max]`` instead of silently clamping it (its range
+    still moves the value along, as ipywidgets does, when ``min`` or ``max`` is set past it, and
+    a value the page sends -- which its slider keeps in range -- is clamped as before)."""
     if isinstance(control, widgets.FloatLogSlider) or not all(
             hasattr(control, bound) for bound in ("min", "max")):
         return
@@ -164,6 +165,8 @@ def _refuse_outside_range(name: str, control: widgets.ValueWidget) -> None:
     def refuse(owner, proposal):
         value = proposal["value"]
         if not owner.min <= value <= owner.max:  # NaN is refused too
+            if "value" in getattr(owner, "_property_lock", {}):  # sent by the page: clamped,
+                return min(max(value, owner.min), owner.max)    # as ipywidgets does
             raise SliderRangeError(
                 f"{name} must be within its slider's range [{owner.min:g}, {owner.max:g}], got "
                 f"{value!r} (set controls[{name!r}].min or .max first to widen it)")

@@ -320,6 +320,13 @@ def test_a_value_inside_the_range_and_a_widened_range_still_work():
     assert explorer.controls["slope"].value == 45.0
 
 
+def test_a_value_the_page_sends_is_still_clamped_not_an_error_in_the_kernel():
+    explorer = _Line.make()
+    explorer.controls["slope"].set_state({"value": 10.000000000000002})   # as a comm message
+    assert explorer.controls["slope"].value == 10.0
+    assert explorer.readout.value == "slope 10.0 n 2"
+
+
 def test_a_real_explorer_refuses_a_length_beyond_its_slider():
     from planar3r.explorers import WorkspaceExplorer
 
