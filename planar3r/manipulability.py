@@ -332,6 +332,91 @@ def _newton_gain(l1: float, l2: float, l3: float, q: np.ndarray, h: float) -> fl
     return max(gain, model, 4 * np.finfo(float).eps * max(h, 1.0))
 
 
+class GridMaximum(NamedTuple):
+    """The best point of a (shifted) grid of ``(q2, q3)`` and how far it is from the maximiser.
+
+    Fields have the leading shape ``s`` of the shifts asked for (``()`` for one shift).
+
+    Attributes
+    ----------
+    value : ndarray, shape s
+        The largest ``H`` on the grid, in m^2.
+    configuration : ndarray, shape s + (2,)
+        Where on the grid it is, ``(q2, q3)`` in rad, wrapped to (-pi, pi].
+    offset : ndarray, shape s + (2,)
+        ``configuration`` minus the nearer exact maximiser, per axis, in rad (wrapped).
+    steps : ndarray, shape s + (2,)
+        ``offset`` in grid steps: beyond +-0.5 on an axis, the best point is not the grid
+        point of the maximiser's cell.
+    """
+
+    value: np.ndarray
+    configuration: np.ndarray
+    offset: np.ndarray
+    steps: np.ndarray
+
+
+def grid_maximum(l1: float, l2: float, l3: float, step: float = GRID_STEP, shift=(0.0, 0.0),
+                 maximum: ManipulabilityMaximum | None = None) -> GridMaximum:
+    """The exam's method on a shifted grid: its best point, and its distance to the maximiser.
+
+    The grid is ``q2 = -pi + shift[0] + k step``, ``q3 = -pi + shift[1] + k step`` with as
+    many points per axis as :func:`manipulability_grid` (``shift = (0, 0)`` is the exam's grid).
+    Near the maximiser ``H ~ H* + dq^T K dq / 2`` with ``K`` the Hessian of ``H``: the best
+    grid point is the one nearest the maximiser in the metric of ``-K``, not in plain distance.
+    Where ``H`` is elongated (eigenvalues of ``K`` of different size, axes tilted from the
+    grid's), the best point can be more than half a step away on an axis.
+
+    Parameters
+    ----------
+    l1, l2, l3 : float
+        Link lengths in m.
+    step : float
+        Grid step in rad, in [:data:`MIN_GRID_STEP`, pi].
+    shift : array_like, shape s + (2,)
+        Offsets of the grid along ``q2`` and ``q3`` in rad, each in [0, step]; a leading shape
+        ``s`` asks for several grids at once.
+    maximum : ManipulabilityMaximum, optional
+        The exact maximum for these lengths (:func:`max_manipulability`), if already known.
+
+    Returns
+    -------
+    GridMaximum
+
+    Examples
+    --------
+    >>> g = grid_maximum(1, 0.5, 0.25)             # the exam's grid: (1.4784, 0.2384) rad
+    >>> g.configuration.round(4).tolist(), bool(abs(g.steps).max() < 0.5)
+    ([1.4784, 0.2384], True)
+    >>> g = grid_maximum(1, 0.5, 0.25, shift=(0.0017, 0.0116))   # shifted: almost a step away
+    >>> g.steps.round(2).tolist(), round(float(np.hypot(*g.steps)), 2)
+    ([-0.48, 0.87], 0.99)
+    """
+    l1, l2, l3 = link_lengths(l1, l2, l3)
+    step = _grid_step(step)
+    shift = finite_array("shift", shift, "rad", last=2)
+    if np.any(shift < 0) or np.any(shift > step):
+        raise ValueError(f"shift must have both entries in [0, step] = [0, {step:g}] rad, "
+                         f"got {shift.tolist()!r}")
+    if maximum is None:
+        maximum = max_manipulability(l1, l2, l3, step)
+    k = np.arange(manipulability_grid(l1, l2, l3, step)[0].size) * step - np.pi
+    flat = shift.reshape(-1, 2)
+    value = np.empty(len(flat))
+    best = np.empty((len(flat), 2))
+    for n, (s2, s3) in enumerate(flat):  # one grid per shift, each evaluated without loops
+        H2 = manipulability_squared(l1, l2, l3, (k + s2)[:, None], (k + s3)[None, :])
+        i, j = np.unravel_index(np.argmax(H2), H2.shape)
+        value[n], best[n] = np.sqrt(H2[i, j]), (k[i] + s2, k[j] + s3)
+    best = wrap(best)
+    offsets = wrap(best[:, None, :] - maximum.configurations[None, :, :])  # (n, 2 maximisers, 2)
+    nearer = np.argmin(np.hypot(*np.moveaxis(offsets, -1, 0)), axis=1)
+    offset = offsets[np.arange(len(flat)), nearer]
+    lead = shift.shape[:-1]
+    return GridMaximum(value.reshape(lead), best.reshape(lead + (2,)),
+                       offset.reshape(lead + (2,)), (offset / step).reshape(lead + (2,)))
+
+
 # -- critical points of H over the torus ------------------------------------------------------
 
 

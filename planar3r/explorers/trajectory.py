@@ -324,21 +324,23 @@ class TrajectoryExplorer(Explorer):
         self.time_text.set_text(f"T = {T:.4g} s")
 
     # -- readout -----------------------------------------------------------------------------
-    def _goal_line(self, plan: RestToRestPlan) -> str:
+    def _goal_line(self, plan: RestToRestPlan, count: bool = True) -> str:
         x, y, phi = plan.r_goal
-        return (f"<b>Goal</b> r<sub>B</sub> = ({x:.2f} m, {y:.2f} m, {np.degrees(phi):.0f}°): "
-                f"{len(plan.q_goal_solutions)} IK solution(s)<br>")
+        # The number of IK solutions answers notebook 04's first Predict: only with the answers.
+        solutions = f": {len(plan.q_goal_solutions)} IK solution(s)" if count else ""
+        return (f"<b>Goal</b> r<sub>B</sub> = ({x:.2f} m, {y:.2f} m, {np.degrees(phi):.0f}°)"
+                f"{solutions}<br>")
 
     def _question(self, plan: RestToRestPlan) -> str:
-        head = self._goal_line(plan)
+        head = self._goal_line(plan, count=False)
         V = ", ".join(f"{self.controls[f'V{i}'].value:g}" for i in (1, 2, 3))
         A = ", ".join(f"{self.controls[f'A{i}'].value:g}" for i in (1, 2, 3))
         head += f"Bounds V = ({V}) deg/s, A = ({A}) deg/s²<br>"
         for which, r in (("start", plan.r_start), ("goal", plan.r_goal)):
             reach = answers.reachability(*self.arm.lengths, *r)
-            if not reach.reachable:
-                return head + (f"<b style='color:{_RED}'>unreachable {which}</b>: "
-                               f"{text(reach.reason)}.")
+            if not reach.reachable:  # what the figure says; why is the room's question
+                return head + (f"<b style='color:{_RED}'>unreachable {which}</b><br>"
+                               + question_html(f"why can the arm not reach this {which} pose?"))
         return head + question_html(
             "which goal configuration gives the fastest rest-to-rest motion under these bounds, "
             "and in what minimum time T? What do the joints' velocity and acceleration profiles "
