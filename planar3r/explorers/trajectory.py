@@ -320,7 +320,7 @@ class TrajectoryExplorer(Explorer):
                 title.set_text(f"joint {i + 1}" + ("" if motion is not None else ": no motion"))
             else:
                 j = shown.times.joints[i]
-                title.set_text(f"joint {i + 1}: case {j.case}, $T_{i + 1}$ = {j.profile.T:.3g} s")
+                title.set_text(f"joint {i + 1}: case {j.case}, $T_{i + 1}$ = {j.profile.T:.4f} s")
         self.time_text.set_text(f"T = {T:.4g} s")
 
     # -- readout -----------------------------------------------------------------------------

@@ -83,8 +83,8 @@ def set_bounds(lines: np.ndarray, V, A) -> None:
             lines[row, i, 0].axes.set_ylim(-1.15 * b, 1.15 * b)
 
 def joint_title(motion: Motion, i: int) -> str:
-    """``'joint 1: case c, $T_1$ = 1.19 s'``: joint ``i`` (0-based) of a motion."""
-    return f"joint {i + 1}: case {motion.cases[i]}, $T_{i + 1}$ = {motion.profiles[i].T:.4g} s"
+    """``'joint 1: case c, $T_1$ = 1.1903 s'``: joint ``i`` (0-based) of a motion."""
+    return f"joint {i + 1}: case {motion.cases[i]}, $T_{i + 1}$ = {motion.profiles[i].T:.4f} s"
 
 def plot_profile_cases(deltas_deg, V: float, A: float) -> Figure:
     """The fastest rest-to-rest velocity profile of one joint with bounds ``V`` (rad/s) and
@@ -137,7 +137,7 @@ def plot_profiles_compared(motions, labels, V, A, n: int = 601, title: str = "")
     draw_bounds(axes, V, A)
     names = ["solid", "dashed", "dotted"]
     for i in range(3):
-        parts = [f"{names[min(k, 2)]}: case {m.cases[i]}, {m.profiles[i].T:.4g} s"
+        parts = [f"{names[min(k, 2)]}: case {m.cases[i]}, {m.profiles[i].T:.4f} s"
                  for k, m in enumerate(motions)]
         axes[0, i].set_title(f"joint {i + 1}\n" + "\n".join(parts))
     fig.legend(loc="outside lower center", ncols=len(motions), fontsize=10, frameon=False)
