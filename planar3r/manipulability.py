@@ -233,7 +233,7 @@ class ManipulabilityMaximum:
         The two symmetric maximisers ``(q2*, q3*)`` and ``(-q2*, -q3*)`` in rad, wrapped to
         (-pi, pi]; the one with ``q2* > 0`` first.
     accuracy : float
-        A bound on ``|H* - value|`` in m^2: how much ``H`` still changes under a last Newton
+        An estimate of ``|H* - value|`` in m^2: how much ``H`` still changes under a last Newton
         step from the reported maximiser (the error of ``value`` is of that order or smaller).
     grid_value : float
         The best value found on the starting grid (the exam's method), in m^2.

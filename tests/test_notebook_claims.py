@@ -260,10 +260,10 @@ def test_the_room_questions_are_the_answered_ones():
         public = next(v for v in cells.values() if "Questions for the room" in v)
         asked = re.findall(r"^- (.+?)(?=\n- |\Z)", public.split("Questions for the room")[1],
                            flags=re.S | re.M)
-        if path.name.startswith(("03", "04")):
-            for question in asked:
-                question = " ".join(question.split())
-                assert question in " ".join(answers_cell.split()), (path.name, question)
+        assert asked, path.name
+        for question in asked:
+            question = " ".join(question.split())
+            assert question in " ".join(answers_cell.split()), (path.name, question)
 
 
 def test_the_coordinated_joint_1_profile_of_the_text_is_within_bounds():
