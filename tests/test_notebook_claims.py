@@ -38,6 +38,7 @@ ARM = Planar3R(1.0, 0.5, 0.25)          # the exam's lengths, typed here (not ex
 V_DEG = np.array([90.0, 120.0, 60.0])   # the exam's bounds, deg/s and deg/s^2
 A_DEG = np.array([150.0, 160.0, 240.0])
 NUMBER = re.compile(r"(?<![\w.])\d+(?:\.\d+)?")
+SCIENTIFIC = re.compile(r"(\d+(?:\.\d+)?)\s*\\cdot\s*10\^\{(-?\d+)\}")   # 1.5\cdot10^{-5}
 
 #: Integers any text may use without a check: 0 to 12 (counts, small factors of formulas, angles
 #: of 0, questions and steps), subscripts, the exam's date and the notebooks' numbers.
@@ -54,13 +55,19 @@ def markdown(name: str) -> str:
 
 
 def stated(name: str) -> set[str]:
-    return set(NUMBER.findall(markdown(name)))
+    """The numbers typed in the text: ``1.5\\cdot10^{-5}`` as one token, ``1.5e-5``."""
+    text = markdown(name)
+    scientific = {f"{m}e{e}" for m, e in SCIENTIFIC.findall(text)}
+    return scientific | set(NUMBER.findall(SCIENTIFIC.sub(" ", text)))
 
 
 def matches(token: str, truth: float) -> bool:
-    """Whether the typed ``token`` is ``truth`` rounded to the token's decimals."""
-    decimals = len(token.split(".")[1]) if "." in token else 0
-    return math.isclose(float(token), round(float(truth), decimals), abs_tol=1e-12)
+    """Whether the typed ``token`` is ``truth`` rounded to the token's decimals (of the
+    mantissa, for ``1.5e-5``)."""
+    mantissa, _, exponent = token.partition("e")
+    scale = 10.0 ** int(exponent or 0)
+    decimals = len(mantissa.split(".")[1]) if "." in mantissa else 0
+    return math.isclose(float(mantissa), round(float(truth) / scale, decimals), abs_tol=1e-12)
 
 
 # -- the truths, from the package ------------------------------------------------------------
@@ -104,7 +111,8 @@ def nb03() -> dict[str, float]:
     return {
         "0.795537": best.value, "84.237": q2s, "14.172": q3s, "84.24": q2s, "14.17": q3s,
         "84": q2s, "14": q3s,
-        "0.7955": H[i, j], "0.80": H[i, j], "0.79": math.floor(100 * H[i, j]) / 100,
+        "0.7955": H[i, j], "0.80": H[i, j], "1.5e-5": best.value - H[i, j],
+        "0.79": math.floor(100 * H[i, j]) / 100,
         "1.48": q[i], "0.24": q[j], "13.66": np.degrees(q[j]),
         "84.8": np.degrees(1.48), "84.80": np.degrees(1.48), "13.75": np.degrees(0.24),
         "13.8": np.degrees(0.24), "13.7": np.degrees(q[j]),
@@ -165,7 +173,8 @@ GIVEN = {
         "0.6": "another arm's l1", "0.9": "its l2", "90": "the example pose, deg",
     },
     "03_manipulability_surface.ipynb": {
-        "0.02": "the exam's grid step", "0.25": "l3", "0.5": "l2, a length", "1.5": "l3 range",
+        "0.02": "the exam's grid step", "0.25": "l3", "0.5": "l2, a length",
+        "1.5": "the end of the range of l3 in the plot's call",
         "0.05": "l3 range (the plot's call)", "0.01": "the probe distance of the code",
         "30": "the exam's level curves", "180": "deg",
     },
