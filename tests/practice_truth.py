@@ -96,6 +96,21 @@ def fk_deg(lengths, q_deg) -> np.ndarray:
 # --- wrong answers --------------------------------------------------------------------------
 
 
+def h_unit(h_max: float) -> float:
+    """One unit of the second significant digit of ``h_max`` (the precision the question asks)."""
+    return 10.0 ** (math.floor(math.log10(h_max)) - 1)
+
+
+def lower_than_the_maximum(key: dict, data) -> list[float]:
+    """A point (deg) on the way from the maximiser to the singular (0, 0) where H (eq. (1)) is
+    below H* by one and a half units of the precision asked."""
+    q = np.array(key["q_max"], dtype=float)
+    for t in np.linspace(1.0, 0.0, 201):
+        if exam_H(*data.lengths_m, *np.radians(t * q)) < key["H_max"] - 1.5 * h_unit(key["H_max"]):
+            return [float(v) for v in t * q]
+    raise AssertionError("H never falls on the way to a singular point")
+
+
 def perturbations(key: dict, data) -> dict[str, tuple[str, object]]:
     """One wrong answer per case: ``{case: (name, value)}``, each the key's answer changed in a
     way the issue names (10 % on a radius, 5 deg on an angle, a missing singular pair, the other
@@ -120,8 +135,10 @@ def perturbations(key: dict, data) -> dict[str, tuple[str, object]]:
         "a singular pair missing": ("singular", key["singular"][:1] + key["singular"][2:]),
         "a singular angle +5 deg": ("singular", singular_shifted),
         "H_max +10 %": ("H_max", key["H_max"] * 1.1),
-        "q_max q2 +5 deg": ("q_max", [key["q_max"][0] + 5.0, key["q_max"][1]]),
-        "q_max q3 -5 deg": ("q_max", [key["q_max"][0], key["q_max"][1] - 5.0]),
+        # H is flat near its top: a point is wrong only where H is lower than H* by more than the
+        # precision asked (a unit of its second significant digit), far from the maximiser
+        "q_max where H is lower": ("q_max", lower_than_the_maximum(key, data)),
+        "q_max at a singular point": ("q_max", [0.0, 0.0]),
         "T +10 %": ("T", key["T"] * 1.1),
         "T -10 %": ("T", key["T"] * 0.9),
         "q_goal the other IK solution": ("q_goal", [float(v) for v in others[0]]),
@@ -137,7 +154,8 @@ def equivalents(key: dict) -> dict[str, tuple[str, object]]:
     q_max = key["q_max"]
     return {
         "r1 as an array": ("r1", np.float64(key["r1"])),
-        "R1 nudged within 1 mm": ("R1", key["R1"] + 0.0009),
+        # the tolerance is 1 mm for the exam's reach of 1.75 m, and scales with the reach (= R1)
+        "R1 nudged within 1 mm per 1.75 m": ("R1", key["R1"] * (1 + 0.0009 / 1.75)),
         "singular reordered, -180 and -360 turns": ("singular", flipped),
         "singular with a pair repeated as -180": ("singular", singular + [(-180.0, 0.0)]),
         "q_max the other maximiser": ("q_max", (-q_max[0], -q_max[1])),

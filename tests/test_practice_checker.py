@@ -168,9 +168,10 @@ def test_angles_are_compared_modulo_a_full_turn_and_180_is_minus_180():
     assert statuses(EXAM, singular=[(-180, -180), (0, 360), (180, 0), (0, -180), (720, 0)],
                     q_goal=[53.13 - 360, 270.0, 36.87 + 720]) == {
         "singular": "right", "q_goal": "right"}
-    nudged = [key["q_max"][0] + 0.49, key["q_max"][1] - 0.49]
+    nudged = [key["q_max"][0] + 0.49 - 360, key["q_max"][1] - 0.49 + 720]
     assert statuses(EXAM, q_max=nudged) == {"q_max": "right"}
-    assert statuses(EXAM, q_max=[key["q_max"][0] + 0.6, key["q_max"][1]]) == {"q_max": "wrong"}
+    # H falls by far more than the precision asked of H* (a unit of its second digit) there
+    assert statuses(EXAM, q_max=[key["q_max"][0] + 40, key["q_max"][1]]) == {"q_max": "wrong"}
 
 
 def test_singular_is_a_set_a_pair_too_many_is_wrong():

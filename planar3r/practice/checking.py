@@ -5,13 +5,14 @@ from __future__ import annotations
 
 import math
 import numbers
+import warnings
 from collections.abc import Callable
 from typing import Any, NamedTuple
 
 import numpy as np
 
-from ..exam import ExamData
-from .key import ANGLE_TOL_DEG, ANSWERS, AREA_TOL_M2, LENGTH_TOL_M, NAMES, T_TOL_S, _Truth, _truth
+from ..exam import GRID_STEP, ExamData
+from .key import ANGLE_TOL_DEG, ANSWERS, H_MAX_DIGITS, NAMES, T_TOL_S, _Truth, _truth
 
 _WORDS = ("none", "one", "two", "three", "four", "five", "six", "seven", "eight", "nine", "ten")
 _ORDINALS = ("first", "second", "third", "fourth", "fifth", "sixth", "seventh", "eighth",
@@ -56,13 +57,21 @@ def _describe(value: Any) -> str:
     return f"an object of type {type(value).__name__}"
 
 
+def _is_complex(value: Any) -> bool:
+    return isinstance(value, (complex, np.complexfloating)) or (
+        isinstance(value, numbers.Complex) and not isinstance(value, numbers.Real))
+
+
 def _number(value: Any) -> float:
-    """``value`` as a finite float, if it is one real number (not a string, bool or list)."""
+    """``value`` as a finite float, if it is one real number (not a string, bool, complex or
+    list)."""
     if isinstance(value, np.ndarray) and value.ndim == 0:
         value = value.item()
     if isinstance(value, (bool, np.bool_, str, bytes, list, tuple, dict, set, frozenset,
                           np.ndarray)) or value is None or value is Ellipsis:
         raise _WrongKindError(_describe(value))
+    if _is_complex(value):
+        raise _WrongKindError("a complex number")
     try:
         x = float(value)
     except OverflowError:
@@ -72,7 +81,8 @@ def _number(value: Any) -> float:
     if math.isnan(x):
         raise _WrongKindError("NaN")
     if math.isinf(x):
-        raise _WrongKindError("an infinite number")
+        raise _WrongKindError("an infinite number" if not isinstance(value, numbers.Integral)
+                              else "a number too large for a float")
     return x
 
 
@@ -80,9 +90,36 @@ def _is_sequence(value: Any) -> bool:
     return isinstance(value, (list, tuple)) or (isinstance(value, np.ndarray) and value.ndim > 0)
 
 
+#: Lists longer than this are read as one numpy array (fast) when they hold only real numbers;
+#: shorter ones item by item, so that a wrong item is named.
+_FAST_LEN = 256
+
+
+def _fast_array(value: Any, shape_tail: tuple[int, ...]) -> np.ndarray | None:
+    """``value`` as a float array of shape ``(n, *shape_tail)`` when it is a long list (or an
+    array) of real, finite numbers; None when it must be read item by item."""
+    if isinstance(value, np.ndarray):
+        array = value
+    elif isinstance(value, (list, tuple)) and len(value) > _FAST_LEN:
+        try:
+            array = np.asarray(value)
+        except Exception:  # ragged, or objects numpy cannot hold: item by item
+            return None
+    else:
+        return None
+    if array.dtype.kind not in "iuf" or array.shape[1:] != shape_tail or array.ndim < 1:
+        return None
+    array = array.astype(float)
+    if not np.all(np.isfinite(array)):
+        return None
+    return array
+
+
 def _numbers(value: Any, n: int) -> np.ndarray:
     """``value`` as ``n`` finite floats, if it is a list, tuple or array of ``n`` numbers."""
     if not _is_sequence(value):
+        raise _WrongKindError(_describe(value))
+    if isinstance(value, np.ndarray) and value.ndim != 1:
         raise _WrongKindError(_describe(value))
     items = list(value)
     if len(items) != n:
@@ -96,21 +133,38 @@ def _numbers(value: Any, n: int) -> np.ndarray:
     return np.array(out)
 
 
-def _pairs(value: Any, allow_bare: bool) -> list[np.ndarray]:
-    """``value`` as a list of pairs of numbers; a bare pair is one pair when ``allow_bare``."""
+def _pairs(value: Any, allow_bare: bool, allow_numbers: bool = False) -> np.ndarray:
+    """``value`` as an ``(n, 2)`` array of pairs of numbers; a bare pair is one pair when
+    ``allow_bare``; with ``allow_numbers`` a number ``x`` (alone or as an item) is the pair
+    ``(x, x)`` (a point or a circle piece), and so is a one-item list ``[x]``."""
+    if allow_numbers and not _is_sequence(value):
+        x = _number(value)
+        return np.array([[x, x]])
     if not _is_sequence(value):
         raise _WrongKindError(_describe(value))
+    fast = _fast_array(value, (2,))
+    if fast is not None:
+        return fast.reshape(-1, 2)
     items = list(value)
     if allow_bare and len(items) == 2 and not any(_is_sequence(v) for v in items):
+        items = [items]
+    elif allow_numbers and len(items) == 1 and not _is_sequence(items[0]):
         items = [items]
     pairs = []
     for k, item in enumerate(items):
         try:
-            pairs.append(_numbers(item, 2))
+            if allow_numbers and not _is_sequence(item):
+                x = _number(item)
+                pairs.append((x, x))
+            elif allow_numbers and _is_sequence(item) and len(item) == 1:
+                x = _number(list(item)[0])
+                pairs.append((x, x))
+            else:
+                pairs.append(tuple(_numbers(item, 2)))
         except _WrongKindError as error:
             raise _WrongKindError(f"{_describe(value)}; its {_ordinal(k)} item is not a pair "
                                   f"of numbers ({error})") from None
-    return pairs
+    return np.array(pairs, dtype=float).reshape(-1, 2)
 
 
 def _angle_gap(a, b) -> np.ndarray:
@@ -119,13 +173,25 @@ def _angle_gap(a, b) -> np.ndarray:
     return np.abs(d)
 
 
-def _same_angles(a, b) -> bool:
-    """Whether the angles ``a`` and ``b`` (deg) agree modulo 360 to :data:`ANGLE_TOL_DEG`."""
-    return bool(np.all(_angle_gap(a, b) <= ANGLE_TOL_DEG + 1e-9))
+def _same_angles(a, b, tol: float = ANGLE_TOL_DEG) -> bool:
+    """Whether the angles ``a`` and ``b`` (deg) agree modulo 360 to ``tol``."""
+    return bool(np.all(_angle_gap(a, b) <= tol + 1e-9))
 
 
 def _close(a: float, b: float, tol: float) -> bool:
     return abs(a - b) <= tol * (1 + 1e-9)
+
+
+def _length_text(tol: float) -> str:
+    """A length tolerance for a sentence: ``'1 mm'``, ``'0.571 µm'``, ``'2.5 m'``."""
+    for factor, unit in ((1.0, "m"), (1e-3, "mm"), (1e-6, "µm")):
+        if tol >= factor or unit == "µm":
+            return f"{tol / factor:.3g} {unit}"
+    raise AssertionError  # pragma: no cover
+
+
+def _area_text(tol: float) -> str:
+    return f"{tol:.3g} m²"
 
 
 # --- the verdicts -----------------------------------------------------------------------------
@@ -163,14 +229,22 @@ def _wrong(name: str, hint: str) -> Verdict:
     return Verdict(name, "wrong", f"is not right: {hint}")
 
 
-_MM = f"(to within {LENGTH_TOL_M * 1000:g} mm)"
 _HALF_DEGREE = "half a degree" if ANGLE_TOL_DEG == 0.5 else f"{ANGLE_TOL_DEG:g} deg"
 
 
-def _length_slip(x: float, correct: float) -> str | None:
+def _mm(truth: _Truth) -> str:
+    return f"(to within {_length_text(truth.length_tol)})"
+
+
+def _negative(x: float, truth: _Truth) -> bool:
+    """Below zero by more than round-off (a tiny ``-1e-17`` from ``l3 - (l1 - l2)`` is 0)."""
+    return x < -1e-9 * sum(truth.data.lengths_m)
+
+
+def _length_slip(x: float, correct: float, tol: float) -> str | None:
     """The unit a length ``x`` seems to be written in, if not m (``'cm'`` or ``'mm'``)."""
     for factor, unit in ((100.0, "cm"), (1000.0, "mm")):
-        if correct != 0 and _close(x / factor, correct, LENGTH_TOL_M):
+        if correct != 0 and _close(x / factor, correct, tol):
             return unit
     return None
 
@@ -178,11 +252,12 @@ def _length_slip(x: float, correct: float) -> str | None:
 def _check_radius(name: str, value: Any, truth: _Truth) -> Verdict:
     x = _number(value)
     correct = getattr(truth.key, name)
-    if _close(x, correct, LENGTH_TOL_M):
-        return _right(name, _MM)
-    if x < 0:
+    tol = truth.length_tol
+    if _negative(x, truth):
         return _wrong(name, "a radius is never negative.")
-    unit = _length_slip(x, correct)
+    if _close(x, correct, tol):
+        return _right(name, _mm(truth))
+    unit = _length_slip(x, correct, tol)
     if unit:
         return _wrong(name, f"lengths in metres, please (your value looks like {unit}).")
     if name == "R1":
@@ -192,15 +267,19 @@ def _check_radius(name: str, value: Any, truth: _Truth) -> Verdict:
                         "minus the other two); otherwise the arm can fold its tip onto the base.")
 
 
-def _merged(pieces: list[np.ndarray]) -> list[tuple[float, float]]:
-    """Intervals sorted, and merged where they overlap or touch."""
-    out: list[list[float]] = []
-    for lo, hi in sorted((float(p[0]), float(p[1])) for p in pieces):
-        if out and lo <= out[-1][1]:
-            out[-1][1] = max(out[-1][1], hi)
-        else:
-            out.append([lo, hi])
-    return [(lo, hi) for lo, hi in out]
+def _merged(pieces: np.ndarray, tol: float) -> list[tuple[float, float]]:
+    """Intervals ``(n, 2)`` sorted, and merged where they overlap or come within ``tol``
+    (vectorised: a list of 100 000 pieces takes milliseconds)."""
+    if len(pieces) == 0:
+        return []
+    order = np.argsort(pieces[:, 0], kind="stable")
+    lo, hi = pieces[order, 0], pieces[order, 1]
+    reach = np.maximum.accumulate(hi)
+    starts = np.ones(len(lo), dtype=bool)
+    starts[1:] = lo[1:] > reach[:-1] + tol
+    first = np.flatnonzero(starts)
+    last = np.r_[first[1:] - 1, len(lo) - 1]
+    return [(float(lo[a]), float(reach[b])) for a, b in zip(first, last, strict=True)]
 
 
 _SECONDARY_RULE = ("at distance ρ the wrist circle (radius l3 around the tip) spans "
@@ -209,30 +288,34 @@ _SECONDARY_RULE = ("at distance ρ the wrist circle (radius l3 around the tip) s
 
 
 def _check_secondary(name: str, value: Any, truth: _Truth) -> Verdict:
-    pieces = _pairs(value, allow_bare=True)
-    for k, (lo, hi) in enumerate(pieces):
-        if lo > hi:
+    pieces = _pairs(value, allow_bare=True, allow_numbers=True)
+    tol = truth.length_tol
+    if len(pieces):
+        backwards = np.flatnonzero(pieces[:, 0] > pieces[:, 1] + tol)
+        if len(backwards):
             return _wrong(name, f"write each interval as (lo, hi) with lo ≤ hi (your "
-                                f"{_ordinal(k)} is not).")
-        if lo < 0:
+                                f"{_ordinal(int(backwards[0]))} is not).")
+        if _negative(float(pieces.min()), truth):
             return _wrong(name, "ρ is a distance from the base, never negative.")
-    mine = _merged(pieces)
-    correct = list(truth.key.secondary)
-    if len(mine) == len(correct) and all(
-            _close(a, c, LENGTH_TOL_M) and _close(b, d, LENGTH_TOL_M)
-            for (a, b), (c, d) in zip(mine, correct, strict=True)):
-        return _right(name, f"{_MM[:-1]}, every piece)")
-    unit = None
-    if len(mine) == len(correct) and correct:
-        unit = _length_slip(mine[-1][1], correct[-1][1])
-    if unit:
+        pieces = np.sort(pieces, axis=1)  # lo a round-off above hi: the same point or circle
+    mine = _merged(pieces, tol)
+    correct = _merged(np.array(truth.key.secondary, dtype=float).reshape(-1, 2), tol)
+
+    def same(p: tuple[float, float], c: tuple[float, float]) -> bool:
+        return _close(p[0], c[0], tol) and _close(p[1], c[1], tol)
+
+    if len(mine) == len(correct) and all(same(p, c) for p, c in zip(mine, correct,
+                                                                     strict=True)):
+        return _right(name, f"{_mm(truth)[:-1]}, every piece)")
+    if len(mine) == len(correct) and correct and _length_slip(mine[-1][1], correct[-1][1], tol):
+        unit = _length_slip(mine[-1][1], correct[-1][1], tol)
         return _wrong(name, f"lengths in metres, please (your values look like {unit}).")
 
     def at_base(p: tuple[float, float]) -> bool:
-        return p[0] <= LENGTH_TOL_M
+        return p[0] <= tol
 
     def thin(p: tuple[float, float]) -> bool:
-        return p[1] - p[0] <= LENGTH_TOL_M
+        return p[1] - p[0] <= tol
 
     mine_base = [p for p in mine if at_base(p)]
     true_base = [p for p in correct if at_base(p)]
@@ -256,9 +339,11 @@ def _check_secondary(name: str, value: Any, truth: _Truth) -> Verdict:
         else:
             lead = "a piece away from the base (an annulus) is missing"
         return _wrong(name, f"{lead}; {_SECONDARY_RULE}")
-    k = next(k for k, (p, c) in enumerate(zip(mine, correct, strict=True))
-             if not (_close(p[0], c[0], LENGTH_TOL_M) and _close(p[1], c[1], LENGTH_TOL_M)))
-    inner, outer = (not _close(mine[k][i], correct[k][i], LENGTH_TOL_M) for i in (0, 1))
+    off = [k for k, (p, c) in enumerate(zip(mine, correct, strict=True)) if not same(p, c)]
+    if not off:  # pragma: no cover -- the counts agree and every piece matched: right above
+        return _wrong(name, _SECONDARY_RULE)
+    k = off[0]
+    inner, outer = (not _close(mine[k][i], correct[k][i], tol) for i in (0, 1))
     which = "both ends" if inner and outer else "the inner end" if inner else "the outer end"
     return _wrong(name, f"the right pieces, but {which} of your {_ordinal(k)} piece "
                         f"{'are' if inner and outer else 'is'} off: {_SECONDARY_RULE}")
@@ -266,19 +351,21 @@ def _check_secondary(name: str, value: Any, truth: _Truth) -> Verdict:
 
 def _check_singular(name: str, value: Any, truth: _Truth) -> Verdict:
     pairs = _pairs(value, allow_bare=False)
-    correct = [np.array(p) for p in truth.key.singular]
+    correct = np.array(truth.key.singular, dtype=float).reshape(-1, 2)
 
-    def verdict_for(candidates: list[np.ndarray]) -> tuple[list[int], int]:
-        extra = [k for k, p in enumerate(candidates)
-                 if not any(_same_angles(p, c) for c in correct)]
-        missing = sum(not any(_same_angles(p, c) for p in candidates) for c in correct)
-        return extra, missing
+    def verdict_for(candidates: np.ndarray) -> tuple[list[int], int]:
+        # match[i, j]: candidate i is the singular pair j (both angles, modulo a full turn)
+        gap = _angle_gap(candidates[:, None, :], correct[None, :, :])
+        match = np.all(gap <= ANGLE_TOL_DEG + 1e-9, axis=2)
+        extra = np.flatnonzero(~match.any(axis=1))
+        missing = int(np.sum(~match.any(axis=0)))
+        return [int(extra[0])] if len(extra) else [], missing
 
     extra, missing = verdict_for(pairs)
     if not extra and not missing:
         return _right(name, f"(every singular (q2, q3), and nothing else, to within "
                             f"{_HALF_DEGREE})")
-    if pairs and verdict_for([np.degrees(p) for p in pairs]) == ([], 0):
+    if len(pairs) and verdict_for(np.degrees(pairs)) == ([], 0):
         return _wrong(name, "angles in degrees, please (your pairs look like radians).")
     rule = ("H vanishes only where s3, s23 and s2 all vanish (any q1): list every pair "
             "(q2, q3) where they do, each once modulo a full turn.")
@@ -289,19 +376,41 @@ def _check_singular(name: str, value: Any, truth: _Truth) -> Verdict:
     return _wrong(name, f"{lead}: {rule}")
 
 
+_DIGITS = _count(H_MAX_DIGITS)
+
+
 def _check_H_max(name: str, value: Any, truth: _Truth) -> Verdict:
     x = _number(value)
     correct = truth.key.H_max
-    if _close(x, correct, AREA_TOL_M2):
-        return _right(name, f"(to within {AREA_TOL_M2:g} m²)")
+    tol = truth.area_tol
     if x < 0:
         return _wrong(name, "H = √det(J Jᵀ) is never negative.")
-    if _close(math.sqrt(x), correct, AREA_TOL_M2):
+    if _close(x, correct, tol):
+        return _right(name, f"(to {_DIGITS} significant digits, within {_area_text(tol)})")
+    if _close(x, correct, 10 * tol):
+        return _wrong(name, f"close, but give H* to {_DIGITS} significant digits (your value "
+                            f"has fewer right).")
+    if _close(math.sqrt(x), correct, tol):
         return _wrong(name, "that looks like det(J Jᵀ) = H²: take its square root.")
     # No "too large" or "too small": a direction would let the answer be found by bisection.
     return _wrong(name, "H* is the largest value of H(q2, q3) = √det(J Jᵀ): check your formula "
                         "for H, search it on a fine grid of (q2, q3), then refine around the "
                         "grid's best point.")
+
+
+def _is_maximiser(q: np.ndarray, truth: _Truth) -> bool:
+    """Whether ``q`` (deg) is what the exam's method gives: within one step of the exam's grid
+    (in each angle) of an exact maximiser, or at least as good as the grid's best point, or
+    anywhere H is within the stated precision of H* (:data:`H_MAX_DIGITS`). The grid's best
+    point can be more than half a step from the maximiser where H is flat along a direction
+    (its error follows the curvature of H along each axis), so closeness alone would not do."""
+    step_deg = math.degrees(GRID_STEP)
+    if any(_same_angles(q, m, step_deg) for m in truth.maximisers):
+        return True
+    if _same_angles(q, truth.grid_maximiser, ANGLE_TOL_DEG):
+        return True
+    h = float(truth.data.arm.manipulability(*np.radians(np.mod(q + 180.0, 360.0) - 180.0)))
+    return math.isfinite(h) and h >= truth.key.H_max - truth.area_tol * (1 + 1e-9)
 
 
 def _check_q_max(name: str, value: Any, truth: _Truth) -> Verdict:
@@ -310,18 +419,13 @@ def _check_q_max(name: str, value: Any, truth: _Truth) -> Verdict:
     except _WrongKindError:
         if _is_sequence(value) and len(value) == 3:
             raise _WrongKindError(f"{_describe(value)} (H does not depend on q1: give (q2, q3) "
-                             f"only)") from None
+                                  f"only)") from None
         raise
-    if any(_same_angles(q, m) for m in truth.maximisers):
-        return _right(name, f"(a maximiser of H, to within {_HALF_DEGREE})")
-    if any(_same_angles(np.degrees(q), m) for m in truth.maximisers):
+    if _is_maximiser(q, truth):
+        return _right(name, f"(a maximiser of H: H there is H* to {_DIGITS} significant "
+                            f"digits)")
+    if np.all(np.abs(q) <= 2 * math.pi + 1e-9) and _is_maximiser(np.degrees(q), truth):
         return _wrong(name, "angles in degrees, please (your values look like radians).")
-    arm = truth.data.arm
-    h = float(arm.manipulability(*np.radians(q)))
-    if _close(h, truth.key.H_max, AREA_TOL_M2):
-        return _wrong(name, f"H there is nearly its maximum, but the maximiser is more than "
-                            f"{_HALF_DEGREE} away: H is flat near its top, refine (the "
-                            f"gradient of H² vanishes at the maximiser).")
     return _wrong(name, "H is lower there than its maximum: look where the map of H(q2, q3) "
                         "peaks (there are two maximisers, (q2*, q3*) and (−q2*, −q3*)).")
 
@@ -329,10 +433,10 @@ def _check_q_max(name: str, value: Any, truth: _Truth) -> Verdict:
 def _check_T(name: str, value: Any, truth: _Truth) -> Verdict:
     x = _number(value)
     correct = truth.key.T
-    if _close(x, correct, T_TOL_S):
-        return _right(name, f"(to within {T_TOL_S * 1000:g} ms)")
     if x < 0:
         return _wrong(name, "a time is never negative.")
+    if _close(x, correct, T_TOL_S):
+        return _right(name, f"(to within {T_TOL_S * 1000:g} ms)")
     if correct != 0 and _close(x / 1000, correct, T_TOL_S):
         return _wrong(name, "times in seconds, please (your value looks like ms).")
     rule = ("which joint is the slowest? compare Δ with V²/A for each joint (cases a–d), take "
@@ -348,14 +452,34 @@ def _check_T(name: str, value: Any, truth: _Truth) -> Verdict:
     return _wrong(name, rule)  # no "too short" or "too long": that would allow bisection
 
 
+def _reaches_goal(q: np.ndarray, truth: _Truth) -> bool:
+    """Whether ``q`` (deg) puts the tip at the goal pose (position to the length tolerance,
+    orientation to :data:`ANGLE_TOL_DEG`)."""
+    goal = truth.data.r_goal
+    x, y, phi = truth.data.arm.fk(np.radians(np.mod(q + 180.0, 360.0) - 180.0))
+    if _angle_gap(math.degrees(phi), math.degrees(goal[2])) > ANGLE_TOL_DEG + 1e-9:
+        return False
+    return math.hypot(x - goal[0], y - goal[1]) <= truth.length_tol * (1 + 1e-9)
+
+
+def _time_to(q: np.ndarray, truth: _Truth) -> float:
+    """The minimum time (s) of a motion from the start (any of its solutions, over its family
+    when its q1 is free) to the goal configuration ``q`` (deg)."""
+    from ..planning import _fastest_member
+
+    plan, data = truth.plan, truth.data
+    qb = np.radians(np.mod(q + 180.0, 360.0) - 180.0)
+    V, A = data.V, data.A
+    return min(_fastest_member(np.asarray(qa), qb, plan.start_free_q1, False, data.r_start[2],
+                               data.r_goal[2], V, A).T for qa in plan.q_start_solutions)
+
+
 def _fastest_goal(q: np.ndarray, truth: _Truth) -> tuple[bool, bool]:
-    """Whether ``q`` (deg) is a goal IK solution, and whether its motion takes the minimum time."""
-    reached = fastest = False
-    for motion in truth.plan.candidates:
-        if _same_angles(q, np.degrees(motion.q_goal)):
-            reached = True
-            fastest |= _close(motion.T, truth.key.T, T_TOL_S)
-    return reached, fastest
+    """Whether ``q`` (deg) is a goal configuration, and whether the motion to it can take the
+    minimum time (every such configuration, also any q1 of a free-q1 goal)."""
+    if not _reaches_goal(q, truth):
+        return False, False
+    return True, _close(_time_to(q, truth), truth.key.T, T_TOL_S)
 
 
 def _check_q_goal(name: str, value: Any, truth: _Truth) -> Verdict:
@@ -367,13 +491,13 @@ def _check_q_goal(name: str, value: Any, truth: _Truth) -> Verdict:
     if reached:
         return _wrong(name, "that configuration reaches the goal, but a motion to another "
                             "inverse-kinematics solution of the goal is faster.")
-    if _fastest_goal(np.degrees(q), truth)[1]:
+    if np.all(np.abs(q) <= 2 * math.pi + 1e-9) and _fastest_goal(np.degrees(q), truth)[1]:
         return _wrong(name, "angles in degrees, please (your values look like radians).")
     goal = truth.data.r_goal
-    x, y, phi = truth.data.arm.fk(np.radians(q))
+    x, y, phi = truth.data.arm.fk(np.radians(np.mod(q + 180.0, 360.0) - 180.0))
     if _angle_gap(np.degrees(phi), np.degrees(goal[2])) > ANGLE_TOL_DEG:
         return _wrong(name, "q1 + q2 + q3 must be the goal orientation φ_B (modulo a full turn).")
-    if math.hypot(x - goal[0], y - goal[1]) > LENGTH_TOL_M:
+    if math.hypot(x - goal[0], y - goal[1]) > truth.length_tol:
         return _wrong(name, "with that configuration the tip is not at p_B: check it with the "
                             "direct kinematics.")
     return _wrong(name, f"close, but not an inverse-kinematics solution of the goal to within "
@@ -425,14 +549,19 @@ def verdicts(data: ExamData, **answers: Any) -> list[Verdict]:
         raise TypeError(f"unknown answer name {unknown[0]!r}: the names are {', '.join(NAMES)}")
     truth = _truth(data)
     out = []
-    for name, value in answers.items():
-        if value is Ellipsis:
-            out.append(Verdict(name, "unanswered", "not answered yet"))
-            continue
-        try:
-            out.append(_CHECKS[name](name, value, truth))
-        except _WrongKindError as error:
-            out.append(Verdict(name, "wrong", f"expected {_expected(name)}; got {error}"))
+    with warnings.catch_warnings(), np.errstate(all="ignore"):
+        warnings.simplefilter("ignore")  # a value of any kind: a verdict, never a warning
+        for name, value in answers.items():
+            if value is Ellipsis:
+                out.append(Verdict(name, "unanswered", "not answered yet"))
+                continue
+            try:
+                out.append(_CHECKS[name](name, value, truth))
+            except _WrongKindError as error:
+                out.append(Verdict(name, "wrong", f"expected {_expected(name)}; got {error}"))
+            except (OverflowError, ValueError, ArithmeticError):
+                out.append(Verdict(name, "wrong", f"expected {_expected(name)}; got numbers "
+                                                  f"too large to work with"))
     return out
 
 

@@ -4,6 +4,7 @@ correct values computed by the package."""
 from __future__ import annotations
 
 import functools
+import math
 from dataclasses import dataclass
 from typing import Any, NamedTuple
 
@@ -14,11 +15,21 @@ from ..angles import wrap
 from ..exam import GRID_STEP, DataError, ExamData
 from ..planning import RestToRestPlan
 
-#: Radii and interval ends are right to within this, in m.
+#: The reach ``l1 + l2 + l3`` of the exam's arm, m: the tolerances below are for an arm of this
+#: size, and scale with the arm (a millimetre arm and a kilometre arm are judged alike).
+EXAM_REACH_M = 1.75
+
+#: Radii and interval ends are right to within this for an arm of the exam's reach, in m; for
+#: another arm, this times ``reach / EXAM_REACH_M`` (:func:`length_tol`).
 LENGTH_TOL_M = 1e-3
 
-#: ``H_max`` is right to within this, in m^2.
-AREA_TOL_M2 = 1e-3
+#: The precision the question asks of ``H_max``: this many significant digits. A value is right
+#: within one unit of the last of them (rounded or truncated: the exam's 0.79 for 0.7955).
+H_MAX_DIGITS = 2
+
+#: ``H_max`` of the exam's arm is right to within this, in m^2 (one unit of its second
+#: significant digit; :func:`area_tol` for any arm).
+AREA_TOL_M2 = 1e-2
 
 #: Angles are right to within this, modulo 360 deg, in deg.
 ANGLE_TOL_DEG = 0.5
@@ -165,36 +176,67 @@ class PracticeKey:
         return {name: getattr(self, name) for name in NAMES}
 
 
-#: Decimals kept in the key: round-off below this (a radius of 1e-16 m for a zero one, 0.4 m
-#: printed 0.4000000000000001) is left out, far below every tolerance.
+#: Significant digits kept in the key, relative to the quantity's scale (the arm's reach for a
+#: length): round-off below this (a radius of 1e-16 m for a zero one, 0.4 m printed
+#: 0.4000000000000001) is left out, far below every tolerance.
 KEY_DECIMALS = 12
 
 
-def _clean(x: float) -> float:
-    """``x`` as a plain float to :data:`KEY_DECIMALS` decimals (and no ``-0.0``)."""
-    return round(float(x), KEY_DECIMALS) + 0.0
+def _clean(x: float, scale: float = 1.0) -> float:
+    """``x`` to :data:`KEY_DECIMALS` significant digits, 0 when below ``10^-12 scale`` (and no
+    ``-0.0``)."""
+    x = float(x)
+    if abs(x) <= 10.0 ** -KEY_DECIMALS * abs(scale):
+        return 0.0
+    return float(f"{x:.{KEY_DECIMALS}g}") + 0.0
 
 
 def _deg(angles) -> tuple[float, ...]:
     """Radians to degrees in (-180, 180], as a tuple of clean floats."""
-    return tuple(_clean(a) for a in np.degrees(wrap(np.asarray(angles, dtype=float))))
+    return tuple(_clean(a, 180.0) for a in np.degrees(wrap(np.asarray(angles, dtype=float))))
+
+
+def length_tol(data: ExamData) -> float:
+    """The length tolerance of ``data``'s arm, m: :data:`LENGTH_TOL_M` scaled by its reach.
+
+    >>> from planar3r.exam import EXAM
+    >>> length_tol(EXAM)
+    0.001
+    """
+    return LENGTH_TOL_M * sum(data.lengths_m) / EXAM_REACH_M
+
+
+def area_tol(h_max: float) -> float:
+    """One unit of the last of :data:`H_MAX_DIGITS` significant digits of ``h_max`` (m^2).
+
+    >>> area_tol(0.7955), area_tol(7.955e-7)
+    (0.01, 1e-08)
+    """
+    exponent = math.floor(math.log10(h_max)) - (H_MAX_DIGITS - 1)
+    return float(f"1e{exponent}")
 
 
 @dataclass(frozen=True)
 class _Truth:
-    """What the checker needs: the key, both maximisers, and the candidate motions."""
+    """What the checker needs: the key, both maximisers (and the exam grid's best point, in
+    deg), the candidate motions, and the tolerances of this arm."""
 
     data: ExamData
     key: PracticeKey
     maximisers: tuple[tuple[float, float], ...]
     plan: RestToRestPlan
+    grid_maximiser: tuple[float, float] = (0.0, 0.0)
+    length_tol: float = LENGTH_TOL_M
+    area_tol: float = AREA_TOL_M2
 
 
 @functools.lru_cache(maxsize=64)
 def _truth(data: ExamData) -> _Truth:
     arm = data.arm
     ((r1, R1),) = arm.primary_workspace().annuli
-    secondary = tuple((_clean(lo), _clean(hi)) for lo, hi in arm.secondary_workspace().annuli)
+    size = sum(data.lengths_m)
+    secondary = tuple((_clean(lo, size), _clean(hi, size))
+                      for lo, hi in arm.secondary_workspace().annuli)
     singular = tuple(_deg(pair) for pair in arm.singular_configurations())
     best_h = arm.max_manipulability(step=GRID_STEP)
     maximisers = tuple(_deg(q) for q in best_h.configurations)
@@ -203,9 +245,11 @@ def _truth(data: ExamData) -> _Truth:
         reach = answers.reachability(*data.lengths_m, *r)
         if not reach.reachable:
             raise DataError(option, f"the pose is {reach.reason}")
-    key = PracticeKey(_clean(r1), _clean(R1), secondary, singular, _clean(best_h.value),
-                      maximisers[0], _clean(plan.T), _deg(plan.best.q_goal))
-    return _Truth(data, key, maximisers, plan)
+    key = PracticeKey(_clean(r1, size), _clean(R1, size), secondary, singular,
+                      _clean(best_h.value, size**2), maximisers[0], _clean(plan.T, plan.T),
+                      _deg(plan.best.q_goal))
+    return _Truth(data, key, maximisers, plan, _deg(best_h.grid_configuration),
+                  length_tol(data), area_tol(best_h.value))
 
 
 def answer_key(data: ExamData) -> PracticeKey:
