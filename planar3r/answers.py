@@ -174,7 +174,9 @@ def primary_workspace(l1: float, l2: float, l3: float) -> PrimaryWorkspace:
     (0.25, 1.75, 1)
     """
     l1, l2, l3 = link_lengths(l1, l2, l3)
-    terms = (abs(l1 - l2) - l3, abs(l2 - l3) - l1, abs(l1 - l3) - l2)
+    scale = l1 + l2 + l3
+    terms = tuple(workspace.snap(t, scale) for t in
+                  (abs(l1 - l2) - l3, abs(l2 - l3) - l1, abs(l1 - l3) - l2))
     longest = int(np.argmax([l1, l2, l3])) + 1
     return PrimaryWorkspace((l1, l2, l3), workspace.primary_workspace(l1, l2, l3), terms, longest)
 
@@ -274,11 +276,14 @@ def region_text(region: Region) -> str:
     if region.is_empty:
         return "no point"
     parts = []
+    thin = workspace.RADIUS_RTOL * max([1.0] + [outer for _, outer in region.annuli])
     for inner, outer in region.annuli:
-        if inner == 0:
+        if outer <= thin:
+            parts.append("only the base itself (ρ = 0, a single point)")
+        elif outer - inner <= thin:
+            parts.append(f"only the circle ρ = {fmt(outer)} m (a single circle)")
+        elif inner == 0:
             parts.append(f"ρ ≤ {fmt(outer)} m")
-        elif inner == outer:
-            parts.append(f"ρ = {fmt(outer)} m")
         else:
             parts.append(f"{fmt(inner)} ≤ ρ ≤ {fmt(outer)} m")
     return " or ".join(parts)

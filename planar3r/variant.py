@@ -36,6 +36,10 @@ GOAL_Q2_RANGE_DEG = (10.0, 170.0)
 #: which could be done either way round).
 MIN_DISPLACEMENT_DEG = 1.0
 
+#: Every piece of the secondary workspace must be at least this fraction of the arm's reach
+#: ``l1 + l2 + l3`` wide (no point, no single circle, no sliver to sketch its radii on).
+MIN_SECONDARY_WIDTH = 0.05
+
 #: How many draws :func:`draw_variant` tries before giving up.
 MAX_TRIES = 10_000
 
@@ -69,7 +73,8 @@ def _draw(rng: np.random.Generator) -> ExamData:
 def good_exam_problems(data: ExamData) -> list[str]:
     """What keeps ``data`` from being a good exam; an empty list when it is one.
 
-    A good exam has: both poses reachable, the start with one inverse-kinematics solution (its
+    A good exam has: every piece of the secondary workspace at least
+    :data:`MIN_SECONDARY_WIDTH` of the reach wide (no point, no circle); both poses reachable, the start with one inverse-kinematics solution (its
     wrist off the base, where with ``l1 = l2`` every ``q1`` would be one) and the goal with two
     clearly different ones (``|q2|`` within :data:`GOAL_Q2_RANGE_DEG`); the two candidate times
     at least :data:`MIN_TIME_GAP_S` apart; more than one of the cases a-d among
@@ -87,8 +92,16 @@ def good_exam_problems(data: ExamData) -> list[str]:
     ...                             (150, 160, 240)))
     ['the goal has 1 inverse-kinematics solution(s), not 2']
     """
-    plan = data.plan()
     problems = []
+    reach = sum(data.lengths_m)
+    for lo, hi in data.arm.secondary_workspace().annuli:
+        if hi - lo < MIN_SECONDARY_WIDTH * reach:
+            shape = ("a single point" if hi <= 1e-9 * reach else "a single circle"
+                     if hi - lo <= 1e-9 * reach else "narrower than 5 % of the reach")
+            problems.append(f"a piece of the secondary workspace is {shape}")
+    if problems:
+        return problems
+    plan = data.plan()
     if len(plan.q_start_solutions) != 1:
         problems.append(f"the start has {len(plan.q_start_solutions)} inverse-kinematics "
                         f"solution(s), not 1")

@@ -126,6 +126,17 @@ def interval_is_empty(lo: float, hi: float, scale: float) -> bool:
     return bool(hi < max(lo, 0.0) - RADIUS_RTOL * scale)
 
 
+def snap(x: float, scale: float, to: float = 0.0) -> float:
+    """``x`` (m), or ``to`` when within round-off of it (:data:`RADIUS_RTOL` times ``scale``):
+    a radius such as ``0.35 - (1.35 - 1) = -1.1e-16`` m is the 0 it is meant to be, so that no
+    sheet prints round-off.
+
+    >>> snap(0.35 - (1.35 - 1), 2.7), snap(0.25, 1.75)
+    (0.0, 0.25)
+    """
+    return float(to) if abs(float(x) - float(to)) <= RADIUS_RTOL * scale else float(x)
+
+
 def _union(intervals, scale: float) -> Region:
     """The union of closed intervals ``(inner, outer)``, dropping empty ones (see
     :func:`interval_is_empty`); pieces that touch up to round-off merge."""
@@ -166,8 +177,9 @@ def primary_workspace(l1: float, l2: float, l3: float) -> Region:
     ((0.25, 1.75),)
     """
     l1, l2, l3 = link_lengths(l1, l2, l3)
-    r1 = max(abs(l1 - l2) - l3, abs(l2 - l3) - l1, abs(l1 - l3) - l2, 0.0)
-    return _union([(r1, l1 + l2 + l3)], l1 + l2 + l3)
+    scale = l1 + l2 + l3
+    r1 = snap(max(abs(l1 - l2) - l3, abs(l2 - l3) - l1, abs(l1 - l3) - l2, 0.0), scale)
+    return _union([(r1, scale)], scale)
 
 
 def secondary_workspace(l1: float, l2: float, l3: float) -> Region:
@@ -212,7 +224,10 @@ def secondary_pieces(l1: float, l2: float, l3: float) -> tuple[tuple[float, floa
     """
     l1, l2, l3 = link_lengths(l1, l2, l3)
     ra, Ra = abs(l1 - l2), l1 + l2
-    return ((l3 + ra, Ra - l3), (0.0, min(l3 - ra, Ra - l3)))
+    scale = l1 + l2 + l3
+    lo, hi = l3 + ra, Ra - l3
+    disk = snap(min(l3 - ra, Ra - l3), scale)  # 0 up to round-off: the base point alone
+    return ((lo, snap(hi, scale, lo)), (0.0, disk))
 
 
 # -- configurations on the rims ----------------------------------------------------------------
