@@ -21,7 +21,8 @@ In a shell (``python -m planar3r`` is the same command)::
     planar3r variant --seed 7 --solution              # a new exam and its solution
     planar3r variant --seed 7 --json > variant7.json
     planar3r practice --seed 7 --out practice/       # practice/practice-7.ipynb, checked answers
-    planar3r practice --roster class.csv --out class/ # class/<id>.ipynb and class/key.csv
+    planar3r practice --roster class.csv --out class/ # class/<id>.ipynb, key.csv, secret.txt
+    planar3r practice grade class/                    # class/grades.csv, .md and .png
 """
 
 from __future__ import annotations
@@ -144,14 +145,27 @@ def _fail(prog: str, message: str) -> NoReturn:
     raise SystemExit(EXIT_BAD_INPUT)
 
 
+#: A seed is written with at most this many digits (far beyond any seed a person types).
+MAX_SEED_DIGITS = 40
+
+
+def _shown(text: str, limit: int = 24) -> str:
+    """``text`` for a message: as typed when short and plain, else quoted with escapes and cut
+    (a 5000-digit value is not echoed in full)."""
+    plain = text.isascii() and text.isprintable() and text.strip() == text and text
+    if plain and len(text) <= limit:
+        return text
+    cut = text[:limit]
+    return ascii(cut) + (f"... ({len(text)} characters)" if len(text) > limit else "")
+
+
 def _seed(prog: str, text: str) -> int:
-    try:
-        seed = int(text)
-    except ValueError:
-        seed = -1
-    if seed < 0:
-        _fail(prog, f"--seed: N must be a non-negative integer, got {text}")
-    return seed
+    """``--seed N``: plain ASCII digits only (no sign, space, '_' or other scripts' digits)."""
+    if not (text.isascii() and text.isdigit()) or len(text) > MAX_SEED_DIGITS:
+        more = (f" of at most {MAX_SEED_DIGITS} digits" if text.isascii() and text.isdigit()
+                else " written with the digits 0-9 only")
+        _fail(prog, f"--seed: N must be a non-negative integer{more}, got {_shown(text)}")
+    return int(text)
 
 
 def write_figures(data: ExamData, directory: Path) -> list[Path]:
@@ -235,6 +249,9 @@ def main(argv: Sequence[str] | None = None) -> int:
     int
         0 on success. Bad input raises ``SystemExit(2)`` after a one-line message on stderr.
     """
+    argv = list(sys.argv[1:] if argv is None else argv)
+    if argv[:2] == ["practice", "grade"]:
+        return _run_grade(argv[2:])
     parser = build_parser()
     args = parser.parse_args(argv)
     prog = f"{parser.prog} {args.command}"
@@ -286,10 +303,16 @@ def _add_practice_command(commands) -> None:
     source.add_argument("--roster", metavar="FILE.csv", type=Path,
                         help="student ids in the first column of a CSV file (a header row such "
                              "as 'id' or 'student' is skipped): writes DIR/<id>.ipynb for each, "
-                             "the exam's seed derived from the id by SHA-256 (same id, same "
-                             "exam), and DIR/key.csv with every id's seed and answers")
-    practice.add_argument("--out", metavar="DIR", type=Path,
+                             "DIR/key.csv with every id's seed and answers, and DIR/secret.txt, "
+                             "the class's secret the seeds are drawn from (same secret and id, "
+                             "same exam; without it no one can tell an exam from the id). Keep "
+                             "key.csv and secret.txt to yourself; hand out the notebooks")
+    practice.add_argument("--out", metavar="DIR",
                           help="where to write the notebooks (created if missing)")
+    practice.add_argument("--secret", metavar="FILE", type=Path,
+                          help="with --roster: the class's secret from FILE (a secret.txt that "
+                               "a roster wrote), so that the same ids get the same exams; "
+                               "default: DIR's secret.txt if there is one, else a new secret")
     practice.add_argument("--key", action="store_true",
                           help="with --seed: print the answers as JSON (lengths in m, angles "
                                "in deg, H_max in m^2, T in s)")
@@ -297,12 +320,21 @@ def _add_practice_command(commands) -> None:
                           help="with --key: print the worked solution instead, as 'planar3r "
                                "solve' prints it")
     practice.add_argument("--force", action="store_true",
-                          help="replace notebooks that exist in DIR (the answers written in "
-                               "them are lost)")
+                          help="replace notebooks, and a roster's key.csv, that exist in DIR "
+                               "(the answers written in them are lost; DIR's secret.txt is "
+                               "kept, so the same ids get the same exams)")
+    practice.epilog = ("To grade the notebooks handed in: planar3r practice grade DIR [--out "
+                       "FILE] (see planar3r practice grade --help).")
 
 
-def _prepare_out(prog: str, folder: Path, targets: list[Path], force: bool) -> None:
-    """Create ``folder``; refuse to overwrite ``targets`` (a student's answers) unless forced."""
+def _prepare_out(prog: str, folder: Path, targets: list[Path], force: bool,
+                 key: Path | None = None) -> None:
+    """Create ``folder``; refuse to overwrite ``targets`` (a student's answers) or a roster's
+    ``key`` unless forced -- refused, nothing is changed."""
+    if key is not None and key.exists() and not force:
+        _fail(prog, f"--out: {folder} already holds a roster's key ({key.name}); writing "
+                    f"another would replace it and its class's answers; --force replaces it "
+                    f"(the secret beside it is kept)")
     if folder.exists() and not folder.is_dir():
         _fail(prog, f"--out: {folder} is a file, not a folder")
     try:
@@ -322,6 +354,12 @@ def _run_practice(prog: str, args: argparse.Namespace) -> int:
     """``planar3r practice``: a notebook for a seed (or its key), or one per id of a roster."""
     from . import practice
 
+    if args.out is not None:
+        if not args.out.strip():
+            _fail(prog, "--out: DIR must be a directory path, got an empty string")
+        args.out = Path(args.out)
+    if args.secret is not None and args.roster is None:
+        _fail(prog, "--secret goes with --roster (a class's secret)")
     if args.markdown and not args.key:
         _fail(prog, "--markdown goes with --key (the worked solution instead of the JSON key)")
     if args.roster is not None:
@@ -335,13 +373,30 @@ def _run_practice(prog: str, args: argparse.Namespace) -> int:
             _fail(prog, f"--roster: {error}")
         except OSError as error:
             _fail(prog, f"--roster: cannot read {args.roster}: {error.strerror or error}")
-        _prepare_out(prog, args.out, [args.out / f"{i}.ipynb" for i in ids], args.force)
+        secret = None
+        if args.secret is not None:
+            try:
+                secret = practice.read_secret(args.secret)
+            except ValueError as error:
+                _fail(prog, f"--secret: {args.secret}: {error}")
+            except OSError as error:
+                _fail(prog, f"--secret: cannot read {args.secret}: {error.strerror or error}")
+        elif (args.out / practice.SECRET_FILE).exists():
+            try:
+                practice.read_secret(args.out / practice.SECRET_FILE)
+            except (ValueError, OSError) as error:
+                _fail(prog, f"--out: {args.out / practice.SECRET_FILE} holds no secret "
+                            f"({error}); move it away or give --secret FILE")
+        _prepare_out(prog, args.out, [args.out / f"{i}.ipynb" for i in ids], args.force,
+                     key=args.out / practice.KEY_FILE)
         try:
-            notebooks, key = practice.write_roster(ids, args.out)
+            notebooks, key = practice.write_roster(
+                ids, args.out, secret, progress=_progress_bar("writing notebooks", len(ids)))
         except OSError as error:
             _fail(prog, f"--out: cannot write to {args.out}: {error.strerror or error}")
         sys.stdout.write(f"wrote {len(notebooks)} practice notebooks to {args.out}, and the "
-                         f"key {key}\n")
+                         f"key {key} (with the class's secret beside it, "
+                         f"{practice.SECRET_FILE}: keep both to yourself)\n")
         return 0
     seed = _seed(prog, args.seed)
     if args.out is None and not args.key:
@@ -362,3 +417,87 @@ def _run_practice(prog: str, args: argparse.Namespace) -> int:
     elif args.key:
         _print_json(practice.answer_key(data).as_json())
     return 0
+
+
+# --- planar3r practice grade ----------------------------------------------------------------
+
+#: A progress bar is drawn for at least this many notebooks, when stderr is a terminal.
+PROGRESS_MIN = 20
+
+
+def progress_bar(what: str, total: int, stream=None, force: bool = False):
+    """A progress callback ``(done, total)`` drawing ``what [#####.....] done/total`` on
+    ``stream`` (stderr), or None for a small job or when ``stream`` is not a terminal (unless
+    ``force``)."""
+    stream = sys.stderr if stream is None else stream
+    if not force and (total < PROGRESS_MIN or not getattr(stream, "isatty", lambda: False)()):
+        return None
+    width = 30
+
+    def draw(done: int, total: int) -> None:
+        filled = width * done // max(total, 1)
+        stream.write(f"\r{what} [{'#' * filled}{'.' * (width - filled)}] {done}/{total}")
+        if done >= total:
+            stream.write("\n")
+        stream.flush()
+
+    return draw
+
+
+_progress_bar = progress_bar
+
+
+def _grade_parser() -> _Parser:
+    parser = _Parser(
+        prog="planar3r practice grade",
+        description="Grade the practice notebooks handed in for a roster: read DIR/key.csv and "
+                    "every DIR/<id>.ipynb (never running them: each answer is read from its "
+                    "answer cell when it is a value written with numbers, arithmetic and math "
+                    "functions, else from what the check cell recorded), and write "
+                    "grades.csv (id, one column per answer: right, wrong, missing or "
+                    "unreadable, score, of, problem), a summary beside it (grades.md) and a "
+                    "bar chart of the share right per answer (grades.png). Exit status 0 when "
+                    "every notebook was read, 1 when some could not be, 2 for bad input.")
+    parser.add_argument("folder", metavar="DIR",
+                        help="the folder the roster was written to, with the notebooks handed "
+                             "in copied back into it")
+    parser.add_argument("--out", metavar="FILE",
+                        help="where to write grades.csv (default: DIR/grades.csv); the summary "
+                             "and chart go beside it, as FILE with .md and .png")
+    return parser
+
+
+def _run_grade(argv: Sequence[str]) -> int:
+    """``planar3r practice grade DIR [--out FILE]``."""
+    from .practice import grading
+
+    parser = _grade_parser()
+    args = parser.parse_args(argv)
+    prog = parser.prog
+    if not args.folder.strip():
+        _fail(prog, "DIR must be a directory path, got an empty string")
+    folder = Path(args.folder)
+    if not folder.is_dir():
+        _fail(prog, f"DIR: {folder} is not a folder")
+    if args.out is not None and not args.out.strip():
+        _fail(prog, "--out: FILE must be a file path, got an empty string")
+    out = Path(args.out) if args.out is not None else folder / "grades.csv"
+    if out.is_dir():
+        _fail(prog, f"--out: {out} is a folder, not a file")
+    if not out.parent.is_dir():
+        _fail(prog, f"--out: the folder {out.parent} does not exist")
+    try:
+        total = len(grading.read_key(folder))
+        report = grading.grade_folder(folder, progress=_progress_bar("grading", total))
+    except grading.GradingError as error:
+        _fail(prog, str(error))
+    try:
+        written, markdown, chart = grading.write_grades(report, out)
+    except OSError as error:
+        _fail(prog, f"--out: cannot write {out}: {error.strerror or error}")
+    for line in grading.summary_lines(report):
+        sys.stdout.write(line + "\n")
+    sys.stdout.write(f"\nwrote {written}, the summary {markdown} and its chart {chart}\n")
+    for student in report.unknown:
+        sys.stderr.write(f"{prog}: {student}.ipynb: {student!r} is not in the key, not graded\n")
+    return 1 if report.unread else 0

@@ -74,7 +74,8 @@ def good_exam_problems(data: ExamData) -> list[str]:
     """What keeps ``data`` from being a good exam; an empty list when it is one.
 
     A good exam has: every piece of the secondary workspace at least
-    :data:`MIN_SECONDARY_WIDTH` of the reach wide (no point, no circle); both poses reachable, the start with one inverse-kinematics solution (its
+    :data:`MIN_SECONDARY_WIDTH` of the reach wide (no point, no circle); both poses reachable,
+    the start with one inverse-kinematics solution (its
     wrist off the base, where with ``l1 = l2`` every ``q1`` would be one) and the goal with two
     clearly different ones (``|q2|`` within :data:`GOAL_Q2_RANGE_DEG`); the two candidate times
     at least :data:`MIN_TIME_GAP_S` apart; more than one of the cases a-d among

@@ -14,17 +14,25 @@ line per answer:
 - ``… NAME not answered yet`` while it is still the Ellipsis ``...``.
 
 Answers are checked for what they mean, not compared as strings: intervals and radii to
-:data:`LENGTH_TOL_M`, angles modulo 360 deg to :data:`ANGLE_TOL_DEG` (so 180 and -180 are the
-same), sets in any order, ``H_max`` to :data:`AREA_TOL_M2`, ``T`` to :data:`T_TOL_S`, and
-``q_goal`` right when it is an inverse-kinematics solution of the goal whose candidate motion
-takes the minimum time. A hint never contains the correct value (nor echoes the student's
-numbers, which may be the correct ones in another unit).
+:data:`LENGTH_TOL_M` per :data:`EXAM_REACH_M` of the arm's reach (:func:`length_tol`), however
+the round-off falls and whether a point or circle piece is a number or a pair; angles modulo
+360 deg to :data:`ANGLE_TOL_DEG` (so 180 and -180 are the same), sets in any order; ``H_max``
+to :data:`H_MAX_DIGITS` significant digits (:func:`area_tol`; fewer digits get a hint about
+precision); ``q_max`` right when it is what the exam's method gives (within one step of the
+exam's grid of a maximiser, or anywhere H is H* to those digits); ``T`` to :data:`T_TOL_S`; and
+``q_goal`` right when it is a goal configuration whose motion can take the minimum time (with
+a free q1, every such q1). Complex, NaN, infinite, overflowing and negative values are refused
+with a line saying so, never a warning. A hint never contains the correct value (nor echoes
+the student's numbers, which may be the correct ones in another unit).
 
 The answer key (:func:`answer_key`) comes from the package's own functions: the workspaces,
 singular configurations and maximum manipulability of :class:`~planar3r.arm.Planar3R`, and the
 best candidate of :func:`~planar3r.planning.plan_rest_to_rest`. A class gets one notebook per
-student id (:func:`write_roster`), each from a seed derived from the id by SHA-256
-(:func:`student_seed`): the same id gives the same exam on any machine.
+student id (:func:`write_roster`), each from a seed drawn from the id and the class's secret by
+HMAC-SHA256 (:func:`student_seed`; the secret is kept in ``secret.txt`` beside ``key.csv``, never
+in a notebook): the same secret and id give the same exam on any machine, and without the
+secret nobody can tell a student's exam from the id. The notebooks handed in are graded
+without running them (:func:`grade_folder`, :mod:`.reading`).
 
 Examples
 --------
@@ -40,14 +48,17 @@ Examples
 s2 all vanish (any q1): list every pair (q2, q3) where they do, each once modulo a full turn.
 """
 
-from .checking import Verdict, check, verdicts
+from .checking import ANSWERS_MIME, Verdict, check, verdicts
+from .grading import GRADE_COLUMNS, GradingError, grade_folder, write_grades
 from .key import (
     ANGLE_TOL_DEG,
     ANSWER_TAG,
     ANSWERS,
     AREA_TOL_M2,
     CHECK_TAG,
+    EXAM_REACH_M,
     EXAM_VARIABLE,
+    H_MAX_DIGITS,
     LENGTH_TOL_M,
     NAMES,
     QUESTIONS,
@@ -56,22 +67,30 @@ from .key import (
     PracticeKey,
     Question,
     answer_key,
+    area_tol,
+    length_tol,
 )
 from .notebook import answer_source, check_source, practice_notebook, setup_source, write_notebook
 from .roster import (
+    KEY_FILE,
+    SECRET_FILE,
     RosterError,
     key_rows,
+    new_secret,
     notebook_name,
     read_roster,
+    read_secret,
     roster_seeds,
     student_seed,
     write_roster,
 )
 
 __all__ = [
-    "ANGLE_TOL_DEG", "ANSWERS", "ANSWER_TAG", "AREA_TOL_M2", "CHECK_TAG", "EXAM_VARIABLE",
-    "LENGTH_TOL_M", "NAMES", "QUESTIONS", "T_TOL_S", "Answer", "PracticeKey", "Question",
-    "RosterError", "Verdict", "answer_key", "answer_source", "check", "check_source", "key_rows",
-    "notebook_name", "practice_notebook", "read_roster", "roster_seeds", "setup_source",
-    "student_seed", "verdicts", "write_notebook", "write_roster",
+    "ANGLE_TOL_DEG", "ANSWERS", "ANSWERS_MIME", "ANSWER_TAG", "AREA_TOL_M2", "CHECK_TAG",
+    "EXAM_REACH_M", "EXAM_VARIABLE", "GRADE_COLUMNS", "H_MAX_DIGITS", "KEY_FILE", "LENGTH_TOL_M",
+    "NAMES", "QUESTIONS", "SECRET_FILE", "T_TOL_S", "Answer", "GradingError", "PracticeKey",
+    "Question", "RosterError", "Verdict", "answer_key", "answer_source", "area_tol", "check",
+    "check_source", "grade_folder", "key_rows", "length_tol", "new_secret", "notebook_name",
+    "practice_notebook", "read_roster", "read_secret", "roster_seeds", "setup_source",
+    "student_seed", "verdicts", "write_grades", "write_notebook", "write_roster",
 ]

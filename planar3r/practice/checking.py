@@ -565,11 +565,62 @@ def verdicts(data: ExamData, **answers: Any) -> list[Verdict]:
     return out
 
 
+#: The MIME type of the output in which a check cell records the answers it checked, as data
+#: (JSON), for :func:`planar3r.practice.grade` to read without running the notebook.
+ANSWERS_MIME = "application/vnd.planar3r.answers+json"
+
+#: At most this many numbers of one answer are recorded (a longer list is not).
+_RECORD_LIMIT = 200_000
+
+
+def _as_data(value: Any, budget: list[int]) -> Any:
+    """``value`` as JSON data (numbers, lists), or raise ValueError when it is not numbers."""
+    if isinstance(value, np.ndarray):
+        value = value.tolist()
+    if isinstance(value, (list, tuple)):
+        return [_as_data(v, budget) for v in value]
+    if isinstance(value, (bool, np.bool_)) or _is_complex(value):
+        raise ValueError("not a real number")
+    budget[0] -= 1
+    if budget[0] < 0:
+        raise ValueError("too long")
+    if isinstance(value, (int, np.integer)) and abs(int(value)) < 2**63:
+        return int(value)
+    x = float(value)
+    if not math.isfinite(x):
+        raise ValueError("not finite")
+    return x
+
+
+def _record(answers: dict[str, Any]) -> None:
+    """In a Jupyter kernel, an output of :data:`ANSWERS_MIME` with the answers that are numbers
+    (an empty text for people: it shows nothing)."""
+    try:
+        from IPython import get_ipython
+        from IPython.display import display
+    except ImportError:  # pragma: no cover -- IPython comes with Jupyter
+        return
+    shell = get_ipython()
+    if shell is None or not hasattr(shell, "kernel"):
+        return
+    recorded = {}
+    for name, value in answers.items():
+        if value is Ellipsis:
+            continue
+        try:
+            recorded[name] = _as_data(value, [_RECORD_LIMIT])
+        except (ValueError, TypeError, OverflowError, RecursionError):
+            continue
+    display({ANSWERS_MIME: {"answers": recorded}, "text/plain": ""}, raw=True)
+
+
 def check(data: ExamData, **answers: Any) -> None:
     """Print one line per answer: ``✓ NAME ...``, ``✗ NAME ...`` (a hint), ``… NAME ...``.
 
     The check cell of a practice notebook: ``check(my_exam, T=T, q_goal=q_goal)``. See
-    :func:`verdicts` for the parameters.
+    :func:`verdicts` for the parameters. In a Jupyter kernel it also records the answers that
+    are numbers in an output of :data:`ANSWERS_MIME` (data, shown as nothing), from which a
+    handed-in notebook is graded without running it.
 
     Examples
     --------
@@ -580,3 +631,4 @@ def check(data: ExamData, **answers: Any) -> None:
     """
     for verdict in verdicts(data, **answers):
         print(verdict.line)
+    _record(answers)

@@ -72,8 +72,8 @@ ANSWERS: dict[str, Answer] = {
                         "a disk is (0, hi), empty is []", "a disk is (0, hi), empty is []"),
     "singular": Answer("every singular configuration", "deg", "a list of (q2, q3) pairs",
                        "a list of (q2, q3) pairs"),
-    "H_max": Answer("the maximum H* of the manipulability index H", "m²", "a number",
-                    "the maximum of H"),
+    "H_max": Answer("the maximum H* of the manipulability index H, to two significant digits",
+                    "m²", "a number", "the maximum of H, to two significant digits"),
     "q_max": Answer("a configuration where H = H* (either of the two)", "deg", "a pair (q2, q3)",
                     "a pair (q2, q3) where H = H_max"),
     "T": Answer("the minimum time of the rest-to-rest motion", "s", "a number",
@@ -111,8 +111,11 @@ QUESTIONS = (
              "turn, in any order).",
              ("singular",)),
     Question("maximum manipulability",
-             "The bonus exercise: the maximum H* of H = √det(J Jᵀ) over all configurations, and "
-             "a configuration (q2, q3) where it is reached (either of the two).",
+             "The bonus exercise: the maximum H* of H = √det(J Jᵀ) over all configurations, to "
+             "two significant digits (at least approximately, as the exam asks: a value right to "
+             "within one unit of its second digit is right), and a configuration (q2, q3) where "
+             "it is reached (either of the two; a point where H is H* to those digits, e.g. the "
+             "best point of a grid of step 0.02 rad, will do).",
              ("H_max", "q_max")),
     Question("minimum time",
              "Exercise 2, question 1: the minimum time T of the rest-to-rest motion from r_A to "

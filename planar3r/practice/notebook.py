@@ -9,13 +9,16 @@ from pathlib import Path
 
 from ..exam import ExamData
 from ..variant import statement_markdown
+from ._files import write_atomically
+from .checking import _count
 from .key import (
     ANGLE_TOL_DEG,
     ANSWER_TAG,
     ANSWERS,
-    AREA_TOL_M2,
     CHECK_TAG,
+    EXAM_REACH_M,
     EXAM_VARIABLE,
+    H_MAX_DIGITS,
     LENGTH_TOL_M,
     QUESTIONS,
     T_TOL_S,
@@ -78,15 +81,17 @@ def _answers_table() -> str:
     return "\n".join(rows)
 
 
-def _introduction(seed: int, student: str | None) -> str:
+def _introduction(seed: int | None, student: str | None) -> str:
     who = f" for {student}" if student else ""
+    variant = f", variant {seed}" if seed is not None else ""
+    drawn = (f", drawn from the seed {seed} (`planar3r variant --seed {seed}` prints the same "
+             f"statement)" if seed is not None else "")
     lines = [
-        f"# Practice exam{who} — planar 3R arm, variant {seed}",
+        f"# Practice exam{who} — planar 3R arm{variant}",
         "",
         "An exam of your own: the Robotics I exam on the planar 3R arm (January 11, 2012) with "
-        f"new numbers, drawn from the seed {seed} (`planar3r variant --seed {seed}` prints the "
-        "same statement). Solve it, and let this notebook tell you, answer by answer, whether "
-        "you are right.",
+        f"new numbers{drawn}. Solve it, and let this notebook tell you, answer by answer, "
+        "whether you are right.",
         "",
         "**How to use it**",
         "",
@@ -100,19 +105,27 @@ def _introduction(seed: int, student: str | None) -> str:
         "",
         "Change an answer and check again as often as you like: the check says whether an answer "
         "is right, never what it is. Numbers are checked, not strings: lengths to "
-        f"{LENGTH_TOL_M * 1000:g} mm, H* to {AREA_TOL_M2:g} m², T to {T_TOL_S * 1000:g} ms, "
-        f"angles to {ANGLE_TOL_DEG:g} deg modulo a full turn (180 and −180 are the same), lists "
-        "of pairs in any order.",
+        f"{LENGTH_TOL_M * 1000:g} mm per {EXAM_REACH_M:g} m of the arm's reach, H* to "
+        f"{_count(H_MAX_DIGITS)} significant digits, T to {T_TOL_S * 1000:g} ms, angles to "
+        f"{ANGLE_TOL_DEG:g} deg modulo a full turn (180 and −180 are the same), lists of pairs "
+        "in any order; a configuration where H is H* to the digits asked is a maximiser.",
         "",
         "The questions that ask for a sketch or an explanation (Exercise 1, question 4; "
-        "Exercise 2, questions 2 and 3) are not checked here. The worked solution: "
-        f"`planar3r practice --seed {seed} --key --markdown`.",
+        "Exercise 2, questions 2 and 3) are not checked here.",
     ]
+    if seed is not None:  # a student practising alone may see the worked solution
+        lines[-1] += f" The worked solution: `planar3r practice --seed {seed} --key --markdown`."
+    else:
+        lines[-1] += (" Each check cell also records your answers in its output, so that your "
+                      "instructor can grade the notebook you hand in without running it.")
     return "\n".join(lines)
 
 
-def practice_notebook(data: ExamData, seed: int, student: str | None = None):
+def practice_notebook(data: ExamData, seed: int | None, student: str | None = None):
     """The practice notebook for ``data`` (drawn from ``seed``), as an nbformat notebook.
+
+    A class's notebook (``seed=None``, from :func:`~planar3r.practice.write_roster`) shows no
+    seed and no command that prints its key: its seed comes from the class's secret.
 
     Cells: the title and how to use it; the set-up cell (tag ``setup``); the statement
     (:func:`planar3r.variant.statement_markdown`); the table of the answers' names and units;
@@ -124,8 +137,8 @@ def practice_notebook(data: ExamData, seed: int, student: str | None = None):
     ----------
     data : ExamData
         The exam.
-    seed : int
-        The seed it was drawn from (shown in the title).
+    seed : int or None
+        The seed it was drawn from (shown in the title), None for a class's notebook.
     student : str, optional
         The student's id, shown in the title.
 
@@ -157,7 +170,7 @@ def practice_notebook(data: ExamData, seed: int, student: str | None = None):
             v4.new_code_cell(check_source(question.names), id=f"check-{k}",
                              metadata={"tags": [CHECK_TAG]}),
         ]
-    practice = {"seed": int(seed)}
+    practice: dict[str, object] = {} if seed is None else {"seed": int(seed)}
     if student is not None:
         practice["student"] = student
     nb = v4.new_notebook(cells=cells, metadata={
@@ -169,8 +182,10 @@ def practice_notebook(data: ExamData, seed: int, student: str | None = None):
     return nb
 
 
-def write_notebook(path: Path, data: ExamData, seed: int, student: str | None = None) -> Path:
-    """Write :func:`practice_notebook` to ``path`` (its folder must exist); return ``path``.
+def write_notebook(path: Path, data: ExamData, seed: int | None,
+                   student: str | None = None) -> Path:
+    """Write :func:`practice_notebook` to ``path`` (its folder must exist), atomically; return
+    ``path``.
 
     Raises
     ------
@@ -180,5 +195,4 @@ def write_notebook(path: Path, data: ExamData, seed: int, student: str | None = 
     import nbformat
 
     text = nbformat.writes(practice_notebook(data, seed, student))
-    Path(path).write_text(text + "\n" if not text.endswith("\n") else text, encoding="utf-8")
-    return Path(path)
+    return write_atomically(Path(path), text + "\n" if not text.endswith("\n") else text)
