@@ -200,13 +200,21 @@ def check_lines(nb) -> dict[str, str]:
     for cell in nb.cells:
         if cell.cell_type != "code":
             continue
+        text = ""  # a kernel may send a cell's printed text in more than one output
         for output in cell.get("outputs", []):
-            assert output["output_type"] == "stream" and output["name"] == "stdout", output
             assert "check" in cell.metadata.get("tags", []), (cell.source, output)
-            for line in output["text"].splitlines():
-                name = line.split()[1]
-                assert name not in lines, f"{name} printed twice"
-                lines[name] = line
+            if output["output_type"] == "display_data":  # the answers recorded, as data
+                assert set(output["data"]) == {"application/vnd.planar3r.answers+json",
+                                               "text/plain"}, output
+                assert output["data"]["text/plain"] == "", output  # shows nothing
+                continue
+            assert output["output_type"] == "stream" and output["name"] == "stdout", output
+            text += output["text"]
+        for line in text.splitlines():
+            assert len(line.split()) > 1, (cell.source, cell.outputs)
+            name = line.split()[1]
+            assert name not in lines, f"{name} printed twice"
+            lines[name] = line
     return lines
 
 

@@ -36,9 +36,7 @@ def write_atomically(path: Path, data: str | bytes, mode: int | None = None) -> 
     fd, temporary = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
     try:
         with os.fdopen(fd, "wb") as out:
-            out.write(raw)
-            out.flush()
-            os.fsync(out.fileno())
+            out.write(raw)  # no fsync: the point is never half a file, not surviving a crash
         if mode is not None:
             os.chmod(temporary, mode)
         os.replace(temporary, path)

@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import math
 import numbers
+import sys
 import warnings
 from collections.abc import Callable
 from typing import Any, NamedTuple
@@ -547,7 +548,11 @@ def verdicts(data: ExamData, **answers: Any) -> list[Verdict]:
     unknown = [name for name in answers if name not in ANSWERS]
     if unknown:
         raise TypeError(f"unknown answer name {unknown[0]!r}: the names are {', '.join(NAMES)}")
-    truth = _truth(data)
+    return _verdicts(_truth(data), answers)
+
+
+def _verdicts(truth: _Truth, answers: dict[str, Any]) -> list[Verdict]:
+    """:func:`verdicts` against a truth already at hand."""
     out = []
     with warnings.catch_warnings(), np.errstate(all="ignore"):
         warnings.simplefilter("ignore")  # a value of any kind: a verdict, never a warning
@@ -611,7 +616,9 @@ def _record(answers: dict[str, Any]) -> None:
             recorded[name] = _as_data(value, [_RECORD_LIMIT])
         except (ValueError, TypeError, OverflowError, RecursionError):
             continue
-    display({ANSWERS_MIME: {"answers": recorded}, "text/plain": ""}, raw=True)
+    if recorded:
+        sys.stdout.flush()  # the printed lines first, whole, then the data
+        display({ANSWERS_MIME: {"answers": recorded}, "text/plain": ""}, raw=True)
 
 
 def check(data: ExamData, **answers: Any) -> None:
@@ -629,6 +636,5 @@ def check(data: ExamData, **answers: Any) -> None:
     ✗ R1 is not right: the stretched arm reaches farthest — add up the link lengths.
     … q_goal not answered yet
     """
-    for verdict in verdicts(data, **answers):
-        print(verdict.line)
+    print("\n".join(verdict.line for verdict in verdicts(data, **answers)))
     _record(answers)

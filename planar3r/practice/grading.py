@@ -15,8 +15,8 @@ from pathlib import Path
 from ..exam import DataError, ExamData
 from ..variant import draw_variant
 from ._files import write_atomically
-from .checking import verdicts
-from .key import NAMES
+from .checking import _verdicts, verdicts
+from .key import NAMES, _truth, truth_from_key
 from .reading import MAX_NOTEBOOK_BYTES, NotebookError, read_notebook
 from .roster import KEY_COLUMNS, KEY_FILE
 
@@ -65,9 +65,9 @@ class Report:
         return Counter(row.hints[name] for row in self.rows if name in row.hints).most_common(n)
 
 
-def read_key(folder: Path) -> list[tuple[str, ExamData]]:
-    """The ids of a roster's ``key.csv`` and each one's exam (from its ``exam`` column, or
-    drawn again from its seed).
+def read_key(folder: Path) -> list[tuple[str, ExamData, dict | None]]:
+    """The ids of a roster's ``key.csv``, each one's exam (from its ``exam`` column, or drawn
+    again from its seed) and its answers (None when the row has not all of them).
 
     Raises
     ------
@@ -100,12 +100,19 @@ def read_key(folder: Path) -> list[tuple[str, ExamData]]:
         except (ValueError, TypeError, KeyError, DataError):
             raise GradingError(f"{path}, line {line}: not a key row (id, seed, answers)") \
                 from None
-        out.append((row["id"], data))
+        try:
+            answers = {name: json.loads(row[name]) for name in NAMES}
+        except (ValueError, TypeError, KeyError):
+            answers = None
+        out.append((row["id"], data, answers))
     return out
 
 
-def grade_notebook(raw: bytes | None, student: str, data: ExamData) -> Row:
-    """The grades of one handed-in notebook (its bytes; None: not handed in)."""
+def grade_notebook(raw: bytes | None, student: str, data: ExamData,
+                   key: dict | None = None) -> Row:
+    """The grades of one handed-in notebook (its bytes; None: not handed in), against the
+    answers of ``key`` (a row of ``key.csv``) or, without it, the answers computed for
+    ``data``."""
     if raw is None:
         return Row(student, dict.fromkeys(NAMES, "missing"), "no notebook handed in")
     try:
@@ -116,7 +123,16 @@ def grade_notebook(raw: bytes | None, student: str, data: ExamData) -> Row:
     if owner is not None and owner != student:
         problems.append(f"the notebook says it is {owner!r}'s (graded as {student}'s)")
     given = {name: a.value for name, a in answers.items() if a.status == "value"}
-    checked = {v.name: v for v in verdicts(data, **given)}
+    if not given:
+        checked = {}
+    elif key is not None:
+        try:
+            truth = truth_from_key(data, key)
+        except (ValueError, TypeError, KeyError, DataError):
+            truth = _truth(data)
+        checked = {v.name: v for v in _verdicts(truth, given)}
+    else:
+        checked = {v.name: v for v in verdicts(data, **given)}
     for name in NAMES:
         answer = answers[name]
         if answer.status == "value":
@@ -146,16 +162,17 @@ def grade_folder(folder: Path, progress: Callable[[int, int], None] | None = Non
     """
     folder = Path(folder)
     key = read_key(folder)
-    ids = {student for student, _ in key}
+    ids = {student for student, _, _ in key}
     handed = {p.stem: p for p in folder.glob("*.ipynb") if p.is_file()}
     unknown = sorted(s for s in handed if s not in ids)
     rows, unread = [], 0
-    for k, (student, data) in enumerate(key, start=1):
+    for k, (student, data, answers) in enumerate(key, start=1):
         path = handed.get(student)
         try:
             if path is not None and path.stat().st_size > MAX_NOTEBOOK_BYTES:
                 raise NotebookError(f"larger than {MAX_NOTEBOOK_BYTES // 2**20} MB, not read")
-            row = grade_notebook(None if path is None else path.read_bytes(), student, data)
+            row = grade_notebook(None if path is None else path.read_bytes(), student, data,
+                                 answers)
         except NotebookError as error:
             row = Row(student, dict.fromkeys(NAMES, "unreadable"), str(error))
         except OSError as error:

@@ -255,6 +255,25 @@ def _truth(data: ExamData) -> _Truth:
                   length_tol(data), area_tol(best_h.value))
 
 
+def truth_from_key(data: ExamData, key: dict[str, Any]) -> _Truth:
+    """What the checker needs for ``data``, its answers taken from ``key`` (a row of a roster's
+    ``key.csv``, as :meth:`PracticeKey.as_json` writes it) instead of computed again: grading a
+    class costs the candidate motions only. The exam grid's best point is not in the key; a
+    point as good is right through H (see :func:`~planar3r.practice.checking._is_maximiser`)."""
+    plan = data.plan()
+    if not plan.reachable:
+        raise DataError("goal", "the pose is out of reach")
+    q2, q3 = (float(v) for v in key["q_max"])
+    as_key = PracticeKey(float(key["r1"]), float(key["R1"]),
+                         tuple((float(a), float(b)) for a, b in key["secondary"]),
+                         tuple((float(a), float(b)) for a, b in key["singular"]),
+                         float(key["H_max"]), (q2, q3), float(key["T"]),
+                         tuple(float(v) for v in key["q_goal"]))
+    maximisers = ((q2, q3), (_clean(-q2, 180.0), _clean(-q3, 180.0)))
+    return _Truth(data, as_key, maximisers, plan, (q2, q3), length_tol(data),
+                  area_tol(as_key.H_max))
+
+
 def answer_key(data: ExamData) -> PracticeKey:
     """The answers of the practice exam for ``data``, computed by the package.
 
