@@ -108,6 +108,16 @@ def _dotted(node: ast.AST) -> str | None:
     return None
 
 
+def _shown(node: ast.AST, limit: int = 40) -> str:
+    """The source of ``node``, cut to ``limit`` characters, for a reason."""
+    try:
+        text = ast.unparse(node)
+    except Exception:  # pragma: no cover -- a tree parsed from source unparses
+        return "an expression"
+    text = " ".join(text.split())
+    return text if len(text) <= limit else text[:limit - 1] + "…"
+
+
 def _is_number(x: Any) -> bool:
     return isinstance(x, (int, float, np.integer, np.floating)) and not isinstance(
         x, (bool, np.bool_))
@@ -181,7 +191,7 @@ def evaluate(node: ast.AST, names: dict[str, Any]) -> Any:
     if isinstance(node, ast.Call):
         name = _dotted(node.func)
         if name is None or name not in FUNCTIONS or name in names:
-            shown = name if name is not None else "an expression"
+            shown = name if name is not None else _shown(node.func)
             raise UnreadableError(f"calls {shown}, which the grader does not run")
         if any(isinstance(a, ast.Starred) for a in node.args) or any(
                 k.arg is None for k in node.keywords):
