@@ -154,8 +154,8 @@ def equivalents(key: dict) -> dict[str, tuple[str, object]]:
     q_max = key["q_max"]
     return {
         "r1 as an array": ("r1", np.float64(key["r1"])),
-        # the tolerance is 1 mm for the exam's reach of 1.75 m, and scales with the reach (= R1)
-        "R1 nudged within 1 mm per 1.75 m": ("R1", key["R1"] * (1 + 0.0009 / 1.75)),
+        # the tolerance is 1 mm per metre of the reach (= R1)
+        "R1 nudged within 1 mm per metre": ("R1", key["R1"] * (1 + 0.0009)),
         "singular reordered, -180 and -360 turns": ("singular", flipped),
         "singular with a pair repeated as -180": ("singular", singular + [(-180.0, 0.0)]),
         "q_max the other maximiser": ("q_max", (-q_max[0], -q_max[1])),

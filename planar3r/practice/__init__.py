@@ -14,7 +14,7 @@ line per answer:
 - ``… NAME not answered yet`` while it is still the Ellipsis ``...``.
 
 Answers are checked for what they mean, not compared as strings: intervals and radii to
-:data:`LENGTH_TOL_M` per :data:`EXAM_REACH_M` of the arm's reach (:func:`length_tol`), however
+:data:`LENGTH_TOL_M` per metre of the arm's reach (:func:`length_tol`), however
 the round-off falls and whether a point or circle piece is a number or a pair; angles modulo
 360 deg to :data:`ANGLE_TOL_DEG` (so 180 and -180 are the same), sets in any order; ``H_max``
 to :data:`H_MAX_DIGITS` significant digits (:func:`area_tol`; fewer digits get a hint about
@@ -41,7 +41,7 @@ Examples
 >>> key.R1, key.secondary, key.T
 (1.75, ((0.75, 1.25),), 1.5)
 >>> check(EXAM, R1=1.75, T=..., q_goal=(413.1, 270, 36.9), singular=[(0, 0), (180, 0)])
-✓ R1 is right (to within 1 mm)
+✓ R1 is right (to within 1.75 mm)
 … T not answered yet
 ✓ q_goal is right (a goal configuration reached in the minimum time, to within half a degree)
 ✗ singular is not right: some singular pairs are missing: H vanishes only where s3, s23 and \

@@ -453,14 +453,20 @@ def _check_T(name: str, value: Any, truth: _Truth) -> Verdict:
     return _wrong(name, rule)  # no "too short" or "too long": that would allow bisection
 
 
-def _reaches_goal(q: np.ndarray, truth: _Truth) -> bool:
-    """Whether ``q`` (deg) puts the tip at the goal pose (position to the length tolerance,
-    orientation to :data:`ANGLE_TOL_DEG`)."""
-    goal = truth.data.r_goal
-    x, y, phi = truth.data.arm.fk(np.radians(np.mod(q + 180.0, 360.0) - 180.0))
-    if _angle_gap(math.degrees(phi), math.degrees(goal[2])) > ANGLE_TOL_DEG + 1e-9:
-        return False
-    return math.hypot(x - goal[0], y - goal[1]) <= truth.length_tol * (1 + 1e-9)
+def _goal_solution(q: np.ndarray, truth: _Truth) -> np.ndarray | None:
+    """The exact goal configuration (deg) that ``q`` (deg) is, to :data:`ANGLE_TOL_DEG` in each
+    angle: one of the goal's inverse-kinematics solutions or, when the goal's q1 is free, the
+    member ``(q1, 180, phi_B - q1 - 180)`` of the family with ``q``'s q1; None if it is none."""
+    plan = truth.plan
+    for solution in plan.q_goal_solutions:
+        exact = np.degrees(np.asarray(solution, dtype=float))
+        if _same_angles(q, exact):
+            return exact
+    if plan.goal_free_q1:
+        phi = math.degrees(truth.data.r_goal[2])
+        if _same_angles(q[1], 180.0) and _same_angles(q.sum(), phi):
+            return np.array([q[0], 180.0, phi - q[0] - 180.0])
+    return None
 
 
 def _time_to(q: np.ndarray, truth: _Truth) -> float:
@@ -477,10 +483,13 @@ def _time_to(q: np.ndarray, truth: _Truth) -> float:
 
 def _fastest_goal(q: np.ndarray, truth: _Truth) -> tuple[bool, bool]:
     """Whether ``q`` (deg) is a goal configuration, and whether the motion to it can take the
-    minimum time (every such configuration, also any q1 of a free-q1 goal)."""
-    if not _reaches_goal(q, truth):
+    minimum time (every such configuration, also any q1 of a free-q1 goal). The time is that of
+    the exact configuration ``q`` stands for (an angle rounded to a tenth of a degree would
+    change it by more than :data:`T_TOL_S`)."""
+    exact = _goal_solution(q, truth)
+    if exact is None:
         return False, False
-    return True, _close(_time_to(q, truth), truth.key.T, T_TOL_S)
+    return True, _close(_time_to(exact, truth), truth.key.T, T_TOL_S)
 
 
 def _check_q_goal(name: str, value: Any, truth: _Truth) -> Verdict:

@@ -15,12 +15,13 @@ from ..angles import wrap
 from ..exam import GRID_STEP, DataError, ExamData
 from ..planning import RestToRestPlan
 
-#: The reach ``l1 + l2 + l3`` of the exam's arm, m: the tolerances below are for an arm of this
-#: size, and scale with the arm (a millimetre arm and a kilometre arm are judged alike).
+#: The reach ``l1 + l2 + l3`` of the exam's arm, m.
 EXAM_REACH_M = 1.75
 
-#: Radii and interval ends are right to within this for an arm of the exam's reach, in m; for
-#: another arm, this times ``reach / EXAM_REACH_M`` (:func:`length_tol`).
+#: Radii and interval ends are right to within this per metre of the arm's reach
+#: ``l1 + l2 + l3`` (:func:`length_tol`): 1.75 mm for the exam's arm, at least 0.85 mm for a
+#: variant's (so a length to the millimetre is always right), and a millimetre arm and a
+#: kilometre arm are judged alike.
 LENGTH_TOL_M = 1e-3
 
 #: The precision the question asks of ``H_max``: this many significant digits. A value is right
@@ -200,13 +201,13 @@ def _deg(angles) -> tuple[float, ...]:
 
 
 def length_tol(data: ExamData) -> float:
-    """The length tolerance of ``data``'s arm, m: :data:`LENGTH_TOL_M` scaled by its reach.
+    """The length tolerance of ``data``'s arm, m: :data:`LENGTH_TOL_M` per metre of its reach.
 
     >>> from planar3r.exam import EXAM
-    >>> length_tol(EXAM)
-    0.001
+    >>> round(length_tol(EXAM), 9)
+    0.00175
     """
-    return LENGTH_TOL_M * sum(data.lengths_m) / EXAM_REACH_M
+    return LENGTH_TOL_M * sum(data.lengths_m)
 
 
 def area_tol(h_max: float) -> float:

@@ -16,7 +16,6 @@ from .key import (
     ANSWER_TAG,
     ANSWERS,
     CHECK_TAG,
-    EXAM_REACH_M,
     EXAM_VARIABLE,
     H_MAX_DIGITS,
     LENGTH_TOL_M,
@@ -105,7 +104,7 @@ def _introduction(seed: int | None, student: str | None) -> str:
         "",
         "Change an answer and check again as often as you like: the check says whether an answer "
         "is right, never what it is. Numbers are checked, not strings: lengths to "
-        f"{LENGTH_TOL_M * 1000:g} mm per {EXAM_REACH_M:g} m of the arm's reach, H* to "
+        f"{LENGTH_TOL_M * 1000:g} mm per metre of the arm's reach (l1 + l2 + l3), H* to "
         f"{_count(H_MAX_DIGITS)} significant digits, T to {T_TOL_S * 1000:g} ms, angles to "
         f"{ANGLE_TOL_DEG:g} deg modulo a full turn (180 and −180 are the same), lists of pairs "
         "in any order; a configuration where H is H* to the digits asked is a maximiser.",
