@@ -4,9 +4,12 @@ not use the drawing code, and the same seed always gives the same variant."""
 from __future__ import annotations
 
 import json
+import re
 
 import numpy as np
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 from test_cli import fk, ik_count, min_time, wrap_deg
 
 from planar3r.exam import DataError, ExamData
@@ -97,3 +100,57 @@ def test_exam_data_errors_name_the_field_and_the_allowed_values():
     assert error.value.option == "vmax"
     with pytest.raises(DataError, match="start: expected 3 values X Y PHI, got 2"):
         ExamData((1, 1, 1), (1, 0), (1, 0, 0), (1, 1, 1), (1, 1, 1))
+
+
+# --- no degenerate variant, no round-off on a sheet (issue 18) ------------------------------
+
+
+@pytest.mark.parametrize("seed", range(200))
+def test_no_variant_has_a_secondary_piece_narrower_than_5_percent_of_the_reach(seed):
+    from practice_truth import secondary_by_sampling
+
+    data = draw_variant(seed)
+    reach = sum(data.lengths_m)
+    step = 2e-3
+    # sampled on a grid of step 2 mm: a piece of zero width (a point, a circle) is one sample
+    for lo, hi in secondary_by_sampling(data.lengths_m, step=step):
+        assert hi - lo >= 0.05 * reach - 2 * step, (seed, data.lengths_m, lo, hi)
+
+
+#: Lengths (multiples of 0.05 m) whose pieces are a point or a circle up to round-off:
+#: 1.15 - 1 = 0.15 = l3 (seed 34 before), 1.35 - 1 = 0.35 (81), 0.55 - 0.25 = 0.3 (153).
+DEGENERATE = [(1.15, 1.0, 0.15), (1.35, 1.0, 0.35), (0.55, 0.25, 0.3), (1.0, 0.5, 0.5),
+              (0.7, 0.35, 0.35), (0.45, 0.3, 0.15), (0.3, 0.1, 0.2)]
+
+ROUND_OFF = re.compile(r"\d(?:\.\d+)?e-(?:0[5-9]|[1-9]\d)")
+
+
+def sheet(lengths) -> str:
+    from planar3r.solution import solution_markdown
+
+    l1, l2, l3 = lengths
+    # a reachable start and goal: the arm stretched, then folded back at the elbow
+    data = ExamData(lengths, (l1 + l2 + l3, 0, 0), (l1 - l2 + l3 * 0.0, l3, 90),
+                    (90, 120, 60), (150, 160, 240))
+    # the ascent's stated accuracy (e.g. 1.2e-15 m^2) is a bound, not a value with round-off
+    return re.sub(r"accuracy \S+", "accuracy", solution_markdown(build_solution(data)))
+
+
+@pytest.mark.parametrize("lengths", DEGENERATE)
+def test_a_sheet_prints_no_round_off_and_says_a_point_or_circle_in_words(lengths):
+    text = sheet(lengths)
+    assert not ROUND_OFF.findall(text), ROUND_OFF.findall(text)
+    assert "ρ ≤ 0 m" not in text and "-0 m" not in text
+    l1, l2, l3 = lengths
+    if abs(l3 - abs(l1 - l2)) < 1e-9:
+        assert "only the base itself (ρ = 0, a single point)" in text
+    if abs(2 * l3 - 2 * min(l1, l2)) < 1e-9:
+        assert "(a single circle)" in text
+
+
+@settings(max_examples=60, deadline=None)
+@given(k=st.tuples(st.integers(2, 40), st.integers(2, 40), st.integers(2, 40)))
+def test_no_sheet_prints_round_off_for_lengths_in_steps_of_5_cm(k):
+    text = sheet(tuple(round(0.05 * v, 2) for v in k))
+    assert not ROUND_OFF.findall(text), (k, ROUND_OFF.findall(text))
+    assert "ρ ≤ 0 m" not in text
