@@ -96,21 +96,29 @@ def _is_sequence(value: Any) -> bool:
 _FAST_LEN = 256
 
 
+_REAL_TYPES = frozenset({int, float, np.float64, np.float32, np.int64, np.int32})
+
+
 def _fast_array(value: Any, shape_tail: tuple[int, ...]) -> np.ndarray | None:
-    """``value`` as a float array of shape ``(n, *shape_tail)`` when it is a long list (or an
-    array) of real, finite numbers; None when it must be read item by item."""
+    """``value`` as a float array of shape ``(n, k)`` (``shape_tail == (k,)``) when it is a long
+    list of k-item lists or tuples of plain real numbers, or an array of real numbers, all
+    finite; None when it must be read item by item (which names a wrong item)."""
+    (k,) = shape_tail
     if isinstance(value, np.ndarray):
-        array = value
+        if value.dtype.kind not in "iuf" or value.ndim != 2 or value.shape[1] != k:
+            return None
+        array = value.astype(float)
     elif isinstance(value, (list, tuple)) and len(value) > _FAST_LEN:
+        if not all(type(p) in (list, tuple) and len(p) == k for p in value):
+            return None
+        if not {type(x) for p in value for x in p} <= _REAL_TYPES:
+            return None
         try:
-            array = np.asarray(value)
-        except Exception:  # ragged, or objects numpy cannot hold: item by item
+            array = np.array(value, dtype=float)
+        except (OverflowError, ValueError):
             return None
     else:
         return None
-    if array.dtype.kind not in "iuf" or array.shape[1:] != shape_tail or array.ndim < 1:
-        return None
-    array = array.astype(float)
     if not np.all(np.isfinite(array)):
         return None
     return array
