@@ -102,11 +102,15 @@ def test_make_practice_opens_the_notebook_where_a_typed_answer_is_checked(make_p
     run_cell(page, cells.nth(index["answer-1"]),
              f"r1 = {answers['r1']!r}\nR1 = {answers['R1'] * 1.1!r}")
     run_cell(page, cells.nth(index["check-1"]))
-    output = cells.nth(index["check-1"]).locator(".jp-OutputArea-output")
+    outputs = cells.nth(index["check-1"]).locator(".jp-OutputArea-output")
+    output = outputs.and_(page.locator('[data-mime-type="application/vnd.jupyter.stdout"]'))
     output.filter(has_text="✓ r1").wait_for()
     lines = output.inner_text().strip().splitlines()
     assert lines[0].startswith("✓ r1 is right")
     assert lines[1].startswith("✗ R1 is not right: the stretched arm reaches farthest")
+    # the answers the check cell recorded for grading are data: beside the lines, they show
+    # nothing
+    assert [t.strip() for t in outputs.all_inner_texts()] == [output.inner_text().strip(), ""]
     # the other questions, not answered yet
     run_cell(page, cells.nth(index["answer-5"]))
     run_cell(page, cells.nth(index["check-5"]))
