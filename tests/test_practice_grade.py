@@ -271,6 +271,13 @@ def test_a_huge_or_deep_notebook_is_a_problem_not_a_crash():
         assert type(caught.value).__name__ == "NotebookError"
 
 
+def test_an_answer_changed_in_part_or_by_a_statement_is_unreadable():
+    found = answers_in_source("q_max = [1, 2]\nq_max[0] = 5\nfor T in range(3): pass\n"
+                              "import math as R1")
+    assert {n: a.status for n, a in found.items()} == {
+        "q_max": "unreadable", "T": "unreadable", "R1": "unreadable"}
+
+
 def test_answers_may_use_the_answers_before_them_and_unpack():
     found = answers_in_source("R1 = 1 + 0.5 + 0.25\nr1, T = R1 - 1.5, ...\nq_max: tuple = (1, 2)")
     assert found["R1"].value == 1.75 and found["r1"].value == 0.25

@@ -275,8 +275,13 @@ def _assign(target: ast.AST, value: Any, answers: dict[str, Answer], known: dict
         for k, elt in enumerate(elts):
             _assign(elt, None if reason else value[k], answers, known, reason)
         return
-    for name in _bound_names(ast.Assign(targets=[target], value=ast.Constant(0))):
-        answers[name] = Answer("unreadable", reason="assigned to a part of something")
+    base = target  # q_max[0] = ..., a.b = ...: the answer it changes is not read
+    while isinstance(base, (ast.Subscript, ast.Attribute, ast.Starred)):
+        base = base.value
+    if isinstance(base, ast.Name):
+        answers[base.id] = Answer("unreadable", reason=f"{base.id} is changed in part, which "
+                                                       f"the grader does not follow")
+        known.pop(base.id, None)
 
 
 def answers_in_source(source: str, known: dict[str, Any] | None = None) -> dict[str, Answer]:
