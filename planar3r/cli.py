@@ -34,7 +34,7 @@ import sys
 import urllib.parse
 from collections.abc import Sequence
 from pathlib import Path
-from typing import NoReturn
+from typing import Any, NoReturn
 
 from . import __version__, exam
 from .exam import DataError, ExamData
@@ -58,13 +58,33 @@ def _exam_defaults() -> ExamData:
 class _Parser(argparse.ArgumentParser):
     """An argument parser whose errors are one line on stderr and exit status 2."""
 
-    def __init__(self, *args, **kwargs) -> None:
-        super().__init__(*args, **kwargs)
-        if hasattr(self, "_negative_number_matcher"):
-            self._negative_number_matcher = _NEGATIVE_NUMBER
+    def parse_known_args(self, args=None, namespace=None):
+        """argparse's, with every negative number (:data:`_NEGATIVE_NUMBER`) a value, not an
+        option: such a word is handed to argparse with a space in front (so that it does not
+        start with ``-``) and given back as typed in the values parsed."""
+        words = sys.argv[1:] if args is None else list(args)
+        words = [f" {w}" if isinstance(w, str) and _NEGATIVE_NUMBER.match(w) else w
+                 for w in words]
+        parsed, rest = super().parse_known_args(words, namespace)
+        for name, value in vars(parsed).items():
+            setattr(parsed, name, _as_typed(value))
+        return parsed, [_as_typed(w) for w in rest]
 
     def error(self, message: str) -> NoReturn:
         self.exit(EXIT_BAD_INPUT, f"{self.prog}: error: {message} (see {self.prog} --help)\n")
+
+
+def _as_typed(value: Any) -> Any:
+    """A word (or the words of a list) that :meth:`_Parser.parse_known_args` shielded, as typed.
+
+    >>> _as_typed([" -1e-3", "2", " -x"]), _as_typed(" -inf"), _as_typed(3)
+    (['-1e-3', '2', ' -x'], '-inf', 3)
+    """
+    if isinstance(value, list):
+        return [_as_typed(v) for v in value]
+    if isinstance(value, str) and value[:1] == " " and _NEGATIVE_NUMBER.match(value[1:]):
+        return value[1:]
+    return value
 
 
 def _fmt_default(values: Sequence[float]) -> str:
