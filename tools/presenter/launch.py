@@ -1,0 +1,68 @@
+"""Voila's launch: its command line (:func:`voila_argv`), and the child process that runs it
+(:func:`serve`, what ``present.py --serve`` does) with the room's kernel manager
+(:mod:`presenter.pool`) and identity provider (:mod:`presenter.identity`), both named by their
+import path in Voila's public configuration."""
+
+from __future__ import annotations
+
+import signal
+import sys
+from pathlib import Path
+
+#: Every how many seconds the culler looks, at most.
+CULL_INTERVAL = 60  # s
+#: The classes Voila is configured with, by import path (this folder is on ``sys.path``).
+KERNEL_MANAGER = "presenter.pool.RoomKernelManager"
+IDENTITY_PROVIDER = "presenter.identity.RoomIdentityProvider"
+#: The command line script that runs :func:`serve` with ``--serve``.
+SCRIPT = Path(__file__).resolve().parents[1] / "present.py"
+
+
+def voila_argv(notebook: str, ip: str, port: int, token: str | None, pool: int,
+               cull_idle: int, voila_args: list[str],
+               launched_at: float | None = None) -> list[str]:
+    """Voila's command line: the notebook, where it listens, the token, the pool of preheated
+    kernels and the culling of idle ones; ``voila_args`` last, so that they can override. Voila
+    runs through ``present.py --serve`` (:func:`serve`).
+
+    The options are Voila 0.5's and Jupyter Server's public configuration: ``--token``
+    (``Voila.token``, which Voila hands to its identity provider), ``--preheat_kernel`` and
+    ``--pool_size`` (``VoilaConfiguration``), the kernel manager class
+    (``VoilaConfiguration.multi_kernel_manager_class``, which Voila makes its pool of) and its
+    culling options (``MappingKernelManager``), the identity provider class
+    (``Voila.identity_provider_class``). XSRF checks stay on (see :mod:`presenter.identity`).
+
+    >>> argv = voila_argv("01.ipynb", "0.0.0.0", 9000, "abcd", 3, 60, ["--theme=dark"])
+    >>> [a for a in argv if "token" in a or "pool" in a], argv[-1]
+    (['--token=abcd', '--pool_size=3', '--RoomKernelManager.ready_pool=3'], '--theme=dark')
+    >>> any("xsrf" in a for a in argv)
+    False
+    """
+    argv = [sys.executable, str(SCRIPT), "--serve", notebook, "--no-browser",
+            f"--port={port}", "--Voila.port_retries=0", f"--Voila.ip={ip}",
+            f"--VoilaConfiguration.multi_kernel_manager_class={KERNEL_MANAGER}",
+            f"--Voila.identity_provider_class={IDENTITY_PROVIDER}"]
+    if launched_at is not None:
+        argv.append(f"--RoomKernelManager.launched_at={launched_at!r}")
+    if token:
+        argv.append(f"--token={token}")
+    if pool > 0:
+        argv += ["--preheat_kernel=True", f"--pool_size={pool}",
+                 f"--RoomKernelManager.ready_pool={pool}"]
+    if cull_idle > 0:
+        argv += [f"--MappingKernelManager.cull_idle_timeout={cull_idle}",
+                 f"--MappingKernelManager.cull_interval={min(CULL_INTERVAL, cull_idle)}",
+                 "--MappingKernelManager.cull_connected=False"]
+    return argv + voila_args
+
+
+def serve(voila_args: list[str]) -> int:
+    """Run Voila in this process with ``voila_args`` (:func:`voila_argv` after ``--serve``)."""
+    sys.path.insert(0, str(Path(__file__).resolve().parents[1]))  # presenter, by import path
+    from .voila_internals import RoomVoila
+
+    # A closed terminal: stop as on SIGTERM (Voila's handler shuts the kernels down), not dead
+    # at once with the kernels left running.
+    signal.signal(signal.SIGHUP, lambda signum, frame: signal.raise_signal(signal.SIGTERM))
+    RoomVoila.launch_instance(argv=voila_args)
+    return 0

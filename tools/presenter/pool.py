@@ -1,0 +1,152 @@
+"""The kernel manager of the room's pool of preheated kernels, which Voila's
+``--VoilaConfiguration.multi_kernel_manager_class`` takes (Voila makes its pool of it, with
+``preheat_kernel`` and ``pool_size``). It uses Jupyter Server's public kernel-manager API only:
+it overrides the documented methods ``start_kernel``, ``shutdown_all``, ``notify_connect`` and
+``cull_kernel_if_idle``, and reads kernels through ``list_kernel_ids``, ``get_kernel`` and
+``kernel_model``; its settings are traitlets configuration (``--RoomKernelManager.ready_pool``).
+"""
+
+from __future__ import annotations
+
+import asyncio
+import datetime
+import os
+import sys
+import time
+
+from jupyter_server.services.kernels.kernelmanager import AsyncMappingKernelManager
+from traitlets import Float, Int, TraitError
+
+from .supervise import is_warm, plural_kernels
+
+#: How long the ready line waits for the pool's kernels to run their notebook, in s.
+READY_TIMEOUT = 900.0
+
+
+def _say(line: str) -> None:
+    """One line on stdout, in one write (the presenter passes the log on by whole lines)."""
+    sys.stdout.write(line + "\n")
+    sys.stdout.flush()
+
+
+class RoomKernelManager(AsyncMappingKernelManager):
+    """Jupyter Server's kernel manager, which Voila turns into its pool of preheated kernels,
+    with three changes, about kernels that no page has connected to yet (the pool's, and those
+    just handed to a page):
+
+    - **A few notebook runs at a time in the pool.** A kernel for the pool starts only while
+      fewer than ``runs_at_once`` of those kernels are still running their notebook (not yet
+      idle and silent for a second; it waits a minute at most): half the machine's cores, one
+      on two. Voila would start the whole pool at once: the first page of a cold start then
+      waits for every notebook run instead of one, and a pool refilling while a class opens its
+      pages takes every core. A kernel started for a page (the pool empty, or not filled yet)
+      starts at once; kernels that a page is connected to are never waited for.
+    - **Culling.** Such a kernel counts as idle from the first time the culler sees it outside
+      the pool, not from its last message. Voila hands a preheated kernel to a page when it
+      serves the page's HTML, and the page connects a second or two later, once its scripts
+      have loaded: a kernel that had waited in the pool longer than the idle timeout could be
+      culled in that gap, leaving the page without widgets. Kernels with a page connected are
+      never culled (``cull_connected`` stays False), and Voila keeps the pool's out of reach.
+    - **Ready.** Once the first ``ready_pool`` kernels started for the pool have run their
+      notebook, ``present: ready, N kernels warm ...`` is printed on stdout (what instructors
+      wait for, and the tests).
+    """
+
+    runs_at_once = max(1, (os.cpu_count() or 2) // 2)
+
+    ready_pool = Int(0, help="Print 'present: ready' once this many pool kernels are warm "
+                             "(0: never).").tag(config=True)
+    launched_at = Float(0.0, help="When the presenter started (time.time()), for the ready "
+                                  "line; 0: when this manager was made.").tag(config=True)
+
+    def __init__(self, **kwargs):
+        super().__init__(**kwargs)
+        self._ever_connected: set[str] = set()
+        self._unclaimed_since: dict[str, float] = {}
+        self._one_run_at_a_time: asyncio.Lock | None = None
+        self._closing = False
+        self._pool_started: list[str] = []
+        self._announcer: asyncio.Task | None = None
+        self._launched = self.launched_at or time.time()
+
+    def _running_its_notebook(self, kernel_id: str) -> bool:
+        if kernel_id in self._ever_connected or kernel_id not in self:
+            return False
+        kernel = self.get_kernel(kernel_id)
+        try:  # a kernel still being set up has no last activity yet (a TraitError, which
+            last = kernel.last_activity  # getattr's default does not catch): it is busy
+        except (AttributeError, TraitError):
+            return True
+        return (getattr(kernel, "execution_state", "") != "idle" or last is None
+                or (datetime.datetime.now(datetime.timezone.utc) - last).total_seconds() < 1)
+
+    async def start_kernel(self, *args, **kwargs):
+        if kwargs.get("env", {}).get("VOILA_PREHEAT") != "True":  # for a page: at once
+            return await super().start_kernel(*args, **kwargs)
+        if self._one_run_at_a_time is None:
+            self._one_run_at_a_time = asyncio.Lock()
+        async with self._one_run_at_a_time:  # pool kernels queue here, in order
+            deadline = time.monotonic() + 60.0
+            while (not self._closing and time.monotonic() < deadline
+                   and self._runs_under_way() >= self.runs_at_once):
+                await asyncio.sleep(0.2)
+            kernel_id = await super().start_kernel(*args, **kwargs)
+        self._started_for_the_pool(kernel_id)
+        return kernel_id
+
+    def _runs_under_way(self) -> int:
+        """How many kernels are running their notebook. Waiting is only a courtesy to the
+        machine: should looking fail, the kernel starts (a failed start is a dead page)."""
+        try:
+            return sum(map(self._running_its_notebook, self.list_kernel_ids()))
+        except Exception as error:  # noqa: BLE001
+            self.log.warning("present: not waiting for the pool's runs (%r)", error)
+            return 0
+
+    def _started_for_the_pool(self, kernel_id: str) -> None:
+        if len(self._pool_started) >= self.ready_pool:
+            return
+        self._pool_started.append(kernel_id)
+        if len(self._pool_started) == self.ready_pool:
+            self._announcer = asyncio.ensure_future(self._announce_when_warm())
+
+    async def _announce_when_warm(self) -> None:
+        """Print the ready line once every kernel the pool started first is warm
+        (:func:`presenter.supervise.is_warm` on its :meth:`kernel_model`), or say why not."""
+        waiting, deadline = list(self._pool_started), time.monotonic() + READY_TIMEOUT
+        try:
+            while waiting and not self._closing and time.monotonic() < deadline:
+                now = datetime.datetime.now(datetime.timezone.utc)
+                waiting = [k for k in waiting  # one shut down meanwhile: not waited for
+                           if k in self and not is_warm(self.kernel_model(k), now)]
+                if waiting:
+                    await asyncio.sleep(0.5)
+        except Exception as error:  # noqa: BLE001 -- the server's state: not worth a traceback
+            _say(f"present: cannot tell whether the kernels are warm ({error!r})")
+            return
+        if not waiting:
+            n = len(self._pool_started)
+            _say(f"present: ready, {plural_kernels(n)} warm (the notebook ran in each, "
+                 f"{time.time() - self._launched:.0f} s after the start): a page opened now is "
+                 "live at once")
+
+    async def shutdown_all(self, *args, **kwargs):
+        self._closing = True  # kernels Voila still starts to shut them down: at once
+        return await super().shutdown_all(*args, **kwargs)
+
+    def notify_connect(self, kernel_id):
+        self._ever_connected.add(kernel_id)
+        self._unclaimed_since.pop(kernel_id, None)
+        return super().notify_connect(kernel_id)
+
+    async def cull_kernel_if_idle(self, kernel_id):
+        if kernel_id not in self._ever_connected:
+            since = self._unclaimed_since.setdefault(kernel_id, time.monotonic())
+            if time.monotonic() - since < self.cull_idle_timeout:
+                return None
+        try:
+            return await super().cull_kernel_if_idle(kernel_id)
+        finally:
+            if kernel_id not in self:
+                self._ever_connected.discard(kernel_id)
+                self._unclaimed_since.pop(kernel_id, None)

@@ -1,0 +1,26 @@
+"""The presenter's one use of Voila's internals, kept here with the versions it was written for
+(``tests/test_present_internals.py`` fails on a Voila or Jupyter Server that changes them, and
+``pyproject.toml``'s ``present`` extra bounds both below the next version).
+
+**Gzip compression.** Tornado compresses responses when its ``Application`` is built with
+``compress_response=True``; Voila 0.5 builds it, in ``Voila.start``, from the dict its
+``init_settings`` returns and applies ``Voila.tornado_settings`` only to the application already
+built, where ``compress_response`` no longer has an effect. No public option reaches the
+constructor, so :class:`RoomVoila` adds the setting to what ``init_settings`` returns: a page's
+5.3 MB (nearly all of it Voila's and the widgets' JavaScript) travel as 1.7 MB.
+"""
+
+from __future__ import annotations
+
+from voila.app import Voila
+
+#: The versions this module was written for: lowest included, highest excluded.
+VOILA_TESTED = ((0, 5), (0, 6))
+JUPYTER_SERVER_TESTED = ((2, 10), (3,))
+
+
+class RoomVoila(Voila):
+    """Voila, its Tornado application built with ``compress_response``."""
+
+    def init_settings(self):  # Voila.start builds its tornado Application from these
+        return {**super().init_settings(), "compress_response": True}
