@@ -32,6 +32,15 @@ def test_present_tool_docstring_examples_hold(present):
     assert tried > 0 and failures == 0
 
 
+@pytest.mark.parametrize("name", ["addresses", "launch", "supervise"])
+def test_presenter_modules_docstring_examples_hold(present, name):
+    import importlib
+
+    module = importlib.import_module(f"presenter.{name}")  # tools/ is on sys.path: present.py
+    failures, tried = doctest.testmod(module)
+    assert tried > 0 and failures == 0
+
+
 def test_made_tokens_are_typeable_and_different_every_time(present):
     tokens = {present.make_token() for _ in range(200)}
     assert len(tokens) == 200

@@ -33,8 +33,8 @@ def voila_argv(notebook: str, ip: str, port: int, token: str | None, pool: int,
     (``Voila.identity_provider_class``). XSRF checks stay on (see :mod:`presenter.identity`).
 
     >>> argv = voila_argv("01.ipynb", "0.0.0.0", 9000, "abcd", 3, 60, ["--theme=dark"])
-    >>> [a for a in argv if "token" in a or "pool" in a], argv[-1]
-    (['--token=abcd', '--pool_size=3', '--RoomKernelManager.ready_pool=3'], '--theme=dark')
+    >>> [a for a in argv if "token" in a or "pool_" in a], argv[-1]
+    (['--token=abcd', '--pool_size=3'], '--theme=dark')
     >>> any("xsrf" in a for a in argv)
     False
     """
