@@ -106,6 +106,14 @@ def test_make_present_refuses_a_bad_setting_saying_what_is_allowed(setting, mess
     assert message in result.stdout + result.stderr
 
 
+def test_make_present_beyond_loopback_refuses_to_turn_xsrf_checks_off():
+    result = make_present("IP=0.0.0.0",
+                          "VOILA_ARGS=--Voila.tornado_settings=disable_check_xsrf=True")
+    assert result.returncode != 0
+    assert "XSRF checks stay on when the server listens beyond loopback (--ip 0.0.0.0)" \
+        in result.stderr
+
+
 def test_make_present_refuses_a_port_in_use_instead_of_moving_to_another():
     with socket.socket() as busy:
         busy.bind(("127.0.0.1", 0))

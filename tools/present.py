@@ -111,6 +111,9 @@ def main(argv: list[str] | None = None) -> int:
         parser.error(f"--pool (POOL) must be 0 or more kernels, got {args.pool}")
     if not Path(args.notebook).is_file():
         parser.error(f"no notebook {args.notebook} in {Path.cwd()}")
+    if not is_loopback(args.ip) and any("disable_check_xsrf" in a for a in args.voila_args):
+        parser.error(f"XSRF checks stay on when the server listens beyond loopback (--ip "
+                     f"{args.ip}): leave disable_check_xsrf out of VOILA_ARGS")
     given, voila_args = token_option(args.voila_args)
     token = args.token or given
     if not token and not is_loopback(args.ip):
