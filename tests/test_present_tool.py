@@ -32,6 +32,15 @@ def test_present_tool_docstring_examples_hold(present):
     assert tried > 0 and failures == 0
 
 
+@pytest.mark.parametrize("name", ["addresses", "launch", "supervise"])
+def test_presenter_modules_docstring_examples_hold(present, name):
+    import importlib
+
+    module = importlib.import_module(f"presenter.{name}")  # tools/ is on sys.path: present.py
+    failures, tried = doctest.testmod(module)
+    assert tried > 0 and failures == 0
+
+
 def test_made_tokens_are_typeable_and_different_every_time(present):
     tokens = {present.make_token() for _ in range(200)}
     assert len(tokens) == 200
@@ -95,6 +104,14 @@ def test_make_present_refuses_a_bad_setting_saying_what_is_allowed(setting, mess
     result = make_present(setting)
     assert result.returncode != 0
     assert message in result.stdout + result.stderr
+
+
+def test_make_present_beyond_loopback_refuses_to_turn_xsrf_checks_off():
+    result = make_present("IP=0.0.0.0",
+                          "VOILA_ARGS=--Voila.tornado_settings=disable_check_xsrf=True")
+    assert result.returncode != 0
+    assert "XSRF checks stay on when the server listens beyond loopback (--ip 0.0.0.0)" \
+        in result.stderr
 
 
 def test_make_present_refuses_a_port_in_use_instead_of_moving_to_another():
