@@ -17,7 +17,7 @@ formats fewer fields; it never rephrases them.
 - :func:`joint_case` -- a joint's profile case (a-d), decided by ``Delta`` against ``V^2/A``;
 - :func:`motion_times` -- a motion's time, the joints that set it and those with slack;
 - :func:`choose` -- the candidate motions of a task, the fastest, and ties (one tolerance,
-  :data:`TIME_RTOL`);
+  :data:`~planar3r.tolerances.TIME_RTOL`);
 - :func:`uniqueness` -- whether the minimum-time trajectory is unique, and why.
 
 Lengths in m, angles in rad, times in s, as everywhere in the package; sentences show degrees.
@@ -43,12 +43,12 @@ import numpy as np
 from . import kinematics, workspace
 from ._checks import finite_scalar, link_lengths
 from .planning import RestToRestPlan
+from .tolerances import HALF_TURN_RTOL, RADIUS_RTOL, TIME_RTOL
 from .trajectory import JointProfile, Motion, case_b_displacement
 from .workspace import Region
 
-#: Two times within this fraction of the larger one are the same time: for ties between
-#: candidates and for the joints that finish exactly at ``T`` (no slack). The one tolerance.
-TIME_RTOL = 1e-9
+# TIME_RTOL (:mod:`planar3r.tolerances`): two times within this fraction of the larger one are
+# the same time, for ties between candidates and for the joints that finish exactly at ``T``.
 
 
 def same_time(a: float, b: float) -> bool:
@@ -98,7 +98,7 @@ def joints_text(joints: Sequence[int]) -> str:
 
 def _compare(a: float, b: float, scale: float) -> str:
     """'<', '=' or '>' between two lengths (m), equal to round-off of ``scale``."""
-    if abs(a - b) <= workspace.RADIUS_RTOL * scale:
+    if abs(a - b) <= RADIUS_RTOL * scale:
         return "="
     return "<" if a < b else ">"
 
@@ -277,13 +277,12 @@ def region_text(region: Region) -> str:
     if region.is_empty:
         return "no point"
     parts = []
-    thin = workspace.RADIUS_RTOL * max([1.0] + [outer for _, outer in region.annuli])
-    for inner, outer in region.annuli:
-        if outer <= thin:
+    for (inner, outer), shape in zip(region.annuli, region.shapes, strict=True):
+        if shape == "point":
             parts.append("only the base itself (ρ = 0, a single point)")
-        elif outer - inner <= thin:
+        elif shape == "circle":
             parts.append(f"only the circle ρ = {fmt(outer)} m (a single circle)")
-        elif inner == 0:
+        elif shape == "disk":
             parts.append(f"ρ ≤ {fmt(outer)} m")
         else:
             parts.append(f"{fmt(inner)} ≤ ρ ≤ {fmt(outer)} m")
@@ -319,7 +318,10 @@ def secondary_workspace(l1: float, l2: float, l3: float) -> SecondaryWorkspace:
         return f"[{fmt(lo)}, {fmt(hi)}] m"
 
     width = Ra - ra  # 2 min(l1, l2)
-    ring = _compare(2 * l3, width, scale)
+    # A piece's radii were snapped equal up to RADIUS_RTOL of the arm (workspace.snap): the same
+    # test as the region's shapes, so "exactly" here is said when, and only when, the shape says
+    # 'circle' or 'point'.
+    ring = "=" if a_hi == a_lo else "<"
     head = f"Annulus piece [l3 + |l1 − l2|, l1 + l2 − l3] = {interval(a_lo, a_hi)}"
     if a_empty:
         annulus = (f"{head} is empty: the wrist circle is wider than the sub-arm's ring, "
@@ -339,7 +341,8 @@ def secondary_workspace(l1: float, l2: float, l3: float) -> SecondaryWorkspace:
         low, high = _compare(ra, l3, scale), _compare(l3, Ra, scale)
         disk = (f"{head}: the wrist circle goes round the sub-arm's hole, since "
                 f"|l1 − l2| = {fmt(ra)} m {_WEAK[low]} l3 = {fmt(l3)} m {_WEAK[high]} "
-                f"l1 + l2 = {fmt(Ra)} m.")
+                f"l1 + l2 = {fmt(Ra)} m"
+                + (" (exactly: the piece is the base point alone)." if d_hi == 0 else "."))
     pieces = (SecondaryPiece("annulus", a_lo, a_hi, a_empty, annulus),
               SecondaryPiece("disk", d_lo, d_hi, d_empty, disk))
     return SecondaryWorkspace((l1, l2, l3), ra, Ra, pieces,
@@ -869,7 +872,7 @@ def uniqueness(choice: Choice) -> Uniqueness:
             f"stop at {'its' if one else 'their'} goal by T: infinitely many trajectories take "
             f"the minimum time (for instance all joints coordinated to end together at T)")
     half = [j.joint for j in best.times.joints
-            if abs(abs(j.profile.delta) - math.pi) <= 1e-12 * math.pi]
+            if abs(abs(j.profile.delta) - math.pi) <= HALF_TURN_RTOL * math.pi]
     if half:
         one = len(half) == 1
         reasons.append(f"{joints_text(half)} turn{'s' if one else ''} by 180°, which takes the "

@@ -16,6 +16,7 @@ import numpy as np
 
 from ._checks import finite_scalar, link_lengths
 from .angles import wrap
+from .tolerances import RIM_RTOL
 
 
 def fk(l1: float, l2: float, l3: float, q) -> np.ndarray:
@@ -108,12 +109,6 @@ def jacobian(l1: float, l2: float, l3: float, q) -> np.ndarray:
     col_c = np.flip(np.cumsum(np.flip(lc, -1), -1), -1)
     col_s = np.flip(np.cumsum(np.flip(ls, -1), -1), -1)
     return np.stack([-col_s, col_c], axis=-2)
-
-
-#: Relative round-off, in units of the arm's size ``l1 + l2 + l3``, within which a wrist point is
-#: on a rim of the sub-arm's annulus (one solution) or on the base (every ``q1``): the wrist
-#: ``p - l3 (cos phi, sin phi)`` carries a few ulps of ``|p| + l3``, at most twice the size.
-RIM_RTOL = 32 * np.finfo(float).eps
 
 
 def arm_scale(l1: float, l2: float, l3: float) -> float:

@@ -16,6 +16,13 @@ import numpy as np
 from ._checks import finite_array, link_lengths, positive_scalar
 from .angles import wrap
 from .kinematics import arm_scale
+from .tolerances import (
+    CRITICAL_MERGE_RAD,
+    CRITICAL_RTOL,
+    CRITICAL_ZERO_RAD,
+    GRID_END_RAD,
+    MAXIMISER_GTOL,
+)
 
 #: The exam's grid step for the bonus exercise, rad (its Matlab program's ``delta``).
 GRID_STEP = 0.02
@@ -262,7 +269,7 @@ def manipulability_grid(
     """
     step = _grid_step(step)
     q = np.arange(-np.pi, np.pi + step / 2, step)
-    q = q[q <= np.pi + 1e-12]
+    q = q[q <= np.pi + GRID_END_RAD]
     return q, manipulability(l1, l2, l3, q[:, None], q[None, :])
 
 
@@ -378,7 +385,7 @@ def max_manipulability(
         return -_gradient_of_squared(l1, l2, l3, q) / scale
 
     result = optimize.minimize(negative, start, jac=negative_gradient, method="BFGS",
-                               options={"gtol": 1e-14, "maxiter": 500})
+                               options={"gtol": MAXIMISER_GTOL, "maxiter": 500})
     q_best = result.x if -result.fun >= grid[i, j] / scale else start
     h_best = float(np.sqrt(manipulability_squared(l1, l2, l3, *q_best)))
     accuracy = _newton_gain(l1, l2, l3, q_best, h_best)
@@ -734,27 +741,27 @@ def critical_points(l1: float, l2: float, l3: float, starts: int = 48) -> Critic
     q = np.stack(np.meshgrid(axis, axis, indexing="ij"), axis=-1).reshape(-1, 2)
     q = _newton(l1, l2, l3, q, iterations=60)
     _, g, _ = _derivatives_of_squared(l1, l2, l3, q[:, 0], q[:, 1])
-    q = wrap(q[np.hypot(g[:, 0], g[:, 1]) < 1e-9 * scale])
+    q = wrap(q[np.hypot(g[:, 0], g[:, 1]) < CRITICAL_RTOL * scale])
     # The zeros of H are known exactly (all three minors vanish): put them in as they are.
     q = np.concatenate([singular_configurations(), q])
     # Merge the copies of a point: round its position on the torus (cos, sin of both angles),
-    # then join what lies within 1e-6 rad (rounding may split a point across a boundary).
+    # then join what lies within CRITICAL_MERGE_RAD (rounding may split a point across a boundary).
     keys = np.round(np.column_stack([np.cos(q), np.sin(q)]), 7)
     _, first = np.unique(keys, axis=0, return_index=True)
     q = q[np.sort(first)]
-    near = _torus_distance(q[:, None], q[None, :]) < 1e-6
+    near = _torus_distance(q[:, None], q[None, :]) < CRITICAL_MERGE_RAD
     q = q[~np.triu(near, 1).any(axis=0)]
     exact = np.arange(len(q)) < 4    # the singular configurations come first and stay exact
     q[~exact] = wrap(_newton(l1, l2, l3, q[~exact], iterations=3))
     f, _, h = _derivatives_of_squared(l1, l2, l3, q[:, 0], q[:, 1])
     curvatures = np.linalg.eigvalsh(h)
-    flat = np.abs(curvatures) <= 1e-9 * scale
+    flat = np.abs(curvatures) <= CRITICAL_RTOL * scale
     kinds = np.where(flat.any(axis=1), "degenerate",
                      np.where(curvatures[:, 1] < 0, "maximum",
                               np.where(curvatures[:, 0] > 0, "minimum", "saddle")))
     order = {"maximum": 0, "saddle": 1, "minimum": 2, "degenerate": 3}
     # Symmetric pairs next to each other: sort by H (rounded to merge the pair), then q2 > 0.
-    lead = np.where(np.abs(q[:, 0]) > 1e-9, q[:, 0] < 0, q[:, 1] < 0)
+    lead = np.where(np.abs(q[:, 0]) > CRITICAL_ZERO_RAD, q[:, 0] < 0, q[:, 1] < 0)
     value = np.sqrt(f)
     rank = sorted(range(len(q)), key=lambda k: (order[str(kinds[k])],
                                                 -round(float(value[k]) / np.sqrt(scale), 9),

@@ -28,13 +28,11 @@ from ._checks import (
     positive_scalar,
 )
 from .angles import wrap
+from .tolerances import BOUNDS_RTOL, CASE_B_RTOL, MIN_TIME_RTOL, NO_MOTION_RAD
 
-#: Relative tolerance within which ``Delta = V^2 / A`` counts as the bang-bang case ``'b'``.
-CASE_B_RTOL = 1e-9
-
-#: Joint displacements below this (rad) -- round-off of inverse kinematics -- count as no motion
-#: in the arm's motions (case ``'d'``). :func:`min_time_profile` itself treats only 0 as no motion.
-NO_MOTION_RAD = 1e-12
+# CASE_B_RTOL (``Delta = V^2 / A`` is the bang-bang case ``'b'``) and NO_MOTION_RAD (joint
+# displacements below it, rad, count as no motion in the arm's motions, case ``'d'``;
+# :func:`min_time_profile` itself treats only 0 as no motion) are in :mod:`planar3r.tolerances`.
 
 
 @dataclass(frozen=True)
@@ -224,11 +222,11 @@ def timed_profile(delta: float, T: float, V: float, A: float) -> JointProfile:
     """
     fastest = min_time_profile(delta, V, A)
     T = finite_scalar("T", T, "s")
-    if T < fastest.T * (1 - 1e-12):
+    if T < fastest.T * (1 - MIN_TIME_RTOL):
         raise ValueError(f"T must be at least the minimum time {fastest.T:.6g} s, got {T!r}")
     if fastest.case == "d":
         return JointProfile(fastest.delta, fastest.V, fastest.A, T, 0.0, 0.0, "d")
-    if T <= fastest.T * (1 + 1e-12):
+    if T <= fastest.T * (1 + MIN_TIME_RTOL):
         # At the minimum time the fastest profile is the only one.
         return replace(fastest, T=T)
     V, A, Delta = fastest.V, fastest.A, abs(fastest.delta)
@@ -292,7 +290,7 @@ class Motion:
         q, qd, qdd = (np.stack([s[k] for s in samples], axis=-1) for k in range(3))
         return self.q_start + q, qd, qdd
 
-    def within_bounds(self, V, A, rtol: float = 1e-9) -> bool:
+    def within_bounds(self, V, A, rtol: float = BOUNDS_RTOL) -> bool:
         """Whether every joint's peak velocity and acceleration respect ``V`` and ``A``."""
         V = positive_bounds("V", V, "rad/s", size=3)
         A = positive_bounds("A", A, "rad/s^2", size=3)

@@ -95,10 +95,11 @@ def good_exam_problems(data: ExamData) -> list[str]:
     """
     problems = []
     reach = sum(data.lengths_m)
-    for lo, hi in data.arm.secondary_workspace().annuli:
+    region = data.arm.secondary_workspace()
+    for (lo, hi), kind in zip(region.annuli, region.shapes, strict=True):
         if hi - lo < MIN_SECONDARY_WIDTH * reach:
-            shape = ("a single point" if hi <= 1e-9 * reach else "a single circle"
-                     if hi - lo <= 1e-9 * reach else "narrower than 5 % of the reach")
+            shape = ("a single point" if kind == "point" else "a single circle"
+                     if kind == "circle" else "narrower than 5 % of the reach")
             problems.append(f"a piece of the secondary workspace is {shape}")
     if problems:
         return problems

@@ -29,6 +29,7 @@ import numpy as np
 from . import kinematics
 from ._checks import link_lengths
 from .angles import wrap
+from .tolerances import CONTAINS_RTOL, FOLDED_TIP_RTOL, RADIUS_RTOL
 
 
 @dataclass(frozen=True)
@@ -73,7 +74,8 @@ class Region:
 
     def contains(self, x, y) -> np.ndarray:
         """Whether the points ``(x, y)`` (m, broadcast together) lie in the region, boundaries
-        included (to a relative tolerance of 1e-12 of the outermost radius).
+        included (to :data:`~planar3r.tolerances.CONTAINS_RTOL` of the outermost radius, at least
+        1 m).
 
         Examples
         --------
@@ -83,35 +85,40 @@ class Region:
         rho = np.hypot(np.asarray(x, dtype=float), np.asarray(y, dtype=float))
         inside = np.zeros(rho.shape, dtype=bool)
         if self.annuli:
-            tol = 1e-12 * max(1.0, self.annuli[-1][1])
+            tol = CONTAINS_RTOL * max(1.0, self.annuli[-1][1])
             for inner, outer in self.annuli:  # at most two annuli: a loop over pieces, not points
                 inside |= (rho >= inner - tol) & (rho <= outer + tol)
         return inside
 
-    def describe(self) -> str:
-        """A short name of the region's shape, e.g. 'empty', 'disk', 'annulus' or 'disk + annulus'.
+    @property
+    def shapes(self) -> tuple[str, ...]:
+        """Each piece's shape, outwards: a 'disk' (inner radius 0), an 'annulus', or, for exactly
+        balanced lengths only, a 'circle' (inner = outer > 0) or a 'point' (the base alone).
 
-        Each piece is a 'disk' (inner radius 0), an 'annulus', or, for exactly balanced lengths
-        only, a 'circle' (inner = outer > 0) or a 'point' (the base alone), to within 1e-9 of
-        the largest radius: e.g.
-        ``secondary_workspace(1, 0.5, 0.5)`` is 'point + circle'.
+        Two radii are equal to :data:`~planar3r.tolerances.RADIUS_RTOL` of the outermost radius:
+        the workspaces here have already snapped radii equal up to round-off of the arm's size
+        (:func:`snap`), so a piece is a circle or a point exactly when its radii are equal, and
+        every sentence that names a shape (:meth:`describe`,
+        :func:`planar3r.answers.region_text`) takes it from here.
+
+        >>> Region(((0.0, 0.0), (1.0, 1.0))).shapes, Region(((1.0 - 1e-11, 1.0 + 1e-11),)).shapes
+        (('point', 'circle'), ('annulus',))
+        """
+        thin = RADIUS_RTOL * (self.annuli[-1][1] if self.annuli else 0.0)
+        return tuple("point" if outer <= thin else "circle" if outer - inner <= thin
+                     else "disk" if inner <= thin else "annulus"
+                     for inner, outer in self.annuli)
+
+    def describe(self) -> str:
+        """A short name of the region's shape, e.g. 'empty', 'disk', 'annulus' or 'disk + annulus':
+        its :attr:`shapes` joined, e.g. ``secondary_workspace(1, 0.5, 0.5)`` is 'point + circle'.
 
         Examples
         --------
         >>> Region(((0.0, 0.3), (0.7, 1.3))).describe()
         'disk + annulus'
         """
-        # Radii computed from lengths such as 0.05-step slider values carry round-off.
-        thin = 1e-9 * max([1.0] + [outer for _, outer in self.annuli])
-        names = ["point" if outer <= thin else "circle" if outer - inner <= thin
-                 else "disk" if inner <= thin else "annulus"
-                 for inner, outer in self.annuli]
-        return " + ".join(names) if names else "empty"
-
-
-#: Relative round-off, in units of the arm's size, within which the two ends of an interval of
-#: radii are equal (a circle, not an empty piece) and two pieces touch.
-RADIUS_RTOL = 8 * np.finfo(float).eps
+        return " + ".join(self.shapes) if self.annuli else "empty"
 
 
 def interval_is_empty(lo: float, hi: float, scale: float) -> bool:
@@ -251,7 +258,8 @@ def innermost_configuration(l1: float, l2: float, l3: float) -> np.ndarray:
     inner = primary_workspace(l1, l2, l3).annuli[0][0]
     for q in ([np.pi, 0.0, np.pi], [np.pi, np.pi, 0.0], [np.pi, np.pi, np.pi],
               [np.pi, 0.0, 0.0]):
-        if abs(np.hypot(*kinematics.fk(l1, l2, l3, q)[:2]) - inner) < 1e-9 * (l1 + l2 + l3):
+        tip = np.hypot(*kinematics.fk(l1, l2, l3, q)[:2])
+        if abs(tip - inner) < FOLDED_TIP_RTOL * (l1 + l2 + l3):
             return np.array(q)
     # The inner rim is the base itself: bend the last links so the tip lands on it.
     for phi in np.linspace(-np.pi, np.pi, 73):

@@ -221,7 +221,7 @@ def test_no_second_copy_of_a_case_description_a_tie_tolerance_or_a_reachability_
                r"CASE_TEXT", r"CASE_MEANING", r"same time T"]
     offenders = []
     for path in package.rglob("*.py"):
-        if path.name in ("answers.py", "trajectory.py", "workspace.py"):
+        if path.name in ("answers.py", "trajectory.py", "workspace.py", "tolerances.py"):
             continue  # the sentences, and the two docstrings that derive cases and pieces
         text = path.read_text()
         offenders += [f"{path.name}: {p}" for p in phrases if re.search(p, text)]

@@ -23,13 +23,13 @@ from __future__ import annotations
 import numpy as np
 from matplotlib import colormaps
 
-from .. import answers, exam, live, plotting
+from .. import answers, exam, live, plotting, tolerances
 from ..arm import Planar3R
 from ..manipulability import manipulability_grid, singular_points_deg, velocity_ellipse
 
 #: Below this fraction of H* a configuration is reported as singular (at the sliders' 1-degree
 #: steps a regular configuration has H / H* above 1e-3).
-SINGULAR_FRACTION = 1e-9
+SINGULAR_FRACTION = tolerances.SINGULAR_FRACTION
 
 #: Default drawing scale of the ellipse, in m of plot per m/s of tip speed (i.e. the tip's
 #: displacement in 0.3 s): the stretched exam arm's 1.92 m/s long axis becomes 0.58 m.

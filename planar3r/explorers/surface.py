@@ -44,7 +44,7 @@ from matplotlib.colors import Normalize
 from matplotlib.patches import Rectangle
 from matplotlib.transforms import Bbox, IdentityTransform
 
-from .. import answers, exam, live, plotting
+from .. import answers, exam, live, plotting, tolerances
 from ..arm import Planar3R
 from ..manipulability import (
     manipulability,
@@ -65,7 +65,7 @@ LEVELS = 30
 
 #: Below this fraction of ``H*`` a configuration is reported as singular (at the sliders'
 #: 1-degree steps a regular configuration has ``H / H*`` above 1e-3).
-SINGULAR_FRACTION = 1e-9
+SINGULAR_FRACTION = tolerances.SINGULAR_FRACTION
 
 
 def _equal(lengths) -> bool:

@@ -13,6 +13,7 @@ from typing import Any, NamedTuple
 import numpy as np
 
 from ..exam import GRID_STEP, ExamData
+from ..tolerances import CHECK_EDGE_DEG, CHECK_EDGE_RTOL, NEGATIVE_LENGTH_RTOL, RADIANS_SLACK_RAD
 from .key import ANGLE_TOL_DEG, ANSWERS, H_MAX_DIGITS, NAMES, T_TOL_S, _Truth, _truth
 
 _WORDS = ("none", "one", "two", "three", "four", "five", "six", "seven", "eight", "nine", "ten")
@@ -176,6 +177,10 @@ def _pairs(value: Any, allow_bare: bool, allow_numbers: bool = False) -> np.ndar
     return np.array(pairs, dtype=float).reshape(-1, 2)
 
 
+#: Angles within a full turn (rad) may be an answer given in radians instead of degrees.
+_FULL_TURN_RAD = 2 * math.pi + RADIANS_SLACK_RAD
+
+
 def _angle_gap(a, b) -> np.ndarray:
     """``|a - b|`` modulo 360 deg, in [0, 180] deg, elementwise."""
     d = np.mod(np.asarray(a, dtype=float) - np.asarray(b, dtype=float) + 180.0, 360.0) - 180.0
@@ -184,11 +189,11 @@ def _angle_gap(a, b) -> np.ndarray:
 
 def _same_angles(a, b, tol: float = ANGLE_TOL_DEG) -> bool:
     """Whether the angles ``a`` and ``b`` (deg) agree modulo 360 to ``tol``."""
-    return bool(np.all(_angle_gap(a, b) <= tol + 1e-9))
+    return bool(np.all(_angle_gap(a, b) <= tol + CHECK_EDGE_DEG))
 
 
 def _close(a: float, b: float, tol: float) -> bool:
-    return abs(a - b) <= tol * (1 + 1e-9)
+    return abs(a - b) <= tol * (1 + CHECK_EDGE_RTOL)
 
 
 def _length_text(tol: float) -> str:
@@ -247,7 +252,7 @@ def _mm(truth: _Truth) -> str:
 
 def _negative(x: float, truth: _Truth) -> bool:
     """Below zero by more than round-off (a tiny ``-1e-17`` from ``l3 - (l1 - l2)`` is 0)."""
-    return x < -1e-9 * sum(truth.data.lengths_m)
+    return x < -NEGATIVE_LENGTH_RTOL * sum(truth.data.lengths_m)
 
 
 def _length_slip(x: float, correct: float, tol: float) -> str | None:
@@ -365,7 +370,7 @@ def _check_singular(name: str, value: Any, truth: _Truth) -> Verdict:
     def verdict_for(candidates: np.ndarray) -> tuple[list[int], int]:
         # match[i, j]: candidate i is the singular pair j (both angles, modulo a full turn)
         gap = _angle_gap(candidates[:, None, :], correct[None, :, :])
-        match = np.all(gap <= ANGLE_TOL_DEG + 1e-9, axis=2)
+        match = np.all(gap <= ANGLE_TOL_DEG + CHECK_EDGE_DEG, axis=2)
         extra = np.flatnonzero(~match.any(axis=1))
         missing = int(np.sum(~match.any(axis=0)))
         return [int(extra[0])] if len(extra) else [], missing
@@ -419,7 +424,7 @@ def _is_maximiser(q: np.ndarray, truth: _Truth) -> bool:
     if _same_angles(q, truth.grid_maximiser, ANGLE_TOL_DEG):
         return True
     h = float(truth.data.arm.manipulability(*np.radians(np.mod(q + 180.0, 360.0) - 180.0)))
-    return math.isfinite(h) and h >= truth.key.H_max - truth.area_tol * (1 + 1e-9)
+    return math.isfinite(h) and h >= truth.key.H_max - truth.area_tol * (1 + CHECK_EDGE_RTOL)
 
 
 def _check_q_max(name: str, value: Any, truth: _Truth) -> Verdict:
@@ -433,7 +438,7 @@ def _check_q_max(name: str, value: Any, truth: _Truth) -> Verdict:
     if _is_maximiser(q, truth):
         return _right(name, f"(a maximiser of H: H there is H* to {_DIGITS} significant "
                             f"digits)")
-    if np.all(np.abs(q) <= 2 * math.pi + 1e-9) and _is_maximiser(np.degrees(q), truth):
+    if np.all(np.abs(q) <= _FULL_TURN_RAD) and _is_maximiser(np.degrees(q), truth):
         return _wrong(name, "angles in degrees, please (your values look like radians).")
     return _wrong(name, "H is lower there than its maximum: look where the map of H(q2, q3) "
                         "peaks (there are two maximisers, (q2*, q3*) and (−q2*, −q3*)).")
@@ -509,7 +514,7 @@ def _check_q_goal(name: str, value: Any, truth: _Truth) -> Verdict:
     if reached:
         return _wrong(name, "that configuration reaches the goal, but a motion to another "
                             "inverse-kinematics solution of the goal is faster.")
-    if np.all(np.abs(q) <= 2 * math.pi + 1e-9) and _fastest_goal(np.degrees(q), truth)[1]:
+    if np.all(np.abs(q) <= _FULL_TURN_RAD) and _fastest_goal(np.degrees(q), truth)[1]:
         return _wrong(name, "angles in degrees, please (your values look like radians).")
     goal = truth.data.r_goal
     x, y, phi = truth.data.arm.fk(np.radians(np.mod(q + 180.0, 360.0) - 180.0))
