@@ -32,8 +32,9 @@ _EPS = float(np.finfo(float).eps)
 RADIUS_RTOL = 8 * _EPS
 
 #: Whether a point lies in a region with its boundary (:meth:`Region.contains`), relative to the
-#: outermost radius and at least 1 m: points come from forward kinematics (sines and cosines of
-#: the joint angles), which carry far more round-off than the radii, up to 1e-13 of the reach.
+#: outermost radius, and at least 1e-12 m: the points come from the caller (forward kinematics,
+#: a sampled grid) with their own round-off, a few ulps of the reach or more, while the radii
+#: are exact to a few ulps; 1e-12 keeps a point computed on a rim inside.
 CONTAINS_RTOL = 1e-12
 
 #: Whether a wrist point is on a rim of the sub-arm's annulus (one inverse-kinematics solution)
@@ -42,8 +43,9 @@ CONTAINS_RTOL = 1e-12
 RIM_RTOL = 32 * _EPS
 
 #: Whether a stretched or folded configuration (angles 0 and pi) puts the tip on the primary
-#: workspace's inner rim, relative to ``l1 + l2 + l3``: ``cos(pi)`` is exact but the tip's
-#: ``sin(pi) = 1.2e-16`` terms and sums carry round-off; the candidates differ by whole lengths.
+#: workspace's inner rim, relative to ``l1 + l2 + l3``: the tip carries ``sin(pi) = 1.2e-16``
+#: terms and round-off of the sums, while two candidates' tips that differ, differ by twice a
+#: link length.
 FOLDED_TIP_RTOL = 1e-9
 
 # -- trajectories: times (s) and displacements (rad) ---------------------------------------------
@@ -87,8 +89,8 @@ GRID_END_RAD = 1e-12
 CRITICAL_RTOL = 1e-9
 
 #: Whether two critical points found from different starts are one point, in rad on the torus
-#: of ``(q2, q3)``: Newton's method converges to about 1e-8 rad, distinct critical points of
-#: ``H^2`` lie at least hundredths of a radian apart.
+#: of ``(q2, q3)``: after Newton's iterations the copies of one point agree to round-off, far
+#: below 1e-6 rad, while distinct critical points are isolated and lie much farther apart.
 CRITICAL_MERGE_RAD = 1e-6
 
 #: Whether a critical point's ``q2`` is zero (then ``q3`` orders a symmetric pair), in rad.
