@@ -31,6 +31,8 @@ import urllib.request
 from dataclasses import dataclass
 from pathlib import Path
 
+import pace
+
 ROOT = Path(__file__).resolve().parents[2]
 NOTEBOOKS = ROOT / "notebooks"
 #: Screenshots of every notebook's interactive section, kept for people to look at (git-ignored).
@@ -50,10 +52,23 @@ HOW_TO_GET_CHROMIUM = (
     "browser (no `playwright install`)."
 )
 
-#: Generous limits: a loaded 2-core machine takes several times longer than a quiet one.
-SERVER_START_TIMEOUT = 120.0
-PAGE_TIMEOUT_MS = int(os.environ.get("PLANAR3R_PAGE_TIMEOUT_MS", 120_000))
-CHANGE_TIMEOUT_MS = 30_000
+#: Deadlines, each a generous figure for the reference machine stretched by this machine's
+#: factor (``tests/pace.py``: measured once, the exam's double loop against 74.2 ms), so that a
+#: machine 5x slower, or busy with another job, waits 5x longer: a server's start, a page's
+#: Playwright actions (PLANAR3R_PAGE_TIMEOUT_MS sets the reference figure), a change to show.
+SERVER_START_TIMEOUT = pace.seconds(120.0)
+PAGE_TIMEOUT_MS = pace.ms(float(os.environ.get("PLANAR3R_PAGE_TIMEOUT_MS", 120_000)))
+CHANGE_TIMEOUT_MS = pace.ms(30_000)
+#: How long the kernel's connection and the figure stay unchanged before a page counts as
+#: settled (:meth:`ExplorerView.wait_settled`), on the reference machine: the browser's side of a
+#: frame's round trip (ipympl asks for a frame once it is told to draw) takes a few ms there.
+QUIET_S = 0.25
+
+
+def timing(what: str) -> str:
+    """The end of a failure message that depends on time: the deadline's reason, with the
+    measured pace."""
+    return f"{what}; {pace.describe()}"
 
 
 LAB_SETTINGS = {
@@ -174,7 +189,8 @@ class Server:
                 pass
             time.sleep(0.2)
         self.stop()
-        raise RuntimeError(f"{self.name} not ready after {timeout:.0f} s:\n{self.log_tail()}")
+        raise RuntimeError(timing(f"{self.name} not ready after {timeout:.0f} s") +
+                           f":\n{self.log_tail()}")
 
     def stop(self, timeout: float = 20.0) -> None:
         """SIGTERM to the server's process group (the server shuts its kernels down), then
@@ -226,15 +242,39 @@ def kill_processes_mentioning(marker: str, grace: float = 5.0) -> None:
             time.sleep(0.1)
 
 
+def stopped_with_parent() -> None:
+    """In a child, before it runs its program (``preexec_fn``): SIGTERM when the process that
+    started it dies, even by SIGKILL (Linux's PR_SET_PDEATHSIG; elsewhere nothing)."""
+    if sys.platform.startswith("linux"):
+        import ctypes
+
+        try:
+            ctypes.CDLL(None, use_errno=True).prctl(1, signal.SIGTERM)  # PR_SET_PDEATHSIG = 1
+        except (OSError, AttributeError):
+            pass
+
+
+def popen_server(argv: list[str], **kwargs) -> subprocess.Popen:
+    """``subprocess.Popen`` for a server: in a session of its own (its process group is what
+    :meth:`Server.stop` signals), stopped if the process that starts it dies. Its environment
+    carries the run's id (``tests/reaper.py``), as do the kernels it starts."""
+    return subprocess.Popen(argv, start_new_session=True, preexec_fn=stopped_with_parent,
+                            **kwargs)
+
+
 def start_server(name: str, argv: list[str], *, cwd: Path, env: dict[str, str], logdir: Path,
                  port: int, token: str, ready_path: str, kernel_marker: str = "") -> Server:
     """Start ``argv`` (a server listening on ``port``) and wait until ``ready_path`` answers."""
     log = logdir / f"{name}.log"
     with open(log, "wb") as out:
-        process = subprocess.Popen(argv, cwd=cwd, env=env, stdout=out, stderr=subprocess.STDOUT,
-                                   stdin=subprocess.DEVNULL, start_new_session=True)
+        process = popen_server(argv, cwd=cwd, env=env, stdout=out, stderr=subprocess.STDOUT,
+                               stdin=subprocess.DEVNULL)
     server = Server(name, port, token, process, log, kernel_marker)
-    server.wait_ready(ready_path)
+    try:
+        server.wait_ready(ready_path)
+    except BaseException:  # not ready, or interrupted while waiting: never left running
+        server.stop()
+        raise
     return server
 
 
@@ -301,8 +341,46 @@ KERNEL_STDERR = re.compile(r'"name"\s*:\s*"stderr"\s*,\s*"text"\s*:\s*"((?:[^"\\
 BENIGN_STDERR = ("No such comm",)
 
 
+#: Run in every page before its own scripts: counts what the kernels' websockets deliver, and
+#: whether a kernel is busy (its last status message), in ``window.__planar3r_kernels`` -- what
+#: :meth:`ExplorerView.wait_settled` waits on. The page's own use of the sockets is unchanged.
+KERNEL_TRAFFIC_SCRIPT = """(() => {
+    const Native = window.WebSocket;
+    if (!Native || window.__planar3r_kernels) return;
+    const traffic = window.__planar3r_kernels = {messages: 0, last: performance.now(), busy: 0};
+    const decoder = new TextDecoder();
+    const status = /"execution_state"\\s*:\\s*"(busy|idle|starting)"/;
+    class Watched extends Native {
+        constructor(...args) {
+            super(...args);
+            if (!String(args[0]).includes('/api/kernels/')) return;
+            let busy = false;
+            this.addEventListener('message', event => {
+                traffic.messages += 1;
+                traffic.last = performance.now();
+                const data = typeof event.data === 'string' ? event.data.slice(0, 4000)
+                    : event.data instanceof ArrayBuffer
+                        ? decoder.decode(new Uint8Array(event.data, 0,
+                                                        Math.min(4000, event.data.byteLength)))
+                        : '';
+                const found = status.exec(data);
+                if (found && found[1] !== 'starting' && (found[1] === 'busy') !== busy) {
+                    busy = !busy;
+                    traffic.busy += busy ? 1 : -1;
+                }
+            });
+            this.addEventListener('close', () => {
+                if (busy) { busy = false; traffic.busy -= 1; }
+            });
+        }
+    }
+    window.WebSocket = Watched;
+})();"""
+
+
 class PageWatch:
-    """A page that may only talk to 127.0.0.1, with its uncaught JavaScript errors collected.
+    """A page that may only talk to 127.0.0.1, with its uncaught JavaScript errors collected and
+    its kernels' traffic counted (:data:`KERNEL_TRAFFIC_SCRIPT`).
 
     Voila's template links Font Awesome from a CDN: blocked here, that is a failed network
     request (a console message), not a JavaScript error.
@@ -311,6 +389,7 @@ class PageWatch:
     def __init__(self, browser, width: int = 1280, height: int = 900):
         self.context = browser.new_context(viewport={"width": width, "height": height},
                                            device_scale_factor=1)
+        self.context.add_init_script(KERNEL_TRAFFIC_SCRIPT)
         self.context.route(re.compile(r"^(?!https?://127\.0\.0\.1[:/]).*"),
                            lambda route: route.abort())
         self.page = self.context.new_page()
@@ -362,6 +441,28 @@ def png_pixels(png: bytes):
     return Image.open(io.BytesIO(png)).convert("RGB")
 
 
+def difference_box(a: bytes, b: bytes):
+    """The box (left, top, right, bottom, px) where two PNG pictures differ; None where they
+    do not; their sizes where those differ."""
+    from PIL import ImageChops
+
+    pa, pb = png_pixels(a), png_pixels(b)
+    if pa.size != pb.size:
+        return f"sizes {pa.size} and {pb.size}"
+    return ImageChops.difference(pa, pb).getbbox()
+
+
+#: In the page, for the canvas's container: whether a frame was painted on the canvas (a fresh
+#: canvas is transparent; every figure has an opaque background).
+CANVAS_PAINTED = """el => {
+    const canvas = el.querySelector('canvas');
+    if (!canvas || !canvas.width || !canvas.height) return false;
+    const data = canvas.getContext('2d').getImageData(0, 0, canvas.width, canvas.height).data;
+    for (let i = 3; i < data.length; i += 4 * 61) if (data[i]) return true;
+    return false;
+}"""
+
+
 def images_differ(a: bytes, b: bytes) -> bool:
     """Whether two PNG screenshots show different pixels (not only different encodings)."""
     from PIL import ImageChops
@@ -406,15 +507,68 @@ class ExplorerView:
             "button.widget-toggle-button + .widget-html .widget-html-content")
 
     def wait_shown(self) -> None:
-        """Until the sliders, a drawn canvas and a readout are there."""
+        """Until the sliders, a drawn canvas (a frame painted on it, not only laid out: a
+        canvas is transparent until its first frame) and a readout are there, and the page
+        has settled (:meth:`wait_settled`)."""
         self.scope.locator(".widget-slider .noUi-handle").first.wait_for(state="visible")
         self.canvas.locator("canvas").first.wait_for(state="visible")
-        self.page.wait_for_function(
-            "el => el.querySelector('canvas') && el.querySelector('canvas').width > 0",
-            arg=self.canvas.element_handle())
+        self.page.wait_for_function(CANVAS_PAINTED, arg=self.canvas.element_handle())
         self.readout.wait_for(state="visible")
         self.page.wait_for_function("el => el.innerText.trim().length > 0",
                                     arg=self.readout.element_handle())
+        self.wait_settled()
+
+    def kernel_traffic(self) -> dict | None:
+        """What the page's kernels delivered (:data:`KERNEL_TRAFFIC_SCRIPT`): ``messages``,
+        ``quiet_s`` since the last one, ``busy`` kernels; None on a page without the count."""
+        return self.page.evaluate("""() => {
+            const t = window.__planar3r_kernels;
+            return t ? {messages: t.messages, busy: t.busy,
+                        quiet_s: (performance.now() - t.last) / 1000} : null; }""")
+
+    def wait_settled(self, timeout_ms: int | None = None, quiet_s: float | None = None) -> float:
+        """Until the change under way is drawn: no kernel busy, nothing received from the
+        kernels and the figure's pixels unchanged for ``quiet_s`` (:data:`QUIET_S`, stretched
+        to the machine). A frame's last message may come well after the readout's: a slider's
+        callback sends the readout, then ipympl asks for the frame and the kernel draws it.
+        Returns the seconds it took."""
+        timeout_ms = CHANGE_TIMEOUT_MS if timeout_ms is None else timeout_ms
+        quiet_s = pace.seconds(QUIET_S) if quiet_s is None else quiet_s
+        start = time.monotonic()
+        bitmap, changed = self.canvas_bitmap(), start
+        while True:
+            traffic = self.kernel_traffic()
+            now = time.monotonic()
+            if (now - changed >= quiet_s
+                    and (traffic is None or (traffic["busy"] <= 0
+                                             and traffic["quiet_s"] >= quiet_s))):
+                return now - start
+            if now - start > timeout_ms / 1000:
+                raise AssertionError(timing(
+                    f"the page did not settle within {timeout_ms / 1000:.0f} s (the kernels' "
+                    f"traffic {traffic}, the figure last changed {now - changed:.1f} s ago, "
+                    f"quiet wanted for {quiet_s:.2f} s)"))
+            time.sleep(0.05)
+            now_bitmap = self.canvas_bitmap()
+            if images_differ(now_bitmap, bitmap):
+                bitmap, changed = now_bitmap, time.monotonic()
+
+    def wait_for_picture(self, bitmap: bytes, what: str,
+                         timeout_ms: int | None = None) -> float:
+        """Until the figure's canvas (:meth:`canvas_bitmap`) shows exactly ``bitmap``; the
+        seconds it took. A failure says where the pictures still differ."""
+        timeout_ms = CHANGE_TIMEOUT_MS if timeout_ms is None else timeout_ms
+        start = time.monotonic()
+        while True:
+            now = self.canvas_bitmap()
+            if not images_differ(now, bitmap):
+                return time.monotonic() - start
+            if time.monotonic() - start > timeout_ms / 1000:
+                raise AssertionError(timing(
+                    f"{what}: after {timeout_ms / 1000:.0f} s the figure still differs from it "
+                    f"in the box {difference_box(now, bitmap)} (left, top, right, bottom, px) "
+                    f"of {png_pixels(bitmap).size}"))
+            time.sleep(0.05)
 
     def assert_laid_out(self) -> None:
         """The readout neither covers the figure nor runs out of the explorer's box (where
@@ -473,7 +627,8 @@ class ExplorerView:
 
     def set_answers(self, shown: bool, timeout_ms: int = CHANGE_TIMEOUT_MS) -> None:
         """Click the answers toggle unless it is already as asked; until it reads ``Hide
-        answers`` (shown) or ``Show answers`` (hidden) and the readout has changed."""
+        answers`` (shown) or ``Show answers`` (hidden) and the readout has changed, and the
+        page settled (:meth:`wait_settled`)."""
         if self.answers_shown() == shown:
             return
         before = self.readout_text()
@@ -484,7 +639,7 @@ class ExplorerView:
             " && readout.innerText !== before",
             arg=[self.answers_toggle.element_handle(), self.readout.element_handle(), label,
                  before], timeout=timeout_ms)
-        time.sleep(0.3)  # the figure's frame may follow the readout's message: settle
+        self.wait_settled(timeout_ms)  # the figure's frame follows the readout's message
 
     def readout_text(self) -> str:
         return self.readout.inner_text()
@@ -502,12 +657,12 @@ class ExplorerView:
                 png = self.canvas_png()
                 if images_differ(png, before_png):
                     # the readout and the picture may arrive in separate messages: settle
-                    time.sleep(0.3)
+                    self.wait_settled(max(1, int(1000 * (deadline - time.monotonic()))))
                     return self.canvas_png(), self.readout_text(), time.monotonic() - start
             time.sleep(0.05)
-        raise AssertionError(
+        raise AssertionError(timing(
             f"after {timeout_ms / 1000:.0f} s: readout changed: {text != before_text}, "
-            f"figure changed: {images_differ(png, before_png)}\nreadout now:\n{text}")
+            f"figure changed: {images_differ(png, before_png)}") + f"\nreadout now:\n{text}")
 
 
 def numbers_in(text: str) -> list[float]:

@@ -41,6 +41,7 @@ from .browser_support import (
     ExplorerView,
     assert_no_errors_on_page,
     images_differ,
+    timing,
 )
 
 pytestmark = pytest.mark.browser
@@ -231,15 +232,17 @@ def assert_shown(lecture: Lecture, explorer: ExplorerView, answers: list[Answer]
 
 def wait_for_slider(explorer: ExplorerView, label: str, target: float, before_png: bytes,
                     timeout_ms: int = CHANGE_TIMEOUT_MS) -> None:
-    """Until slider ``label`` reads ``target`` and the figure's pixels changed; then settle."""
+    """Until slider ``label`` reads ``target`` and the figure's pixels changed; then until the
+    page settled (the readout and the frame may come in separate messages)."""
     deadline = time.monotonic() + timeout_ms / 1000
     while True:
         value = explorer.slider_values()[label]
         if value == pytest.approx(target) and images_differ(explorer.canvas_png(), before_png):
-            time.sleep(0.5)  # the readout and the frame may come in separate messages
+            explorer.wait_settled(max(1, int(1000 * (deadline - time.monotonic()))))
             return
-        assert time.monotonic() < deadline, \
-            f"{label} reads {value}, not {target}, or the figure did not change"
+        assert time.monotonic() < deadline, timing(
+            f"{label} reads {value}, not {target}, or the figure did not change, after "
+            f"{timeout_ms / 1000:.0f} s")
         time.sleep(0.05)
 
 
@@ -268,8 +271,9 @@ def test_the_app_holds_the_answers_back_until_the_toggle_is_pressed(number, voil
     explorer.set_answers(False)
     assert explorer.answers_label() == SHOW_ANSWERS and not explorer.answers_shown()
     assert_hidden(lecture, page, explorer, "after a second click")
-    assert not images_differ(explorer.canvas_bitmap(), hidden_bitmap), \
-        "hidden again, the figure is not the picture it showed before the answers"
+    # the frame may come well after the readout on a busy machine: until it is that picture
+    explorer.wait_for_picture(
+        hidden_bitmap, "hidden again, the figure is not the picture it showed before the answers")
 
     before = explorer.canvas_png()
     explorer.press(lecture.slider, lecture.key)
