@@ -7,6 +7,7 @@ import subprocess
 import sys
 from pathlib import Path
 
+import pace
 import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -15,7 +16,7 @@ ROOT = Path(__file__).resolve().parents[1]
 @pytest.mark.slow
 def test_quick_benchmark_prints_a_markdown_row_for_every_measurement():
     result = subprocess.run([sys.executable, "-m", "benchmarks", "--quick"], cwd=ROOT,
-                            capture_output=True, text=True, timeout=600)
+                            capture_output=True, text=True, timeout=pace.seconds(600))
     assert result.returncode == 0, result.stderr
     out = result.stdout
     assert "- CPU: " in out and "- BLAS: " in out and "- Python " in out
@@ -41,7 +42,7 @@ def test_quick_present_benchmark_times_a_page_of_make_present_warm_and_cold():
 
     chromium_or_skip()
     result = subprocess.run([sys.executable, "-m", "benchmarks", "--quick", "--only", "present"],
-                            cwd=ROOT, capture_output=True, text=True, timeout=900)
+                            cwd=ROOT, capture_output=True, text=True, timeout=pace.seconds(900))
     assert result.returncode == 0, result.stderr
     rows = {line.split(" | ")[0].removeprefix("| "): line.split(" | ")
             for line in result.stdout.splitlines() if line.startswith("| time to interactive")}

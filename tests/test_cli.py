@@ -16,6 +16,7 @@ from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
 import numpy as np
+import pace
 import pytest
 from support import reach_by_sampling
 
@@ -26,7 +27,7 @@ _RUNS: dict[tuple[str, ...], subprocess.CompletedProcess] = {}
 def _execute(args: tuple[str, ...]) -> subprocess.CompletedProcess:
     command = [str(SCRIPT), *args[1:]] if args[0] == "script" else [
         sys.executable, "-m", "planar3r", *args[1:]]
-    return subprocess.run(command, capture_output=True, text=True, timeout=120)
+    return subprocess.run(command, capture_output=True, text=True, timeout=pace.seconds(120))
 
 
 def run(*args: str, script: bool = False) -> subprocess.CompletedProcess:

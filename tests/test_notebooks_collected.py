@@ -8,6 +8,7 @@ import subprocess
 import sys
 from pathlib import Path
 
+import pace
 import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -18,7 +19,7 @@ def test_every_notebook_is_part_of_the_nbval_run():
     # Collect as the README's test command does (same configuration), without running.
     result = subprocess.run(
         [sys.executable, "-m", "pytest", "--collect-only", "-q", "-p", "no:randomly"],
-        cwd=ROOT, capture_output=True, text=True, timeout=300,
+        cwd=ROOT, capture_output=True, text=True, timeout=pace.seconds(300),
     )
     assert result.returncode == 0, result.stdout + result.stderr
     collected = {line.split("::")[0] for line in result.stdout.splitlines() if "::" in line}
@@ -99,7 +100,8 @@ def test_the_check_tag_makes_nbval_compare_and_a_corrupted_committed_number_fail
         path.write_text(json.dumps(nb))
         return subprocess.run([sys.executable, "-m", "pytest", "--nbval-lax",
                                "--nbval-current-env", "-p", "no:cacheprovider", "-q", str(path)],
-                              cwd=tmp_path, env=env, capture_output=True, text=True, timeout=300)
+                              cwd=tmp_path, env=env, capture_output=True, text=True,
+                              timeout=pace.seconds(300))
 
     intact = nbval("intact.ipynb")
     assert intact.returncode == 0, intact.stdout + intact.stderr

@@ -12,6 +12,7 @@ import sys
 from pathlib import Path
 
 import nbformat
+import pace
 import pytest
 from practice_truth import NAMES
 
@@ -21,7 +22,7 @@ from planar3r.variant import draw_variant
 
 def run(*args: str, env: dict | None = None) -> subprocess.CompletedProcess:
     return subprocess.run([sys.executable, "-m", "planar3r", *args], capture_output=True,
-                          text=True, timeout=300, env=env)
+                          text=True, timeout=pace.seconds(300), env=env)
 
 
 def ok(*args: str, env: dict | None = None) -> str:

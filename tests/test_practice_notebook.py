@@ -13,6 +13,7 @@ from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
 import nbformat
+import pace
 import pytest
 from nbclient import NotebookClient
 from practice_truth import NAMES, answer_names, check_lines, fill, leaks, perturbations
@@ -27,7 +28,7 @@ MORE_SEEDS = (7, 31)
 
 def planar3r(*args: str, cwd: Path | None = None) -> subprocess.CompletedProcess:
     result = subprocess.run([sys.executable, "-m", "planar3r", *args], capture_output=True,
-                            text=True, timeout=120, cwd=cwd)
+                            text=True, timeout=pace.seconds(120), cwd=cwd)
     assert result.returncode == 0, result.stderr
     return result
 
@@ -45,7 +46,7 @@ def key(seed: int) -> dict:
 def execute(nb, folder: Path):
     """Run every cell top to bottom in a fresh kernel (a cell's error fails the test)."""
     nb = copy.deepcopy(nb)
-    NotebookClient(nb, kernel_name="python3", timeout=120,
+    NotebookClient(nb, kernel_name="python3", timeout=int(pace.seconds(120)),
                    resources={"metadata": {"path": str(folder)}}).execute()
     return nb
 
@@ -145,6 +146,6 @@ def test_a_practice_notebook_runs_under_nbval(written, tmp_path):
     result = subprocess.run(
         [sys.executable, "-m", "pytest", "--nbval-lax", "--nbval-current-env", "-p",
          "no:cacheprovider", "-q", str(target)],
-        capture_output=True, text=True, timeout=300, cwd=tmp_path)
+        capture_output=True, text=True, timeout=pace.seconds(300), cwd=tmp_path)
     assert result.returncode == 0, result.stdout + result.stderr
     assert f"{len([c for c in nb.cells if c.cell_type == 'code'])} passed" in result.stdout

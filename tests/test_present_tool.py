@@ -14,6 +14,7 @@ import subprocess
 import urllib.parse
 from pathlib import Path
 
+import pace
 import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -77,12 +78,13 @@ def test_a_token_in_voila_args_is_kept_and_passed_once(present):
     assert argv[-2:] == rest, "VOILA_ARGS come last, so that they override"
 
 
-def make_present(*make_vars: str, timeout: float = 60) -> subprocess.CompletedProcess:
+def make_present(*make_vars: str, timeout: float = 60.0) -> subprocess.CompletedProcess:
     if shutil.which("make") is None or not (ROOT / ".venv" / "bin" / "python").exists():
         pytest.skip("needs make and the project's .venv (make venv)")
     env = {k: v for k, v in os.environ.items() if k not in ("MAKEFLAGS", "MFLAGS", "MAKELEVEL")}
     return subprocess.run(["make", "-s", "-o", ".venv/bin/.installed", "present", *make_vars],
-                          cwd=ROOT, env=env, capture_output=True, text=True, timeout=timeout)
+                          cwd=ROOT, env=env, capture_output=True, text=True,
+                          timeout=pace.seconds(timeout))
 
 
 @pytest.mark.parametrize("setting, message", [

@@ -21,7 +21,16 @@ import time
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from .browser_support import ROOT, SERVER_START_TIMEOUT, Server, images_differ
+import pace
+
+from .browser_support import (
+    ROOT,
+    SERVER_START_TIMEOUT,
+    Server,
+    images_differ,
+    popen_server,
+    timing,
+)
 
 #: For each notebook, a slider whose key press changes the figure and the readout, and the key.
 LIVE_SLIDER = {
@@ -76,8 +85,8 @@ class Present(Server):
                 raise RuntimeError(f"make present exited with {self.process.returncode}:\n"
                                    f"{self.log_tail()}")
             if time.monotonic() > deadline:
-                raise RuntimeError(f"no {pattern.pattern!r} after {timeout:.0f} s:\n"
-                                   f"{self.log_tail()}")
+                raise RuntimeError(timing(f"no {pattern.pattern!r} after {timeout:.0f} s")
+                                   + f":\n{self.log_tail()}")
             time.sleep(0.1)
 
     def wait_ready(self, path: str = "", timeout: float = SERVER_START_TIMEOUT) -> None:
@@ -87,16 +96,30 @@ class Present(Server):
     def kernels_started(self) -> list[str]:
         return KERNEL_STARTED.findall(self.log_text())
 
-    def wait_pool_warm(self, timeout: float = SERVER_START_TIMEOUT) -> None:
-        """Until every kernel waiting in the pool (started, not used by a page, not shut down)
-        has run the notebook, e.g. the one that replaced a kernel a page took."""
-        time.sleep(2.0)  # Voila starts a replacement a second after a kernel is taken
+    def pool_waiting(self) -> list[str]:
+        """The kernels waiting in the pool: started, not used by a page, not shut down."""
         log = self.log_text()
-        waiting = [k for k in KERNEL_STARTED.findall(log)
-                   if k not in KERNEL_USED.findall(log) + KERNEL_SHUT_DOWN.findall(log)]
+        return [k for k in KERNEL_STARTED.findall(log)
+                if k not in KERNEL_USED.findall(log) + KERNEL_SHUT_DOWN.findall(log)]
+
+    def wait_pool_warm(self, timeout: float = SERVER_START_TIMEOUT) -> None:
+        """Until the pool is full again (as many kernels waiting as the "ready" line said: Voila
+        starts a replacement about a second after a page took one) and every kernel waiting
+        has run the notebook, e.g. the one that replaced a kernel a page took."""
+        deadline = time.monotonic() + timeout
+        pool = int(self.wait_for(READY_LINE, timeout).group(1))
+        while len(self.pool_waiting()) < pool:
+            if time.monotonic() > deadline:
+                raise RuntimeError(timing(
+                    f"the pool holds {len(self.pool_waiting())} kernels, not {pool}, after "
+                    f"{timeout:.0f} s") + f":\n{self.log_tail()}")
+            time.sleep(0.1)
+        waiting = self.pool_waiting()
         base = f"http://127.0.0.1:{self.port}/"
-        if not present_tool().wait_until_warm(base, self.token or None, waiting, timeout):
-            raise RuntimeError(f"the pool's kernels {waiting} not warm after {timeout:.0f} s")
+        left = max(1.0, deadline - time.monotonic())
+        if not present_tool().wait_until_warm(base, self.token or None, waiting, left):
+            raise RuntimeError(timing(f"the pool's kernels {waiting} not warm after "
+                                      f"{timeout:.0f} s"))
 
 
 def start_present(nb: str, env: dict[str, str], logdir: Path, *make_vars: str,
@@ -114,8 +137,8 @@ def start_present(nb: str, env: dict[str, str], logdir: Path, *make_vars: str,
     argv = ["make", "-s", "-o", ".venv/bin/.installed", "present", f"NB={nb}", f"PORT={port}",
             *(v for v in make_vars if v not in extra), f"VOILA_ARGS={voila_args}"]
     with open(log, "wb") as out:
-        process = subprocess.Popen(argv, cwd=ROOT, env=env, stdout=out, stderr=subprocess.STDOUT,
-                                   stdin=subprocess.DEVNULL, start_new_session=True)
+        process = popen_server(argv, cwd=ROOT, env=env, stdout=out, stderr=subprocess.STDOUT,
+                               stdin=subprocess.DEVNULL)
     server = Present("make present", port, "", process, log, kernel_marker=str(kernels))
     if wait_urls:
         try:
@@ -243,16 +266,36 @@ def wait_all_live(probes: list[LiveProbe], timeout: float) -> float:
 
 
 def time_to_interactive(watch, url: str, slider: str, key: str,
-                        timeout: float = 120.0) -> LiveProbe:
-    """One page, alone: the probe once it is live (or ``timeout`` s passed)."""
+                        timeout: float | None = None) -> LiveProbe:
+    """One page, alone: the probe once it is live (or ``timeout`` s passed: 120 s on the
+    reference machine, stretched to this one)."""
     probe = LiveProbe(watch, url, slider, key)
-    wait_all_live([probe], timeout)
+    wait_all_live([probe], pace.seconds(120.0) if timeout is None else timeout)
     return probe
 
 
-def close_page(watch, grace: float = 1.0) -> None:
+#: What Voila's page sends as it unloads (``navigator.sendBeacon``, which Playwright does not
+#: report): shut my kernel down; and how the server logs it (or a kernel shut down).
+SHUTDOWN_SEEN = re.compile(r"/voila/api/shutdown/[0-9a-f-]{36}|Kernel shutdown: [0-9a-f-]{36}")
+
+
+def close_page(watch, server: Server | None = None, grace: float = 5.0) -> bool:
     """Close a page as a person closes a tab: its unload handlers run (Voila's asks the server
-    to shut the page's kernel down), then its browser context goes."""
-    watch.page.close(run_before_unload=True)
-    time.sleep(grace)  # the unload's request leaves before the context is gone
-    watch.close()
+    to shut the page's kernel down), then its browser context goes -- with ``server``, once the
+    server has logged the request or a kernel shut down (at most ``grace`` s on the reference
+    machine, stretched), so that the request is not lost with the context. Whether it was
+    seen."""
+    before = len(SHUTDOWN_SEEN.findall(server.log.read_text(errors="replace"))) if server \
+        else 0
+    seen = False
+    try:
+        watch.page.close(run_before_unload=True)
+        deadline = time.monotonic() + pace.seconds(grace)
+        while server is not None and time.monotonic() < deadline:
+            if len(SHUTDOWN_SEEN.findall(server.log.read_text(errors="replace"))) > before:
+                seen = True
+                break
+            time.sleep(0.05)
+    finally:
+        watch.close()
+    return seen

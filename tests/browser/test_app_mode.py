@@ -14,6 +14,7 @@ import urllib.request
 from pathlib import Path
 
 import nbformat
+import pace
 import pytest
 from nbclient import NotebookClient
 
@@ -49,7 +50,7 @@ def seen_by(html: str) -> tuple[str, str, str]:
 
 
 def page_html(url: str) -> str:
-    with urllib.request.urlopen(url, timeout=180) as response:
+    with urllib.request.urlopen(url, timeout=pace.seconds(180)) as response:
         return response.read().decode(errors="replace")
 
 
@@ -68,12 +69,13 @@ def test_app_mode_is_true_in_a_preheated_voila_kernel(probe_folder, tmp_path):
     folder, env = probe_folder
     server = start_voila(folder, env, tmp_path, "--preheat_kernel=True", "--pool_size=1")
     try:
-        deadline = time.monotonic() + 120
+        deadline = time.monotonic() + pace.seconds(120)
         while not KERNEL_STARTED.search(server.log.read_text()) and time.monotonic() < deadline:
             time.sleep(0.2)
         pooled = KERNEL_STARTED.findall(server.log.read_text())
         assert present_tool().wait_until_warm(server.url().split("?")[0], server.token, pooled,
-                                              timeout=120), "the pool's kernel never ran"
+                                              timeout=pace.seconds(120)), \
+            pace.describe() + ": the pool's kernel never ran"
         app_mode, preheat, software = seen_by(page_html(server.url("voila/render/where.ipynb")))
         log = server.log.read_text(errors="replace")
     finally:
@@ -106,7 +108,7 @@ def test_app_mode_is_true_under_jupyter_servers_voila_extension_and_false_in_jup
 def test_app_mode_is_false_in_a_plain_kernel_as_nbval_starts(probe_folder):
     folder, env = probe_folder
     nb = nbformat.read(folder / "where.ipynb", as_version=4)
-    NotebookClient(nb, timeout=120, kernel_name="python3",
+    NotebookClient(nb, timeout=int(pace.seconds(120)), kernel_name="python3",
                    resources={"metadata": {"path": str(folder)}}).execute(env=env)
     text = "".join(out.get("text", "") for out in nb.cells[0].outputs)
     assert seen_by(text) == ("False", "", "")

@@ -12,6 +12,7 @@ import urllib.parse
 import urllib.request
 
 import nbformat
+import pace
 import pytest
 
 from .browser_support import NOTEBOOKS, ROOT, Server, free_port, isolated_env
@@ -36,7 +37,8 @@ def test_make_present_serves_the_notebook_as_an_app_on_localhost(tmp_path):
     server = Server("make present", port, "", process, log)
     try:
         server.wait_ready("")
-        with urllib.request.urlopen(f"http://127.0.0.1:{port}/", timeout=120) as response:
+        with urllib.request.urlopen(f"http://127.0.0.1:{port}/",
+                                    timeout=pace.seconds(120)) as response:
             html = response.read().decode()
     finally:
         server.stop()
@@ -63,9 +65,11 @@ def test_make_present_asks_for_the_token_it_is_given(given, tmp_path):
         assert server.token == "given-secret-1", server.log_text()
         assert all(url.endswith("?token=given-secret-1") for url, _ in server.urls)
         base = f"http://127.0.0.1:{server.port}/"
-        with urllib.request.urlopen(f"{base}?token=given-secret-1", timeout=120) as response:
+        with urllib.request.urlopen(f"{base}?token=given-secret-1",
+                                    timeout=pace.seconds(120)) as response:
             assert "widget-view+json" in response.read().decode()
-        with urllib.request.urlopen(base, timeout=120) as response:  # redirected to log in
+        # redirected to log in
+        with urllib.request.urlopen(base, timeout=pace.seconds(120)) as response:
             assert urllib.parse.urlparse(response.url).path == "/login"
     finally:
         server.stop()

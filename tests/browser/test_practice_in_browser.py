@@ -15,6 +15,7 @@ import subprocess
 import sys
 
 import nbformat
+import pace
 import pytest
 from practice_truth import fill
 
@@ -69,7 +70,8 @@ def make_practice(chromium_path, tmp_path_factory):
 
 def key(seed: int) -> dict:
     result = subprocess.run([sys.executable, "-m", "planar3r", "practice", "--seed", str(seed),
-                             "--key"], capture_output=True, text=True, timeout=120, check=True)
+                             "--key"], capture_output=True, text=True,
+                            timeout=pace.seconds(120), check=True)
     return json.loads(result.stdout)
 
 
@@ -122,7 +124,7 @@ def test_a_filled_in_notebook_shows_its_verdicts_as_a_voila_app(chromium_path, p
     folder = tmp_path / "app"
     folder.mkdir()
     subprocess.run([sys.executable, "-m", "planar3r", "practice", "--seed", str(SEED), "--out",
-                    str(folder)], check=True, capture_output=True, timeout=120)
+                    str(folder)], check=True, capture_output=True, timeout=pace.seconds(120))
     path = folder / f"practice-{SEED}.ipynb"
     nb = nbformat.read(path, as_version=4)
     filled = copy.deepcopy(nb)

@@ -19,6 +19,7 @@ import urllib.error
 import urllib.parse
 import urllib.request
 
+import pace
 import pytest
 
 from .browser_support import (
@@ -41,8 +42,11 @@ from .present_support import (
 
 pytestmark = [pytest.mark.browser, pytest.mark.slow]
 
-#: The issue's limit for ten pages opened at once on a 2-core machine, in seconds.
+#: The issue's limit for ten pages opened at once on a 2-core machine, in seconds, on the
+#: reference machine: stretched by this machine's factor (``tests/pace.py``).
 TEN_PAGES_LIVE_WITHIN = 45.0
+#: How often Voila's culler looks at the kernels with ``CULL=4`` (every 4 s).
+CULL_INTERVAL_S = 4.0
 
 
 @pytest.fixture
@@ -65,7 +69,7 @@ def fetch(url: str, headers: dict[str, str] | None = None) -> tuple[int, str, st
     """Status, final address (redirects followed) and body of a GET."""
     request = urllib.request.Request(url, headers=headers or {})
     try:
-        with urllib.request.urlopen(request, timeout=120) as response:
+        with urllib.request.urlopen(request, timeout=pace.seconds(120)) as response:
             return response.status, response.url, response.read().decode(errors="replace")
     except urllib.error.HTTPError as error:
         return error.code, url, error.read().decode(errors="replace")
@@ -148,24 +152,26 @@ def test_ten_pages_opened_at_once_on_make_present_all_get_a_live_slider(present,
     watch = PageWatch(browser)
     single = time_to_interactive(watch, server.local_url(), slider, key)
     print(f"\none page on a warm server: {single.state()}")
-    close_page(watch)
+    close_page(watch, server)
     server.wait_pool_warm()  # the kernel that replaced its kernel ran the notebook
 
+    limit = pace.seconds(TEN_PAGES_LIVE_WITHIN)
     watches = [PageWatch(browser) for _ in range(10)]
     try:
         probes = [LiveProbe(w, server.local_url(), slider, key) for w in watches]
-        elapsed = wait_all_live(probes, timeout=4 * TEN_PAGES_LIVE_WITHIN)
+        elapsed = wait_all_live(probes, timeout=1.5 * limit)
         report = "\n".join(f"  page {k + 1}: {p.state()}" for k, p in enumerate(probes))
-        print(f"ten pages opened at once ({elapsed:.1f} s until the last was live or given up):"
-              f"\n{report}")
+        print(f"ten pages opened at once ({elapsed:.1f} s until the last was live or given up; "
+              f"limit {limit:.0f} s, {pace.describe()}):\n{report}")
         for watch in watches:
             assert_no_errors_on_page(watch, watch.page.locator("body"))
-        late = [k + 1 for k, p in enumerate(probes)
-                if p.live_s is None or p.live_s > TEN_PAGES_LIVE_WITHIN]
-        assert not late, f"pages {late} not live within {TEN_PAGES_LIVE_WITHIN:.0f} s:\n{report}"
+        late = [k + 1 for k, p in enumerate(probes) if p.live_s is None or p.live_s > limit]
+        assert not late, (f"pages {late} not live within {limit:.0f} s (the issue's "
+                          f"{TEN_PAGES_LIVE_WITHIN:.0f} s on the reference machine, stretched by "
+                          f"the {pace.describe()}); one page alone: {single.state()}:\n{report}")
     finally:
         for watch in watches:
-            close_page(watch, grace=0.2)
+            close_page(watch)
 
 
 def test_make_present_draws_figures_and_readouts_scale_times_larger(present, voila, browser):
@@ -211,21 +217,27 @@ def test_make_present_frees_the_kernels_of_closed_and_abandoned_pages_but_not_op
             server.wait_pool_warm()
         kept_id, closed_id, abandoned_id = KERNEL_USED.findall(server.log_text())[:3]
 
-        close_page(closed)
-        server.wait_for(re.compile(rf"Kernel shutdown: {closed_id}"), timeout=30)
+        close_page(closed, server)
+        server.wait_for(re.compile(rf"Kernel shutdown: {closed_id}"), timeout=pace.seconds(30))
         abandoned.context.close()  # no unload: the server only sees the connection drop
         server.wait_for(re.compile(rf"Culling '\w+' kernel '\w+' \({abandoned_id}\)"),
-                        timeout=120)
-        time.sleep(9)  # two more rounds of the culler (every 4 s)
+                        timeout=pace.seconds(120))
 
-        log = server.log_text()
-        gone = set(culled.findall(log)) | set(KERNEL_SHUT_DOWN.findall(log))
-        assert kept_id not in gone, "the kernel of an open page was shut down"
+        # two more rounds of the culler (stretched, as a busy server's rounds come late) leave
+        # the open page's kernel and the pool's alone: watched throughout, not slept through
         pool = set(server.kernels_started()) - {kept_id, closed_id, abandoned_id}
+        end = time.monotonic() + pace.seconds(2 * CULL_INTERVAL_S + 1)
+        while True:
+            log = server.log_text()
+            gone = set(culled.findall(log)) | set(KERNEL_SHUT_DOWN.findall(log))
+            if kept_id in gone or pool & gone or time.monotonic() > end:
+                break
+            time.sleep(0.25)
+        assert kept_id not in gone, "the kernel of an open page was shut down"
         assert pool and not pool & gone, "a kernel waiting in the pool was shut down"
 
         still = LiveProbe(kept, None, slider, key)  # the open page is still live
-        wait_all_live([still], timeout=60)
+        wait_all_live([still], timeout=pace.seconds(60))
         assert still.live_s is not None, f"the open page: {still.state()}"
         assert_no_errors_on_page(kept, kept.page.locator("body"))
     finally:
