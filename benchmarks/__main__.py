@@ -6,11 +6,12 @@ It measures, and asserts nothing about time: a row over its budget is reported, 
 from __future__ import annotations
 
 import argparse
+import os
 import sys
 import time
 
-from . import browser, grid, machine, notebooks, present, sliders
-from .timing import markdown_table
+from . import baseline, browser, grid, machine, notebooks, present, sliders
+from .timing import Row, markdown_table
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -28,10 +29,20 @@ def main(argv: list[str] | None = None) -> int:
                                                                           "present", "browser"])
 
     command = "python -m benchmarks" + "".join(f" {a}" for a in (argv or sys.argv[1:]))
-    header = ["## planar3r benchmark", "", f"`{command}`", "", *machine.describe(), ""]
+    # the machine first: every timing row is also given as a multiple of this baseline, and the
+    # budgets are judged on that multiple
+    base = baseline.measure(repeats=5 if args.quick else 9, together=True)
+    # the browser set-up's deadlines (tests/pace.py) stretched by the same measurement
+    os.environ.setdefault("PLANAR3R_PACE", f"{base.busy_factor:.3f}")
+    header = ["## planar3r benchmark", "", f"`{command}`", "", *machine.describe(),
+              f"- machine factor: **{base.factor:.2f}** (the baseline b, {base.describe()}; "
+              "every budget below is judged on a row's multiple of b)", ""]
     print("\n".join(header), flush=True)
     start = time.perf_counter()
-    rows = []
+    rows = [Row("machine: baseline b, the exam's double loop in Python, 315 × 315",
+                list(base.alone), "ms", note=f"measured first; factor b / {baseline.REFERENCE_MS} "
+                f"ms = {base.factor:.2f}; one loop on each of {base.cores} cores at once: "
+                f"{base.together_ms:.1f} ms", cpu=list(base.cpu))]
     if "grid" in groups:
         rows += grid.rows(quick=args.quick)
     if "sliders" in groups:
@@ -42,7 +53,7 @@ def main(argv: list[str] | None = None) -> int:
         rows += present.rows(quick=args.quick)
     if "browser" in groups:
         rows += browser.rows(quick=args.quick)
-    print(markdown_table(rows))
+    print(markdown_table(rows, base.ms))
     about = {
         "sliders": "slider rows: the callback a slider change triggers, recomputation, Agg "
                    "render and ipympl's PNG encode + send included (see benchmarks/sliders.py)",
@@ -53,7 +64,9 @@ def main(argv: list[str] | None = None) -> int:
     }
     print(f"\nload average at the end: {machine.load_average()}; "
           f"benchmark wall time {time.perf_counter() - start:.0f} s. Every time column is "
-          "over a row's n samples, taken in this run"
+          "over a row's n samples, taken in this run; b is the baseline measured first "
+          f"({base.ms:.1f} ms), a budget is set on the reference machine (b = "
+          f"{baseline.REFERENCE_MS} ms) and judged on the row's multiple of b"
           + "".join(f"; {text}" for group, text in about.items() if group in groups) + ".")
     return 0
 

@@ -2,7 +2,8 @@
 
 The baseline is the exam's Matlab program written literally in Python, as a student would: two
 ``for`` loops over the grid's indices and ``math.sin`` for every point (and ``sin(q2 + q3)``
-twice, as in the exam). ``planar3r.manipulability_grid`` computes the same grid from the sines
+twice, as in the exam): :func:`benchmarks.baseline.literal_double_loop`, the same that measures
+the machine first. ``planar3r.manipulability_grid`` computes the same grid from the sines
 and cosines of its two 1-D axes. Both are timed in the same run, interleaved, and their ratio is
 taken repeat by repeat.
 """
@@ -16,21 +17,11 @@ import numpy as np
 from planar3r import exam
 from planar3r.manipulability import manipulability_grid
 
+from .baseline import literal_double_loop
 from .timing import Budget, Row, repeat
 
 #: The exam's grid step (rad) and the steps that give 1000 x 1000 and 2000 x 2000 grids.
 STEPS = {315: exam.GRID_STEP, 1000: 2 * math.pi / 999, 2000: 2 * math.pi / 1999}
-
-
-def literal_double_loop(l1: float, l2: float, l3: float, q2: np.ndarray, q3: np.ndarray):
-    """The exam's Matlab double loop, line by line, in Python."""
-    H = np.zeros((len(q2), len(q3)))
-    for J in range(len(q2)):
-        for K in range(len(q3)):
-            H[J, K] = math.sqrt((l1 * (l2 * math.sin(q2[J]) + l3 * math.sin(q2[J] + q3[K]))) ** 2
-                                + (l3 * (l1 * math.sin(q2[J] + q3[K]) + l2 * math.sin(q3[K]))) ** 2
-                                + (l2 * l3 * math.sin(q3[K])) ** 2)
-    return H
 
 
 def rows(quick: bool = False) -> list[Row]:

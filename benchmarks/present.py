@@ -62,7 +62,7 @@ def _one_notebook(nb: str, browser, bs, ps, base: Path, warm_samples: int) -> li
         watch = bs.PageWatch(browser)
         page = ps.time_to_interactive(watch, server.local_url(), slider, key)
         live = time.monotonic()
-        ps.close_page(watch)  # as a tab closed: its kernel is shut down
+        ps.close_page(watch, server)  # as a tab closed: its kernel is shut down
         if page.live_s is None:
             rows.append(Row(f"{label}: cold start", [], "s", note=f"not live: {page.state()}"))
         else:
@@ -80,7 +80,7 @@ def _one_notebook(nb: str, browser, bs, ps, base: Path, warm_samples: int) -> li
             else:
                 samples.append(page.live_s)
                 shown.append(page.shown_s)
-            ps.close_page(watch)  # as a tab closed: its kernel is shut down
+            ps.close_page(watch, server)  # as a tab closed: its kernel is shut down
             server.wait_pool_warm(timeout=600)
         note = (f"a fresh page; slider shown after {sorted(shown)[len(shown) // 2]:.2f} s "
                 "(median), then a key press" if shown else "")
@@ -103,8 +103,7 @@ def _beyond_the_pool(nb: str, browser, bs, ps, base: Path, samples_n: int) -> Ro
             page = ps.time_to_interactive(watch, server.local_url(), slider, key)
             if page.live_s is not None:
                 samples.append(page.live_s)
-            ps.close_page(watch)
-            time.sleep(2.0)  # the kernel's shutdown
+            ps.close_page(watch, server)  # until the server shut the page's kernel down
     finally:
         server.stop()
     return Row(f"time to interactive, `make present NB={nb} POOL=0`: a kernel per page", samples,

@@ -1,4 +1,11 @@
-"""What one row of the benchmark table holds, how it is measured and how it is printed."""
+"""What one row of the benchmark table holds, how it is measured and how it is printed.
+
+Every timing row is also given as a multiple of the run's baseline ``b`` (the exam's double loop
+in Python, measured first, see :mod:`benchmarks.baseline`), and a budget is judged on that
+multiple: a budget of 30 ms, set on the reference machine where ``b`` was 74.2 ms, is 0.404 b,
+so a machine twice as slow (``b`` = 148 ms) meets it at 60 ms. Tables from slow and fast machines
+then agree on what is within budget.
+"""
 
 from __future__ import annotations
 
@@ -8,11 +15,20 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from .baseline import REFERENCE_MS
+
+#: A time unit's size in ms: the rows in these units are compared with the baseline.
+MS_PER = {"ns": 1e-6, "µs": 1e-3, "ms": 1.0, "s": 1e3}
+
 
 @dataclass(frozen=True)
 class Budget:
     """A limit from the issue: ``value`` in the row's unit, ``at_most`` (``<=``) or at least,
-    on the row's ``statistic``: ``'median'`` or ``'p90'`` (the 90th percentile)."""
+    on the row's ``statistic``: ``'median'`` or ``'p90'`` (the 90th percentile).
+
+    For a time (a row in ms, s, ns) the value is the issue's figure on the reference machine,
+    where the baseline took :data:`~benchmarks.baseline.REFERENCE_MS`: the budget is
+    ``value / REFERENCE_MS`` times the baseline, and is judged on that ratio."""
 
     value: float
     at_most: bool = True
@@ -21,13 +37,23 @@ class Budget:
     def holds(self, value: float) -> bool:
         return value <= self.value if self.at_most else value >= self.value
 
+    def ratio(self, unit: str) -> float | None:
+        """The budget as a multiple of the baseline (None for a row that is not a time)."""
+        return self.value * MS_PER[unit] / REFERENCE_MS if unit in MS_PER else None
+
     def __str__(self) -> str:
         return f"{'≤' if self.at_most else '≥'} {_number(self.value)}"
 
     def describe(self, unit: str) -> str:
-        """E.g. ``'≤ 100 ms (p90)'``."""
-        where = "" if self.statistic == "median" else f" ({self.statistic})"
-        return f"{self} {unit}{where}"
+        """E.g. ``'≤ 1.35 b (p90; 100 ms at b = 74.2 ms)'``, or ``'≥ 100 × '`` for a row that
+        is not a time."""
+        where = "" if self.statistic == "median" else f"{self.statistic}; "
+        ratio = self.ratio(unit)
+        if ratio is None:
+            return f"{self} {unit}" + (f" ({self.statistic})" if where else "")
+        sign = "≤" if self.at_most else "≥"
+        return (f"{sign} {_number(ratio)} b ({where}{sign} {_number(self.value)} {unit} at "
+                f"b = {REFERENCE_MS} ms)")
 
 
 @dataclass(frozen=True)
@@ -73,33 +99,45 @@ class Row:
             low, high = np.percentile(self.samples, [25, 75])
         return f"{_number(low)}–{_number(high)}"
 
-    def within(self) -> bool | None:
-        """Whether the budget holds for its statistic; ``None`` without a budget."""
+    def ratio(self, value: float, baseline_ms: float) -> float | None:
+        """``value`` (in the row's unit) as a multiple of the baseline; None if not a time."""
+        return value * MS_PER[self.unit] / baseline_ms if self.unit in MS_PER else None
+
+    def within(self, baseline_ms: float = REFERENCE_MS) -> bool | None:
+        """Whether the budget holds for its statistic, on the ratio to ``baseline_ms`` (the
+        run's baseline) for a time; ``None`` without a budget."""
         if self.budget is None or not len(self.samples):
             return None
-        return self.budget.holds(self.p90 if self.budget.statistic == "p90" else self.median)
+        value = self.p90 if self.budget.statistic == "p90" else self.median
+        ratio, limit = self.ratio(value, baseline_ms), self.budget.ratio(self.unit)
+        if ratio is None or limit is None:
+            return self.budget.holds(value)
+        return ratio <= limit if self.budget.at_most else ratio >= limit
 
-    def cells(self) -> list[str]:
+    def cells(self, baseline_ms: float = REFERENCE_MS) -> list[str]:
         budget = self.budget.describe(self.unit) if self.budget else "—"
         if not len(self.samples):
-            return [self.name, "—", "—", "—", "—", "—", "0", budget, "—", self.note]
-        within = {None: "—", True: "yes", False: "**no**"}[self.within()]
+            return [self.name, "—", "—", "—", "—", "—", "0", "—", budget, "—", self.note]
+        within = {None: "—", True: "yes", False: "**no**"}[self.within(baseline_ms)]
         cpu = f"{_number(float(np.median(self.cpu)))} {self.unit}" if len(self.cpu) else "—"
+        ratios = [self.ratio(v, baseline_ms) for v in (self.median, self.p90)]
+        multiple = "—" if ratios[0] is None else "; ".join(f"{_number(r)} b" for r in ratios)
         return [self.name, f"{_number(self.median)} {self.unit}", f"{self.spread()} {self.unit}",
                 f"{_number(self.p90)} {self.unit}", f"{_number(self.worst)} {self.unit}", cpu,
-                str(len(self.samples)), budget, within, self.note]
+                str(len(self.samples)), multiple, budget, within, self.note]
 
 
 HEADER = ["row", "median", "spread (p25–p75)", "p90", "worst", "CPU time (median)", "n",
-          "budget", "within budget", "includes / note"]
+          "× baseline b (median; p90)", "budget", "within budget", "includes / note"]
 
 
-def markdown_table(rows: Sequence[Row]) -> str:
-    """The rows as a GitHub Markdown table."""
+def markdown_table(rows: Sequence[Row], baseline_ms: float = REFERENCE_MS) -> str:
+    """The rows as a GitHub Markdown table, every time also as a multiple of ``baseline_ms``
+    (the run's baseline), on which the budgets are judged."""
     lines = ["| " + " | ".join(HEADER) + " |",
-             "|" + "|".join(["---", "--:", "--:", "--:", "--:", "--:", "--:", "--:", ":-:",
-                             "---"]) + "|"]
-    lines += ["| " + " | ".join(row.cells()) + " |" for row in rows]
+             "|" + "|".join(["---", "--:", "--:", "--:", "--:", "--:", "--:", "--:", "--:",
+                             ":-:", "---"]) + "|"]
+    lines += ["| " + " | ".join(row.cells(baseline_ms)) + " |" for row in rows]
     return "\n".join(lines)
 
 
