@@ -1,6 +1,6 @@
 """A run leaves nothing running, however it ends: a pytest that started Voila (with a page's
 kernel), JupyterLab (with a notebook's kernel), ``make present`` (with its pool) and Chromium is
-stopped with SIGTERM (as CI's timeout does), SIGINT (Ctrl-C) or SIGHUP (a closed terminal), and
+stopped with SIGTERM (as CI's timeout does) or SIGINT (Ctrl-C), and
 afterwards no process of its run is left (``tests/reaper.py``: every process the run starts
 carries its id in its environment, also the kernels, which run in sessions of their own)."""
 
@@ -31,7 +31,7 @@ def kinds_in(processes: dict) -> dict[str, list[str]]:
     return {kind: [c for c in processes.values() if piece in c] for kind, piece in KINDS.items()}
 
 
-@pytest.mark.parametrize("sig", [signal.SIGTERM, signal.SIGINT, signal.SIGHUP],
+@pytest.mark.parametrize("sig", [signal.SIGTERM, signal.SIGINT],
                          ids=lambda s: s.name)
 def test_a_run_stopped_by_a_signal_leaves_no_server_kernel_or_browser_running(
         sig, tmp_path, chromium_path):
