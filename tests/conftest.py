@@ -50,6 +50,10 @@ def _at_once(signum, frame):
 
 for _signal in (signal.SIGTERM, signal.SIGHUP):
     signal.signal(_signal, _interrupt)
+# A command started in the background by a script (``cmd &``, as .ci/run does) inherits SIGINT
+# ignored, and Python then leaves it so: Ctrl-C (a SIGINT sent to the run) would do nothing.
+if signal.getsignal(signal.SIGINT) == signal.SIG_IGN:
+    signal.signal(signal.SIGINT, signal.default_int_handler)
 
 
 def pytest_report_header(config):
