@@ -40,6 +40,7 @@ import numpy as np
 
 from planar3r.collection import NOTEBOOKS
 
+from .baseline import REFERENCE_MS
 from .timing import Budget, Row
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -289,8 +290,11 @@ def _row(label: str, mode: str, presses: list[Press], lost: int, sliders: list[s
     slowest = max(measured, key=lambda s: by_slider[s]) if measured else "—"
     received = [p for p in changed if p.frame is not None]
     scale = os.environ.get("PLANAR3R_SCALE", "").strip()
-    parts = [f"median goal ≤ {MEDIAN_GOAL:g} ms: "
-             + ("yes" if median <= MEDIAN_GOAL else "**no**"),
+    # the goal, like the budgets, judged on the multiple of the run's baseline b
+    b = float(os.environ.get("PLANAR3R_BASELINE_MS", REFERENCE_MS))
+    goal = MEDIAN_GOAL / REFERENCE_MS
+    parts = [f"median goal ≤ {goal:.3g} b ({MEDIAN_GOAL:g} ms at b = {REFERENCE_MS} ms): "
+             + ("yes" if median / b <= goal else "**no**"),
              *([f"figures and readouts at PLANAR3R_SCALE={scale}"] if scale else []),
              f"±1 increment on {', '.join(sliders)}",
              f"frame received {_median([p.frame for p in received]):.0f} ms (the kernel's CPU "
