@@ -1,25 +1,32 @@
 """Not collected by the suite (no ``test_`` prefix): run by ``test_cleanup.py`` in a pytest of its
 own, which it then stops with a signal. The test starts what a browser test run starts -- Voila
-with a page's kernel, JupyterLab with a notebook's kernel, ``make present`` with its pool, the
-browser -- writes the run's id to $PLANAR3R_HELD_OPEN and waits to be stopped."""
+with a page's kernel, JupyterLab (on a copy of a notebook) with its kernel, ``make present``
+with its pool, the browser --, writes the run's id to $PLANAR3R_HELD_OPEN and waits to be
+stopped."""
 
 from __future__ import annotations
 
 import json
 import os
+import shutil
 import time
 from pathlib import Path
 
 import pace
 import reaper
 
-from .browser_support import ExplorerView, lab_notebook
+from .browser_support import NOTEBOOKS, ExplorerView, lab_notebook, start_lab
 from .present_support import present_env, start_present
 
 
-def test_held_open_until_stopped(voila, lab, browser, page_watch, jupyter_dirs):
+def test_held_open_until_stopped(voila, browser, page_watch, jupyter_dirs, tmp_path):
     base, env = jupyter_dirs
     present = start_present("01", present_env(env), base, "POOL=1", port=_port())
+    # JupyterLab on a copy: a notebook it opens may be saved (its kernelspec's name)
+    folder = tmp_path / "notebooks"
+    folder.mkdir()
+    shutil.copy(NOTEBOOKS / "01_workspaces.ipynb", folder)
+    lab = start_lab(folder, env, base)
     try:
         present.wait_ready()
         page = page_watch.page
@@ -37,6 +44,7 @@ def test_held_open_until_stopped(voila, lab, browser, page_watch, jupyter_dirs):
         while time.monotonic() < deadline:  # until the test that started this stops it
             time.sleep(0.1)
     finally:
+        lab.stop()
         present.stop()
 
 
