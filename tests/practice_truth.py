@@ -185,10 +185,13 @@ def check_lines(nb) -> dict[str, str]:
         for output in cell.get("outputs", []):
             assert output["output_type"] == "stream" and output["name"] == "stdout", output
             assert "check" in cell.metadata.get("tags", []), (cell.source, output)
-            for line in output["text"].splitlines():
-                name = line.split()[1]
-                assert name not in lines, f"{name} printed twice"
-                lines[name] = line
+        # one line may come in two stream outputs (the kernel flushes stdout on a timer, which a
+        # busy machine makes fire mid-line): the cell's whole stdout, then its lines
+        text = "".join(output["text"] for output in cell.get("outputs", []))
+        for line in text.splitlines():
+            name = line.split()[1]
+            assert name not in lines, f"{name} printed twice"
+            lines[name] = line
     return lines
 
 
