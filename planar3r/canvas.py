@@ -111,7 +111,9 @@ def live_figure(width: float = 8.0, height: float = 4.0, dpi: float = 80) -> Fig
     FigureManager(canvas, 0)
     canvas.header_visible = False
     canvas.footer_visible = False
-    canvas.toolbar_visible = False
+    # The toolbar (home, pan, zoom, save) is shown: a keyboard reaches its buttons with Tab.
+    canvas.toolbar_visible = True
+    canvas.toolbar_position = "left"
     canvas.resizable = False
     canvas.capture_scroll = False
     return fig

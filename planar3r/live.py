@@ -53,6 +53,7 @@ from collections.abc import Iterable, Mapping, Sequence
 import ipywidgets as widgets
 from matplotlib.artist import Artist
 
+from . import a11y
 from ._checks import positive_scalar
 from .canvas import live_figure
 from .notebook import app_mode, display_scale
@@ -62,6 +63,9 @@ SHOW_ANSWERS, HIDE_ANSWERS = "Show answers", "Hide answers"
 
 #: How a question's button reads, closed and open.
 SHOW_SOLUTION, HIDE_SOLUTION = "{question} — show the solution", "{question} — hide the solution"
+
+#: How a question's own answers toggle reads, while they are hidden and while shown.
+SHOW_ITS, HIDE_ITS = "{question} — show its answers", "{question} — hide its answers"
 
 _STYLE = {"description_width": "initial"}
 
@@ -74,18 +78,41 @@ def _range(name: str, value: float, low: float, high: float, step: float,
     return min(low, value), max(high, value), step
 
 
+def spoken_name(name: str) -> str:
+    """What a slider named ``name`` is, in words, for its accessible name (without the unit):
+    ``l1`` is "link 1 length", ``V2`` "joint 2 velocity bound V2", ``A3`` "joint 3
+    acceleration bound A3"; any other name is itself.
+
+    >>> spoken_name("l1"), spoken_name("A3"), spoken_name("q2")
+    ('link 1 length', 'joint 3 acceleration bound A3', 'q2')
+    """
+    import re
+
+    found = re.fullmatch(r"([lVA])(\d)", name)
+    if found is None:
+        return name
+    kind, joint = found.groups()
+    if kind == "l":
+        return f"link {joint} length"
+    return f"joint {joint} {'velocity' if kind == 'V' else 'acceleration'} bound {name}"
+
+
 def length_slider(name: str, value: float, low: float = 0.05, high: float = 2.0,
-                  step: float = 0.05) -> widgets.FloatSlider:
-    """A slider for a link length in m: positive minimum, widened to hold ``value``.
+                  step: float = 0.05, label: str | None = None) -> widgets.FloatSlider:
+    """A slider for a link length in m: positive minimum, widened to hold ``value``; its
+    accessible name is ``label`` (default :func:`spoken_name`) and the unit.
 
     >>> length_slider("l1", 3.0).max, length_slider("l1", 0.01).min
     (3.0, 0.01)
+    >>> length_slider("l1", 1.0).tooltip
+    'link 1 length, m'
     """
     value = positive_scalar(name, value, "m")
     low, high, step = _range(name, value, low, high, step, "m")
-    return widgets.FloatSlider(value=value, min=low, max=high, step=step,
-                               description=f"{name} [m]", readout_format=".2f",
-                               continuous_update=True, style=_STYLE)
+    slider = widgets.FloatSlider(value=value, min=low, max=high, step=step,
+                                 description=f"{name} [m]", readout_format=".2f",
+                                 continuous_update=True, style=_STYLE)
+    return a11y.name_control(slider, label or spoken_name(name), "m")
 
 
 def wrap_degrees(value: float) -> float:
@@ -104,25 +131,26 @@ def wrap_degrees(value: float) -> float:
 
 
 def angle_slider(name: str, value_deg: float, low: float = -180.0, high: float = 180.0,
-                 step: float = 1.0) -> widgets.FloatSlider:
+                 step: float = 1.0, label: str | None = None) -> widgets.FloatSlider:
     """A slider for a joint angle, in degrees (the explorer converts to rad); the value is
-    wrapped to (-180, 180].
+    wrapped to (-180, 180]. Its accessible name is ``label`` (default ``name``) and the unit.
 
-    >>> angle_slider("q1", 400).value
-    40.0
+    >>> angle_slider("q1", 400).value, angle_slider("q2", 0).tooltip
+    (40.0, 'q2, deg')
     """
     try:
         value = wrap_degrees(value_deg)
     except ValueError:
         raise ValueError(f"{name} must be a finite angle in deg, got {value_deg!r}") from None
     step = positive_scalar(f"{name}'s step", step, "deg")
-    return widgets.FloatSlider(value=value, min=min(low, value), max=max(high, value), step=step,
-                               description=f"{name} [deg]", readout_format=".0f",
-                               continuous_update=True, style=_STYLE)
+    slider = widgets.FloatSlider(value=value, min=min(low, value), max=max(high, value),
+                                 step=step, description=f"{name} [deg]", readout_format=".0f",
+                                 continuous_update=True, style=_STYLE)
+    return a11y.name_control(slider, label or spoken_name(name), "deg")
 
 
 def bound_slider(name: str, value: float, unit: str, low: float = 10.0, high: float = 360.0,
-                 step: float = 5.0) -> widgets.FloatSlider:
+                 step: float = 5.0, label: str | None = None) -> widgets.FloatSlider:
     """A slider for a velocity or acceleration bound in degree units: positive minimum, widened
     to hold ``value``; a bound that is not positive is refused.
 
@@ -131,9 +159,10 @@ def bound_slider(name: str, value: float, unit: str, low: float = 10.0, high: fl
     """
     value = positive_scalar(name, value, unit)
     low, high, step = _range(name, value, low, high, step, unit)
-    return widgets.FloatSlider(value=value, min=low, max=high, step=step,
-                               description=f"{name} [{unit}]", readout_format=".0f",
-                               continuous_update=True, style=_STYLE)
+    slider = widgets.FloatSlider(value=value, min=low, max=high, step=step,
+                                 description=f"{name} [{unit}]", readout_format=".0f",
+                                 continuous_update=True, style=_STYLE)
+    return a11y.name_control(slider, label or spoken_name(name), unit)
 
 
 def triple(name: str, values, unit: str) -> tuple[float, float, float]:
@@ -213,6 +242,8 @@ class Explorer:
 
     layers: Mapping[str, int] = {}
     questions: Sequence[str] = ()
+    #: What the figure is, its accessible name (the text alternative says what it shows).
+    figure_name: str = "figure (described in words below it)"
 
     def __init__(self, controls: dict[str, widgets.ValueWidget], width: float = 8.0,
                  height: float = 4.0, dpi: float = 80, answers: bool | None = None) -> None:
@@ -226,15 +257,27 @@ class Explorer:
         shown = (not app_mode()) if answers is None else bool(answers)
         self.answers_button = widgets.ToggleButton(
             value=shown, description=HIDE_ANSWERS if shown else SHOW_ANSWERS,
-            tooltip="show or hide what answers the exam's questions", icon="",
+            tooltip="show or hide the answers of every question at once", icon="",
             layout=widgets.Layout(width="auto"))
         self._solutions = [
             (widgets.ToggleButton(value=False, description=SHOW_SOLUTION.format(question=q),
+                                  tooltip=f"show or hide the worked solution of {q}",
                                   layout=widgets.Layout(width="auto")), widgets.HTML())
             for q in self.questions]
+        #: One toggle per question: its answers alone, in the readout, the figure and its text.
+        self.reveal_buttons = [
+            widgets.ToggleButton(value=shown, description=(HIDE_ITS if shown else SHOW_ITS)
+                                 .format(question=q),
+                                 tooltip=f"show or hide the answers of {q} only",
+                                 layout=widgets.Layout(width="auto"))
+            for q in self.questions]
+        #: The figure's text alternative (:meth:`describe`), a polite live region in a page.
+        self.figure_text = a11y.figure_text()
+        self.fig.canvas.tooltip = self.figure_name
+        self._syncing = False
         self._layers: dict[int, list[Artist]] = {}  # the animated artists, by layer
-        self._answer_artists: list[Artist] = []
-        self._question_artists: list[Artist] = []
+        self._answer_artists: list[tuple[Artist, int | None]] = []
+        self._question_artists: list[tuple[Artist, int | None]] = []
         self._backgrounds: dict[int, object] = {}  # the picture below each layer
         self._full_redraw = False
         self._background_patch: list[Artist] = []
@@ -243,10 +286,13 @@ class Explorer:
         self.fig.canvas.mpl_connect("draw_event", self._on_draw)
         self._show_answer_artists()
         self.readout.value = self.update(**self.values())
+        self._describe()
         self.fig.canvas.draw()
         for name, control in controls.items():
             control.observe(lambda change, name=name: self._on_change(name), names="value")
         self.answers_button.observe(self._on_answers, names="value")
+        for k, button in enumerate(self.reveal_buttons):
+            button.observe(lambda change, k=k: self._on_reveal(k), names="value")
         for k, (button, _) in enumerate(self._solutions):
             button.observe(lambda change, k=k: self._on_solution(k), names="value")
 
@@ -259,6 +305,14 @@ class Explorer:
         """Move the artists to the slider ``values``; return the readout as HTML, with the
         answers only if :attr:`answers_shown` (subclasses)."""
         raise NotImplementedError
+
+    def describe(self) -> list[str]:
+        """The figure in words, for the parameters of the last :meth:`update` and from the same
+        answer objects as the readout, holding back what it holds back: the sentences of the
+        text alternative (subclasses; by default, the readout's text)."""
+        import re
+
+        return [html.unescape(re.sub(r"<[^>]+>", " ", self.readout.value)).strip()]
 
     def solution_html(self, k: int) -> str:
         """The worked solution of question ``k`` (of :attr:`questions`) for the current
@@ -277,14 +331,16 @@ class Explorer:
             artist.set_animated(True)
             self._layers.setdefault(layer, []).append(artist)
 
-    def answer_artists(self, *artists: Artist) -> None:
-        """Register artists that show answers: drawn only while :attr:`answers_shown`."""
-        self._answer_artists.extend(artists)
+    def answer_artists(self, *artists: Artist, question: int | None = None) -> None:
+        """Register artists that show answers: drawn only while question ``question``'s answers
+        are shown (:meth:`revealed`); with ``question=None``, while any question's are."""
+        self._answer_artists.extend((artist, question) for artist in artists)
 
-    def question_artists(self, *artists: Artist) -> None:
+    def question_artists(self, *artists: Artist, question: int | None = None) -> None:
         """Register artists that stand in for the answers while they are hidden (a question, a
-        legend without the answers' entries): drawn only while :attr:`answers_shown` is off."""
-        self._question_artists.extend(artists)
+        legend without the answers' entries): drawn only while question ``question``'s answers
+        are hidden; with ``question=None``, while every question's are."""
+        self._question_artists.extend((artist, question) for artist in artists)
 
     def request_full_redraw(self) -> None:
         """From :meth:`update`: this change redraws the whole figure, whatever the sliders'
@@ -344,6 +400,16 @@ class Explorer:
         """Whether the answers are shown (the toggle is on)."""
         return bool(self.answers_button.value)
 
+    def revealed(self, k: int | None = None) -> bool:
+        """Whether the answers of question ``k`` (of :attr:`questions`) are shown: by its own
+        toggle, or by ``Show answers``, which turns every question's on. ``k=None``: whether any
+        question's are (with no questions, :attr:`answers_shown`)."""
+        if not self.reveal_buttons:
+            return self.answers_shown
+        if k is None:
+            return any(button.value for button in self.reveal_buttons)
+        return bool(self.reveal_buttons[k].value)
+
     # -- plumbing ----------------------------------------------------------------------------
     def values(self) -> dict[str, float]:
         """The current slider values, by name."""
@@ -379,6 +445,7 @@ class Explorer:
         self._full_redraw = full
         self._background_patch = []
         self.readout.value = self.update(**self.values())
+        self._describe()
         self._refresh_solutions()
         numbers = sorted(self._layers)
         lowest = min((self.layers.get(name, 0) for name in changed),
@@ -421,13 +488,42 @@ class Explorer:
             self.refresh(changed=[name])
 
     def _show_answer_artists(self) -> None:
-        for artist in self._answer_artists:
-            artist.set_visible(self.answers_shown)
-        for artist in self._question_artists:
-            artist.set_visible(not self.answers_shown)
+        for artist, k in self._answer_artists:
+            artist.set_visible(self.revealed(k))
+        for artist, k in self._question_artists:
+            artist.set_visible(not self.revealed(k))
+
+    def _describe(self) -> None:
+        self.figure_text.value = ("<p><b>The figure in words</b> (updated as the sliders "
+                                  "move):</p>" + a11y.paragraphs(self.describe()))
 
     def _on_answers(self, change) -> None:
         self.answers_button.description = HIDE_ANSWERS if self.answers_shown else SHOW_ANSWERS
+        if self._syncing:
+            return
+        self._syncing = True  # every question's toggle follows, with a single redraw
+        try:
+            for k, button in enumerate(self.reveal_buttons):
+                button.value = self.answers_shown
+                self._label_reveal(k)
+        finally:
+            self._syncing = False
+        self._show_answer_artists()
+        self.refresh(full=True)
+
+    def _label_reveal(self, k: int) -> None:
+        template = HIDE_ITS if self.reveal_buttons[k].value else SHOW_ITS
+        self.reveal_buttons[k].description = template.format(question=self.questions[k])
+
+    def _on_reveal(self, k: int) -> None:
+        self._label_reveal(k)
+        if self._syncing:
+            return
+        self._syncing = True  # "Show answers" reads "Hide answers" when every question is shown
+        try:
+            self.answers_button.value = all(button.value for button in self.reveal_buttons)
+        finally:
+            self._syncing = False
         self._show_answer_artists()
         self.refresh(full=True)
 
@@ -470,8 +566,14 @@ class Explorer:
         self.fig.canvas.layout.flex = "0 0 auto"  # the figure keeps its size
         body = widgets.HBox([self.fig.canvas, self.readout],
                             layout=widgets.Layout(flex_flow="row wrap"))
-        return widgets.VBox([self.controls_box(), self.answers_button, body,
-                             self.solutions_box()])
+        parts = [self.controls_box()]
+        if len(self.reveal_buttons) > 1:  # one question: "Show answers" is its toggle
+            parts.append(widgets.HBox(self.reveal_buttons,
+                                      layout=widgets.Layout(flex_flow="row wrap")))
+        box = widgets.VBox([*parts, self.answers_button, body, self.figure_text,
+                            self.solutions_box(), a11y.page_helper()])
+        box.add_class(a11y.EXPLORER)
+        return box
 
     def png(self) -> bytes:
         """The figure as it is now, as PNG bytes."""

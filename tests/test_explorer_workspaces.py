@@ -210,7 +210,10 @@ def test_widget_has_sliders_preset_buttons_figure_and_readout(explorer):
     import ipywidgets as widgets
 
     box = explorer.widget
-    controls, toggle, view, solutions = box.children
+    controls, reveal, toggle, view, described, solutions, helper = box.children
+    assert reveal.children == tuple(explorer.reveal_buttons)
+    assert described is explorer.figure_text
+    assert "__planar3rA11y" in helper.value  # the page's accessibility script (planar3r.a11y)
     sliders, presets = controls.children
     assert [s.description for s in sliders.children] == ["l1 [m]", "l2 [m]", "l3 [m]"]
     assert view.children == (explorer.fig.canvas, explorer.readout)

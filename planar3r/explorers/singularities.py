@@ -72,6 +72,9 @@ class SingularityExplorer(live.Explorer):
     questions = ("Question 3 — the singular configurations",
                  "Question 4 — H, independent of q1")
 
+    figure_name = ("Figure: the arm with its velocity ellipse (left) and the map of H over "
+                   "(q2, q3) (right), described in words below it")
+
     def __init__(self, q_deg=(30.0, 90.0, 0.0), lengths=exam.LENGTHS,
                  ellipse_scale: float = ELLIPSE_SCALE, answers: bool | None = None,
                  q=None) -> None:
@@ -124,8 +127,8 @@ class SingularityExplorer(live.Explorer):
         self.animate(self.marker, self.radial_line, self.ellipse, self.arm_line, layer=2)
         # The map, its zeros and the collapsing ellipse are the answers of question 3.
         self.answer_artists(self.image, self.singular, legend, self.marker, self.radial_line,
-                            self.ellipse, arm_legend, colorbar.ax)
-        self.question_artists(self.hidden_note)
+                            self.ellipse, arm_legend, colorbar.ax, question=0)
+        self.question_artists(self.hidden_note, question=0)
 
     def _set_lengths(self, lengths: tuple[float, float, float]) -> None:
         """Work done only when a link length changed: the arm, the view and the H map."""
@@ -151,18 +154,20 @@ class SingularityExplorer(live.Explorer):
         points = arm.joint_positions(q)
         tip = points[-1]
         self.arm_line.set_data(points[:, 0], points[:, 1])
-        if not self.answers_shown:
-            return self._question(q, tip)
         distance = float(np.hypot(*tip))
         direction = tip / distance if distance > 1e-12 * sum(lengths) else np.array(
             [np.cos(q[0]), np.sin(q[0])])
         end = 1.1 * sum(lengths) * direction
         self.radial_line.set_data([-end[0], end[0]], [-end[1], end[1]])
-        semi_axes, _ = velocity_ellipse(arm.jacobian(q))
+        self.semi_axes, _ = velocity_ellipse(arm.jacobian(q))
         outline = plotting.ellipse_xy(arm, q, scale=self.ellipse_scale)
         self.ellipse.set_data(outline[:, 0], outline[:, 1])
         self.marker.set_data([float(q2)], [float(q3)])
-        return self._readout(q, tip, float(arm.manipulability(q[1], q[2])), semi_axes)
+        self.q, self.tip = q, tip
+        self.H = float(arm.manipulability(q[1], q[2]))
+        if not self.revealed():
+            return self._question(q, tip)
+        return self._readout(q, tip, self.H, self.semi_axes)
 
     def _question(self, q, tip) -> str:
         rows = [("q", "(" + ", ".join(f"{a:.0f}°" for a in np.degrees(q)) + ")"),
@@ -172,20 +177,37 @@ class SingularityExplorer(live.Explorer):
             "can the tip move in every direction here? For which (q2, q3) does the Jacobian "
             "lose rank? Write H = √det(J Jᵀ) so that it shows it does not depend on q1.")
 
+    #: Each question as the readout asks it while its answers are hidden.
+    ASKED = ("can the tip move in every direction here? For which (q2, q3) does the Jacobian "
+             "lose rank?",
+             "write H = √det(J Jᵀ) so that it shows it does not depend on q1.")
+
+    def singular_here(self) -> bool:
+        """Whether the sliders' configuration is singular (H below a tiny fraction of H*)."""
+        return self.H < SINGULAR_FRACTION * self.H_max
+
     def _readout(self, q, tip, H: float, semi_axes) -> str:
+        """The configuration, then question 4's answers (H, independent of q1) and question
+        3's (the ellipse, singular or regular), each if shown, its question if not."""
         s1, s2 = (float(s) for s in semi_axes)
         rows = [
             ("q", "(" + ", ".join(f"{a:.0f}°" for a in np.degrees(q)) + ")"),
             ("tip (x, y)", f"({tip[0]:.3f}, {tip[1]:.3f}) m"),
-            ("H = √det(J Jᵀ)", f"{H:.4f} m²"),
-            ("", "independent of q1"),
+        ]
+        if self.revealed(1):
+            rows += [("H = √det(J Jᵀ)", f"{H:.4f} m²"), ("", "independent of q1")]
+        if not self.revealed(0):
+            return live.html_table(rows) + live.question_html(self.ASKED[0])
+        rows += [
             ("H* = max of H", f"{self.H_max:.4f} m²"),
             ("H / H*", f"{H / self.H_max:.3f}"),
             ("semi-axes σ1, σ2 (|q̇| ≤ 1 rad/s)", f"{s1:.4f}, {s2:.4f} m/s"),
-            ("σ1 · σ2", f"{s1 * s2:.4f} m² (= H)"),
+            ("σ1 · σ2", f"{s1 * s2:.4f} m²" + (" (= H)" if self.revealed(1) else "")),
         ]
         table = live.html_table(rows)
-        if H < SINGULAR_FRACTION * self.H_max:
+        if not self.revealed(1):
+            table += live.question_html(self.ASKED[1])
+        if self.singular_here():
             singular = answers.nearest_singular(q[1], q[2])
             note = (f"<p><b style='color:#c00'>singular</b>: {live.text(singular.reason)}.<br>"
                     f"Here {answers.SINGULAR_REASON}: the ellipse collapses to a segment across "
@@ -194,6 +216,31 @@ class SingularityExplorer(live.Explorer):
             note = ("<p>regular: J has rank 2, the tip can move in every direction.<br>"
                     f"Ellipse drawn x{self.ellipse_scale:g} (semi-axes in m/s per rad/s).</p>")
         return table + note
+
+    def describe(self) -> list[str]:
+        """Both panels in words: the arm's configuration and tip, then the ellipse and the map
+        (question 3) and H (question 4) if their answers are shown."""
+        q, tip = self.q, self.tip
+        angles = ", ".join(f"{a:.0f}°" for a in np.degrees(q))
+        lines = [f"Left panel: the arm at q = ({angles}), links "
+                 + ", ".join(f"{v:.2f}" for v in self._lengths)
+                 + f" m, its tip at ({tip[0]:.2f}, {tip[1]:.2f}) m."]
+        if self.revealed(0):
+            s1, s2 = (float(s) for s in self.semi_axes)
+            shape = ("collapsed to a segment across the dashed line through base and tip: the "
+                     "configuration is singular" if self.singular_here()
+                     else "a true ellipse: the configuration is regular")
+            lines.append(f"Around the tip, the velocity ellipse (semi-axes {s1:.3f} and "
+                         f"{s2:.3f} m/s, drawn x{self.ellipse_scale:g}), {shape}.")
+            lines.append(f"Right panel: H / H* over (q2, q3) from −180° to 180°, H* = "
+                         f"{self.H_max:.4f} m², in ten bands; H = 0 (crosses) at q2, q3 ∈ {{0°, "
+                         f"180°}}; the current (q2, q3) marked, at H / H* = "
+                         f"{self.H / self.H_max:.3f}.")
+        else:
+            lines.append("Right panel: asked: where is H = 0? (answers hidden)")
+        if self.revealed(1):
+            lines.append(f"H = √det(J Jᵀ) = {self.H:.4f} m² here, the same for every q1.")
+        return lines
 
     # -- the worked solution -------------------------------------------------------------------
     def solution_html(self, k: int) -> str:

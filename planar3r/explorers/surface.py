@@ -106,6 +106,9 @@ class SurfaceExplorer(live.Explorer):
 
     questions = ("Bonus question — the maximum of H",)
 
+    figure_name = ("Figure: the surface H(q2, q3) (left), its level curves (middle) and the arm "
+                   "(right), described in words below it")
+
     def __init__(self, q_deg=(60.0, 45.0), lengths=exam.LENGTHS,
                  surface_points: int = SURFACE_POINTS, step: float = STEP,
                  levels: int = LEVELS, answers: bool | None = None, q=None) -> None:
@@ -272,7 +275,8 @@ class SurfaceExplorer(live.Explorer):
         self.map_marker.set_data([float(q2)], [float(q3)])
         self.surface_marker.set_data_3d([float(q2)], [float(q3)], [H])
         fraction = H / self.best.value
-        if not self.answers_shown:
+        self.q, self.H = q, H
+        if not self.revealed(0):
             self.surface_title.set_text("H(q2, q3): where is it largest?")
             self.h_text.set_text(f"arm at q1 = 0\nH = {H:.4g} m²")
             return self._question(q, H)
@@ -321,6 +325,26 @@ class SurfaceExplorer(live.Explorer):
             note += ("<p>Equal links: the maximisers do not depend on ℓ and H* = "
                      f"{best.value / lengths[0] ** 2:.4f} ℓ².</p>")
         return table + note
+
+    def describe(self) -> list[str]:
+        """The three panels in words: the current configuration and its H, and, with the
+        answers shown, the maximum H* and its two maximisers."""
+        q, H = self.q, self.H
+        q2, q3 = np.degrees(q[1:])
+        lengths = ", ".join(f"{v:.2f}" for v in self._lengths)
+        lines = [f"Link lengths {lengths} m. Left: the surface H(q2, q3) over −180° to 180°; "
+                 f"middle: its level curves; right: the arm at q1 = 0. The current (q2, q3) = "
+                 f"({q2:.0f}°, {q3:.0f}°), where H = {H:.4f} m², is marked on both maps."]
+        if self.revealed(0):
+            best = self.best
+            (a2, a3), _ = np.degrees(best.configurations)
+            lines.append(f"Marked too: the two maxima, H* = {best.value:.4f} m² at (q2*, q3*) = "
+                         f"({a2:.1f}°, {a3:.1f}°) and ({-a2:.1f}°, {-a3:.1f}°); here H is "
+                         f"{100 * H / best.value:.1f}% of H*; the optimal arm is drawn dashed "
+                         "and the singular pairs (H = 0) crossed.")
+        else:
+            lines.append("Asked: where is H largest, and how large? (answers hidden)")
+        return lines
 
     # -- the worked solution -------------------------------------------------------------------
     def solution_html(self, k: int) -> str:

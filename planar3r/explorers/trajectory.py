@@ -34,7 +34,7 @@ import numpy as np
 from matplotlib.path import Path
 from matplotlib.ticker import MaxNLocator
 
-from .. import answers, exam, plotting
+from .. import a11y, answers, exam, plotting
 from ..arm import Planar3R
 from ..live import (
     Explorer,
@@ -54,9 +54,11 @@ _RED = "#c0392b"
 def _coordinate_slider(name: str, value: float, reach: float) -> widgets.FloatSlider:
     """A slider for a goal coordinate in m, wide enough to leave the workspace."""
     high = max(np.ceil(1.15 * reach * 10) / 10, abs(value))
-    return widgets.FloatSlider(value=value, min=-high, max=high, step=0.01,
-                               description=f"{name} [m]", readout_format=".2f",
-                               continuous_update=True, style={"description_width": "initial"})
+    slider = widgets.FloatSlider(value=value, min=-high, max=high, step=0.01,
+                                 description=f"{name} [m]", readout_format=".2f",
+                                 continuous_update=True,
+                                 style={"description_width": "initial"})
+    return a11y.name_control(slider, f"goal {name[0]} coordinate {name}", "m")
 
 
 def _deg(values) -> str:
@@ -104,6 +106,15 @@ class TrajectoryExplorer(Explorer):
                  "Question 2 — the velocity and acceleration profiles",
                  "Question 3 — is it unique?")
 
+    figure_name = ("Figure: the task in the plane (left) and each joint's velocity and "
+                   "acceleration over time (right), described in words below it")
+
+    #: Each question as the readout asks it while its answers are hidden.
+    ASKED = ("which goal configuration gives the fastest rest-to-rest motion under these "
+             "bounds, and in what minimum time T?",
+             "what do the joints' velocity and acceleration profiles look like?",
+             "is the minimum-time trajectory unique?")
+
     def __init__(self, V_deg_s=exam.V_DEG_S, A_deg_s2=exam.A_DEG_S2, goal=exam.GOAL,
                  start=exam.START, lengths=exam.LENGTHS, show: int = 0, samples: int = 241,
                  answers: bool | None = None, width: float = 10.0, height: float = 4.4,
@@ -126,10 +137,11 @@ class TrajectoryExplorer(Explorer):
             controls[f"A{i + 1}"] = bound_slider(f"A{i + 1}", a, "deg/s²")
         controls["x_B"] = _coordinate_slider("x_B", goal[0], reach)
         controls["y_B"] = _coordinate_slider("y_B", goal[1], reach)
-        controls["phi_B"] = angle_slider("φ_B", goal[2])
+        controls["phi_B"] = angle_slider("φ_B", goal[2], label="goal orientation φ_B")
         controls["show"] = widgets.Dropdown(
             options=[("fastest", 0)] + [(f"candidate {k}", k) for k in range(1, 5)],
             value=show, description="profiles of", style={"description_width": "initial"},
+            tooltip="whose velocity and acceleration profiles are drawn",
             layout=widgets.Layout(width="14em"))
         self.plan: RestToRestPlan | None = None
         self.choice: answers.Choice | None = None
@@ -217,7 +229,9 @@ class TrajectoryExplorer(Explorer):
         self.animate(*self.titles)
         # The answers: which goal solution is fastest, its path, its profiles and times.
         self.answer_artists(self.goal_line, self.other_line, self.path_line, self.time_text,
-                            *self.profile_lines.flat, *self.end_lines, legend)
+                            *self.end_lines, question=0)
+        self.answer_artists(*self.profile_lines.flat, question=1)
+        self.answer_artists(legend)
         self.question_artists(question_legend)
 
     def update(self, V1, V2, V3, A1, A2, A3, x_B, y_B, phi_B, show) -> str:
@@ -231,7 +245,7 @@ class TrajectoryExplorer(Explorer):
         self._draw_task(plan, self.shown)
         self._scale(choice, V, A)
         self._draw_profiles(shown)
-        if not self.answers_shown:
+        if not self.revealed():
             return self._question(plan)
         return self._readout(plan, choice, shown, note)
 
@@ -289,7 +303,7 @@ class TrajectoryExplorer(Explorer):
         bounds = np.degrees(np.concatenate([V, A]))
         tops = [plotting.snap_limit(1.15 * b, old) for b, old in zip(bounds, self._tops,
                                                                         strict=True)]
-        if self.answers_shown:  # the slowest candidate: any is shown on the same scale
+        if self.revealed():  # the slowest candidate: any is shown on the same scale
             slowest = max((c.T for c in choice.candidates), default=0.0)
         else:  # no time that answers: the slowest joint turning half a turn
             slowest = max(min_time_profile(np.pi, v, a).T for v, a in zip(V, A, strict=True))
@@ -314,9 +328,9 @@ class TrajectoryExplorer(Explorer):
         T = motion.T if motion is not None else 0.0
         for line in self.end_lines:
             line.set_xdata([T, T])
-            line.set_visible(motion is not None and self.answers_shown)
+            line.set_visible(motion is not None and self.revealed(0))
         for i, title in enumerate(self.titles):
-            if motion is None or not self.answers_shown:
+            if motion is None or not self.revealed(1):
                 title.set_text(f"joint {i + 1}" + ("" if motion is not None else ": no motion"))
             else:
                 j = shown.times.joints[i]
@@ -354,6 +368,27 @@ class TrajectoryExplorer(Explorer):
                           if which == "goal" else ".")
                 return head + (f"<b style='color:{_RED}'>unreachable {which}</b>: "
                                f"{text(reach.reason)}. No motion to plan{action}")
+        lines = [head]
+        if self.revealed(0):
+            lines.append(self._candidates(plan, choice))
+        else:
+            lines.append(question_html(self.ASKED[0]))
+        if note:
+            lines.append(f"<i>{note}</i><br>")
+        if self.revealed(1):
+            lines.append(self._joints(shown, choice.candidates.index(shown) + 1))
+        else:
+            lines.append(question_html(self.ASKED[1]))
+        if self.revealed(2):
+            lines.append(f"<p style='margin:0'><b>Unique?</b> "
+                         f"{text(answers.uniqueness(choice).reason.rstrip('.'))}.</p>")
+        else:
+            lines.append(question_html(self.ASKED[2]))
+        return "".join(lines)
+
+    def _candidates(self, plan: RestToRestPlan, choice: answers.Choice) -> str:
+        """Question 1's answers: every candidate with its times and cases, the fastest, ties
+        and free q1s."""
         rows = []
         for k, c in enumerate(choice.candidates, start=1):
             best = k - 1 == choice.best
@@ -365,7 +400,7 @@ class TrajectoryExplorer(Explorer):
         table = ("<table><tr><th>#</th><th>q<sub>B</sub></th>"
                  "<th>T<sub>i</sub> [s] and case</th><th>T [s]</th></tr>"
                  + "".join(rows) + "</table>")
-        lines = [head, table,
+        lines = [table,
                  f"<b>Minimum time T = {choice.T:.4f} s</b> (candidate {choice.best + 1}): "
                  f"{choice.formula}<br>"]
         if choice.tie_reason:
@@ -374,9 +409,6 @@ class TrajectoryExplorer(Explorer):
             if pose:
                 lines.append(f"The {end}'s q1 is free (any q1: the wrist is on the base): each "
                              "candidate uses the value that makes it fastest.<br>")
-        if note:
-            lines.append(f"<i>{note}</i><br>")
-        lines.append(self._joints(shown, choice.candidates.index(shown) + 1))
         return "".join(lines)
 
     def _joints(self, c: answers.Candidate, k: int) -> str:
@@ -386,6 +418,49 @@ class TrajectoryExplorer(Explorer):
         return (f"<b>Profiles shown: candidate {k}</b>"
                 f"<ul style='margin:0;padding-left:1.2em'>{items}</ul>"
                 f"<p style='margin:0'>{text(c.times.explain(c.time_name))}.</p>")
+
+    def describe(self) -> list[str]:
+        """The two panels in words: the task (start, goal, where a goal of this orientation is
+        reachable, the bounds), then the fastest motion and its time (question 1), the profiles
+        (question 2) and whether it is unique (question 3), each if its answers are shown."""
+        plan, choice = self.plan, self.choice
+        x, y, phi = plan.r_goal
+        xa, ya, pa = plan.r_start
+        c = self.controls
+        V = ", ".join(f"{c[f'V{i}'].value:g}" for i in (1, 2, 3))
+        A = ", ".join(f"{c[f'A{i}'].value:g}" for i in (1, 2, 3))
+        lines = [f"Left panel, the task: the arm at the start pose ({xa:.2f} m, {ya:.2f} m, "
+                 f"{np.degrees(pa):.0f}°); the goal p_B = ({x:.2f} m, {y:.2f} m) with heading "
+                 f"φ_B = {np.degrees(phi):.0f}°, "
+                 + ("inside" if plan.reachable else "outside: unreachable,")
+                 + " the shaded region where a goal with this orientation is reachable. "
+                 f"Right panel: each joint's bounds, V = ({V}) deg/s and A = ({A}) deg/s², "
+                 "dashed."]
+        if choice is None or choice.fastest is None or not plan.reachable:
+            lines.append("No motion to plan: a pose is out of reach.")
+            return lines
+        shown = choice.fastest if self.shown is None else next(
+            (k for k in choice.candidates if k.motion is self.shown), choice.fastest)
+        if self.revealed(0):
+            times = "; ".join(f"candidate {k} in {cand.T:.4f} s"
+                              for k, cand in enumerate(choice.candidates, start=1))
+            lines.append(f"Drawn: the arm at the goal for the profiles shown, the other goal "
+                         f"solution dashed and the end-effector's path; {times}; the fastest, "
+                         f"candidate {choice.best + 1}, takes T = {choice.T:.4f} s (dotted "
+                         "on the profiles).")
+        else:
+            lines.append("Asked: the fastest goal configuration and its time T (answers "
+                         "hidden).")
+        if self.revealed(1):
+            joints = "; ".join(f"joint {i}: case {j.case}, T{i} = {j.profile.T:.4f} s"
+                               for i, j in enumerate(shown.times.joints, start=1))
+            lines.append(f"Profiles drawn (velocity top, acceleration bottom): {joints}.")
+        else:
+            lines.append("Asked: the joints' velocity and acceleration profiles (answers "
+                         "hidden).")
+        if self.revealed(2):
+            lines.append(f"Unique? {answers.uniqueness(choice).reason.rstrip('.')}.")
+        return lines
 
     # -- the worked solution -----------------------------------------------------------------
     def solution_html(self, k: int) -> str:

@@ -104,6 +104,9 @@ class WorkspaceExplorer(Explorer):
 
     questions = ("Question 1 — the primary workspace", "Question 2 — the secondary workspace")
 
+    figure_name = ("Figure: the primary workspace (left) and the secondary workspace (right) of "
+                   "the arm, described in words below it")
+
     def __init__(self, lengths=exam.LENGTHS, max_length: float = 1.0, step: float = 0.05,
                  answers: bool | None = None, width: float = 8.0, height: float = 4.6,
                  dpi: float = 80) -> None:
@@ -168,10 +171,13 @@ class WorkspaceExplorer(Explorer):
                      self.secondary_patch, *self.aux_circles, *self.rim_arms,
                      *self.wrist_circles, self.empty_note, *self.samples, *self.question_notes,
                      self.ax_primary.title, self.ax_secondary.title)
-        self.answer_artists(self.primary_patch, self.stretched, self.folded, self.primary_shadow,
-                            self.secondary_patch, *self.aux_circles, *self.rim_arms,
-                            *self.wrist_circles, self.legend)
-        self.question_artists(*self.samples, *self.question_notes)
+        # Question 1 answers on the left panel, question 2 on the right one.
+        self.answer_artists(self.primary_patch, self.stretched, self.folded, question=0)
+        self.answer_artists(self.primary_shadow, self.secondary_patch, *self.aux_circles,
+                            *self.rim_arms, *self.wrist_circles, question=1)
+        self.answer_artists(self.legend)
+        for k in (0, 1):
+            self.question_artists(self.samples[k], self.question_notes[k], question=k)
 
     # -- moving in place -----------------------------------------------------------------------
     def update(self, l1: float, l2: float, l3: float) -> str:
@@ -181,42 +187,65 @@ class WorkspaceExplorer(Explorer):
         self.auxiliary = arm.auxiliary_workspace()
         for line in self.samples:
             set_arm(line, arm, _SAMPLE_Q)
-        if not self.answers_shown:
-            self.empty_note.set_visible(False)
-            self.ax_primary.set_title("Primary workspace: ?")
-            self.ax_secondary.set_title("Secondary workspace: ?")
-            return self._question(l1, l2, l3)
-
         primary_path = region_path(self.primary.region)
-        self.primary_patch.set_path(primary_path)
-        self.primary_shadow.set_path(primary_path)
-        self.secondary_patch.set_path(region_path(self.secondary.region))
-        set_arm(self.stretched, arm, [0.0, 0.0, 0.0])
-        set_arm(self.folded, arm, arm.innermost_configuration())
-        for line, radius in zip(self.aux_circles, (self.secondary.ra, self.secondary.Ra),
-                                strict=True):
-            line.set_data(*circle_xy(radius))
-        poses = arm.secondary_rim_configurations()
-        for k, (line, circle) in enumerate(zip(self.rim_arms, self.wrist_circles, strict=True)):
-            if k < len(poses):
-                set_arm(line, arm, poses[k].q)
-                circle.set_data(*circle_xy(l3, arm.fk(poses[k].q)[:2]))
-            else:
-                line.set_data([], [])
-                circle.set_data([], [])
-        self.ax_primary.set_title(f"Primary workspace: [{self.primary.r1:.2f}, "
-                                  f"{self.primary.R1:.2f}] m")
-        self.ax_secondary.set_title(f"Secondary workspace: {self.secondary.shape}")
-        self.empty_note.set_visible(self.secondary.region.is_empty)
+        if self.revealed(0):
+            self.primary_patch.set_path(primary_path)
+            set_arm(self.stretched, arm, [0.0, 0.0, 0.0])
+            set_arm(self.folded, arm, arm.innermost_configuration())
+            self.ax_primary.set_title(f"Primary workspace: [{self.primary.r1:.2f}, "
+                                      f"{self.primary.R1:.2f}] m")
+        else:
+            self.ax_primary.set_title("Primary workspace: ?")
+        if self.revealed(1):
+            self.primary_shadow.set_path(primary_path)
+            self.secondary_patch.set_path(region_path(self.secondary.region))
+            for line, radius in zip(self.aux_circles, (self.secondary.ra, self.secondary.Ra),
+                                    strict=True):
+                line.set_data(*circle_xy(radius))
+            poses = arm.secondary_rim_configurations()
+            for k, (line, circle) in enumerate(zip(self.rim_arms, self.wrist_circles,
+                                                   strict=True)):
+                if k < len(poses):
+                    set_arm(line, arm, poses[k].q)
+                    circle.set_data(*circle_xy(l3, arm.fk(poses[k].q)[:2]))
+                else:
+                    line.set_data([], [])
+                    circle.set_data([], [])
+            self.ax_secondary.set_title(f"Secondary workspace: {self.secondary.shape}")
+            self.empty_note.set_visible(self.secondary.region.is_empty)
+        else:
+            self.ax_secondary.set_title("Secondary workspace: ?")
+            self.empty_note.set_visible(False)
         return self._readout(l1, l2, l3)
 
-    def _question(self, l1: float, l2: float, l3: float) -> str:
-        rows = [("l1, l2, l3", f"{l1:.2f}, {l2:.2f}, {l3:.2f} m")]
-        return html_table(rows) + question_html(
-            "which points of the plane can the end-effector reach (the primary workspace), and "
-            "which ones with every orientation φ (the secondary workspace)? Give their radii.")
+    #: Each question as the hidden readout asks it.
+    ASKED = ("which points of the plane can the end-effector reach (the primary workspace)? "
+             "Give its radii.",
+             "which ones can it reach with every orientation φ (the secondary workspace)? Give "
+             "its radii.")
 
     def _readout(self, l1: float, l2: float, l3: float) -> str:
+        """The lengths, then each question's answers if shown (its question if not)."""
+        head = html_table([("l1, l2, l3", f"{l1:.2f}, {l2:.2f}, {l3:.2f} m")])
+        if not self.revealed():  # the question as a whole, as before any answer is shown
+            return head + question_html(
+                "which points of the plane can the end-effector reach (the primary workspace), "
+                "and which ones with every orientation φ (the secondary workspace)? Give their "
+                "radii.")
+        parts = [head]
+        for k, (shown, asked) in enumerate(zip((self._primary_html, self._secondary_html),
+                                               self.ASKED, strict=True)):
+            parts.append(shown(l1, l2, l3) if self.revealed(k) else question_html(asked))
+        return "".join(parts)
+
+    def _primary_html(self, l1: float, l2: float, l3: float) -> str:
+        primary = self.primary
+        rows = [("primary [r1, R1]", f"[{primary.r1:.3f}, {primary.R1:.3f}] m"),
+                ("primary shape", primary.region.describe()),
+                ("hole", f"by link {primary.longest}" if primary.has_hole else "none")]
+        return html_table(rows) + f"<p>Primary: {text(primary.reason)}.</p>"
+
+    def _secondary_html(self, l1: float, l2: float, l3: float) -> str:
         primary, secondary = self.primary, self.secondary
         annulus, disk = secondary.pieces
         exam_r2, exam_R2 = l1 - l2 + l3, l1 + l2 - l3
@@ -229,10 +258,6 @@ class WorkspaceExplorer(Explorer):
             return f"{interval}: " + ("empty" if p.empty else "holds points")
 
         rows = [
-            ("l1, l2, l3", f"{l1:.2f}, {l2:.2f}, {l3:.2f} m"),
-            ("primary [r1, R1]", f"[{primary.r1:.3f}, {primary.R1:.3f}] m"),
-            ("primary shape", primary.region.describe()),
-            ("hole", f"by link {primary.longest}" if primary.has_hole else "none"),
             ("sub-arm [|l1 − l2|, l1 + l2]", f"[{secondary.ra:.3f}, {secondary.Ra:.3f}] m"),
             ("annulus piece", piece(annulus)),
             ("disk piece", piece(disk)),
@@ -246,9 +271,37 @@ class WorkspaceExplorer(Explorer):
         ]
         why = "".join(f"<li>{text(p.reason)}</li>" for p in secondary.pieces)
         color = " style='color:#b00'" if secondary.region.is_empty else ""
-        return (html_table(rows) + f"<p>Primary: {text(primary.reason)}.</p>"
-                f"<ul style='margin:0;padding-left:1.2em'>{why}</ul>"
+        return (html_table(rows) + f"<ul style='margin:0;padding-left:1.2em'>{why}</ul>"
                 f"<p{color}>Secondary: {text(secondary.reason)}.</p>")
+
+    def describe(self) -> list[str]:
+        """The two panels in words: the arm's lengths, then each workspace's radii and shape if
+        its question's answers are shown (what is asked if not)."""
+        l1, l2, l3 = self.arm.lengths
+        lines = [f"Link lengths l1, l2, l3 = {l1:.2f}, {l2:.2f}, {l3:.2f} m."]
+        if self.revealed(0):
+            p = self.primary
+            lines.append(f"Left panel: the primary workspace, {p.region.describe()} "
+                         f"{answers.region_text(p.region)}, shaded; the arm drawn stretched "
+                         f"(outer rim, {p.R1:.2f} m) and folded (inner rim, {p.r1:.2f} m).")
+        else:
+            lines.append("Left panel: the arm in one configuration; asked: which points can "
+                         "the tip reach? (answers hidden)")
+        if self.revealed(1):
+            s = self.secondary
+            pieces = "; ".join(f"the {name} piece [{answers.fmt(p.lo, 3)}, "
+                               f"{answers.fmt(p.hi, 3)}] m is "
+                               + ("empty" if p.empty else "part of it")
+                               for name, p in zip(("annulus", "disk"), s.pieces, strict=True))
+            lines.append(f"Right panel: the secondary workspace, {s.shape}: "
+                         f"{answers.region_text(s.region)}, shaded dark over the primary one; "
+                         f"{pieces}; the sub-arm's annulus [{s.ra:.2f}, {s.Ra:.2f}] m dashed, "
+                         "and the arm on each rim of the secondary workspace with its wrist's "
+                         "circle dotted.")
+        else:
+            lines.append("Right panel: the arm in one configuration; asked: which points can "
+                         "the tip reach with every orientation φ? (answers hidden)")
+        return lines
 
     # -- the worked solution -------------------------------------------------------------------
     def solution_html(self, k: int) -> str:
@@ -277,13 +330,14 @@ class WorkspaceExplorer(Explorer):
         self.set(**dict(zip(("l1", "l2", "l3"), PRESETS[name], strict=True)))
 
     def controls_box(self):
-        """The sliders and a row of preset buttons (named by their shapes only while the
-        answers are shown)."""
+        """The sliders and a row of preset buttons (named by their shapes only while question
+        2's answers are shown)."""
         import ipywidgets as widgets
 
         buttons = []
         for name, hidden_name in zip(PRESETS, PRESET_QUESTIONS, strict=True):
-            button = widgets.Button(description=name if self.answers_shown else hidden_name,
+            button = widgets.Button(description=name if self.revealed(1) else hidden_name,
+                                    tooltip="set the three link lengths to this arm's",
                                     layout=widgets.Layout(width="auto"))
             button.on_click(lambda _, name=name: self.use_preset(name))
             buttons.append(button)
@@ -291,7 +345,7 @@ class WorkspaceExplorer(Explorer):
             def rename(change, button=button, name=name, hidden_name=hidden_name):
                 button.description = name if change["new"] else hidden_name
 
-            self.answers_button.observe(rename, names="value")
+            self.reveal_buttons[1].observe(rename, names="value")
         return widgets.VBox([super().controls_box(), widgets.HBox(buttons)])
 
 

@@ -1,0 +1,151 @@
+"""What makes an explorer usable by keyboard, screen reader and projector (WCAG 2.1 AA), in the
+browser, from the collection: a few attributes ipywidgets and ipympl do not set, and one small
+script and style sheet that a page gets once with the first explorer it shows.
+
+ipywidgets 8 gives a slider's handle (``role="slider"``) no accessible name: its label is a
+separate element, not tied to it. ipympl 0.10's figure is a focusable ``<div>`` with
+``<canvas>`` elements and no name, and its key handler keeps Tab inside the figure (a keyboard
+trap). The page script (:data:`SCRIPT`), installed through an HTML widget
+(:func:`page_helper`), watches the page and for every explorer (the class :data:`EXPLORER`):
+
+- names every slider handle from the widget's tooltip, ``"<what it is>, <unit>"`` (e.g.
+  ``"link 1 length, m"``, :func:`name_control`), and announces its value with the unit
+  (``aria-valuetext="0.25 m"``); a dropdown's ``<select>`` gets the same name;
+- makes the figure an image (``role="img"``) named by the canvas widget's tooltip and described
+  by the explorer's text alternative (:func:`figure_text`), a polite ARIA live region;
+- lets Tab and Shift-Tab leave the figure: the key never reaches ipympl's handler;
+- draws a visible focus ring (:data:`FOCUS_COLOR`, 3 px) around whatever has the focus.
+
+Where the fix belongs upstream (see the README's accessibility section): slider labels in
+ipywidgets, the figure's keyboard handling and name in ipympl.
+
+>>> helper = page_helper()
+>>> "__planar3rA11y" in helper.value and helper.layout.display == "none"
+True
+"""
+
+from __future__ import annotations
+
+import html
+
+import ipywidgets as widgets
+
+#: The class of an explorer's outermost box: the page script works inside these only.
+EXPLORER = "p3r-explorer"
+#: The class of a figure's text alternative (a live region once the page script ran).
+FIGURE_TEXT = "p3r-figure-text"
+#: The focus ring's colour: Okabe-Ito blue, 5.1:1 on white.
+FOCUS_COLOR = "#0072B2"
+
+STYLE = f"""
+.{EXPLORER} :focus-visible, .{EXPLORER} .noUi-handle:focus,
+.{EXPLORER} .jupyter-matplotlib-canvas-div:focus {{
+  outline: 3px solid {FOCUS_COLOR} !important; outline-offset: 2px !important;
+}}
+.{EXPLORER} .{FIGURE_TEXT} {{ max-width: 60em; }}
+.{EXPLORER} .{FIGURE_TEXT} p {{ margin: 0.2em 0; color: #222; }}
+"""
+
+SCRIPT = r"""
+(function () {
+  if (window.__planar3rA11y) { window.__planar3rA11y.scan(); return; }
+  var A = window.__planar3rA11y = {}, count = 0, queued = false;
+  function set(el, name, value) {
+    if (value === null) { if (el.hasAttribute(name)) el.removeAttribute(name); }
+    else if (el.getAttribute(name) !== value) el.setAttribute(name, value);
+  }
+  function named(el) {
+    var title = el.getAttribute('title') || '';
+    var k = title.lastIndexOf(', ');
+    return {name: title, unit: k < 0 ? '' : title.slice(k + 2)};
+  }
+  function explorer(root) {
+    root.querySelectorAll('.widget-slider[title]').forEach(function (el) {
+      var n = named(el), readout = el.querySelector('.widget-readout');
+      el.querySelectorAll('[role=slider]').forEach(function (handle) {
+        set(handle, 'aria-label', n.name);
+        var value = readout ? readout.textContent.trim() : handle.getAttribute('aria-valuenow');
+        set(handle, 'aria-valuetext', value + (n.unit ? ' ' + n.unit : ''));
+      });
+      if (readout) set(readout, 'aria-label', n.name + ' (type a value)');
+    });
+    root.querySelectorAll('.widget-dropdown[title] select').forEach(function (select) {
+      set(select, 'aria-label', select.closest('.widget-dropdown').getAttribute('title'));
+    });
+    var text = root.querySelector('.FIGURE_TEXT');
+    if (text) {
+      if (!text.id) text.id = 'p3r-figure-text-' + (++count);
+      set(text, 'role', 'status'); set(text, 'aria-live', 'polite');
+      set(text, 'aria-atomic', 'true');
+    }
+    root.querySelectorAll('.jupyter-matplotlib').forEach(function (figure) {
+      var div = figure.querySelector('.jupyter-matplotlib-canvas-div');
+      if (!div) return;
+      set(div, 'role', 'img');
+      set(div, 'aria-label', figure.getAttribute('title') || 'figure');
+      set(div, 'aria-describedby', text ? text.id : null);
+      set(div, 'tabindex', '0');
+      div.querySelectorAll('canvas').forEach(function (c) { set(c, 'aria-hidden', 'true'); });
+    });
+  }
+  A.scan = function () {
+    queued = false;
+    document.querySelectorAll('.EXPLORER').forEach(explorer);
+  };
+  function later() { if (!queued) { queued = true; requestAnimationFrame(A.scan); } }
+  new MutationObserver(later).observe(document.body, {
+    childList: true, subtree: true, characterData: true, attributes: true,
+    attributeFilter: ['title', 'aria-valuenow', 'aria-valuetext', 'class']});
+  // ipympl's keydown handler (on the figure) takes every key, Tab too: a keyboard trap. In the
+  // capture phase, before it, Tab is kept from it; the browser then moves the focus as usual.
+  document.addEventListener('keydown', function (event) {
+    if (event.key === 'Tab' && event.target && event.target.closest
+        && event.target.closest('.jupyter-matplotlib-canvas-div')) {
+      event.stopPropagation();
+    }
+  }, true);
+  A.scan();
+})();
+""".replace(".FIGURE_TEXT", f".{FIGURE_TEXT}").replace(".EXPLORER", f".{EXPLORER}")
+
+
+def page_helper() -> widgets.HTML:
+    """An invisible HTML widget that installs :data:`STYLE` and, once per page, :data:`SCRIPT`.
+
+    An HTML widget's ``<script>`` is not run (its content is set as ``innerHTML``); an image
+    that fails to load runs its ``onerror`` handler, so the script rides on an empty one (with
+    an empty ``alt``: it is not content).
+    """
+    script = html.escape(SCRIPT, quote=True)
+    return widgets.HTML(
+        f"<style>{STYLE}</style><img alt='' hidden src='data:,' onerror=\"{script}\">",
+        layout=widgets.Layout(display="none"))
+
+
+def name_control(control: widgets.DOMWidget, name: str, unit: str = "") -> widgets.DOMWidget:
+    """Give ``control`` its accessible name, ``"<name>, <unit>"`` (also its tooltip), e.g.
+    ``name_control(slider, "link 1 length", "m")``; a slider's value is announced with ``unit``
+    (:data:`SCRIPT`).
+
+    >>> name_control(widgets.FloatSlider(), "q2", "deg").tooltip
+    'q2, deg'
+    """
+    control.tooltip = f"{name}, {unit}" if unit else name
+    return control
+
+
+def figure_text() -> widgets.HTML:
+    """An explorer's text alternative of its figure: an HTML widget that the page script makes a
+    polite live region (``role="status"``) describing the figure."""
+    widget = widgets.HTML()
+    widget.add_class(FIGURE_TEXT)
+    return widget
+
+
+def paragraphs(lines) -> str:
+    """Sentences as HTML paragraphs (escaped), for :func:`figure_text`.
+
+    >>> paragraphs(["H < 1", "Two arms."])
+    '<p>H &lt; 1</p><p>Two arms.</p>'
+    """
+    return "".join(f"<p>{html.escape(line, quote=False)}</p>" for line in lines)
