@@ -11,8 +11,8 @@ trap). The page script (:data:`SCRIPT`), installed through an HTML widget
 - names every slider handle from the widget's tooltip, ``"<what it is>, <unit>"`` (e.g.
   ``"link 1 length, m"``, :func:`name_control`), and announces its value with the unit
   (``aria-valuetext="0.25 m"``); a dropdown's ``<select>`` gets the same name;
-- makes the figure an image (``role="img"``) named by the canvas widget's tooltip and described
-  by the explorer's text alternative (:func:`figure_text`), a polite ARIA live region;
+- makes the figure an image (``role="img"``) named and described by the explorer's text
+  alternative (:func:`figure_text`, :func:`figure_text_html`), a polite ARIA live region;
 - lets Tab and Shift-Tab leave the figure: the key never reaches ipympl's handler;
 - draws a visible focus ring (:data:`FOCUS_COLOR`, 3 px) around whatever has the focus.
 
@@ -55,13 +55,16 @@ SCRIPT = r"""
     else if (el.getAttribute(name) !== value) el.setAttribute(name, value);
   }
   function named(el) {
-    var title = el.getAttribute('title') || '';
+    // ipywidgets 8 puts a control's tooltip on its label, or on the control itself
+    var label = el.querySelector('.widget-label[title]');
+    var title = el.getAttribute('title') || (label ? label.getAttribute('title') : '') || '';
     var k = title.lastIndexOf(', ');
     return {name: title, unit: k < 0 ? '' : title.slice(k + 2)};
   }
   function explorer(root) {
-    root.querySelectorAll('.widget-slider[title]').forEach(function (el) {
+    root.querySelectorAll('.widget-slider').forEach(function (el) {
       var n = named(el), readout = el.querySelector('.widget-readout');
+      if (!n.name) return;
       el.querySelectorAll('[role=slider]').forEach(function (handle) {
         set(handle, 'aria-label', n.name);
         var value = readout ? readout.textContent.trim() : handle.getAttribute('aria-valuenow');
@@ -69,8 +72,9 @@ SCRIPT = r"""
       });
       if (readout) set(readout, 'aria-label', n.name + ' (type a value)');
     });
-    root.querySelectorAll('.widget-dropdown[title] select').forEach(function (select) {
-      set(select, 'aria-label', select.closest('.widget-dropdown').getAttribute('title'));
+    root.querySelectorAll('.widget-dropdown').forEach(function (el) {
+      var n = named(el), select = el.querySelector('select');
+      if (n.name && select) set(select, 'aria-label', n.name);
     });
     var text = root.querySelector('.FIGURE_TEXT');
     if (text) {
@@ -82,15 +86,28 @@ SCRIPT = r"""
       var div = figure.querySelector('.jupyter-matplotlib-canvas-div');
       if (!div) return;
       set(div, 'role', 'img');
-      set(div, 'aria-label', figure.getAttribute('title') || 'figure');
+      var name = text && text.querySelector('[data-figure-name]');
+      set(div, 'aria-label', name ? name.getAttribute('data-figure-name') : 'figure');
       set(div, 'aria-describedby', text ? text.id : null);
       set(div, 'tabindex', '0');
       div.querySelectorAll('canvas').forEach(function (c) { set(c, 'aria-hidden', 'true'); });
     });
   }
+  // A wide formula scrolls sideways inside its cell: such a region is reached by keyboard too.
+  function scrollable(el) {
+    var style = getComputedStyle(el);
+    var wide = el.scrollWidth > el.clientWidth + 1 && /auto|scroll/.test(style.overflowX);
+    var tall = el.scrollHeight > el.clientHeight + 1 && /auto|scroll/.test(style.overflowY);
+    if ((wide || tall) && !el.hasAttribute('tabindex')) {
+      el.setAttribute('tabindex', '0'); el.setAttribute('role', 'region');
+      el.setAttribute('aria-label', 'text that scrolls (arrow keys)');
+    }
+  }
   A.scan = function () {
     queued = false;
     document.querySelectorAll('.EXPLORER').forEach(explorer);
+    document.querySelectorAll('.jp-RenderedHTMLCommon, .jp-RenderedMarkdown, '
+                              + '.MathJax_Display, mjx-container').forEach(scrollable);
   };
   function later() { if (!queued) { queued = true; requestAnimationFrame(A.scan); } }
   new MutationObserver(later).observe(document.body, {
@@ -140,6 +157,18 @@ def figure_text() -> widgets.HTML:
     widget = widgets.HTML()
     widget.add_class(FIGURE_TEXT)
     return widget
+
+
+def figure_text_html(name: str, lines) -> str:
+    """The text alternative's HTML: a heading, the sentences ``lines`` as paragraphs, and the
+    figure's accessible ``name`` (which the page script gives the figure).
+
+    >>> figure_text_html("Figure: a line", ["It rises."])[-16:]
+    '<p>It rises.</p>'
+    """
+    marker = f"<span hidden data-figure-name=\"{html.escape(name, quote=True)}\"></span>"
+    return (f"{marker}<p><b>The figure in words</b> (updated as the sliders move):</p>"
+            + paragraphs(lines))
 
 
 def paragraphs(lines) -> str:

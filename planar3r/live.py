@@ -273,7 +273,6 @@ class Explorer:
             for q in self.questions]
         #: The figure's text alternative (:meth:`describe`), a polite live region in a page.
         self.figure_text = a11y.figure_text()
-        self.fig.canvas.tooltip = self.figure_name
         self._syncing = False
         self._layers: dict[int, list[Artist]] = {}  # the animated artists, by layer
         self._answer_artists: list[tuple[Artist, int | None]] = []
@@ -494,8 +493,7 @@ class Explorer:
             artist.set_visible(not self.revealed(k))
 
     def _describe(self) -> None:
-        self.figure_text.value = ("<p><b>The figure in words</b> (updated as the sliders "
-                                  "move):</p>" + a11y.paragraphs(self.describe()))
+        self.figure_text.value = a11y.figure_text_html(self.figure_name, self.describe())
 
     def _on_answers(self, change) -> None:
         self.answers_button.description = HIDE_ANSWERS if self.answers_shown else SHOW_ANSWERS
@@ -610,8 +608,34 @@ def html_table(rows: Iterable[tuple[str, str]]) -> str:
     return f"<table>{cells}</table>"
 
 
-def figure_html(figure, width: str = "100%") -> str:
-    """A static matplotlib Figure as an ``<img>`` (an embedded PNG), for a solution panel."""
+def figure_alt(figure) -> str:
+    """A text alternative of a static figure for its ``<img>``: what its panels are (their
+    titles, else their axis labels), the numbers being in the solution's steps beside it.
+
+    >>> from matplotlib.figure import Figure
+    >>> fig = Figure()
+    >>> fig.subplots().set_title("Primary workspace")
+    Text(0.5, 1.0, 'Primary workspace')
+    >>> figure_alt(fig)
+    'Figure, the steps above drawn: Primary workspace.'
+    """
+    import re
+
+    parts = []
+    for axis in figure.axes:
+        title = axis.get_title() or " vs ".join(t for t in (axis.get_ylabel(), axis.get_xlabel())
+                                                if t)
+        title = re.sub(r"[$\\{}]", "", title).strip()
+        if title and title not in parts:
+            parts.append(title)
+    if figure.get_suptitle() if hasattr(figure, "get_suptitle") else False:
+        parts.insert(0, figure.get_suptitle())
+    return "Figure, the steps above drawn: " + ("; ".join(parts) or "the arm") + "."
+
+
+def figure_html(figure, width: str = "100%", alt: str | None = None) -> str:
+    """A static matplotlib Figure as an ``<img>`` (an embedded PNG), for a solution panel, with
+    ``alt`` as its text alternative (default :func:`figure_alt`)."""
     from io import BytesIO
 
     from matplotlib.backends.backend_agg import FigureCanvasAgg
@@ -620,7 +644,8 @@ def figure_html(figure, width: str = "100%") -> str:
     buffer = BytesIO()
     figure.savefig(buffer, format="png", dpi=80)
     data = base64.b64encode(buffer.getvalue()).decode("ascii")
-    return f'<img src="data:image/png;base64,{data}" style="max-width:{width}">'
+    alt = html.escape(figure_alt(figure) if alt is None else alt, quote=True)
+    return f'<img src="data:image/png;base64,{data}" alt="{alt}" style="max-width:{width}">'
 
 
 def question_html(text: str) -> str:

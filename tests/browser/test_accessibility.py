@@ -1,0 +1,272 @@
+"""WCAG 2.1 AA in a real browser (issue #19): every notebook as a Voila app, as ``make present``
+serves it, checked with axe-core (the rules tagged wcag2a, wcag2aa, wcag21a, wcag21aa) with the
+answers hidden and shown, walked with the keyboard alone, its sliders' names and values read as
+a screen reader gets them, its figure's text alternative followed as a slider moves, and its
+questions' answers revealed one at a time.
+
+Truth: the answers looked for (or for their absence) are computed by ``planar3r`` from the
+slider values read back from the page (tests/browser/test_lecture_mode.py), never read from the
+page's answers.
+"""
+
+from __future__ import annotations
+
+import re
+import time
+
+import pytest
+
+from planar3r.collection import NOTEBOOKS as COLLECTION
+
+from .a11y_support import axe_violations, describe, tab_walk
+from .browser_support import CHANGE_TIMEOUT_MS, assert_no_errors_on_page
+from .test_lecture_mode import (
+    NUMBERS,
+    Answer,
+    given_away,
+    missing,
+    numbers,
+    open_app,
+    singularity_answers,
+    workspace_answers,
+)
+
+pytestmark = pytest.mark.browser
+
+#: Each slider's accessible name, as the issue spells two of them ("link 1 length, m", "q2,
+#: deg"), by its visible label.
+NAMES = {"l1 [m]": "link 1 length, m", "l2 [m]": "link 2 length, m",
+         "l3 [m]": "link 3 length, m", "q1 [deg]": "q1, deg", "q2 [deg]": "q2, deg",
+         "q3 [deg]": "q3, deg"}
+UNIT = re.compile(r"\[(.+)\]$")
+
+
+def questions_of(number: str) -> tuple[str, ...]:
+    return next(n for n in COLLECTION if n.number == number).explorer_class().questions
+
+
+def figure_text(explorer):
+    return explorer.scope.locator(".p3r-figure-text")
+
+
+@pytest.mark.parametrize("number", NUMBERS)
+def test_no_serious_axe_violation_with_the_answers_hidden_and_shown(number, voila, page_watch):
+    page = page_watch.page
+    explorer = open_app(voila, page, number)
+    time.sleep(1.0)  # the page script names the controls on the next frame
+    found = axe_violations(page)
+    assert not found, f"{number}, answers hidden:\n{describe(found)}"
+    explorer.set_answers(True)
+    for k in range(explorer.solution_toggles.count()):  # every solution open: its pictures too
+        explorer.solution_toggles.nth(k).click()
+    page.wait_for_function(
+        "([panels, n]) => panels.filter(p => p.querySelector('img')).length === n",
+        arg=[explorer.solution_panels.element_handles(), explorer.solution_toggles.count()],
+        timeout=CHANGE_TIMEOUT_MS)
+    found = axe_violations(page)
+    assert not found, f"{number}, answers and solutions shown:\n{describe(found)}"
+    assert_no_errors_on_page(page_watch, page.locator("body"))
+
+
+@pytest.mark.parametrize("number", NUMBERS)
+def test_sliders_say_what_they_are_with_their_unit_and_their_value_with_it(number, voila,
+                                                                          page_watch):
+    page = page_watch.page
+    explorer = open_app(voila, page, number)
+    sliders = explorer.scope.locator(".widget-slider").all()
+    assert sliders
+    for slider in sliders:
+        label = slider.locator(".widget-label").inner_text().strip()
+        unit = UNIT.search(label).group(1)
+        handle = slider.locator("[role=slider]")
+        page.wait_for_function("h => h.getAttribute('aria-label')", arg=handle.element_handle())
+        name = handle.get_attribute("aria-label")
+        assert name.endswith(f", {unit}"), f"{label}: accessible name {name!r} lacks the unit"
+        assert name == NAMES.get(label, name)
+        shown = slider.locator(".widget-readout").inner_text().strip()
+        assert handle.get_attribute("aria-valuetext") == f"{shown} {unit}"
+    # a key moves the value, and the value announced follows, with the unit
+    first = sliders[0]
+    handle = first.locator("[role=slider]")
+    before = handle.get_attribute("aria-valuetext")
+    handle.focus()
+    page.keyboard.press("ArrowLeft")
+    page.wait_for_function("([h, b]) => h.getAttribute('aria-valuetext') !== b",
+                           arg=[handle.element_handle(), before], timeout=CHANGE_TIMEOUT_MS)
+    unit = UNIT.search(first.locator(".widget-label").inner_text()).group(1)
+    assert handle.get_attribute("aria-valuetext").endswith(f" {unit}")
+    # every button says what it does: a name of its own, no icon-only button without a title
+    for button in explorer.scope.locator("button").all():
+        name = (button.inner_text().strip() or button.get_attribute("title") or
+                button.get_attribute("aria-label") or "")
+        assert name, f"a button without a name: {button.evaluate('b => b.outerHTML')[:200]}"
+
+
+@pytest.mark.parametrize("number", NUMBERS)
+def test_the_keyboard_alone_reaches_every_control_and_leaves_the_figure(number, voila,
+                                                                        page_watch):
+    page = page_watch.page
+    explorer = open_app(voila, page, number)
+    time.sleep(1.0)
+    scope = explorer.scope
+    first = scope.locator("[role=slider]").first
+    controls = (scope.locator("[role=slider]").count() + scope.locator("button").count()
+                + scope.locator("select").count())
+    walk = tab_walk(page, first, 3 * controls + 10)
+    names = [s and (s["slider"] or s["name"]) for s in walk]
+    sliders = [s.locator(".widget-label").inner_text().strip()
+               for s in scope.locator(".widget-slider").all()]
+    reached = [s["slider"] for s in walk if s and s["role"] == "slider"]
+    assert reached[:len(sliders)] == sliders, f"sliders out of reading order: {reached}"
+    buttons = [t.strip() for t in scope.locator("button").all_inner_texts() if t.strip()]
+    for text in buttons:
+        assert any(s and s["text"] == text for s in walk), \
+            f"{text!r} is never reached with Tab; the focus went {names}"
+    order = [next(k for k, s in enumerate(walk) if s and s["text"] == t) for t in buttons]
+    assert order == sorted(order), f"buttons out of reading order: {buttons} at {order}"
+    inside = [k for k, s in enumerate(walk) if s and s["canvas"]]
+    assert inside, f"the figure is never focused: {names}"
+    k = inside[0]
+    assert not (walk[k + 1] or {}).get("canvas"), "Tab does not leave the figure (a trap)"
+    assert any(s and s["toolbar"] for s in walk), "the figure's toolbar is never reached"
+    after = [s["text"] for s in walk[k + 1:] if s and s["text"]]
+    assert any(t.endswith(" — show the solution") for t in after), \
+        f"after the figure the questions' buttons are never reached: {after}"
+    for s in walk:  # the focus is always visible
+        if s is not None:
+            assert s["outline"] >= 2 or s["boxShadow"], f"no visible focus on {s}"
+    # Shift-Tab leaves the figure backwards
+    back = tab_walk(page, scope.locator(".jupyter-matplotlib-canvas-div").first, 1,
+                    key="Shift+Tab")
+    assert back[0]["canvas"] and back[1] and not back[1]["canvas"], \
+        f"Shift-Tab does not leave the figure: {back}"
+    # Enter on a focused button operates it
+    toggle = explorer.answers_toggle
+    toggle.focus()
+    page.keyboard.press("Enter")
+    page.wait_for_function("b => b.innerText.trim() === 'Hide answers'",
+                           arg=toggle.element_handle(), timeout=CHANGE_TIMEOUT_MS)
+    assert_no_errors_on_page(page_watch, page.locator("body"))
+
+
+@pytest.mark.parametrize("number", NUMBERS)
+def test_the_figure_has_a_polite_text_alternative_that_follows_the_sliders(number, voila,
+                                                                           page_watch):
+    page = page_watch.page
+    explorer = open_app(voila, page, number)
+    region = figure_text(explorer)
+    page.wait_for_function("r => r.getAttribute('aria-live') === 'polite'",
+                           arg=region.element_handle())
+    assert region.get_attribute("role") == "status"
+    figure = explorer.scope.locator(".jupyter-matplotlib-canvas-div").first
+    assert figure.get_attribute("role") == "img"
+    assert (figure.get_attribute("aria-label") or "").startswith("Figure:")
+    assert figure.get_attribute("aria-describedby") == region.get_attribute("id")
+    before = region.inner_text()
+    assert "answers hidden" in before
+    slider = explorer.scope.locator("[role=slider]").last
+    slider.focus()
+    page.keyboard.press("ArrowLeft")
+    page.wait_for_function("([r, b]) => r.innerText !== b", arg=[region.element_handle(), before],
+                           timeout=CHANGE_TIMEOUT_MS)
+    explorer.set_answers(True)
+    page.wait_for_function("r => !r.innerText.includes('answers hidden')",
+                           arg=region.element_handle(), timeout=CHANGE_TIMEOUT_MS)
+
+
+#: For the notebooks with several questions: what each question's answers are (computed from
+#: the slider values), each looked for in the explorer once only that question is revealed, and
+#: for its absence while the others alone are.
+def _primary(v):
+    import planar3r
+
+    arm = planar3r.Planar3R(v["l1 [m]"], v["l2 [m]"], v["l3 [m]"])
+    radii = [r for a in arm.primary_workspace().annuli for r in a]
+    return numbers("primary radius", [r for r in radii if r != v["l3 [m]"]], 2, [])
+
+
+def _secondary(v):
+    return [a for a in workspace_answers(v) if a.what.startswith("secondary")]
+
+
+def _verdict(v):
+    return [a for a in singularity_answers(v)]
+
+
+def _q1_independent(v):
+    return [Answer("independent of q1", pattern=r"independent of q1|the same for every q1")]
+
+
+def _trajectory_T(v):
+    return [Answer("the minimum time T", pattern=r"Minimum time T =|takes T =")]
+
+
+def _profiles_cases(v):
+    return [Answer("each joint's case", pattern=r"case [abcd]")]
+
+
+def _unique(v):
+    return [Answer("the uniqueness verdict", pattern=r"(?i)\bunique\?\s*not unique|\bunique\b\.")]
+
+
+PER_QUESTION = {"01": [_primary, _secondary], "02": [_verdict, _q1_independent],
+                "04": [_trajectory_T, _profiles_cases, _unique]}
+#: A slider moved first, where the exam's numbers coincide across questions (in 01,
+#: l2 + l3 = 0.75 m, printed by question 1, is question 2's r2): l2 0.50 -> 0.45 m.
+MOVE_FIRST = {"01": ("l2 [m]", "ArrowLeft")}
+
+
+@pytest.mark.parametrize("number", sorted(PER_QUESTION))
+def test_each_question_s_answers_are_revealed_on_their_own_in_any_order(number, voila,
+                                                                        page_watch):
+    page = page_watch.page
+    explorer = open_app(voila, page, number)
+    questions = questions_of(number)
+    truths = PER_QUESTION[number]
+    assert len(truths) == len(questions)
+    reveal = explorer.scope.locator("button").filter(has_text=" — show its answers")
+    assert [t.strip() for t in reveal.all_inner_texts()] == \
+        [f"{q} — show its answers" for q in questions]
+    if number in MOVE_FIRST:
+        before = explorer.readout_text()
+        explorer.press(*MOVE_FIRST[number])
+        page.wait_for_function("([r, b]) => r.innerText !== b",
+                               arg=[explorer.readout.element_handle(), before],
+                               timeout=CHANGE_TIMEOUT_MS)
+        time.sleep(0.5)
+    values = explorer.slider_values()
+    for k in reversed(range(len(questions))):  # the last question first: any order
+        button = explorer.scope.locator("button").filter(has_text=questions[k]).filter(
+            has_text="its answers")
+        before = explorer.readout_text()
+        button.click()
+        page.wait_for_function(
+            "([b, r, before]) => b.innerText.includes('hide its answers')"
+            " && r.innerText !== before",
+            arg=[button.element_handle(), explorer.readout.element_handle(), before],
+            timeout=CHANGE_TIMEOUT_MS)
+        time.sleep(0.5)
+        text = explorer.scope.inner_text()
+        described = figure_text(explorer).inner_text()
+        absent = missing(truths[k](values), text)
+        assert not absent, f"question {k + 1} revealed alone, the explorer lacks {absent}"
+        absent = missing(truths[k](values), described + explorer.readout_text())
+        assert not absent
+        for j in range(len(questions)):
+            if j != k:
+                shown = given_away(truths[j](values), text)
+                assert not shown, (f"question {k + 1} revealed alone gives question {j + 1} "
+                                   f"away: {shown}")
+        assert explorer.answers_label() == "Show answers"
+        button.click()  # hidden again
+        page.wait_for_function("b => b.innerText.includes('show its answers')",
+                               arg=button.element_handle(), timeout=CHANGE_TIMEOUT_MS)
+    # "Show answers" still shows every question's
+    explorer.set_answers(True)
+    time.sleep(0.5)
+    text = explorer.scope.inner_text()
+    for k, truth in enumerate(truths):
+        assert not missing(truth(values), text), f"Show answers left question {k + 1} hidden"
+    assert [t.strip() for t in reveal.all_inner_texts()] == [], \
+        "with every answer shown, a question's toggle still offers to show them"
+    assert_no_errors_on_page(page_watch, page.locator("body"))
