@@ -97,7 +97,7 @@ class SingularityExplorer(live.Explorer):
         ax = self.ax_arm
         (self.radial_line,) = ax.plot([], [], "k--", linewidth=1,
                                       label="line through base and tip")
-        (self.ellipse,) = ax.plot([], [], color="tab:red", linewidth=1.5,
+        (self.ellipse,) = ax.plot([], [], color="#D55E00", linewidth=1.5,
                                   label=f"velocity ellipse (x{self.ellipse_scale:g})")
         self.arm_line = plotting.draw_arm(ax, exam.ARM, [0.0, 0.0, 0.0], label="arm",
                                           markersize=5)
@@ -114,7 +114,7 @@ class SingularityExplorer(live.Explorer):
         singular = singular_points_deg()  # the same for every set of lengths
         (self.singular,) = ax.plot(*singular.T, "wx", markersize=7, markeredgewidth=2,
                                    clip_on=False, label="singular: $H = 0$")
-        (self.marker,) = ax.plot([], [], "o", color="tab:red", markeredgecolor="white",
+        (self.marker,) = ax.plot([], [], "o", color="#D55E00", markeredgecolor="white",
                                  markersize=8, clip_on=False, label="current $(q_2, q_3)$")
         plotting.manipulability_axes(ax, "$H / H^*$ over $(q_2, q_3)$, any $q_1$")
         legend = ax.legend(loc="center left", bbox_to_anchor=(0.0, 0.75), fontsize="x-small",

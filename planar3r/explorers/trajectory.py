@@ -173,12 +173,12 @@ class TrajectoryExplorer(Explorer):
                                             markersize=4, label="start")
         self.goal_line = plotting.draw_arm(ax, arm, q0, linewidth=2.5, markersize=4,
                                            label="goal (profiles shown)")
-        (self.other_line,) = ax.plot([], [], color="tab:blue", linestyle="--", linewidth=1,
+        (self.other_line,) = ax.plot([], [], color="#0072B2", linestyle="--", linewidth=1,
                                      alpha=0.6, label="other goal solution")
-        (self.path_line,) = ax.plot([], [], color="tab:orange", linewidth=1.8,
+        (self.path_line,) = ax.plot([], [], color="#E69F00", linewidth=1.8,
                                     label="end-effector path")
-        (self.goal_heading,) = ax.plot([], [], color="tab:green", linewidth=2)
-        (self.goal_marker,) = ax.plot([], [], "o", color="tab:green", markersize=7,
+        (self.goal_heading,) = ax.plot([], [], color="#009E73", linewidth=2)
+        (self.goal_marker,) = ax.plot([], [], "o", color="#009E73", markersize=7,
                                       label="goal $p_B$, $\\phi_B$")
         # Not snapped to whole pixels: a 0.01 m step of x_B or y_B moves the goal by 0.6 px,
         # which a snapped marker (and a level heading) would not show every other step.
@@ -267,7 +267,7 @@ class TrajectoryExplorer(Explorer):
         self.reachable_patch.set_path(Path(self._aux_path.vertices + offset,
                                            self._aux_path.codes))
         ok = plan.reachable
-        color = "tab:green" if ok else _RED
+        color = "#009E73" if ok else _RED
         self.goal_marker.set_data([x], [y])
         self.goal_marker.set_color(color)
         self.goal_marker.set_marker("o" if ok else "X")

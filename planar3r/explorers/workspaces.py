@@ -65,7 +65,7 @@ PRESETS = {(f"{lead}: " if lead else "") + answers.secondary_workspace(*lengths)
 PRESET_QUESTIONS = ("arm A (the exam's)", "arm B", "arm C", "arm D", "arm E")
 
 #: Colours of the arms drawn on the rims of the secondary workspace, outermost rim first.
-_RIM_COLORS = ("tab:blue", "tab:orange", "tab:green")
+_RIM_COLORS = ("#0072B2", "#E69F00", "#009E73")
 
 #: A configuration (rad) that shows the arm's three links while the answers are hidden.
 _SAMPLE_Q = np.radians([35.0, 60.0, -75.0])
@@ -134,8 +134,8 @@ class WorkspaceExplorer(Explorer):
         square_axes(ax, reach, "Primary workspace")
         self.primary_patch = draw_region(ax, empty, label="primary workspace")
         self.stretched = draw_arm(ax, self.arm, [0.0, 0.0, 0.0], label="stretched: outer rim")
-        self.folded = draw_arm(ax, self.arm, [0.0, 0.0, 0.0], color="tab:orange",
-                               label="folded: inner rim")
+        self.folded = draw_arm(ax, self.arm, [0.0, 0.0, 0.0], color="#E69F00",
+                               linestyle="--", label="folded: inner rim")
 
         ax = self.ax_secondary
         square_axes(ax, reach, "Secondary workspace")
@@ -154,8 +154,8 @@ class WorkspaceExplorer(Explorer):
                                               else None)[0])
         self.empty_note = ax.text(0.5, 0.97, "empty: no point is reached\nwith every orientation",
                                   transform=ax.transAxes, ha="center", va="top",
-                                  fontsize="small", color="tab:red", visible=False,
-                                  bbox={"facecolor": "white", "edgecolor": "tab:red"})
+                                  fontsize="small", color="#D55E00", visible=False,
+                                  bbox={"facecolor": "white", "edgecolor": "#D55E00"})
         # While the answers are hidden: the arm in some configuration, and the question.
         self.samples = [draw_arm(axis, self.arm, _SAMPLE_Q, color="0.35", linewidth=2,
                                  markersize=4) for axis in (self.ax_primary, self.ax_secondary)]

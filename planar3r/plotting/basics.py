@@ -16,12 +16,18 @@ from matplotlib.lines import Line2D
 from ..arm import Planar3R
 from ..manipulability import velocity_ellipse
 
+#: The Okabe-Ito palette (Okabe and Ito, 2008): colours that readers with any common colour-vision
+#: deficiency tell apart; the figures use these (and line styles, markers and labels besides).
+OKABE_ITO = {"orange": "#E69F00", "sky blue": "#56B4E9", "bluish green": "#009E73",
+             "yellow": "#F0E442", "blue": "#0072B2", "vermillion": "#D55E00",
+             "reddish purple": "#CC79A7", "black": "#000000"}
+
 WORKSPACE_COLOR = "0.8"
 SECONDARY_COLOR = "0.45"
-ARM_COLOR = "tab:blue"
+ARM_COLOR = "#0072B2"
 
 #: One colour per link (1, 2, 3), in the pictures that tell the links apart.
-LINK_COLORS = ("tab:blue", "tab:orange", "tab:green")
+LINK_COLORS = ("#0072B2", "#E69F00", "#009E73")
 
 #: Resolution of the static figures (notebooks and README), dots per inch.
 DPI = 100
@@ -211,8 +217,8 @@ def plot_dh_frames(arm: Planar3R, q, axis_length: float | None = None) -> Figure
     draw_links(ax, arm, q, labels=True, numbered=True)
     for i in range(4):
         origin, theta = points[i], heading[i]
-        for name, direction, color in (("x", theta, "tab:red"),
-                                       ("y", theta + np.pi / 2, "tab:purple")):
+        for name, direction, color in (("x", theta, "#D55E00"),
+                                       ("y", theta + np.pi / 2, "#CC79A7")):
             unit = np.array([np.cos(direction), np.sin(direction)])
             ax.annotate("", xy=origin + axis_length * unit, xytext=origin, zorder=12,
                         arrowprops={"arrowstyle": "-|>", "color": color, "linewidth": 1.6,
@@ -224,7 +230,7 @@ def plot_dh_frames(arm: Planar3R, q, axis_length: float | None = None) -> Figure
         radius = max(0.55 * arm.lengths[i], 1.8 * axis_length)
         unit = np.array([np.cos(theta), np.sin(theta)])
         ax.plot(*np.column_stack([origin + 1.5 * axis_length * unit,
-                                  origin + 1.15 * radius * unit]), ":", color="tab:red",
+                                  origin + 1.15 * radius * unit]), ":", color="#D55E00",
                 linewidth=1)
         _angle_arc(ax, origin, radius, theta, heading[i + 1], f"$q_{i + 1}$", "k",
                    label_radius=radius + 0.05 * reach)

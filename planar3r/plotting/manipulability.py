@@ -32,14 +32,14 @@ from .basics import (
 MANIPULABILITY_CMAP = "viridis"
 
 #: The two symmetric maximisers of H: the one with q2* > 0 in red, its mirror in blue.
-OPTIMUM_COLORS = ("tab:red", "tab:blue")
+OPTIMUM_COLORS = ("#D55E00", "#0072B2")
 
 #: How the saddles of H (the passes between its peaks) are marked.
 SADDLE_STYLE = {"marker": "^", "color": "white", "markeredgecolor": "k", "markersize": 8,
                 "markeredgewidth": 1.5, "linestyle": "none"}
 
 #: The colour of the velocity ellipse.
-ELLIPSE_COLOR = "tab:red"
+ELLIPSE_COLOR = "#D55E00"
 
 
 def manipulability_levels(h_max: float, n: int = 30) -> np.ndarray:
@@ -375,7 +375,7 @@ def plot_maximiser_path(l1: float, l2: float, l3_values, mark_l3: float | None =
         ax.plot(*mark, "o", color=OPTIMUM_COLORS[0], markersize=11, markeredgecolor="white",
                 label=f"$\\ell_3$ = {mark_l3:g} m")
     unit = np.degrees(Planar3R(1, 1, 1).max_manipulability().configurations[0])
-    ax.plot(*unit, "s", color="tab:orange", markersize=9, label="equal links, any length")
+    ax.plot(*unit, "s", color="#E69F00", markersize=9, label="equal links, any length")
     ax.set_xlim(0, 120)
     ax.set_ylim(0, 120)
     ax.set_xticks(np.arange(0, 121, 30))

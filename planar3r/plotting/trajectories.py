@@ -12,7 +12,7 @@ from ..arm import Planar3R
 from ..trajectory import Motion, min_time_profile
 from .basics import draw_arm, figure, finish, legend_below, set_arm, square_axes
 
-BOUND_STYLE = {"color": "tab:red", "linestyle": "--", "linewidth": 0.8}
+BOUND_STYLE = {"color": "#D55E00", "linestyle": "--", "linewidth": 0.8}
 
 
 def profile_grid(fig: Figure, subplot_spec=None) -> np.ndarray:
@@ -36,7 +36,7 @@ def profile_times(motion: Motion, n: int = 601) -> np.ndarray:
 def draw_profiles(axes: np.ndarray, motion: Motion, t, **style) -> np.ndarray:
     """Add each joint's velocity and acceleration (deg/s, deg/s^2) at the times ``t`` (s) to a
     :func:`profile_grid`; return the lines, shape (2, 3), for :func:`set_profiles`."""
-    style = {"color": "tab:blue"} | style
+    style = {"color": "#0072B2"} | style
     lines = np.empty((2, 3), dtype=object)
     for row in range(2):
         for i in range(3):
@@ -183,17 +183,17 @@ def plot_tip_path(arm: Planar3R, motion: Motion, n: int = 301, ghosts: int = 6) 
         qk = motion.sample([tk])[0][0]
         draw_arm(plane, arm, qk, color=color, linewidth=1.5, markersize=3, alpha=0.8,
                  label=f"arm at t = {tk:.2f} s" if tk in (instants[0], instants[-1]) else None)
-    plane.plot(pose[:, 0], pose[:, 1], color="tab:orange", linewidth=2.5,
+    plane.plot(pose[:, 0], pose[:, 1], color="#E69F00", linewidth=2.5,
                label="end-effector path")
-    plane.plot(*pose[0, :2], "o", color="tab:green", label="start $p_A$")
-    plane.plot(*pose[-1, :2], "s", color="tab:red", label="goal $p_B$")
+    plane.plot(*pose[0, :2], "o", color="#009E73", label="start $p_A$")
+    plane.plot(*pose[-1, :2], "s", color="#D55E00", label="goal $p_B$")
     square_axes(plane, sum(arm.lengths), "End-effector path")
     zoom_on_motion(plane, arm, q)
     phi = np.degrees(np.unwrap(pose[:, 2]))
-    orient.plot(t, phi, color="tab:purple", label="$\\phi(t) = q_1 + q_2 + q_3$")
+    orient.plot(t, phi, color="#CC79A7", label="$\\phi(t) = q_1 + q_2 + q_3$")
     orient.axhline(np.degrees(pose[0, 2]), color="0.4", linestyle=":", label="$\\phi_A$")
     k = int(np.argmax(np.abs(phi - phi[0])))
-    orient.plot(t[k], phi[k], "o", color="tab:purple",
+    orient.plot(t[k], phi[k], "o", color="#CC79A7",
                 label=f"largest deviation {phi[k] - phi[0]:.1f}° at t = {t[k]:.2f} s")
     orient.set_xlabel("t [s]")
     orient.set_ylabel("$\\phi$ [deg]")
@@ -228,7 +228,7 @@ def motion_animation(arm: Planar3R, motion: Motion, frames: int = 40, dpi: float
     zoom_on_motion(ax, arm, q)
     draw_arm(ax, arm, q[-1], color="0.75", linewidth=1.5, label="goal")
     line = draw_arm(ax, arm, q[0], label="arm")
-    (trace,) = ax.plot([], [], color="tab:orange", linewidth=1.5, label="end-effector path")
+    (trace,) = ax.plot([], [], color="#E69F00", linewidth=1.5, label="end-effector path")
     title = ax.set_title("")
     ax.legend(loc="upper left", fontsize=10)
 

@@ -26,7 +26,7 @@ from .basics import (
 )
 
 #: The colours of the arm on successive rims of a workspace.
-RIM_COLORS = ("tab:blue", "tab:orange", "tab:green", "tab:red")
+RIM_COLORS = ("#0072B2", "#E69F00", "#009E73", "#D55E00")
 
 
 def region_path(region: Region) -> Path:
@@ -108,7 +108,7 @@ def plot_sampled_workspace(arm: Planar3R, q) -> Figure:
     fig = figure(5.8, 6.4)
     ax = fig.subplots()
     draw_region(ax, region, label=f"primary workspace [{r1:.2f}, {R1:.2f}] m")
-    ax.scatter(tips[:, 0], tips[:, 1], s=0.6, color="tab:blue", alpha=0.4, linewidths=0,
+    ax.scatter(tips[:, 0], tips[:, 1], s=0.6, color="#0072B2", alpha=0.4, linewidths=0,
                label=f"{len(tips):,} random configurations".replace(",", " "), rasterized=True)
     for k, radius in enumerate((r1, R1)):
         ax.plot(*circle_xy(radius), "r-", linewidth=1, label="$r_1$, $R_1$" if k == 0 else None)
@@ -137,9 +137,9 @@ def plot_wrist_circles(arm: Planar3R, rhos, phis) -> Figure:
         wx, wy = circle_xy(arm.l3, (rho, 0.0), n=721)
         held = auxiliary.contains(wx, wy)
         ax.plot(np.where(held, wx, np.nan), np.where(held, wy, np.nan), "-",
-                color="tab:green", linewidth=3, label="wrist reachable")
+                color="#009E73", linewidth=3, label="wrist reachable")
         ax.plot(np.where(held, np.nan, wx), np.where(held, np.nan, wy), "-",
-                color="tab:red", linewidth=3, label="wrist out of reach")
+                color="#D55E00", linewidth=3, label="wrist out of reach")
         ax.plot(rho, 0.0, "ko", markersize=5, label="candidate point")
         ax.set_title(f"ρ = {rho:.2f} m: {count} of {len(phis)} orientations")
         ax.set_aspect("equal")
@@ -202,7 +202,7 @@ def plot_secondary_shapes(shapes: dict) -> Figure:
                                        f"{_radius_label(secondary)}")
         if secondary.is_empty:  # the wrist positions about the middle of the sub-arm's ring
             (ra, Ra), = arm.auxiliary_workspace().annuli
-            ax.plot(*circle_xy(arm.l3, ((ra + Ra) / 2, 0.0)), ":", color="tab:red",
+            ax.plot(*circle_xy(arm.l3, ((ra + Ra) / 2, 0.0)), ":", color="#D55E00",
                     linewidth=2, label="wrist positions at mid-ring: too wide")
     for ax in axes[len(shapes):]:
         ax.set_visible(False)
@@ -224,7 +224,7 @@ def plot_orientation_coverage(shapes: dict, phis, n: int = 121) -> Figure:
         for k, (inner, outer) in enumerate(arm.secondary_workspace().annuli):
             ax.axvspan(inner, max(outer, inner + 0.005), color=SECONDARY_COLOR, alpha=0.5,
                        label="secondary workspace" if k == 0 else None)
-        ax.plot(rhos, share, ".-", color="tab:blue", markersize=4,
+        ax.plot(rhos, share, ".-", color="#0072B2", markersize=4,
                 label="orientations reached")
         ax.set_title(f"{_lengths_label(arm)}: {name}")
         ax.set_ylim(-5, 105)
