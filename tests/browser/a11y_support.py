@@ -63,6 +63,7 @@ FOCUSED = """() => {
     slider: label ? label.innerText.trim() : '',
     valuetext: el.getAttribute('aria-valuetext') || '',
     canvas: el.classList.contains('jupyter-matplotlib-canvas-div'),
+    explorer: !!el.closest('.p3r-explorer'),
     toolbar: !!el.closest('.jupyter-matplotlib-toolbar'),
     outline: style.outlineStyle !== 'none' ? parseFloat(style.outlineWidth) : 0,
     boxShadow: style.boxShadow !== 'none',

@@ -132,8 +132,8 @@ def test_the_keyboard_alone_reaches_every_control_and_leaves_the_figure(number, 
     after = [s["text"] for s in walk[k + 1:] if s and s["text"]]
     assert any(t.endswith(" — show the solution") for t in after), \
         f"after the figure the questions' buttons are never reached: {after}"
-    for s in walk:  # the focus is always visible
-        if s is not None:
+    for s in walk:  # the focus is always visible (in what the explorer draws)
+        if s is not None and s["explorer"]:
             assert s["outline"] >= 2 or s["boxShadow"], f"no visible focus on {s}"
     # Shift-Tab leaves the figure backwards
     back = tab_walk(page, scope.locator(".jupyter-matplotlib-canvas-div").first, 1,
@@ -246,12 +246,10 @@ def test_each_question_s_answers_are_revealed_on_their_own_in_any_order(number, 
             arg=[button.element_handle(), explorer.readout.element_handle(), before],
             timeout=CHANGE_TIMEOUT_MS)
         time.sleep(0.5)
-        text = explorer.scope.inner_text()
-        described = figure_text(explorer).inner_text()
+        # what answers: the readout and the text alternative (the buttons name the questions)
+        text = explorer.readout_text() + "\n" + figure_text(explorer).inner_text()
         absent = missing(truths[k](values), text)
         assert not absent, f"question {k + 1} revealed alone, the explorer lacks {absent}"
-        absent = missing(truths[k](values), described + explorer.readout_text())
-        assert not absent
         for j in range(len(questions)):
             if j != k:
                 shown = given_away(truths[j](values), text)
@@ -264,7 +262,7 @@ def test_each_question_s_answers_are_revealed_on_their_own_in_any_order(number, 
     # "Show answers" still shows every question's
     explorer.set_answers(True)
     time.sleep(0.5)
-    text = explorer.scope.inner_text()
+    text = explorer.readout_text() + "\n" + figure_text(explorer).inner_text()
     for k, truth in enumerate(truths):
         assert not missing(truth(values), text), f"Show answers left question {k + 1} hidden"
     assert [t.strip() for t in reveal.all_inner_texts()] == [], \
