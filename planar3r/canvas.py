@@ -111,9 +111,9 @@ def live_figure(width: float = 8.0, height: float = 4.0, dpi: float = 80) -> Fig
     FigureManager(canvas, 0)
     canvas.header_visible = False
     canvas.footer_visible = False
-    # The toolbar (home, pan, zoom, save) is shown: a keyboard reaches its buttons with Tab.
-    canvas.toolbar_visible = True
-    canvas.toolbar_position = "left"
+    # No toolbar: ipympl 0.10 draws it over the figure (it would hide titles and tick labels);
+    # the explorers' figures have fixed views, nothing to pan, zoom or save (README).
+    canvas.toolbar_visible = False
     canvas.resizable = False
     canvas.capture_scroll = False
     return fig

@@ -128,7 +128,8 @@ def test_the_keyboard_alone_reaches_every_control_and_leaves_the_figure(number, 
     assert inside, f"the figure is never focused: {names}"
     k = inside[0]
     assert not (walk[k + 1] or {}).get("canvas"), "Tab does not leave the figure (a trap)"
-    assert any(s and s["toolbar"] for s in walk), "the figure's toolbar is never reached"
+    # ipympl's toolbar is hidden (planar3r/canvas.py): none may be focused while invisible
+    assert not any(s and s["toolbar"] for s in walk), "a hidden toolbar took the focus"
     after = [s["text"] for s in walk[k + 1:] if s and s["text"]]
     assert any(t.endswith(" — show the solution") for t in after), \
         f"after the figure the questions' buttons are never reached: {after}"
