@@ -13,7 +13,13 @@ formats only the data, the current parameters and the question -- the answers co
 answer objects (:mod:`planar3r.answers`) either way, so hiding is a matter of what is formatted --
 the artists registered with :meth:`~Explorer.answer_artists` are not drawn, and those registered
 with :meth:`~Explorer.question_artists` (a question on the figure) are drawn instead. A slider moved
-with answers off keeps them off. Below the figure each of :attr:`Explorer.questions` has a
+with answers off keeps them off. **One question at a time**: each of :attr:`Explorer.questions`
+has its own toggle (:attr:`Explorer.reveal_buttons`, "<question> — show its answers"); a
+subclass formats and draws question ``k``'s answers while :meth:`~Explorer.revealed` ``(k)``,
+and ``Show answers`` turns every question's toggle on (off). Under the figure,
+:attr:`Explorer.figure_text` says what it shows (:meth:`~Explorer.describe`, holding back what
+the readout holds back), a polite live region in a page (:mod:`planar3r.a11y`). Below the
+figure each of :attr:`Explorer.questions` has a
 button, "<question> — show the solution", that reveals :meth:`~Explorer.solution_html` for the
 current parameters.
 
