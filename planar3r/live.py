@@ -75,6 +75,13 @@ SHOW_ITS, HIDE_ITS = "{question} — show its answers", "{question} — hide its
 
 _STYLE = {"description_width": "initial"}
 
+#: The live figures' resolution (dots per inch) at ``SCALE=1``: their smallest text, matplotlib's
+#: "small" (8.33 pt), is then 14 px high, the notebook's body text (JupyterLab's and Voila's
+#: ``--jp-content-font-size1``), legible on a projector.
+LIVE_DPI = 121
+#: The smallest text of a live figure, px: the notebook's body text.
+BODY_TEXT_PX = 14.0
+
 
 def _range(name: str, value: float, low: float, high: float, step: float,
            unit: str) -> tuple[float, float, float]:
@@ -252,7 +259,8 @@ class Explorer:
     figure_name: str = "figure (described in words below it)"
 
     def __init__(self, controls: dict[str, widgets.ValueWidget], width: float = 8.0,
-                 height: float = 4.0, dpi: float = 80, answers: bool | None = None) -> None:
+                 height: float = 4.0, dpi: float = LIVE_DPI,
+                 answers: bool | None = None) -> None:
         self.controls = controls
         self.fig = live_figure(width, height, dpi)
         self.readout = widgets.HTML(layout=widgets.Layout(min_width="16em"))

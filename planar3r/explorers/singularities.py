@@ -86,7 +86,7 @@ class SingularityExplorer(live.Explorer):
         controls = {f"q{i + 1}": live.angle_slider(f"q{i + 1}", v) for i, v in enumerate(q_deg)}
         controls |= {f"l{i + 1}": live.length_slider(f"l{i + 1}", v)
                      for i, v in enumerate(lengths)}
-        super().__init__(controls, width=8.0, height=4.0, dpi=80, answers=answers)
+        super().__init__(controls, width=8.0, height=4.0, dpi=live.LIVE_DPI, answers=answers)
         # The first draw laid the panels out; keep that layout, so that a redraw after a change
         # of view does not pay for the constrained-layout solver again.
         self.fig.set_layout_engine("none")
@@ -101,7 +101,7 @@ class SingularityExplorer(live.Explorer):
                                   label=f"velocity ellipse (x{self.ellipse_scale:g})")
         self.arm_line = plotting.draw_arm(ax, exam.ARM, [0.0, 0.0, 0.0], label="arm",
                                           markersize=5)
-        arm_legend = ax.legend(loc="lower left", fontsize="x-small", framealpha=0.8)
+        arm_legend = ax.legend(loc="lower left", fontsize="small", framealpha=0.8)
         plotting.square_axes(ax, 1.0, "Arm and velocity ellipse")
 
         # Ten flat colour bands, drawn cell by cell: they read as level sets, and a flat-coloured
@@ -117,7 +117,7 @@ class SingularityExplorer(live.Explorer):
         (self.marker,) = ax.plot([], [], "o", color="#D55E00", markeredgecolor="white",
                                  markersize=8, clip_on=False, label="current $(q_2, q_3)$")
         plotting.manipulability_axes(ax, "$H / H^*$ over $(q_2, q_3)$, any $q_1$")
-        legend = ax.legend(loc="center left", bbox_to_anchor=(0.0, 0.75), fontsize="x-small",
+        legend = ax.legend(loc="center left", bbox_to_anchor=(0.0, 0.75), fontsize="small",
                            framealpha=0.8)
         self.hidden_note = ax.text(0.5, 0.5, "Where is H = 0?\n(answers hidden)",
                                    transform=ax.transAxes, ha="center", va="center",

@@ -128,7 +128,7 @@ class SurfaceExplorer(live.Explorer):
         controls = {"q2": live.angle_slider("q2", q2), "q3": live.angle_slider("q3", q3)}
         controls |= {f"l{i + 1}": live.length_slider(f"l{i + 1}", v)
                      for i, v in enumerate(lengths)}
-        super().__init__(controls, width=9.6, height=3.4, dpi=80, answers=answers)
+        super().__init__(controls, width=9.6, height=3.4, dpi=live.LIVE_DPI, answers=answers)
         # The first draw (in super().__init__) ran the constrained layout; keep its positions.
         self.fig.set_layout_engine("none")
         self._blanks = self._panel_blanks()
@@ -162,7 +162,7 @@ class SurfaceExplorer(live.Explorer):
         (self.surface_marker,) = ax.plot([0.0], [0.0], [0.0], zorder=4, **current)
         plotting.surface_axes(ax, 1.0)
         self.surface_title = ax.set_title("H(q2, q3)", y=1.0)
-        ax.tick_params(labelsize="x-small", pad=0)
+        ax.tick_params(labelsize="small", pad=0)
         for axis in (ax.xaxis, ax.yaxis, ax.zaxis):
             axis.labelpad = 0
 
@@ -191,7 +191,7 @@ class SurfaceExplorer(live.Explorer):
         plotting.square_axes(ax, 1.0)
         self.h_text = ax.set_title("arm at q1 = 0\nH", fontsize="small", y=1.0)
         # One legend for the three panels, under them, where no moving artist goes.
-        self.legend = fig.legend(loc="outside lower center", ncols=5, fontsize="x-small",
+        self.legend = fig.legend(loc="outside lower center", ncols=5, fontsize="small",
                                  frameon=False, columnspacing=1.5)
 
         # In drawing order (the surface under its markers): layer 1, then layer 2.

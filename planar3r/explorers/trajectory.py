@@ -37,6 +37,7 @@ from matplotlib.ticker import MaxNLocator
 from .. import a11y, answers, exam, plotting
 from ..arm import Planar3R
 from ..live import (
+    LIVE_DPI,
     Explorer,
     angle_slider,
     bound_slider,
@@ -118,7 +119,7 @@ class TrajectoryExplorer(Explorer):
     def __init__(self, V_deg_s=exam.V_DEG_S, A_deg_s2=exam.A_DEG_S2, goal=exam.GOAL,
                  start=exam.START, lengths=exam.LENGTHS, show: int = 0, samples: int = 241,
                  answers: bool | None = None, width: float = 10.0, height: float = 4.4,
-                 dpi: float = 80, V=None, A=None) -> None:
+                 dpi: float = LIVE_DPI, V=None, A=None) -> None:
         V_deg_s = triple("V", V, "deg/s") if V is not None else triple("V_deg_s", V_deg_s,
                                                                        "deg/s")
         A_deg_s2 = triple("A", A, "deg/s^2") if A is not None else triple("A_deg_s2", A_deg_s2,
@@ -193,7 +194,7 @@ class TrajectoryExplorer(Explorer):
         view = max(1.1 * reach, self.controls["x_B"].max, self.controls["y_B"].max) + 0.1
         ax.set_xlim(-view, view)
         ax.set_ylim(-view, view)
-        legend_style = {"loc": "center", "ncols": 2, "fontsize": "x-small", "handlelength": 1.5,
+        legend_style = {"loc": "center", "ncols": 2, "fontsize": "small", "handlelength": 1.5,
                         "columnspacing": 0.8, "frameon": False}
         legend = key.legend(*ax.get_legend_handles_labels(), **legend_style)
         # While the answers are hidden: the same key without the answers' entries.

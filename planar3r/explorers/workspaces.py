@@ -27,6 +27,7 @@ import numpy as np
 from .. import answers, exam, plotting
 from ..arm import Planar3R
 from ..live import (
+    LIVE_DPI,
     Explorer,
     figure_html,
     html_table,
@@ -109,7 +110,7 @@ class WorkspaceExplorer(Explorer):
 
     def __init__(self, lengths=exam.LENGTHS, max_length: float = 1.0, step: float = 0.05,
                  answers: bool | None = None, width: float = 8.0, height: float = 4.6,
-                 dpi: float = 80) -> None:
+                 dpi: float = LIVE_DPI) -> None:
         self.arm = Planar3R(*triple("lengths", lengths, "m"))  # validates the lengths
         try:
             step = float(step)
@@ -166,7 +167,7 @@ class WorkspaceExplorer(Explorer):
                                (self.ax_secondary, "Which ones with every orientation φ?"))]
         # One legend below both panels, outside the axes: it is part of the cached background
         # and no workspace, however large, can cover it.
-        self.legend = self.fig.legend(loc="outside lower center", ncols=4, fontsize="x-small")
+        self.legend = self.fig.legend(loc="outside lower center", ncols=4, fontsize="small")
         self.animate(self.primary_patch, self.stretched, self.folded, self.primary_shadow,
                      self.secondary_patch, *self.aux_circles, *self.rim_arms,
                      *self.wrist_circles, self.empty_note, *self.samples, *self.question_notes,
