@@ -375,7 +375,7 @@ class Explorer:
         if not self._backgrounds:
             return None
         renderer = self.fig.canvas.get_renderer()
-        return {axis: axis.get_tightbbox(renderer) for axis in axes}
+        return {axis: _extent(axis, renderer) for axis in axes}
 
     def redraw_axes(self, changed: Iterable, before: dict | None) -> None:
         """From :meth:`update`: the limits of the axes ``changed`` moved (their extents
@@ -388,21 +388,24 @@ class Explorer:
         if before is None:
             return
         renderer = self.fig.canvas.get_renderer()
-        boxes = {axis: axis.get_tightbbox(renderer) for axis in self.fig.axes
-                 if axis.get_visible() and axis.axison}
+        boxes = {axis: _extent(axis, renderer) for axis in self.fig.axes
+                 if axis.get_visible()}  # axes drawn without axis lines too (a legend's)
         todo = [axis for axis in changed if axis in boxes]
-        areas = [Bbox.union([before.get(a, boxes[a]), boxes[a]]) for a in todo]
+        # A blank reaches a few pixels beyond the boxes: the antialiased edge of a line on a
+        # box's border (a spine of 1.3 px at 121 dpi) spills into the next pixel column.
+        pad = 2.0
+        areas = [Bbox.union([before.get(a, boxes[a]), boxes[a]]).padded(pad) for a in todo]
         grown = True
         while grown:  # the axes that a blank reaches are drawn again too
             grown = False
             for axis, box in boxes.items():
                 if axis not in todo and any(box.overlaps(area) for area in areas):
                     todo.append(axis)
-                    areas.append(Bbox.union([before.get(axis, box), box]))
+                    areas.append(Bbox.union([before.get(axis, box), box]).padded(pad))
                     grown = True
         color = self.fig.get_facecolor()
         for area in areas:
-            blank = Rectangle((area.x0 - 1, area.y0 - 1), area.width + 2, area.height + 2,
+            blank = Rectangle((area.x0, area.y0), area.width, area.height,
                               transform=IdentityTransform(), facecolor=color, edgecolor="none")
             blank.set_figure(self.fig)
             self.redraw_background(blank)
@@ -600,6 +603,17 @@ class Explorer:
         data = bundle[0] if isinstance(bundle, tuple) else bundle
         data["image/png"] = base64.b64encode(self.png()).decode("ascii")
         return bundle
+
+
+def _extent(axis, renderer):
+    """Pixel box of ``axis`` with everything it draws: its tight box, and its legends' boxes
+    (an axes without axis lines holding a legend reports only its own patch)."""
+    from matplotlib.legend import Legend
+    from matplotlib.transforms import Bbox
+
+    legends = [c.get_window_extent(renderer) for c in axis.get_children()
+               if isinstance(c, Legend) and c.get_visible()]
+    return Bbox.union([axis.get_tightbbox(renderer), *legends])
 
 
 def text(sentence: str) -> str:

@@ -332,10 +332,11 @@ class TrajectoryExplorer(Explorer):
             line.set_visible(motion is not None and self.revealed(0))
         for i, title in enumerate(self.titles):
             if motion is None or not self.revealed(1):
-                title.set_text(f"joint {i + 1}" + ("" if motion is not None else ": no motion"))
+                # two lines, as with the answers: the layout (frozen at the first draw) is the same
+                title.set_text(f"joint {i + 1}\n" + (" " if motion is not None else "no motion"))
             else:
                 j = shown.times.joints[i]
-                title.set_text(f"joint {i + 1}: case {j.case}, $T_{i + 1}$ = {j.profile.T:.3g} s")
+                title.set_text(f"joint {i + 1}: case {j.case}\n$T_{i + 1}$ = {j.profile.T:.3g} s")
         self.time_text.set_text(f"T = {T:.4g} s")
 
     # -- readout -----------------------------------------------------------------------------
