@@ -269,3 +269,42 @@ def test_each_question_s_answers_are_revealed_on_their_own_in_any_order(number, 
     assert [t.strip() for t in reveal.all_inner_texts()] == [], \
         "with every answer shown, a question's toggle still offers to show them"
     assert_no_errors_on_page(page_watch, page.locator("body"))
+
+
+@pytest.mark.parametrize("number", NUMBERS)
+def test_no_serious_axe_violation_in_a_notebook_s_outputs_in_jupyterlab(number, lab, page_watch):
+    """Every output the collection draws in JupyterLab (tables, pictures, the live explorer after
+    Run All); JupyterLab's own chrome is not ours and is left out."""
+    from .browser_support import lab_notebook, lab_run_all
+
+    page = page_watch.page
+    filename = next(n.filename for n in COLLECTION if n.number == number)
+    panel = lab_notebook(page, lab, filename)
+    lab_run_all(page, panel)
+    panel.locator(".jupyter-matplotlib").first.wait_for()
+    panel.locator(".p3r-figure-text[aria-live=polite]").first.wait_for()
+    found = axe_violations(page, ".jp-OutputArea-output")
+    assert not found, f"{number} in JupyterLab:\n{describe(found)}"
+
+
+def test_no_serious_axe_violation_in_the_practice_notebook(chromium_path, page_watch, tmp_path):
+    """A student's practice notebook (``planar3r practice --seed 31``), executed as a Voila app."""
+    import subprocess
+    import sys
+
+    from .browser_support import isolated_env, start_voila
+
+    folder = tmp_path / "practice"
+    folder.mkdir()
+    subprocess.run([sys.executable, "-m", "planar3r", "practice", "--seed", "31", "--out",
+                    str(folder)], check=True, capture_output=True, timeout=120)
+    path = next(folder.glob("practice-*.ipynb"))
+    server = start_voila(folder, isolated_env(tmp_path / "jupyter"), tmp_path)
+    try:
+        page = page_watch.page
+        page.goto(server.url(f"voila/render/{path.name}"))
+        page.locator("body").locator("pre", has_text="not answered yet").first.wait_for()
+        found = axe_violations(page, ".jp-Cell")
+        assert not found, f"the practice notebook:\n{describe(found)}"
+    finally:
+        server.stop()
