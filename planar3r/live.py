@@ -460,9 +460,18 @@ class Explorer:
         changed = set(self.controls) if changed is None else set(changed)
         self._full_redraw = full
         self._background_patch = []
-        self.readout.value = self.update(**self.values())
-        self._describe()
-        self._refresh_solutions()
+        text = self.update(**self.values())
+        try:
+            self._redraw(changed)
+        finally:
+            # After the frame (ipympl sends it as the figure is drawn): a page sees the new
+            # picture no later than the new numbers.
+            self.readout.value = text
+            self._describe()
+            self._refresh_solutions()
+
+    def _redraw(self, changed: set[str]) -> None:
+        """Draw what the ``changed`` sliders can have changed (:meth:`refresh`)."""
         numbers = sorted(self._layers)
         lowest = min((self.layers.get(name, 0) for name in changed),
                      default=numbers[-1] if numbers else 0)

@@ -427,12 +427,12 @@ class TrajectoryExplorer(Explorer):
         (question 2) and whether it is unique (question 3), each if its answers are shown."""
         plan, choice = self.plan, self.choice
         x, y, phi = plan.r_goal
-        xa, ya, pa = plan.r_start
         c = self.controls
         V = ", ".join(f"{c[f'V{i}'].value:g}" for i in (1, 2, 3))
         A = ", ".join(f"{c[f'A{i}'].value:g}" for i in (1, 2, 3))
-        lines = [f"Left panel, the task: the arm at the start pose ({xa:.2f} m, {ya:.2f} m, "
-                 f"{np.degrees(pa):.0f}°); the goal p_B = ({x:.2f} m, {y:.2f} m) with heading "
+        # The start pose is not a slider: its numbers are left out (an answer could match one).
+        lines = [f"Left panel, the task: the arm at its start pose, grey; the goal p_B = "
+                 f"({x:.2f} m, {y:.2f} m) with heading "
                  f"φ_B = {np.degrees(phi):.0f}°, "
                  + ("inside" if plan.reachable else "outside: unreachable,")
                  + " the shaded region where a goal with this orientation is reachable. "

@@ -257,9 +257,14 @@ def test_each_question_s_answers_are_revealed_on_their_own_in_any_order(number, 
                 assert not shown, (f"question {k + 1} revealed alone gives question {j + 1} "
                                    f"away: {shown}")
         assert explorer.answers_label() == "Show answers"
+        revealed = explorer.readout_text()
         button.click()  # hidden again
-        page.wait_for_function("b => b.innerText.includes('show its answers')",
-                               arg=button.element_handle(), timeout=CHANGE_TIMEOUT_MS)
+        page.wait_for_function(
+            "([b, r, before]) => b.innerText.includes('show its answers')"
+            " && r.innerText !== before",
+            arg=[button.element_handle(), explorer.readout.element_handle(), revealed],
+            timeout=CHANGE_TIMEOUT_MS)
+        time.sleep(0.5)
     # "Show answers" still shows every question's
     explorer.set_answers(True)
     time.sleep(0.5)
