@@ -107,7 +107,8 @@ SCRIPT = r"""
     queued = false;
     document.querySelectorAll('.EXPLORER').forEach(explorer);
     document.querySelectorAll('.jp-RenderedHTMLCommon, .jp-RenderedMarkdown, '
-                              + '.MathJax_Display, mjx-container').forEach(scrollable);
+                              + '.jp-RenderedLatex, .MathJax_Display, mjx-container')
+      .forEach(scrollable);
   };
   function later() { if (!queued) { queued = true; requestAnimationFrame(A.scan); } }
   new MutationObserver(later).observe(document.body, {

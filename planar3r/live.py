@@ -645,7 +645,7 @@ def html_table(rows: Iterable[tuple[str, str]]) -> str:
     return f"<table>{cells}</table>"
 
 
-def figure_alt(figure) -> str:
+def figure_alt(figure, lead: str = "Figure, the steps above drawn") -> str:
     """A text alternative of a static figure for its ``<img>``: what its panels are (their
     titles, else their axis labels), the numbers being in the solution's steps beside it.
 
@@ -667,7 +667,7 @@ def figure_alt(figure) -> str:
             parts.append(title)
     if figure.get_suptitle() if hasattr(figure, "get_suptitle") else False:
         parts.insert(0, figure.get_suptitle())
-    return "Figure, the steps above drawn: " + ("; ".join(parts) or "the arm") + "."
+    return f"{lead}: " + ("; ".join(parts) or "the arm") + "."
 
 
 def figure_html(figure, width: str = "100%", alt: str | None = None) -> str:

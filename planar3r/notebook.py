@@ -122,6 +122,26 @@ def setup() -> None:
     shell = get_ipython()
     if shell is not None:
         shell.run_line_magic("matplotlib", "inline")
+        # A figure shown as a cell's result is an <img> with a text alternative (JupyterLab
+        # gives an image/png output none; the notebook format has no place for one).
+        from matplotlib.figure import Figure
+
+        shell.display_formatter.formatters["text/html"].for_type(Figure, figure_img)
+
+
+def figure_img(fig) -> str:
+    """A static figure as an HTML ``<img>`` (an embedded PNG at the figure's dpi) with its
+    text alternative (:func:`planar3r.live.figure_alt`: what its panels show)."""
+    import base64
+    from io import BytesIO
+
+    from .live import figure_alt
+
+    buffer = BytesIO()
+    fig.savefig(buffer, format="png", bbox_inches="tight")
+    data = base64.b64encode(buffer.getvalue()).decode("ascii")
+    alt = html.escape(figure_alt(fig, "Figure"), quote=True)
+    return f'<img src="data:image/png;base64,{data}" alt="{alt}">'
 
 
 def cell(value, spec: str | None = None) -> str:
@@ -243,4 +263,9 @@ def animation(arm, motion, frames: int = 31):
     from .plotting import motion_animation
 
     anim = motion_animation(arm, motion, frames=10 if UNDER_TEST else frames)
-    return HTML(anim.to_jshtml())
+    # matplotlib's player: its frame slider gets a name, its picture a text alternative.
+    page = anim.to_jshtml().replace(
+        '<input id="_anim_slider', '<input aria-label="animation frame" id="_anim_slider')
+    page = page.replace('<img id="_anim_img', '<img alt="the arm moving along the motion, '
+                        'frame by frame" id="_anim_img')
+    return HTML(page)
