@@ -111,6 +111,8 @@ def live_figure(width: float = 8.0, height: float = 4.0, dpi: float = 80) -> Fig
     FigureManager(canvas, 0)
     canvas.header_visible = False
     canvas.footer_visible = False
+    # No toolbar: ipympl 0.10 draws it over the figure (it would hide titles and tick labels);
+    # the explorers' figures have fixed views, nothing to pan, zoom or save (README).
     canvas.toolbar_visible = False
     canvas.resizable = False
     canvas.capture_scroll = False

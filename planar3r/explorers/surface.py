@@ -106,6 +106,9 @@ class SurfaceExplorer(live.Explorer):
 
     questions = ("Bonus question — the maximum of H",)
 
+    figure_name = ("Figure: the surface H(q2, q3) (left), its level curves (middle) and the arm "
+                   "(right), described in words below it")
+
     def __init__(self, q_deg=(60.0, 45.0), lengths=exam.LENGTHS,
                  surface_points: int = SURFACE_POINTS, step: float = STEP,
                  levels: int = LEVELS, answers: bool | None = None, q=None) -> None:
@@ -125,7 +128,7 @@ class SurfaceExplorer(live.Explorer):
         controls = {"q2": live.angle_slider("q2", q2), "q3": live.angle_slider("q3", q3)}
         controls |= {f"l{i + 1}": live.length_slider(f"l{i + 1}", v)
                      for i, v in enumerate(lengths)}
-        super().__init__(controls, width=9.6, height=3.4, dpi=80, answers=answers)
+        super().__init__(controls, width=9.6, height=3.4, dpi=live.LIVE_DPI, answers=answers)
         # The first draw (in super().__init__) ran the constrained layout; keep its positions.
         self.fig.set_layout_engine("none")
         self._blanks = self._panel_blanks()
@@ -159,7 +162,7 @@ class SurfaceExplorer(live.Explorer):
         (self.surface_marker,) = ax.plot([0.0], [0.0], [0.0], zorder=4, **current)
         plotting.surface_axes(ax, 1.0)
         self.surface_title = ax.set_title("H(q2, q3)", y=1.0)
-        ax.tick_params(labelsize="x-small", pad=0)
+        ax.tick_params(labelsize="small", pad=0)
         for axis in (ax.xaxis, ax.yaxis, ax.zaxis):
             axis.labelpad = 0
 
@@ -188,7 +191,7 @@ class SurfaceExplorer(live.Explorer):
         plotting.square_axes(ax, 1.0)
         self.h_text = ax.set_title("arm at q1 = 0\nH", fontsize="small", y=1.0)
         # One legend for the three panels, under them, where no moving artist goes.
-        self.legend = fig.legend(loc="outside lower center", ncols=5, fontsize="x-small",
+        self.legend = fig.legend(loc="outside lower center", ncols=5, fontsize="small",
                                  frameon=False, columnspacing=1.5)
 
         # In drawing order (the surface under its markers): layer 1, then layer 2.
@@ -272,7 +275,8 @@ class SurfaceExplorer(live.Explorer):
         self.map_marker.set_data([float(q2)], [float(q3)])
         self.surface_marker.set_data_3d([float(q2)], [float(q3)], [H])
         fraction = H / self.best.value
-        if not self.answers_shown:
+        self.q, self.H = q, H
+        if not self.revealed(0):
             self.surface_title.set_text("H(q2, q3): where is it largest?")
             self.h_text.set_text(f"arm at q1 = 0\nH = {H:.4g} m²")
             return self._question(q, H)
@@ -321,6 +325,26 @@ class SurfaceExplorer(live.Explorer):
             note += ("<p>Equal links: the maximisers do not depend on ℓ and H* = "
                      f"{best.value / lengths[0] ** 2:.4f} ℓ².</p>")
         return table + note
+
+    def describe(self) -> list[str]:
+        """The three panels in words: the current configuration and its H, and, with the
+        answers shown, the maximum H* and its two maximisers."""
+        q, H = self.q, self.H
+        q2, q3 = np.degrees(q[1:])
+        lengths = ", ".join(f"{v:.2f}" for v in self._lengths)
+        lines = [f"Link lengths {lengths} m. Left: the surface H(q2, q3) over −180° to 180°; "
+                 f"middle: its level curves; right: the arm at q1 = 0. The current (q2, q3) = "
+                 f"({q2:.0f}°, {q3:.0f}°), where H = {H:.4f} m², is marked on both maps."]
+        if self.revealed(0):
+            best = self.best
+            (a2, a3), _ = np.degrees(best.configurations)
+            lines.append(f"Marked too: the two maxima, H* = {best.value:.4f} m² at (q2*, q3*) = "
+                         f"({a2:.1f}°, {a3:.1f}°) and ({-a2:.1f}°, {-a3:.1f}°); here H is "
+                         f"{100 * H / best.value:.1f}% of H*; the optimal arm is drawn dashed "
+                         "and the singular pairs (H = 0) crossed.")
+        else:
+            lines.append("Asked: where is H largest, and how large? (answers hidden)")
+        return lines
 
     # -- the worked solution -------------------------------------------------------------------
     def solution_html(self, k: int) -> str:
