@@ -179,3 +179,28 @@ def paragraphs(lines) -> str:
     '<p>H &lt; 1</p><p>Two arms.</p>'
     """
     return "".join(f"<p>{html.escape(line, quote=False)}</p>" for line in lines)
+
+
+def figure_alt(figure, lead: str = "Figure, the steps above drawn") -> str:
+    """A text alternative of a static figure for its ``<img>``: what its panels are (their
+    titles, else their axis labels), the numbers being in the solution's steps beside it.
+
+    >>> from matplotlib.figure import Figure
+    >>> fig = Figure()
+    >>> fig.subplots().set_title("Primary workspace")
+    Text(0.5, 1.0, 'Primary workspace')
+    >>> figure_alt(fig)
+    'Figure, the steps above drawn: Primary workspace.'
+    """
+    import re
+
+    parts = []
+    for axis in figure.axes:
+        title = axis.get_title() or " vs ".join(t for t in (axis.get_ylabel(), axis.get_xlabel())
+                                                if t)
+        title = re.sub(r"[$\\{}]", "", title).strip()
+        if title and title not in parts:
+            parts.append(title)
+    if figure.get_suptitle() if hasattr(figure, "get_suptitle") else False:
+        parts.insert(0, figure.get_suptitle())
+    return f"{lead}: " + ("; ".join(parts) or "the arm") + "."

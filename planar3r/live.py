@@ -670,34 +670,9 @@ def html_table(rows: Iterable[tuple[str, str]]) -> str:
     return f"<table>{cells}</table>"
 
 
-def figure_alt(figure, lead: str = "Figure, the steps above drawn") -> str:
-    """A text alternative of a static figure for its ``<img>``: what its panels are (their
-    titles, else their axis labels), the numbers being in the solution's steps beside it.
-
-    >>> from matplotlib.figure import Figure
-    >>> fig = Figure()
-    >>> fig.subplots().set_title("Primary workspace")
-    Text(0.5, 1.0, 'Primary workspace')
-    >>> figure_alt(fig)
-    'Figure, the steps above drawn: Primary workspace.'
-    """
-    import re
-
-    parts = []
-    for axis in figure.axes:
-        title = axis.get_title() or " vs ".join(t for t in (axis.get_ylabel(), axis.get_xlabel())
-                                                if t)
-        title = re.sub(r"[$\\{}]", "", title).strip()
-        if title and title not in parts:
-            parts.append(title)
-    if figure.get_suptitle() if hasattr(figure, "get_suptitle") else False:
-        parts.insert(0, figure.get_suptitle())
-    return f"{lead}: " + ("; ".join(parts) or "the arm") + "."
-
-
 def figure_html(figure, width: str = "100%", alt: str | None = None) -> str:
     """A static matplotlib Figure as an ``<img>`` (an embedded PNG), for a solution panel, with
-    ``alt`` as its text alternative (default :func:`figure_alt`)."""
+    ``alt`` as its text alternative (default :func:`planar3r.a11y.figure_alt`)."""
     from io import BytesIO
 
     from matplotlib.backends.backend_agg import FigureCanvasAgg
@@ -706,7 +681,7 @@ def figure_html(figure, width: str = "100%", alt: str | None = None) -> str:
     buffer = BytesIO()
     figure.savefig(buffer, format="png", dpi=80)
     data = base64.b64encode(buffer.getvalue()).decode("ascii")
-    alt = html.escape(figure_alt(figure) if alt is None else alt, quote=True)
+    alt = html.escape(a11y.figure_alt(figure) if alt is None else alt, quote=True)
     return f'<img src="data:image/png;base64,{data}" alt="{alt}" style="max-width:{width}">'
 
 

@@ -131,11 +131,11 @@ def setup() -> None:
 
 def figure_img(fig) -> str:
     """A static figure as an HTML ``<img>`` (an embedded PNG at the figure's dpi) with its
-    text alternative (:func:`planar3r.live.figure_alt`: what its panels show)."""
+    text alternative (:func:`planar3r.a11y.figure_alt`: what its panels show)."""
     import base64
     from io import BytesIO
 
-    from .live import figure_alt
+    from .a11y import figure_alt
 
     buffer = BytesIO()
     fig.savefig(buffer, format="png", bbox_inches="tight")
