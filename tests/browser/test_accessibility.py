@@ -12,7 +12,6 @@ page's answers.
 from __future__ import annotations
 
 import re
-import time
 
 import pytest
 
@@ -49,11 +48,21 @@ def figure_text(explorer):
     return explorer.scope.locator(".p3r-figure-text")
 
 
+def wait_named(explorer) -> None:
+    """Until the page script has named the explorer's controls and its figure (it runs on the
+    frame after the widgets are drawn): every slider has its name, the figure its role."""
+    explorer.page.wait_for_function(
+        "scope => [...scope.querySelectorAll('[role=slider]')]"
+        ".every(s => s.getAttribute('aria-label') && s.getAttribute('aria-valuetext'))"
+        " && scope.querySelector('[role=img][aria-label]') !== null",
+        arg=explorer.scope.element_handle(), timeout=CHANGE_TIMEOUT_MS)
+
+
 @pytest.mark.parametrize("number", NUMBERS)
 def test_no_serious_axe_violation_with_the_answers_hidden_and_shown(number, voila, page_watch):
     page = page_watch.page
     explorer = open_app(voila, page, number)
-    time.sleep(1.0)  # the page script names the controls on the next frame
+    wait_named(explorer)
     found = axe_violations(page)
     assert not found, f"{number}, answers hidden:\n{describe(found)}"
     explorer.set_answers(True)
@@ -107,7 +116,7 @@ def test_the_keyboard_alone_reaches_every_control_and_leaves_the_figure(number, 
                                                                         page_watch):
     page = page_watch.page
     explorer = open_app(voila, page, number)
-    time.sleep(1.0)
+    wait_named(explorer)
     scope = explorer.scope
     first = scope.locator("[role=slider]").first
     controls = (scope.locator("[role=slider]").count() + scope.locator("button").count()
@@ -234,7 +243,7 @@ def test_each_question_s_answers_are_revealed_on_their_own_in_any_order(number, 
         page.wait_for_function("([r, b]) => r.innerText !== b",
                                arg=[explorer.readout.element_handle(), before],
                                timeout=CHANGE_TIMEOUT_MS)
-        time.sleep(0.5)
+        explorer.wait_settled()
     values = explorer.slider_values()
     for k in reversed(range(len(questions))):  # the last question first: any order
         button = explorer.scope.locator("button").filter(has_text=questions[k]).filter(
@@ -246,7 +255,7 @@ def test_each_question_s_answers_are_revealed_on_their_own_in_any_order(number, 
             " && r.innerText !== before",
             arg=[button.element_handle(), explorer.readout.element_handle(), before],
             timeout=CHANGE_TIMEOUT_MS)
-        time.sleep(0.5)
+        explorer.wait_settled()
         # what answers: the readout and the text alternative (the buttons name the questions)
         text = explorer.readout_text() + "\n" + figure_text(explorer).inner_text()
         absent = missing(truths[k](values), text)
@@ -264,10 +273,10 @@ def test_each_question_s_answers_are_revealed_on_their_own_in_any_order(number, 
             " && r.innerText !== before",
             arg=[button.element_handle(), explorer.readout.element_handle(), revealed],
             timeout=CHANGE_TIMEOUT_MS)
-        time.sleep(0.5)
+        explorer.wait_settled()
     # "Show answers" still shows every question's
     explorer.set_answers(True)
-    time.sleep(0.5)
+    explorer.wait_settled()
     text = explorer.readout_text() + "\n" + figure_text(explorer).inner_text()
     for k, truth in enumerate(truths):
         assert not missing(truth(values), text), f"Show answers left question {k + 1} hidden"
