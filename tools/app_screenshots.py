@@ -10,7 +10,6 @@ docs/app_NN_answers.png (after a click on "Show answers").
 from __future__ import annotations
 
 import sys
-import time
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -34,11 +33,11 @@ def main(argv: list[str]) -> None:
             has=page.locator(".jupyter-matplotlib")).last
         view = support.ExplorerView(page, scope)
         view.wait_shown()
-        time.sleep(1.0)  # the first full frame
+        view.wait_settled()  # the first full frame, and the text beside it
         out = ROOT / "docs"
         scope.screenshot(path=str(out / f"app_{entry.number}_question.png"))
         view.set_answers(True)
-        time.sleep(1.0)
+        view.wait_settled()
         scope.screenshot(path=str(out / f"app_{entry.number}_answers.png"))
         support.assert_no_errors_on_page(watch, scope)
         watch.close()
