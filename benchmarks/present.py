@@ -50,14 +50,19 @@ def _support():
     return browser_support, present_support, ""
 
 
-def _one_notebook(nb: str, browser, bs, ps, base: Path, warm_samples: int) -> list[Row]:
+def _one_notebook(nb: str, browser, bs, ps, base: Path, warm_samples: int,
+                  pool: int | None = None) -> list[Row]:
     slider, key = ps.LIVE_SLIDER[nb]
     env = ps.present_env(bs.isolated_env(base / f"jupyter-{nb}"))
     label = f"time to interactive, `make present NB={nb}`"
     rows = []
+    # a pool smaller than make present's default (--quick): fewer kernels to preheat, the same
+    # page once one is warm
+    make_vars = () if pool is None else (f"POOL={pool}",)
+    smaller = "" if pool is None else f" (a pool of {pool}, --quick)"
 
     launched = time.monotonic()
-    server = ps.start_present(nb, env, base, port=bs.free_port())
+    server = ps.start_present(nb, env, base, *make_vars, port=bs.free_port())
     try:
         watch = bs.PageWatch(browser)
         page = ps.time_to_interactive(watch, server.local_url(), slider, key)
@@ -67,8 +72,8 @@ def _one_notebook(nb: str, browser, bs, ps, base: Path, warm_samples: int) -> li
             rows.append(Row(f"{label}: cold start", [], "s", note=f"not live: {page.state()}"))
         else:
             rows.append(Row(f"{label}: cold start", [live - launched], "s",
-                            note=f"from `make present` to a live slider; the page itself "
-                                 f"{page.live_s:.1f} s"))
+                            note=f"from `make present`{smaller} to a live slider; the page "
+                                 f"itself {page.live_s:.1f} s"))
         server.wait_ready(timeout=600)
         server.wait_pool_warm(timeout=600)
         samples, shown, failed = [], [], ""
@@ -82,8 +87,9 @@ def _one_notebook(nb: str, browser, bs, ps, base: Path, warm_samples: int) -> li
                 shown.append(page.shown_s)
             ps.close_page(watch, server)  # as a tab closed: its kernel is shut down
             server.wait_pool_warm(timeout=600)
-        note = (f"a fresh page; slider shown after {sorted(shown)[len(shown) // 2]:.2f} s "
-                "(median), then a key press" if shown else "")
+        note = (f"a fresh page{smaller}; slider shown after "
+                f"{sorted(shown)[len(shown) // 2]:.2f} s (median), then a key press"
+                if shown else "")
         if failed:
             note += f"; a page was **not live**: {failed}"
         rows.append(Row(f"{label}: warm server", samples, "s", Budget(WARM_BUDGET_S), note))
@@ -111,7 +117,8 @@ def _beyond_the_pool(nb: str, browser, bs, ps, base: Path, samples_n: int) -> Ro
 
 
 def rows(quick: bool = False) -> list[Row]:
-    """Cold and warm rows for every notebook (01 only when ``quick``), and one without a pool."""
+    """Cold and warm rows for every notebook (01 only, with a pool of 2 kernels, when
+    ``quick``), and one without a pool."""
     notebooks = NOTEBOOKS[:1] if quick else NOTEBOOKS
     bs, ps, missing = _support()
     if missing:
@@ -125,7 +132,8 @@ def rows(quick: bool = False) -> list[Row]:
         browser = bs.launch_chromium(playwright)
         try:
             for nb in notebooks:
-                out += _one_notebook(nb, browser, bs, ps, Path(tmp), 2 if quick else 5)
+                out += _one_notebook(nb, browser, bs, ps, Path(tmp), 2 if quick else 5,
+                                     pool=2 if quick else None)
             out.append(_beyond_the_pool("01", browser, bs, ps, Path(tmp), 1 if quick else 3))
         finally:
             browser.close()

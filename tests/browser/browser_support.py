@@ -418,6 +418,21 @@ class PageWatch:
         self.context.close()
 
 
+def keep_picture_if_failed(request, watch: PageWatch) -> bool:
+    """When the test of ``request`` failed (``browser_test_failed``, set by the conftest's
+    report hook), keep a picture of ``watch``'s whole page in :data:`SCREENSHOTS`; whether it
+    failed."""
+    if not getattr(request.node, "browser_test_failed", False):
+        return False
+    SCREENSHOTS.mkdir(parents=True, exist_ok=True)
+    name = "".join(c if c.isalnum() or c in "-_" else "_" for c in request.node.name)
+    try:
+        watch.page.screenshot(path=SCREENSHOTS / f"FAILED-{name}.png", full_page=True)
+    except Exception as error:  # the page may be gone: the failure itself matters more
+        print(f"no screenshot of the failed page: {error}")
+    return True
+
+
 def assert_no_errors_on_page(watch: PageWatch, scope) -> None:
     """No uncaught JavaScript error, no Python traceback and no stderr output in ``scope``."""
     assert not watch.js_errors, f"JavaScript errors: {watch.js_errors}"

@@ -16,6 +16,7 @@ from .browser_support import (
     PageWatch,
     chromium_or_skip,
     isolated_env,
+    keep_picture_if_failed,
     launch_chromium,
     start_lab,
     start_voila,
@@ -78,13 +79,7 @@ def page_watch(browser, request):
     errors collected; when the test fails, a picture of the whole page is kept."""
     watch = PageWatch(browser)
     yield watch
-    if getattr(request.node, "browser_test_failed", False):
-        SCREENSHOTS.mkdir(parents=True, exist_ok=True)
-        name = "".join(c if c.isalnum() or c in "-_" else "_" for c in request.node.name)
-        try:
-            watch.page.screenshot(path=SCREENSHOTS / f"FAILED-{name}.png", full_page=True)
-        except Exception as error:  # the page may be gone: the failure itself matters more
-            print(f"no screenshot of the failed page: {error}")
+    keep_picture_if_failed(request, watch)
     watch.close()
 
 

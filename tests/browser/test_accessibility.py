@@ -2,7 +2,13 @@
 serves it, checked with axe-core (the rules tagged wcag2a, wcag2aa, wcag21a, wcag21aa) with the
 answers hidden and shown, walked with the keyboard alone, its sliders' names and values read as
 a screen reader gets them, its figure's text alternative followed as a slider moves, and its
-questions' answers revealed one at a time.
+questions' answers revealed one at a time. Each notebook's outputs in JupyterLab are checked
+with axe where they are drawn there (``test_apps_in_browser.py``, after Run All).
+
+One page per notebook serves this module's tests (opening an app starts a kernel and runs the
+notebook, the most costly step): each test starts from the app as it opens -- every answer
+hidden, every solution closed -- and a page on which a test failed is opened anew for the next.
+The tests that move sliders read the values back from the page before computing their truth.
 
 Truth: the answers looked for (or for their absence) are computed by ``planar3r`` from the
 slider values read back from the page (tests/browser/test_lecture_mode.py), never read from the
@@ -18,7 +24,12 @@ import pytest
 from planar3r.collection import NOTEBOOKS as COLLECTION
 
 from .a11y_support import axe_violations, describe, tab_walk
-from .browser_support import CHANGE_TIMEOUT_MS, assert_no_errors_on_page
+from .browser_support import (
+    CHANGE_TIMEOUT_MS,
+    PageWatch,
+    assert_no_errors_on_page,
+    keep_picture_if_failed,
+)
 from .test_lecture_mode import (
     NUMBERS,
     Answer,
@@ -58,11 +69,78 @@ def wait_named(explorer) -> None:
         arg=explorer.scope.element_handle(), timeout=CHANGE_TIMEOUT_MS)
 
 
-@pytest.mark.parametrize("number", NUMBERS)
-def test_no_serious_axe_violation_with_the_answers_hidden_and_shown(number, voila, page_watch):
-    page = page_watch.page
-    explorer = open_app(voila, page, number)
-    wait_named(explorer)
+class App:
+    """One notebook's app, opened once for the module (:func:`app`)."""
+
+    def __init__(self, number: str, browser, voila) -> None:
+        self.number, self._browser, self._voila = number, browser, voila
+        self.watch = None
+        self.open()
+
+    def open(self) -> None:
+        if self.watch is not None:
+            self.watch.close()
+        self.watch = PageWatch(self._browser)
+        self.explorer = open_app(self._voila, self.watch.page, self.number)
+        wait_named(self.explorer)
+
+    @property
+    def page(self):
+        return self.watch.page
+
+    def as_opened(self) -> None:
+        """Back to the app as it opens: every question's answers hidden, every solution
+        closed (the sliders stay where a test left them)."""
+        explorer, page = self.explorer, self.page
+        changed = False
+        for _ in range(explorer.scope.locator("button").count()):
+            shown = explorer.scope.locator("button").filter(has_text=" — hide its answers")
+            if not shown.count():
+                break
+            button = shown.first
+            handle = button.element_handle()
+            button.click()
+            page.wait_for_function("b => b.innerText.includes('show its answers')", arg=handle,
+                                   timeout=CHANGE_TIMEOUT_MS)
+            changed = True
+        if explorer.answers_shown():
+            explorer.set_answers(False)
+        opened = [explorer.solution_toggles.nth(k).element_handle()
+                  for k in range(explorer.solution_toggles.count())
+                  if "hide the solution" in explorer.solution_toggles.nth(k).inner_text()]
+        for toggle in opened:
+            toggle.click()
+        if opened:
+            page.wait_for_function(
+                "toggles => toggles.every(b => b.innerText.includes('show the solution'))",
+                arg=opened, timeout=CHANGE_TIMEOUT_MS)
+        if changed or opened:
+            explorer.wait_settled()
+
+    def close(self) -> None:
+        self.watch.close()
+
+
+@pytest.fixture(scope="module", params=NUMBERS)
+def app(request, browser, voila):
+    """Notebook ``number``'s app as ``make present`` serves it, one page for the module."""
+    opened = App(request.param, browser, voila)
+    yield opened
+    opened.close()
+
+
+@pytest.fixture
+def as_opened(app, request):
+    """The module's page of a notebook, as the app opens; kept as a picture if the test fails,
+    and then opened anew for the next test."""
+    app.as_opened()
+    yield app
+    if keep_picture_if_failed(request, app.watch):
+        app.open()
+
+
+def test_no_serious_axe_violation_with_the_answers_hidden_and_shown(as_opened):
+    number, page, explorer = as_opened.number, as_opened.page, as_opened.explorer
     found = axe_violations(page)
     assert not found, f"{number}, answers hidden:\n{describe(found)}"
     explorer.set_answers(True)
@@ -74,114 +152,7 @@ def test_no_serious_axe_violation_with_the_answers_hidden_and_shown(number, voil
         timeout=CHANGE_TIMEOUT_MS)
     found = axe_violations(page)
     assert not found, f"{number}, answers and solutions shown:\n{describe(found)}"
-    assert_no_errors_on_page(page_watch, page.locator("body"))
-
-
-@pytest.mark.parametrize("number", NUMBERS)
-def test_sliders_say_what_they_are_with_their_unit_and_their_value_with_it(number, voila,
-                                                                          page_watch):
-    page = page_watch.page
-    explorer = open_app(voila, page, number)
-    sliders = explorer.scope.locator(".widget-slider").all()
-    assert sliders
-    for slider in sliders:
-        label = slider.locator(".widget-label").inner_text().strip()
-        unit = UNIT.search(label).group(1)
-        handle = slider.locator("[role=slider]")
-        page.wait_for_function("h => h.getAttribute('aria-label')", arg=handle.element_handle())
-        name = handle.get_attribute("aria-label")
-        assert name.endswith(f", {unit}"), f"{label}: accessible name {name!r} lacks the unit"
-        assert name == NAMES.get(label, name)
-        shown = slider.locator(".widget-readout").inner_text().strip()
-        assert handle.get_attribute("aria-valuetext") == f"{shown} {unit}"
-    # a key moves the value, and the value announced follows, with the unit
-    first = sliders[0]
-    handle = first.locator("[role=slider]")
-    before = handle.get_attribute("aria-valuetext")
-    handle.focus()
-    page.keyboard.press("ArrowLeft")
-    page.wait_for_function("([h, b]) => h.getAttribute('aria-valuetext') !== b",
-                           arg=[handle.element_handle(), before], timeout=CHANGE_TIMEOUT_MS)
-    unit = UNIT.search(first.locator(".widget-label").inner_text()).group(1)
-    assert handle.get_attribute("aria-valuetext").endswith(f" {unit}")
-    # every button says what it does: a name of its own, no icon-only button without a title
-    for button in explorer.scope.locator("button").all():
-        name = (button.inner_text().strip() or button.get_attribute("title") or
-                button.get_attribute("aria-label") or "")
-        assert name, f"a button without a name: {button.evaluate('b => b.outerHTML')[:200]}"
-
-
-@pytest.mark.parametrize("number", NUMBERS)
-def test_the_keyboard_alone_reaches_every_control_and_leaves_the_figure(number, voila,
-                                                                        page_watch):
-    page = page_watch.page
-    explorer = open_app(voila, page, number)
-    wait_named(explorer)
-    scope = explorer.scope
-    first = scope.locator("[role=slider]").first
-    controls = (scope.locator("[role=slider]").count() + scope.locator("button").count()
-                + scope.locator("select").count())
-    walk = tab_walk(page, first, 3 * controls + 10)
-    names = [s and (s["slider"] or s["name"]) for s in walk]
-    sliders = [s.locator(".widget-label").inner_text().strip()
-               for s in scope.locator(".widget-slider").all()]
-    reached = [s["slider"] for s in walk if s and s["role"] == "slider"]
-    assert reached[:len(sliders)] == sliders, f"sliders out of reading order: {reached}"
-    buttons = [t.strip() for t in scope.locator("button").all_inner_texts() if t.strip()]
-    for text in buttons:
-        assert any(s and s["text"] == text for s in walk), \
-            f"{text!r} is never reached with Tab; the focus went {names}"
-    order = [next(k for k, s in enumerate(walk) if s and s["text"] == t) for t in buttons]
-    assert order == sorted(order), f"buttons out of reading order: {buttons} at {order}"
-    inside = [k for k, s in enumerate(walk) if s and s["canvas"]]
-    assert inside, f"the figure is never focused: {names}"
-    k = inside[0]
-    assert not (walk[k + 1] or {}).get("canvas"), "Tab does not leave the figure (a trap)"
-    # ipympl's toolbar is hidden (planar3r/canvas.py): none may be focused while invisible
-    assert not any(s and s["toolbar"] for s in walk), "a hidden toolbar took the focus"
-    after = [s["text"] for s in walk[k + 1:] if s and s["text"]]
-    assert any(t.endswith(" — show the solution") for t in after), \
-        f"after the figure the questions' buttons are never reached: {after}"
-    for s in walk:  # the focus is always visible (in what the explorer draws)
-        if s is not None and s["explorer"]:
-            assert s["outline"] >= 2 or s["boxShadow"], f"no visible focus on {s}"
-    # Shift-Tab leaves the figure backwards
-    back = tab_walk(page, scope.locator(".jupyter-matplotlib-canvas-div").first, 1,
-                    key="Shift+Tab")
-    assert back[0]["canvas"] and back[1] and not back[1]["canvas"], \
-        f"Shift-Tab does not leave the figure: {back}"
-    # Enter on a focused button operates it
-    toggle = explorer.answers_toggle
-    toggle.focus()
-    page.keyboard.press("Enter")
-    page.wait_for_function("b => b.innerText.trim() === 'Hide answers'",
-                           arg=toggle.element_handle(), timeout=CHANGE_TIMEOUT_MS)
-    assert_no_errors_on_page(page_watch, page.locator("body"))
-
-
-@pytest.mark.parametrize("number", NUMBERS)
-def test_the_figure_has_a_polite_text_alternative_that_follows_the_sliders(number, voila,
-                                                                           page_watch):
-    page = page_watch.page
-    explorer = open_app(voila, page, number)
-    region = figure_text(explorer)
-    page.wait_for_function("r => r.getAttribute('aria-live') === 'polite'",
-                           arg=region.element_handle())
-    assert region.get_attribute("role") == "status"
-    figure = explorer.scope.locator(".jupyter-matplotlib-canvas-div").first
-    assert figure.get_attribute("role") == "img"
-    assert (figure.get_attribute("aria-label") or "").startswith("Figure:")
-    assert figure.get_attribute("aria-describedby") == region.get_attribute("id")
-    before = region.inner_text()
-    assert "answers hidden" in before
-    slider = explorer.scope.locator("[role=slider]").last
-    slider.focus()
-    page.keyboard.press("ArrowLeft")
-    page.wait_for_function("([r, b]) => r.innerText !== b", arg=[region.element_handle(), before],
-                           timeout=CHANGE_TIMEOUT_MS)
-    explorer.set_answers(True)
-    page.wait_for_function("r => !r.innerText.includes('answers hidden')",
-                           arg=region.element_handle(), timeout=CHANGE_TIMEOUT_MS)
+    assert_no_errors_on_page(as_opened.watch, page.locator("body"))
 
 
 #: For the notebooks with several questions: what each question's answers are (computed from
@@ -226,15 +197,16 @@ PER_QUESTION = {"01": [_primary, _secondary], "02": [_verdict, _q1_independent],
 MOVE_FIRST = {"01": ("l2 [m]", "ArrowLeft")}
 
 
-@pytest.mark.parametrize("number", sorted(PER_QUESTION))
-def test_each_question_s_answers_are_revealed_on_their_own_in_any_order(number, voila,
-                                                                        page_watch):
-    page = page_watch.page
-    explorer = open_app(voila, page, number)
+def test_each_question_s_answers_are_revealed_on_their_own_in_any_order(as_opened):
+    number, page, explorer = as_opened.number, as_opened.page, as_opened.explorer
     questions = questions_of(number)
+    reveal = explorer.scope.locator("button").filter(has_text=" — show its answers")
+    if number not in PER_QUESTION:  # one question: "Show answers" is its own toggle
+        assert len(questions) == 1 and reveal.count() == 0, \
+            f"{number} has {len(questions)} questions and {reveal.count()} own toggles"
+        return
     truths = PER_QUESTION[number]
     assert len(truths) == len(questions)
-    reveal = explorer.scope.locator("button").filter(has_text=" — show its answers")
     assert [t.strip() for t in reveal.all_inner_texts()] == \
         [f"{q} — show its answers" for q in questions]
     if number in MOVE_FIRST:
@@ -282,23 +254,104 @@ def test_each_question_s_answers_are_revealed_on_their_own_in_any_order(number, 
         assert not missing(truth(values), text), f"Show answers left question {k + 1} hidden"
     assert [t.strip() for t in reveal.all_inner_texts()] == [], \
         "with every answer shown, a question's toggle still offers to show them"
-    assert_no_errors_on_page(page_watch, page.locator("body"))
+    assert_no_errors_on_page(as_opened.watch, page.locator("body"))
 
 
-@pytest.mark.parametrize("number", NUMBERS)
-def test_no_serious_axe_violation_in_a_notebook_s_outputs_in_jupyterlab(number, lab, page_watch):
-    """Every output the collection draws in JupyterLab (tables, pictures, the live explorer after
-    Run All); JupyterLab's own chrome is not ours and is left out."""
-    from .browser_support import lab_notebook, lab_run_all
+def test_sliders_say_what_they_are_with_their_unit_and_their_value_with_it(as_opened):
+    page, explorer = as_opened.page, as_opened.explorer
+    sliders = explorer.scope.locator(".widget-slider").all()
+    assert sliders
+    for slider in sliders:
+        label = slider.locator(".widget-label").inner_text().strip()
+        unit = UNIT.search(label).group(1)
+        handle = slider.locator("[role=slider]")
+        page.wait_for_function("h => h.getAttribute('aria-label')", arg=handle.element_handle())
+        name = handle.get_attribute("aria-label")
+        assert name.endswith(f", {unit}"), f"{label}: accessible name {name!r} lacks the unit"
+        assert name == NAMES.get(label, name)
+        shown = slider.locator(".widget-readout").inner_text().strip()
+        assert handle.get_attribute("aria-valuetext") == f"{shown} {unit}"
+    # a key moves the value, and the value announced follows, with the unit
+    first = sliders[0]
+    handle = first.locator("[role=slider]")
+    before = handle.get_attribute("aria-valuetext")
+    handle.focus()
+    page.keyboard.press("ArrowLeft")
+    page.wait_for_function("([h, b]) => h.getAttribute('aria-valuetext') !== b",
+                           arg=[handle.element_handle(), before], timeout=CHANGE_TIMEOUT_MS)
+    unit = UNIT.search(first.locator(".widget-label").inner_text()).group(1)
+    assert handle.get_attribute("aria-valuetext").endswith(f" {unit}")
+    # every button says what it does: a name of its own, no icon-only button without a title
+    for button in explorer.scope.locator("button").all():
+        name = (button.inner_text().strip() or button.get_attribute("title") or
+                button.get_attribute("aria-label") or "")
+        assert name, f"a button without a name: {button.evaluate('b => b.outerHTML')[:200]}"
 
-    page = page_watch.page
-    filename = next(n.filename for n in COLLECTION if n.number == number)
-    panel = lab_notebook(page, lab, filename)
-    lab_run_all(page, panel)
-    panel.locator(".jupyter-matplotlib").first.wait_for()
-    panel.locator(".p3r-figure-text[aria-live=polite]").first.wait_for()
-    found = axe_violations(page, ".jp-OutputArea-output")
-    assert not found, f"{number} in JupyterLab:\n{describe(found)}"
+
+def test_the_keyboard_alone_reaches_every_control_and_leaves_the_figure(as_opened):
+    page, explorer = as_opened.page, as_opened.explorer
+    scope = explorer.scope
+    first = scope.locator("[role=slider]").first
+    controls = (scope.locator("[role=slider]").count() + scope.locator("button").count()
+                + scope.locator("select").count())
+    walk = tab_walk(page, first, 3 * controls + 10)
+    names = [s and (s["slider"] or s["name"]) for s in walk]
+    sliders = [s.locator(".widget-label").inner_text().strip()
+               for s in scope.locator(".widget-slider").all()]
+    reached = [s["slider"] for s in walk if s and s["role"] == "slider"]
+    assert reached[:len(sliders)] == sliders, f"sliders out of reading order: {reached}"
+    buttons = [t.strip() for t in scope.locator("button").all_inner_texts() if t.strip()]
+    for text in buttons:
+        assert any(s and s["text"] == text for s in walk), \
+            f"{text!r} is never reached with Tab; the focus went {names}"
+    order = [next(k for k, s in enumerate(walk) if s and s["text"] == t) for t in buttons]
+    assert order == sorted(order), f"buttons out of reading order: {buttons} at {order}"
+    inside = [k for k, s in enumerate(walk) if s and s["canvas"]]
+    assert inside, f"the figure is never focused: {names}"
+    k = inside[0]
+    assert not (walk[k + 1] or {}).get("canvas"), "Tab does not leave the figure (a trap)"
+    # ipympl's toolbar is hidden (planar3r/canvas.py): none may be focused while invisible
+    assert not any(s and s["toolbar"] for s in walk), "a hidden toolbar took the focus"
+    after = [s["text"] for s in walk[k + 1:] if s and s["text"]]
+    assert any(t.endswith(" — show the solution") for t in after), \
+        f"after the figure the questions' buttons are never reached: {after}"
+    for s in walk:  # the focus is always visible (in what the explorer draws)
+        if s is not None and s["explorer"]:
+            assert s["outline"] >= 2 or s["boxShadow"], f"no visible focus on {s}"
+    # Shift-Tab leaves the figure backwards
+    back = tab_walk(page, scope.locator(".jupyter-matplotlib-canvas-div").first, 1,
+                    key="Shift+Tab")
+    assert back[0]["canvas"] and back[1] and not back[1]["canvas"], \
+        f"Shift-Tab does not leave the figure: {back}"
+    # Enter on a focused button operates it
+    toggle = explorer.answers_toggle
+    toggle.focus()
+    page.keyboard.press("Enter")
+    page.wait_for_function("b => b.innerText.trim() === 'Hide answers'",
+                           arg=toggle.element_handle(), timeout=CHANGE_TIMEOUT_MS)
+    assert_no_errors_on_page(as_opened.watch, page.locator("body"))
+
+
+def test_the_figure_has_a_polite_text_alternative_that_follows_the_sliders(as_opened):
+    page, explorer = as_opened.page, as_opened.explorer
+    region = figure_text(explorer)
+    page.wait_for_function("r => r.getAttribute('aria-live') === 'polite'",
+                           arg=region.element_handle())
+    assert region.get_attribute("role") == "status"
+    figure = explorer.scope.locator(".jupyter-matplotlib-canvas-div").first
+    assert figure.get_attribute("role") == "img"
+    assert (figure.get_attribute("aria-label") or "").startswith("Figure:")
+    assert figure.get_attribute("aria-describedby") == region.get_attribute("id")
+    before = region.inner_text()
+    assert "answers hidden" in before
+    slider = explorer.scope.locator("[role=slider]").last
+    slider.focus()
+    page.keyboard.press("ArrowLeft")
+    page.wait_for_function("([r, b]) => r.innerText !== b", arg=[region.element_handle(), before],
+                           timeout=CHANGE_TIMEOUT_MS)
+    explorer.set_answers(True)
+    page.wait_for_function("r => !r.innerText.includes('answers hidden')",
+                           arg=region.element_handle(), timeout=CHANGE_TIMEOUT_MS)
 
 
 def test_no_serious_axe_violation_in_the_practice_notebook(chromium_path, page_watch, tmp_path):

@@ -1,6 +1,6 @@
 """Every notebook of the collection (:data:`planar3r.collection.NOTEBOOKS`), driven in a real
-browser: as a Voila app (what ``make present`` serves) and, for one of them, in JupyterLab after
-Run → Run All Cells.
+browser: as a Voila app (what ``make present`` serves) and in JupyterLab after Run → Run All
+Cells, where axe-core also checks every output the collection draws (WCAG 2.1 AA).
 
 Each test waits for the explorer's widgets, shows the answers (a Voila app opens with them
 hidden: a click on ``Show answers``; JupyterLab shows them from the start), moves a slider with
@@ -25,6 +25,7 @@ import planar3r
 from planar3r import exam
 from planar3r.collection import NOTEBOOKS as COLLECTION
 
+from .a11y_support import axe_violations, describe
 from .browser_support import (
     CHANGE_TIMEOUT_MS,
     HIDE_ANSWERS,
@@ -227,13 +228,19 @@ def test_notebook_works_as_a_voila_app(number, voila, page_watch, screenshots):
     assert_no_errors_on_page(page_watch, body)
 
 
-@pytest.mark.parametrize("number", NUMBERS[:1])
+@pytest.mark.parametrize("number", NUMBERS)
 def test_notebook_runs_and_responds_in_jupyterlab(number, lab, page_watch, screenshots):
+    """After Run All, every output the collection draws passes axe (WCAG 2.1 AA, issue #19;
+    JupyterLab's own chrome is not ours and is left out), and the explorer responds."""
     case = case_of(number)
     page = page_watch.page
     page.set_viewport_size({"width": 1280, "height": 1400})  # room for the whole explorer
     panel = lab_notebook(page, lab, case.notebook)
     lab_run_all(page, panel)
+    panel.locator(".jupyter-matplotlib").first.wait_for()
+    panel.locator(".p3r-figure-text[aria-live=polite]").first.wait_for()
+    found = axe_violations(page, ".jp-OutputArea-output")
+    assert not found, f"{number} in JupyterLab, after Run All:\n{describe(found)}"
     explorer = explorer_of(page, panel, case.slider)
     explorer.scope.scroll_into_view_if_needed()
     explorer.wait_shown()
