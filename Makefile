@@ -49,17 +49,13 @@ practice: venv  ## your own exam, answers checked as you go: make practice SEED=
 	test -f $(PRACTICE_NB) || $(BIN)/planar3r practice --seed $(SEED) --out $(PRACTICE_DIR)
 	$(BIN)/jupyter lab --ServerApp.root_dir=$(CURDIR) --LabApp.default_url=/lab/tree/$(PRACTICE_NB) $(LAB_ARGS)
 
-# make test runs the suite in two passes: everything but the browser tests spread over JOBS
-# processes (pytest-xdist; a notebook's cells, like a module's tests, stay in one process), then
-# the browser tests one at a time, as they share one browser and time what a page does. Both
-# passes run whatever the first gives; the target fails if either does.
+# make test spreads the suite over JOBS processes (pytest-xdist): the browser tests in one of them,
+# one after another (they share one browser and time what a page does), every other module's
+# or notebook's tests in one process each beside them (the grouping: conftest.py).
 JOBS ?= auto
 
 test: venv  ## run the whole test suite: unit tests, doctests, notebooks (nbval), browser tests
-	@status=0; \
-	$(BIN)/python -m pytest -m "not browser" -n $(JOBS) --dist loadscope || status=$$?; \
-	$(BIN)/python -m pytest -m browser || status=$$?; \
-	exit $$status
+	$(BIN)/python -m pytest -n $(JOBS) --dist loadgroup --no-loadscope-reorder
 
 lint: venv  ## ruff over the package, the tests and the notebooks
 	$(BIN)/ruff check .
