@@ -1,6 +1,6 @@
 """Rows 4: in a real browser, from a key press on a slider to the figure's new pixels.
 
-Every notebook of :mod:`planar3r.collection` is served as an app, as the browser tests serve it
+Every notebook of :mod:`planar3r.ui.collection` is served as an app, as the browser tests serve it
 (:mod:`tests/browser/browser_support.py <browser.browser_support>`: Voila on 127.0.0.1 in an
 isolated Jupyter environment, Debian's Chromium headless through Playwright, offline but for
 127.0.0.1). On each explorer, every slider (``--quick``: the first one of each kind) gets
@@ -38,7 +38,7 @@ from pathlib import Path
 
 import numpy as np
 
-from planar3r.collection import NOTEBOOKS
+from planar3r.ui.collection import NOTEBOOKS
 
 from .baseline import REFERENCE_MS
 from .timing import Budget, Row

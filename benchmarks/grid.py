@@ -15,7 +15,7 @@ import math
 import numpy as np
 
 from planar3r import Planar3R, exam
-from planar3r.manipulability import manipulability_grid
+from planar3r.core.manipulability import manipulability_grid
 
 from .baseline import literal_double_loop
 from .timing import Budget, Row, repeat

@@ -1,12 +1,12 @@
 """Rows 2: what a slider step costs in each notebook's explorer, from the new value to the frame.
 
-For every explorer in :mod:`planar3r.explorers` and every kind of slider it has (pose, link
+For every explorer in :mod:`planar3r.ui.explorers` and every kind of slider it has (pose, link
 lengths, bounds, ...), the benchmark sets ``explorer.controls[name].value`` -- exactly what the
 browser does when the slider moves -- and times the call with ``time.perf_counter``. That call
 runs the whole callback: the explorer's recomputation, the readout, and the canvas draw, i.e.
 
 - the Agg render (the whole figure, or, for sliders in a layer of animated artists -- see
-  :mod:`planar3r.live` --, the cached picture below that layer and the layers from it up,
+  :mod:`planar3r.ui.live` --, the cached picture below that layer and the layers from it up,
   blitted), and
 - ipympl's ``manager.refresh_all()``: ``canvas.get_diff_image()`` compares the new frame with the
   last one and encodes the difference as a PNG, and ``canvas.send_binary()`` ships it over the
@@ -14,9 +14,9 @@ runs the whole callback: the explorer's recomputation, the readout, and the canv
 
 Before timing, each canvas gets the message a browser sends once it shows the figure
 (``initialized``). Until then ipympl 0.10 would also re-encode every frame as a second, full PNG
-for the widget's saved snapshot (``_data_url``); :func:`planar3r.live.live_figure` turns that off
-from the start, so headless and in a browser a step costs the same. The PNG encoder is
-:func:`planar3r.live.png_bytes`. Not included: the comm's trip to the browser and the browser
+for the widget's saved snapshot (``_data_url``); :func:`planar3r.ui.canvas.live_figure` turns
+that off from the start, so headless and in a browser a step costs the same. The PNG encoder is
+:func:`planar3r.ui.canvas.png_bytes`. Not included: the comm's trip to the browser and the browser
 decoding and painting the PNG.
 
 Each control is dragged as a student drags it, in steps of one and of three increments in both
@@ -35,7 +35,7 @@ from dataclasses import dataclass
 import ipywidgets as widgets
 import numpy as np
 
-from planar3r.collection import NOTEBOOKS
+from planar3r.ui.collection import NOTEBOOKS
 
 from .timing import Budget, Row
 

@@ -5,7 +5,7 @@ solution sheet as Markdown, or as JSON with ``--json``; ``planar3r variant --see
 variant with a good exam in it and prints its statement (and, with ``--solution``, its solution);
 ``planar3r practice`` writes practice notebooks with answers that check themselves, for one seed
 or a class's roster, and prints their key. ``--figures DIR`` adds the solution's figures as PNG
-files. All the computing is done by :mod:`planar3r.solution`, :mod:`planar3r.variant` and
+files. All the computing is done by :mod:`planar3r.exam.solution`, :mod:`planar3r.exam.variant` and
 :mod:`planar3r.practice`; this module parses and prints.
 
 Bad input (a non-number, a length or bound out of its range, a pose out of reach, a bad roster)
@@ -39,8 +39,8 @@ from typing import Any, NoReturn
 
 from . import __version__, exam
 from .exam import DataError, ExamData
-from .solution import Solution, build_solution, solution_markdown
-from .variant import draw_variant, statement_markdown
+from .exam.solution import Solution, build_solution, solution_markdown
+from .exam.variant import draw_variant, statement_markdown
 
 #: Exit status for bad input (as argparse uses for usage errors).
 EXIT_BAD_INPUT = 2

@@ -11,8 +11,8 @@ import sys
 from pathlib import Path
 
 from . import exam, plotting
-from .collection import NOTEBOOKS
-from .planning import plan_rest_to_rest
+from .core.planning import plan_rest_to_rest
+from .ui.collection import NOTEBOOKS
 
 #: The configurations (deg) of the README's velocity-ellipse picture, the last one singular.
 ELLIPSE_POSES = [(30, 60, 45), (120, 90, -90), (0, 0, 180)]
@@ -23,7 +23,7 @@ def write_all(folder: Path) -> list[Path]:
     folder.mkdir(parents=True, exist_ok=True)
     arm = exam.ARM
     plan = plan_rest_to_rest(arm, exam.R_A, exam.R_B, exam.V, exam.A)
-    pictures = {  # by notebook (planar3r.collection names each picture's file)
+    pictures = {  # by notebook (planar3r.ui.collection names each picture's file)
         "01": lambda: plotting.plot_workspaces(arm),
         "02": lambda: plotting.plot_ellipses(arm, ELLIPSE_POSES),
         "03": lambda: plotting.plot_manipulability(arm),

@@ -17,11 +17,11 @@ from hypothesis import given
 from hypothesis import strategies as st
 from support import every_orientation_reachable, length
 
-from planar3r import answers, exam
-from planar3r.exam import ExamData
-from planar3r.kinematics import fk
-from planar3r.solution import build_solution, solution_markdown
-from planar3r.trajectory import min_time_profile
+from planar3r import exam
+from planar3r.core.kinematics import fk
+from planar3r.core.trajectory import min_time_profile
+from planar3r.exam import ExamData, answers
+from planar3r.exam.solution import build_solution, solution_markdown
 
 
 @st.composite
@@ -212,10 +212,10 @@ def test_one_tolerance_decides_ties_and_slack():
 
 
 def test_no_second_copy_of_a_case_description_a_tie_tolerance_or_a_reachability_sentence():
-    """The sentences live in planar3r/answers.py only: grep the rest of the package."""
+    """The sentences live in planar3r/exam/answers.py only: grep the rest of the package."""
     from pathlib import Path
 
-    package = Path(answers.__file__).parent
+    package = Path(answers.__file__).parents[1]
     phrases = [r"coast at V", r"bang-bang", r"triangular", r"peak √", r"out of reach:",
                r"wrist point .* is .* from the base", r"TIE_S\b", r"TIME_RTOL\s*=", r"TIME_TOL",
                r"CASE_TEXT", r"CASE_MEANING", r"same time T"]

@@ -1,4 +1,4 @@
-"""planar3r.canvas overrides private parts of ipympl and matplotlib's web canvas: this test fails
+"""planar3r.ui.canvas overrides private parts of ipympl and matplotlib's web canvas: this test fails
 on a version that changes them, so that the overrides are revisited rather than silently wrong."""
 
 from __future__ import annotations
@@ -8,7 +8,7 @@ from importlib.metadata import version
 
 from matplotlib.backends.backend_webagg_core import FigureCanvasWebAggCore
 
-from planar3r import canvas
+from planar3r.ui import canvas
 
 
 def _version(text: str) -> tuple[int, ...]:
@@ -18,15 +18,15 @@ def _version(text: str) -> tuple[int, ...]:
 def test_the_installed_ipympl_is_a_version_the_overrides_were_written_for():
     low, high = canvas.IPYMPL_TESTED
     assert low <= _version(version("ipympl")) < high, (
-        f"ipympl {version('ipympl')}: planar3r.canvas was written for {low} <= version < {high}; "
-        "check LiveCanvas.get_diff_image and syncing_data_url against it, then widen the range "
-        "(and the bound in pyproject.toml)")
+        f"ipympl {version('ipympl')}: planar3r.ui.canvas was written for {low} <= version "
+        f"< {high}; check LiveCanvas.get_diff_image and syncing_data_url against it, then widen "
+        "the range (and the bound in pyproject.toml)")
 
 
 def test_the_requirements_bound_ipympl_below_the_next_minor_version():
     from pathlib import Path
 
-    root = Path(canvas.__file__).resolve().parents[1]
+    root = Path(canvas.__file__).resolve().parents[2]
     high = ".".join(str(v) for v in canvas.IPYMPL_TESTED[1])
     assert f"ipympl>=0.9.4,<{high}" in (root / "pyproject.toml").read_text()
 
@@ -45,7 +45,7 @@ def test_matplotlibs_diff_image_still_keeps_the_state_the_override_uses():
 
 def test_ipympls_canvas_still_has_the_data_url_switch():
     """ipympl's Canvas turns the snapshot syncing on in __init__ and reads it when it sends a
-    frame: the switch planar3r.canvas turns off must still be that attribute."""
+    frame: the switch planar3r.ui.canvas turns off must still be that attribute."""
     from ipympl.backend_nbagg import Canvas
 
     assert "self.syncing_data_url = True" in inspect.getsource(Canvas.__init__)

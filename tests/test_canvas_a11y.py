@@ -1,5 +1,5 @@
 """Canaries of the accessibility fixes the collection makes to ipywidgets and ipympl from outside
-(planar3r/a11y.py): each fails when the upstream code it works around changes, so that the fix is
+(planar3r/ui/a11y.py): each fails when the upstream code it works around changes, so that the fix is
 looked at again (removed, once upstream fixes it)."""
 
 from __future__ import annotations
@@ -9,8 +9,8 @@ from pathlib import Path
 import ipympl
 import ipywidgets
 
-from planar3r import a11y
-from planar3r.canvas import IPYMPL_TESTED
+from planar3r.ui import a11y
+from planar3r.ui.canvas import IPYMPL_TESTED
 
 
 def _bundle(package: str) -> str:
@@ -29,7 +29,7 @@ def test_ipympl_still_takes_every_key_so_the_tab_fix_is_needed():
     source = _bundle("jupyter-matplotlib")
     assert "key_event" in source and "stopPropagation(),t.preventDefault()" in source.replace(
         "e.stopPropagation(),e.preventDefault()", "t.stopPropagation(),t.preventDefault()"), \
-        "ipympl's key handler changed: check whether Tab still is trapped (planar3r/a11y.py)"
+        "ipympl's key handler changed: check whether Tab still is trapped (planar3r/ui/a11y.py)"
     assert 'setAttribute("tabindex","0")' in source
 
 

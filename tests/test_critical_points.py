@@ -12,7 +12,7 @@ from scipy import ndimage
 from support import NAMED_LENGTHS, SEED, angle_difference, exam_H, lengths, random_lengths
 
 from planar3r import Planar3R
-from planar3r.manipulability import (
+from planar3r.core.manipulability import (
     critical_points,
     gradient_and_hessian_of_squared,
     max_manipulability,

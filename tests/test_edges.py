@@ -22,15 +22,13 @@ from planar3r import (
     Planar3R,
     Region,
     coordinated_motion,
-    kinematics,
-    manipulability,
     min_time_motion,
     min_time_profile,
     plan_rest_to_rest,
     timed_profile,
-    workspace,
 )
-from planar3r.trajectory import case_b_displacement
+from planar3r.core import kinematics, manipulability, workspace
+from planar3r.core.trajectory import case_b_displacement
 
 V_EXAM, A_EXAM = np.radians([90, 120, 60]), np.radians([150, 160, 240])
 
@@ -202,7 +200,7 @@ def test_free_q1_plans_never_lose_to_any_member_of_the_family(l, l3, phi_a, q1b,
 def test_the_command_line_says_any_q1_and_plans_the_family(tmp_path):
     from planar3r.cli import main
     from planar3r.exam import ExamData
-    from planar3r.solution import build_solution, solution_markdown
+    from planar3r.exam.solution import build_solution, solution_markdown
 
     data = ExamData((1, 1, 0.5), (0.5, 0, 0), (1.2, 0.3, 30), (90, 120, 60), (150, 160, 240))
     sol = build_solution(data)
@@ -216,7 +214,7 @@ def test_the_command_line_says_any_q1_and_plans_the_family(tmp_path):
 
 
 def test_no_variant_lands_on_a_pose_with_a_free_q1():
-    from planar3r.variant import draw_variant
+    from planar3r.exam.variant import draw_variant
 
     for seed in range(60):
         plan = draw_variant(seed).plan()

@@ -27,10 +27,11 @@ from hypothesis import given
 from hypothesis import strategies as st
 from support import exam_fk
 
-from planar3r import Planar3R, kinematics, manipulability, min_time_profile
-from planar3r.angles import wrap, wrap_degrees
+from planar3r import Planar3R, min_time_profile
+from planar3r.core import kinematics, manipulability
+from planar3r.core.angles import wrap, wrap_degrees
 from planar3r.exam import ExamData
-from planar3r.solution import build_solution
+from planar3r.exam.solution import build_solution
 
 EXAM_LENGTHS = (1.0, 0.5, 0.25)
 EXAM_V, EXAM_A = (90, 120, 60), (150, 160, 240)
@@ -278,11 +279,11 @@ def test_json_names_the_units_of_H_and_of_the_poses_and_keeps_the_old_keys():
 # -- slider values outside their range are refused, not clamped -------------------------------
 
 class _Line:
-    """A one-slider explorer (as in planar3r.live's docstring)."""
+    """A one-slider explorer (as in planar3r.ui.live's docstring)."""
 
     @staticmethod
     def make():
-        from planar3r.live import Explorer
+        from planar3r.ui.live import Explorer
 
         class Line(Explorer):
             def __init__(self):
@@ -328,7 +329,7 @@ def test_a_value_the_page_sends_is_still_clamped_not_an_error_in_the_kernel():
 
 
 def test_a_real_explorer_refuses_a_length_beyond_its_slider():
-    from planar3r.explorers import WorkspaceExplorer
+    from planar3r.ui.explorers import WorkspaceExplorer
 
     explorer = WorkspaceExplorer()
     high = explorer.controls["l1"].max

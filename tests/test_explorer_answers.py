@@ -14,13 +14,14 @@ import re
 import numpy as np
 import pytest
 
-from planar3r import Planar3R, answers, exam, plan_rest_to_rest
-from planar3r.collection import NOTEBOOKS
-from planar3r.explorers.singularities import SingularityExplorer
-from planar3r.explorers.surface import SurfaceExplorer
-from planar3r.explorers.trajectory import TrajectoryExplorer
-from planar3r.explorers.workspaces import WorkspaceExplorer
-from planar3r.live import HIDE_ANSWERS, SHOW_ANSWERS
+from planar3r import Planar3R, exam, plan_rest_to_rest
+from planar3r.exam import answers
+from planar3r.ui.collection import NOTEBOOKS
+from planar3r.ui.explorers.singularities import SingularityExplorer
+from planar3r.ui.explorers.surface import SurfaceExplorer
+from planar3r.ui.explorers.trajectory import TrajectoryExplorer
+from planar3r.ui.explorers.workspaces import WorkspaceExplorer
+from planar3r.ui.live import HIDE_ANSWERS, SHOW_ANSWERS
 
 
 def numbers(text: str) -> list[float]:

@@ -13,7 +13,7 @@ import numpy as np
 import pytest
 from support import exam_fk, exam_H, exam_jacobian
 
-from planar3r.explorers.singularities import ELLIPSE_SCALE, SingularityExplorer
+from planar3r.ui.explorers.singularities import ELLIPSE_SCALE, SingularityExplorer
 
 
 @pytest.fixture(scope="module")

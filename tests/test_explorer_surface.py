@@ -14,9 +14,9 @@ import pytest
 from PIL import Image
 from support import exam_H
 
-from planar3r import answers
-from planar3r.explorers.surface import SurfaceExplorer
+from planar3r.exam import answers
 from planar3r.plotting import round_up
+from planar3r.ui.explorers.surface import SurfaceExplorer
 
 EXAM = (1.0, 0.5, 0.25)
 

@@ -12,7 +12,7 @@ import numpy as np
 import pytest
 
 from planar3r import exam
-from planar3r.explorers.trajectory import TrajectoryExplorer
+from planar3r.ui.explorers.trajectory import TrajectoryExplorer
 
 #: The exam's goal solutions in degrees, from geometry: q_B' = (0, 90, -90) and
 #: q_B'' = (2 atan 0.5, -90, -(2 atan 0.5 - 90)).

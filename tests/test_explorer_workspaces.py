@@ -10,7 +10,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from planar3r.explorers.workspaces import PRESETS, WorkspaceExplorer
+from planar3r.ui.explorers.workspaces import PRESETS, WorkspaceExplorer
 
 EXAM = (1.0, 0.5, 0.25)
 
@@ -213,7 +213,7 @@ def test_widget_has_sliders_preset_buttons_figure_and_readout(explorer):
     controls, reveal, toggle, view, described, solutions, helper = box.children
     assert reveal.children == tuple(explorer.reveal_buttons)
     assert described is explorer.figure_text
-    assert "__planar3rA11y" in helper.value  # the page's accessibility script (planar3r.a11y)
+    assert "__planar3rA11y" in helper.value  # the page's accessibility script (planar3r.ui.a11y)
     sliders, presets = controls.children
     assert [s.description for s in sliders.children] == ["l1 [m]", "l2 [m]", "l3 [m]"]
     assert view.children == (explorer.fig.canvas, explorer.readout)

@@ -13,7 +13,7 @@ from matplotlib.text import Text
 
 import planar3r
 from planar3r import Planar3R, exam, figures, plotting
-from planar3r.notebook import setup
+from planar3r.ui.cells import setup
 
 PHIS = np.radians(np.arange(-180, 180, 5))
 SHAPES = {"annulus": (1, 0.5, 0.25), "empty": (1, 0.25, 0.5), "disk": (1, 1, 0.5),

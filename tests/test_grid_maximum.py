@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 from scipy import optimize
 
-from planar3r.manipulability import grid_maximum
+from planar3r.core.manipulability import grid_maximum
 
 
 def eq1(l1, l2, l3, q2, q3):

@@ -20,7 +20,8 @@ from support import (
     same_angles,
 )
 
-from planar3r import Planar3R, kinematics
+from planar3r import Planar3R
+from planar3r.core import kinematics
 
 # --------------------------------------------------------------------------- direct kinematics
 

@@ -10,7 +10,7 @@ from matplotlib.colors import to_rgb
 from matplotlib.lines import Line2D
 from matplotlib.text import Text
 
-from planar3r.collection import NOTEBOOKS
+from planar3r.ui.collection import NOTEBOOKS
 
 #: Okabe & Ito (2008), "Color Universal Design": the eight colours, as published.
 OKABE_ITO = ["#E69F00", "#56B4E9", "#009E73", "#F0E442", "#0072B2", "#D55E00", "#CC79A7",

@@ -8,7 +8,7 @@ import io
 import numpy as np
 from PIL import Image
 
-from planar3r.canvas import live_figure, png_bytes
+from planar3r.ui.canvas import live_figure, png_bytes
 
 
 def decode(png: bytes) -> np.ndarray:

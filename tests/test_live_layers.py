@@ -1,4 +1,4 @@
-"""Layered redrawing in planar3r.live.Explorer: whatever path a change takes (a blit from some
+"""Layered redrawing in planar3r.ui.live.Explorer: whatever path a change takes (a blit from some
 layer up, a background patch, a full redraw), the canvas shows, pixel for pixel, what a full
 redraw of the same figure shows, and full redraws happen only when asked for."""
 
@@ -12,7 +12,7 @@ import pytest
 from matplotlib.patches import Rectangle
 from PIL import Image
 
-from planar3r.live import Explorer
+from planar3r.ui.live import Explorer
 
 
 class Layered(Explorer):

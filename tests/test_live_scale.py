@@ -7,9 +7,9 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from planar3r.explorers.singularities import SingularityExplorer
-from planar3r.explorers.trajectory import TrajectoryExplorer
-from planar3r.notebook import SCALE_VARIABLE
+from planar3r.ui.environment import SCALE_VARIABLE
+from planar3r.ui.explorers.singularities import SingularityExplorer
+from planar3r.ui.explorers.trajectory import TrajectoryExplorer
 
 
 def layout(explorer) -> list[np.ndarray]:

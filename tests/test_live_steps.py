@@ -13,7 +13,7 @@ import ipywidgets as widgets
 import numpy as np
 import pytest
 
-from planar3r.collection import NOTEBOOKS
+from planar3r.ui.collection import NOTEBOOKS
 
 #: One key press after another: +1, +1, -1, -1 increments (a drag there and back).
 STEPS = (1, 1, -1, -1)

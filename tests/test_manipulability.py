@@ -9,7 +9,7 @@ from hypothesis import given
 from support import SEED, angle, angle_difference, exam_H, lengths, random_lengths, same_angles
 
 from planar3r import Planar3R
-from planar3r.manipulability import manipulability, manipulability_squared, max_manipulability
+from planar3r.core.manipulability import manipulability, manipulability_squared, max_manipulability
 
 
 def sqrt_det_J_JT(arm: Planar3R, q) -> np.ndarray:

@@ -23,15 +23,16 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from planar3r import Planar3R, answers, exam, plan_rest_to_rest, timed_profile
-from planar3r.manipulability import (
+from planar3r import Planar3R, exam, plan_rest_to_rest, timed_profile
+from planar3r.core.manipulability import (
     critical_points,
     grid_maximum,
     manipulability_grid,
     max_manipulability,
 )
+from planar3r.core.trajectory import min_time_profile
+from planar3r.exam import answers
 from planar3r.plotting import plot_manipulability
-from planar3r.trajectory import min_time_profile
 
 NOTEBOOKS = Path(__file__).resolve().parents[1] / "notebooks"
 ARM = Planar3R(1.0, 0.5, 0.25)          # the exam's lengths, typed here (not exam.ARM)
@@ -239,7 +240,7 @@ def test_the_peak_is_elongated_as_the_text_says():
 # -- the explorers' hidden readouts ----------------------------------------------------------
 
 def test_the_trajectory_explorer_does_not_count_ik_solutions_before_the_answers():
-    from planar3r.explorers.trajectory import TrajectoryExplorer
+    from planar3r.ui.explorers.trajectory import TrajectoryExplorer
     ex = TrajectoryExplorer(answers=False)
     assert "IK solution" not in ex.readout.value
     ex.set(x_B=2.1)                                   # out of reach: said, but not why
@@ -252,7 +253,7 @@ def test_the_trajectory_explorer_does_not_count_ik_solutions_before_the_answers(
 
 
 def test_the_surface_explorer_does_not_say_singular_before_the_answers():
-    from planar3r.explorers.surface import SurfaceExplorer
+    from planar3r.ui.explorers.surface import SurfaceExplorer
     ex = SurfaceExplorer(answers=False)
     ex.set(q2=0, q3=180)
     assert "singular" not in ex.readout.value

@@ -115,8 +115,8 @@ def test_the_check_tag_makes_nbval_compare_and_a_corrupted_committed_number_fail
 
 
 def test_every_registered_explorer_is_importable_from_planar3r_explorers_and_is_its_notebooks():
-    import planar3r.explorers as explorers
-    from planar3r.collection import NOTEBOOKS as REGISTRY
+    import planar3r.ui.explorers as explorers
+    from planar3r.ui.collection import NOTEBOOKS as REGISTRY
 
     assert sorted(explorers.__all__) == sorted(n.explorer.split(":")[1] for n in REGISTRY)
     for entry in REGISTRY:

@@ -28,8 +28,8 @@ from practice_truth import (
 from support import exam_H, reach_by_sampling
 
 from planar3r.exam import EXAM, DataError, ExamData
+from planar3r.exam.variant import draw_variant
 from planar3r.practice import ANSWERS, answer_key, check, verdicts
-from planar3r.variant import draw_variant
 
 SEEDS = st.integers(min_value=0, max_value=2**40)
 

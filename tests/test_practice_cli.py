@@ -18,8 +18,8 @@ import pace
 import pytest
 from practice_truth import NAMES
 
+from planar3r.exam.variant import draw_variant
 from planar3r.practice import roster_seeds, student_seed
-from planar3r.variant import draw_variant
 
 
 def run(*args: str, env: dict | None = None) -> subprocess.CompletedProcess:

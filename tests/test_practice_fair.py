@@ -17,8 +17,8 @@ from practice_truth import candidate_times, ik_deg, joint_time, wrap_deg
 from support import exam_H
 
 from planar3r.exam import EXAM, ExamData
+from planar3r.exam.variant import draw_variant
 from planar3r.practice import answer_key, verdicts
-from planar3r.variant import draw_variant
 
 SEEDS = st.integers(min_value=0, max_value=2**40)
 V, A = (90, 120, 60), (150, 160, 240)

@@ -18,7 +18,7 @@ import pytest
 from nbclient import NotebookClient
 from practice_truth import NAMES, answer_names, check_lines, fill, leaks, perturbations
 
-from planar3r.variant import draw_variant
+from planar3r.exam.variant import draw_variant
 
 #: The variant whose notebook is perturbed answer by answer (a disk and an annulus in its
 #: secondary workspace, no hole in its primary one), and others filled with their key.

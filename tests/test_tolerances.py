@@ -14,18 +14,19 @@ from hypothesis import example, given, settings
 from hypothesis import strategies as st
 
 import planar3r
-from planar3r import answers, kinematics, tolerances, trajectory, workspace
+from planar3r.core import kinematics, tolerances, trajectory, workspace
+from planar3r.exam import answers
 
 PACKAGE = Path(planar3r.__file__).parent
 
 #: Files of the live UI (owned by the accessibility work of issue 19 at the time this test was
 #: written) that still hold an inline tolerance; each entry must still have one (so the list
-#: shrinks as they move to planar3r/tolerances.py), and no other file may.
+#: shrinks as they move to planar3r/core/tolerances.py), and no other file may.
 KNOWN_INLINE = {
     "plotting/basics.py",          # polyline overlap and rounding of axis limits (drawing only)
-    "explorers/singularities.py",  # the direction of the tip when it is on the base
-    "explorers/surface.py",        # equal link lengths (which maximisers to draw)
-    "explorers/workspaces.py",     # the exam's annulus in the readout (np.allclose atol)
+    "ui/explorers/singularities.py",  # the direction of the tip when it is on the base
+    "ui/explorers/surface.py",        # equal link lengths (which maximisers to draw)
+    "ui/explorers/workspaces.py",     # the exam's annulus in the readout (np.allclose atol)
 }
 
 
@@ -73,7 +74,7 @@ def test_no_module_but_tolerances_has_an_inline_tolerance():
     found = {}
     for path in sorted(PACKAGE.rglob("*.py")):
         name = path.relative_to(PACKAGE).as_posix()
-        if name != "tolerances.py":
+        if name != "core/tolerances.py":
             lines = inline_tolerances(path.read_text())
             if lines:
                 found[name] = lines
@@ -97,7 +98,7 @@ def test_every_tolerance_says_what_it_decides():
 
 
 def test_the_old_names_are_the_same_tolerances():
-    from planar3r.explorers import singularities, surface
+    from planar3r.ui.explorers import singularities, surface
 
     assert answers.TIME_RTOL is tolerances.TIME_RTOL == 1e-9
     assert trajectory.CASE_B_RTOL is tolerances.CASE_B_RTOL == 1e-9
@@ -192,7 +193,7 @@ def test_the_issue_case_is_a_thin_annulus_in_shape_and_sentence():
                                             ((1, 0.5, 0.5 - 1e-11), "narrower than 5 %")])
 def test_a_variant_names_a_thin_piece_as_the_shape_does(lengths, shape):
     from planar3r.exam import ExamData
-    from planar3r.variant import good_exam_problems
+    from planar3r.exam.variant import good_exam_problems
 
     data = ExamData(lengths, (sum(lengths), 0, 0), (1.25, 0.5, 0), (90, 120, 60),
                     (150, 160, 240))

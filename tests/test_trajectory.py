@@ -11,7 +11,7 @@ from hypothesis import strategies as st
 from support import SEED, angle, same_angles
 
 from planar3r import coordinated_motion, min_time_motion, min_time_profile, timed_profile
-from planar3r.trajectory import CASE_B_RTOL
+from planar3r.core.trajectory import CASE_B_RTOL
 
 displacement = st.floats(min_value=-20.0, max_value=20.0, allow_nan=False)
 bound = st.floats(min_value=0.05, max_value=20.0, allow_nan=False)

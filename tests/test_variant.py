@@ -13,8 +13,8 @@ from hypothesis import strategies as st
 from test_cli import fk, ik_count, min_time, wrap_deg
 
 from planar3r.exam import DataError, ExamData
-from planar3r.solution import build_solution
-from planar3r.variant import draw_variant, good_exam_problems, statement_markdown
+from planar3r.exam.solution import build_solution
+from planar3r.exam.variant import draw_variant, good_exam_problems, statement_markdown
 
 SEEDS = range(40)
 
@@ -126,7 +126,7 @@ ROUND_OFF = re.compile(r"\d(?:\.\d+)?e-(?:0[5-9]|[1-9]\d)")
 
 
 def sheet(lengths) -> str:
-    from planar3r.solution import solution_markdown
+    from planar3r.exam.solution import solution_markdown
 
     l1, l2, l3 = lengths
     # a reachable start and goal: the arm stretched, then folded back at the elbow

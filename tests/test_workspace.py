@@ -15,7 +15,7 @@ from support import (
 )
 
 from planar3r import Planar3R, Region
-from planar3r.workspace import primary_workspace, secondary_workspace, two_link_workspace
+from planar3r.core.workspace import primary_workspace, secondary_workspace, two_link_workspace
 
 RANDOM_LENGTHS = [tuple(l) for l in random_lengths(np.random.default_rng(SEED + 20), 10)]
 ALL_LENGTHS = list(NAMED_LENGTHS.values()) + RANDOM_LENGTHS

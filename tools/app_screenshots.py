@@ -17,7 +17,7 @@ sys.path.insert(0, str(ROOT / "tests"))
 
 from browser import browser_support as support  # noqa: E402
 
-from planar3r.collection import notebook  # noqa: E402
+from planar3r.ui.collection import notebook  # noqa: E402
 
 
 def main(argv: list[str]) -> None:

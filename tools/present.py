@@ -21,8 +21,8 @@ so that ``notebooks/voila.json`` applies and the cells tagged ``hide-in-app`` ar
 - **Compressed.** Responses are gzip-compressed (:mod:`presenter.voila_internals`): a page's
   5.3 MB, nearly all of it Voila's and the widgets' JavaScript, travel as 1.7 MB, for thirty
   laptops on one Wi-Fi.
-- **Scale.** ``PLANAR3R_SCALE`` is set for the kernels: :mod:`planar3r.live` draws the figures
-  and readouts that much larger (:func:`planar3r.notebook.display_scale`).
+- **Scale.** ``PLANAR3R_SCALE`` is set for the kernels: :mod:`planar3r.ui.live` draws the figures
+  and readouts that much larger (:func:`planar3r.ui.environment.display_scale`).
 
 The port is checked before Voila starts, and Voila is told not to move to another one: the
 printed address is the one that works. Ctrl-C (or SIGTERM, or the terminal closing) stops Voila
@@ -68,7 +68,7 @@ from presenter.supervise import (  # noqa: E402, F401
     wait_until_warm,
 )
 
-from planar3r.notebook import SCALE_VARIABLE, parse_scale  # noqa: E402
+from planar3r.ui.environment import SCALE_VARIABLE, parse_scale  # noqa: E402
 
 DEFAULT_POOL = 10
 DEFAULT_CULL_IDLE = 600  # s

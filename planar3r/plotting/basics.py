@@ -13,8 +13,8 @@ from matplotlib.axes import Axes
 from matplotlib.figure import Figure
 from matplotlib.lines import Line2D
 
-from ..arm import Planar3R
-from ..manipulability import velocity_ellipse
+from ..core.arm import Planar3R
+from ..core.manipulability import velocity_ellipse
 
 #: The Okabe-Ito palette (Okabe and Ito, 2008): colours that readers with any common colour-vision
 #: deficiency tell apart; the figures use these (and line styles, markers and labels besides).

@@ -15,9 +15,14 @@ from matplotlib.figure import Figure
 from matplotlib.ticker import MaxNLocator
 from mpl_toolkits.mplot3d.art3d import Poly3DCollection
 
-from ..angles import wrap
-from ..arm import Planar3R
-from ..manipulability import GRID_STEP, manipulability_grid, singular_points_deg, velocity_ellipse
+from ..core.angles import wrap
+from ..core.arm import Planar3R
+from ..core.manipulability import (
+    GRID_STEP,
+    manipulability_grid,
+    singular_points_deg,
+    velocity_ellipse,
+)
 from .basics import (
     draw_arm,
     draw_links,
@@ -182,7 +187,7 @@ def plot_manipulability(arm: Planar3R, step: float = GRID_STEP, levels: int = 30
     so that 0 and +-pi are nodes and the surface touches 0 at the singularities), enough for
     the eye. On both, the singular pairs (``H = 0``) are crossed and the two maximisers dotted
     (red, blue); with ``saddles`` the saddle points of
-    :func:`planar3r.manipulability.critical_points` are marked by diamonds, and with ``ridges``
+    :func:`planar3r.core.manipulability.critical_points` are marked by diamonds, and with ``ridges``
     the contour map shows the lines of steepest ascent from each saddle to the peaks (the
     ridges whose lowest points the saddles are).
     """
@@ -306,10 +311,11 @@ def pair_label(q2: float, q3: float) -> str:
 
 def plot_singular_configurations(arm: Planar3R, q1: float = 0.0,
                                  ellipse_scale: float = 0.2) -> Figure:
-    """The four singular configurations of :func:`planar3r.manipulability.singular_configurations`
-    at the base angle ``q1`` (rad), link by link (:func:`~.basics.draw_links`: each link in
-    its colour, joints numbered, a link folded back onto another drawn beside it, dashed), with
-    the line through the base dashed and the velocity ellipse -- a segment across that line."""
+    """The four singular configurations of
+    :func:`planar3r.core.manipulability.singular_configurations` at the base angle ``q1`` (rad),
+    link by link (:func:`~.basics.draw_links`: each link in its colour, joints numbered, a link
+    folded back onto another drawn beside it, dashed), with the line through the base dashed and the
+    velocity ellipse -- a segment across that line."""
     reach = sum(arm.lengths)
     fig = figure(9.0, 5.6)
     axes = fig.subplots(2, 2, sharex=True, sharey=True).ravel()

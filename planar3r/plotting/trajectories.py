@@ -8,8 +8,8 @@ import numpy as np
 from matplotlib.axes import Axes
 from matplotlib.figure import Figure
 
-from ..arm import Planar3R
-from ..trajectory import Motion, min_time_profile
+from ..core.arm import Planar3R
+from ..core.trajectory import Motion, min_time_profile
 from .basics import draw_arm, figure, finish, legend_below, set_arm, square_axes
 
 BOUND_STYLE = {"color": "#D55E00", "linestyle": "--", "linewidth": 0.8}

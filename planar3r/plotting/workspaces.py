@@ -10,8 +10,8 @@ from matplotlib.figure import Figure
 from matplotlib.patches import PathPatch
 from matplotlib.path import Path
 
-from ..arm import Planar3R
-from ..workspace import Region, orientations_reached
+from ..core.arm import Planar3R
+from ..core.workspace import Region, orientations_reached
 from .basics import (
     SECONDARY_COLOR,
     WORKSPACE_COLOR,

@@ -4,7 +4,7 @@ The answer key and the names students answer with are in :mod:`.key`, the checke
 in :mod:`.checking`, the notebook in :mod:`.notebook`, a class's roster in :mod:`.roster`; all of
 it is importable from here.
 
-A practice notebook holds the statement of one variant (:func:`planar3r.variant.draw_variant`),
+A practice notebook holds the statement of one variant (:func:`planar3r.exam.variant.draw_variant`),
 the questions that have a numerical answer, and after each question an *answer cell* (lines
 ``NAME = ...``) and a *check cell* (``check(my_exam, NAME=NAME, ...)``). :func:`check` prints one
 line per answer:
@@ -26,8 +26,8 @@ with a line saying so, never a warning. A hint never contains the correct value 
 the student's numbers, which may be the correct ones in another unit).
 
 The answer key (:func:`answer_key`) comes from the package's own functions: the workspaces,
-singular configurations and maximum manipulability of :class:`~planar3r.arm.Planar3R`, and the
-best candidate of :func:`~planar3r.planning.plan_rest_to_rest`. A class gets one notebook per
+singular configurations and maximum manipulability of :class:`~planar3r.core.arm.Planar3R`, and the
+best candidate of :func:`~planar3r.core.planning.plan_rest_to_rest`. A class gets one notebook per
 student id (:func:`write_roster`), each from a seed drawn from the id and the class's secret by
 HMAC-SHA256 (:func:`student_seed`; the secret is kept in ``secret.txt`` beside ``key.csv``, never
 in a notebook): the same secret and id give the same exam on any machine, and without the

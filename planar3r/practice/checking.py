@@ -12,8 +12,13 @@ from typing import Any, NamedTuple
 
 import numpy as np
 
+from ..core.tolerances import (
+    CHECK_EDGE_DEG,
+    CHECK_EDGE_RTOL,
+    NEGATIVE_LENGTH_RTOL,
+    RADIANS_SLACK_RAD,
+)
 from ..exam import GRID_STEP, ExamData
-from ..tolerances import CHECK_EDGE_DEG, CHECK_EDGE_RTOL, NEGATIVE_LENGTH_RTOL, RADIANS_SLACK_RAD
 from .key import ANGLE_TOL_DEG, ANSWERS, H_MAX_DIGITS, NAMES, T_TOL_S, _Truth, _truth
 
 _WORDS = ("none", "one", "two", "three", "four", "five", "six", "seven", "eight", "nine", "ten")
@@ -485,7 +490,7 @@ def _goal_solution(q: np.ndarray, truth: _Truth) -> np.ndarray | None:
 def _time_to(q: np.ndarray, truth: _Truth) -> float:
     """The minimum time (s) of a motion from the start (any of its solutions, over its family
     when its q1 is free) to the goal configuration ``q`` (deg)."""
-    from ..planning import _fastest_member
+    from ..core.planning import _fastest_member
 
     plan, data = truth.plan, truth.data
     qb = np.radians(np.mod(q + 180.0, 360.0) - 180.0)

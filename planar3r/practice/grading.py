@@ -13,7 +13,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from ..exam import DataError, ExamData
-from ..variant import draw_variant
+from ..exam.variant import draw_variant
 from ._files import write_atomically
 from .checking import _verdicts, verdicts
 from .key import NAMES, _truth, truth_from_key

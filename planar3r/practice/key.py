@@ -10,10 +10,9 @@ from typing import Any, NamedTuple
 
 import numpy as np
 
-from .. import answers
-from ..angles import wrap
-from ..exam import GRID_STEP, DataError, ExamData
-from ..planning import RestToRestPlan
+from ..core.angles import wrap
+from ..core.planning import RestToRestPlan
+from ..exam import GRID_STEP, DataError, ExamData, answers
 
 #: The reach ``l1 + l2 + l3`` of the exam's arm, m.
 EXAM_REACH_M = 1.75

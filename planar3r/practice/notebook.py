@@ -8,7 +8,7 @@ from collections.abc import Iterable, Sequence
 from pathlib import Path
 
 from ..exam import ExamData
-from ..variant import statement_markdown
+from ..exam.variant import statement_markdown
 from ._files import write_atomically
 from .checking import _count
 from .key import (
@@ -127,7 +127,7 @@ def practice_notebook(data: ExamData, seed: int | None, student: str | None = No
     seed and no command that prints its key: its seed comes from the class's secret.
 
     Cells: the title and how to use it; the set-up cell (tag ``setup``); the statement
-    (:func:`planar3r.variant.statement_markdown`); the table of the answers' names and units;
+    (:func:`planar3r.exam.variant.statement_markdown`); the table of the answers' names and units;
     then for each of :data:`QUESTIONS` a heading ``Question N — ...``, an answer cell (tag
     :data:`ANSWER_TAG`) and a check cell (tag :data:`CHECK_TAG`). Cell ids are fixed, so the
     same arguments give the same file.
@@ -143,7 +143,7 @@ def practice_notebook(data: ExamData, seed: int | None, student: str | None = No
 
     Examples
     --------
-    >>> from planar3r.variant import draw_variant
+    >>> from planar3r.exam.variant import draw_variant
     >>> nb = practice_notebook(draw_variant(7), 7)
     >>> [c.source for c in nb.cells if "answer" in c.metadata.get("tags", [])][0].split()[:3]
     ['r1', '=', '...']

@@ -17,7 +17,7 @@ from pathlib import Path
 from typing import Any
 
 from ..exam import ExamData
-from ..variant import draw_variant
+from ..exam.variant import draw_variant
 from ._files import write_atomically
 from .key import NAMES, answer_key
 from .notebook import write_notebook

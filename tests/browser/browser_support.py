@@ -478,7 +478,7 @@ SHOW_SOLUTION, HIDE_SOLUTION = " — show the solution", " — hide the solution
 
 
 class ExplorerView:
-    """One explorer (planar3r.live.Explorer) as it is shown in a page: sliders labelled like
+    """One explorer (planar3r.ui.live.Explorer) as it is shown in a page: sliders labelled like
     ``"l3 [m]"`` (with preset buttons, in 01), the answers toggle, an ipympl canvas with the
     HTML readout beside it, and below them one toggle per question, each over the HTML panel of
     its worked solution.

@@ -15,7 +15,7 @@ import re
 
 import pytest
 
-from planar3r.collection import NOTEBOOKS as COLLECTION
+from planar3r.ui.collection import NOTEBOOKS as COLLECTION
 
 from .a11y_support import axe_violations, describe, tab_walk
 from .browser_support import CHANGE_TIMEOUT_MS, assert_no_errors_on_page
@@ -137,7 +137,7 @@ def test_the_keyboard_alone_reaches_every_control_and_leaves_the_figure(number, 
     assert inside, f"the figure is never focused: {names}"
     k = inside[0]
     assert not (walk[k + 1] or {}).get("canvas"), "Tab does not leave the figure (a trap)"
-    # ipympl's toolbar is hidden (planar3r/canvas.py): none may be focused while invisible
+    # ipympl's toolbar is hidden (planar3r/ui/canvas.py): none may be focused while invisible
     assert not any(s and s["toolbar"] for s in walk), "a hidden toolbar took the focus"
     after = [s["text"] for s in walk[k + 1:] if s and s["text"]]
     assert any(t.endswith(" — show the solution") for t in after), \

@@ -1,5 +1,5 @@
-"""``planar3r.notebook.app_mode()`` asked by a real kernel in each place a notebook runs: True in
-every kernel Voila starts (for a page, preheated in a pool, or through Jupyter Server's Voila
+"""``planar3r.ui.environment.app_mode()`` asked by a real kernel in each place a notebook runs: True
+in every kernel Voila starts (for a page, preheated in a pool, or through Jupyter Server's Voila
 extension as on Binder), False in JupyterLab's kernels and in a plain kernel as nbval starts.
 
 A one-cell notebook prints what the kernel sees: ``app_mode()`` and the two environment
@@ -25,7 +25,7 @@ pytestmark = pytest.mark.slow
 
 PROBE = re.compile(r"app_mode=(True|False) VOILA_PREHEAT=(\w*) SERVER_SOFTWARE=(\S*)")
 SOURCE = """import os
-from planar3r.notebook import app_mode
+from planar3r.ui.environment import app_mode
 print(f"app_mode={app_mode()} VOILA_PREHEAT={os.environ.get('VOILA_PREHEAT', '')} "
       f"SERVER_SOFTWARE={os.environ.get('SERVER_SOFTWARE', '')}")"""
 

@@ -1,4 +1,4 @@
-"""Every notebook of the collection (:data:`planar3r.collection.NOTEBOOKS`), driven in a real
+"""Every notebook of the collection (:data:`planar3r.ui.collection.NOTEBOOKS`), driven in a real
 browser: as a Voila app (what ``make present`` serves) and, for one of them, in JupyterLab after
 Run → Run All Cells.
 
@@ -23,7 +23,7 @@ from support import exam_H
 
 import planar3r
 from planar3r import exam
-from planar3r.collection import NOTEBOOKS as COLLECTION
+from planar3r.ui.collection import NOTEBOOKS as COLLECTION
 
 from .browser_support import (
     CHANGE_TIMEOUT_MS,
@@ -123,7 +123,7 @@ CASES = {
 
 def case_of(number: str) -> Case:
     """The case of notebook ``number``: every notebook of the collection must have one."""
-    assert number in CASES, f"notebook {number} of planar3r.collection has no browser case " \
+    assert number in CASES, f"notebook {number} of planar3r.ui.collection has no browser case " \
                             "(add one to CASES)"
     return CASES[number]
 

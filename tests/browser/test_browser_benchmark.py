@@ -8,7 +8,7 @@ from __future__ import annotations
 import pytest
 
 from benchmarks import browser as bench
-from planar3r.collection import NOTEBOOKS
+from planar3r.ui.collection import NOTEBOOKS
 
 pytestmark = [pytest.mark.browser, pytest.mark.slow]
 

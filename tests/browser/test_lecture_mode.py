@@ -30,7 +30,7 @@ from support import exam_H
 
 import planar3r
 from planar3r import exam
-from planar3r.collection import NOTEBOOKS as COLLECTION
+from planar3r.ui.collection import NOTEBOOKS as COLLECTION
 
 from .browser_support import (
     CHANGE_TIMEOUT_MS,
@@ -187,7 +187,7 @@ NUMBERS = [n.number for n in COLLECTION]
 
 
 def lecture_of(number: str) -> Lecture:
-    assert number in LECTURES, f"notebook {number} of planar3r.collection has no lecture case " \
+    assert number in LECTURES, f"notebook {number} of planar3r.ui.collection has no lecture case " \
                                "(add one to LECTURES)"
     return LECTURES[number]
 

@@ -6,13 +6,13 @@ around the tip (scaled to fit) and the line through the base and the tip, dashed
 and a marker at the current ``(q2, q3)``. At a singularity every joint lies on the dashed line.
 The readout prints ``H``, ``H*``, the semi-axes and, at a singularity, which one it is.
 
-Every slider change is blitted, in two layers (:class:`planar3r.live.Explorer`): the map
+Every slider change is blitted, in two layers (:class:`planar3r.ui.live.Explorer`): the map
 (layer 1) changes only with the lengths, the arm, ellipse and marker (layer 2) with every slider.
 A length change that needs a wider or narrower view of the arm draws the arm's axes again (not
 the whole figure): the view's half-width snaps to round values (:func:`view_half_width`), so
 that happens rarely, and the map is normalised by ``H*`` so that its colour bar never changes.
 
->>> from planar3r.explorers.singularities import SingularityExplorer
+>>> from planar3r.ui.explorers.singularities import SingularityExplorer
 >>> explorer = SingularityExplorer(q=(30, 0, 0))
 >>> "singular" in explorer.readout.value
 True
@@ -23,9 +23,12 @@ from __future__ import annotations
 import numpy as np
 from matplotlib import colormaps
 
-from .. import answers, exam, live, plotting, tolerances
-from ..arm import Planar3R
-from ..manipulability import manipulability_grid, singular_points_deg, velocity_ellipse
+from ... import exam, plotting
+from ...core import tolerances
+from ...core.arm import Planar3R
+from ...core.manipulability import manipulability_grid, singular_points_deg, velocity_ellipse
+from ...exam import answers
+from .. import live
 
 #: Below this fraction of H* a configuration is reported as singular (at the sliders' 1-degree
 #: steps a regular configuration has H / H* above 1e-3).

@@ -19,8 +19,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from .angles import wrap
-from .exam import ExamData
+from ..core.angles import wrap
+from .data import ExamData
 
 #: Two candidate times must differ by at least this (s) to tell them apart on paper.
 MIN_TIME_GAP_S = 0.05

@@ -14,10 +14,10 @@ from typing import Any
 
 import numpy as np
 
-from . import manipulability
-from .angles import radians_of_degrees
-from .arm import Planar3R
-from .planning import RestToRestPlan, plan_rest_to_rest
+from ..core import manipulability
+from ..core.angles import radians_of_degrees
+from ..core.arm import Planar3R
+from ..core.planning import RestToRestPlan, plan_rest_to_rest
 
 #: Link lengths (m).
 LENGTHS = (1.0, 0.5, 0.25)
@@ -48,7 +48,7 @@ V = np.radians(V_DEG_S)
 A = np.radians(A_DEG_S2)
 
 #: Step of the exam's grid for the bonus exercise, in rad (0.02, stated once in
-#: :mod:`planar3r.manipulability`).
+#: :mod:`planar3r.core.manipulability`).
 GRID_STEP = manipulability.GRID_STEP
 
 
@@ -114,7 +114,7 @@ class ExamData:
         ``l1, l2, l3`` in m, positive, within :data:`DATA_RANGE` (1e-6 to 1e6).
     start, goal : sequence of 3 floats
         Task vectors ``(x, y, phi)`` in m, m, deg, finite (a pose out of reach is a valid
-        datum; :func:`planar3r.solution.build_solution` refuses it).
+        datum; :func:`planar3r.exam.solution.build_solution` refuses it).
     vmax_deg_s : sequence of 3 floats
         Joint velocity bounds ``V1, V2, V3`` in deg/s, within :data:`DATA_RANGE`.
     amax_deg_s2 : sequence of 3 floats
@@ -138,7 +138,7 @@ class ExamData:
     >>> ExamData((1, -1, 0.25), (1.75, 0, 0), (1.25, 0.5, 0), (90, 120, 60), (150, 160, 240))
     Traceback (most recent call last):
     ...
-    planar3r.exam.DataError: lengths: L2 must be a positive length in m from 1e-06 to 1e+06, got -1
+    planar3r.exam.data.DataError: lengths: L2 must be a positive length in m from 1e-06 to 1e+06, got -1
     """
 
     lengths_m: tuple[float, float, float]

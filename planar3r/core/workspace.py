@@ -74,8 +74,8 @@ class Region:
 
     def contains(self, x, y) -> np.ndarray:
         """Whether the points ``(x, y)`` (m, broadcast together) lie in the region, boundaries
-        included (to :data:`~planar3r.tolerances.CONTAINS_RTOL` of the outermost radius, at least
-        1 m).
+        included (to :data:`~planar3r.core.tolerances.CONTAINS_RTOL` of the outermost radius, at
+        least 1 m).
 
         Examples
         --------
@@ -95,11 +95,11 @@ class Region:
         """Each piece's shape, outwards: a 'disk' (inner radius 0), an 'annulus', or, for exactly
         balanced lengths only, a 'circle' (inner = outer > 0) or a 'point' (the base alone).
 
-        Two radii are equal to :data:`~planar3r.tolerances.RADIUS_RTOL` of the outermost radius:
-        the workspaces here have already snapped radii equal up to round-off of the arm's size
-        (:func:`snap`), so a piece is a circle or a point exactly when its radii are equal, and
+        Two radii are equal to :data:`~planar3r.core.tolerances.RADIUS_RTOL` of the outermost
+        radius: the workspaces here have already snapped radii equal up to round-off of the arm's
+        size (:func:`snap`), so a piece is a circle or a point exactly when its radii are equal, and
         every sentence that names a shape (:meth:`describe`,
-        :func:`planar3r.answers.region_text`) takes it from here.
+        :func:`planar3r.exam.answers.region_text`) takes it from here.
 
         >>> Region(((0.0, 0.0), (1.0, 1.0))).shapes, Region(((1.0 - 1e-11, 1.0 + 1e-11),)).shapes
         (('point', 'circle'), ('annulus',))
@@ -325,7 +325,7 @@ def secondary_rim_configurations(l1: float, l2: float, l3: float) -> list[RimPos
 
 def orientations_reached(l1: float, l2: float, l3: float, rho, phis) -> np.ndarray:
     """How many of the orientations ``phis`` the end-effector can take at distance ``rho`` from
-    the base, by asking the inverse kinematics (:func:`planar3r.kinematics.ik`) for each pose
+    the base, by asking the inverse kinematics (:func:`planar3r.core.kinematics.ik`) for each pose
     ``(rho, 0, phi)``: a check of the secondary workspace that does not use its derivation.
 
     Parameters

@@ -2,7 +2,7 @@
 
 An instructor states a variant in the exam's units (:class:`planar3r.exam.ExamData`);
 :func:`build_solution` answers every question of the exam and returns a :class:`Solution` made
-of the answer objects of :mod:`planar3r.answers`, each with the facts that explain it.
+of the answer objects of :mod:`planar3r.exam.answers`, each with the facts that explain it.
 :meth:`Solution.as_dict` writes it as plain data for :func:`json.dumps` (units in the key names,
 angles in degrees) and :func:`solution_markdown` as a solution sheet, in the exam's order; both
 only read its fields.
@@ -20,12 +20,12 @@ from typing import Any
 
 import numpy as np
 
+from ..core.angles import wrap
+from ..core.manipulability import ManipulabilityMaximum
+from ..core.workspace import Region
 from . import answers
-from .angles import wrap
 from .answers import fmt
-from .exam import GRID_STEP, DataError, ExamData
-from .manipulability import ManipulabilityMaximum
-from .workspace import Region
+from .data import GRID_STEP, DataError, ExamData
 
 
 @dataclass(frozen=True)
@@ -234,7 +234,7 @@ def _q(q) -> str:
 
 def solution_markdown(sol: Solution) -> str:
     """The solution sheet for ``sol``, in the exam's order: every sentence is a field of an
-    answer object (:mod:`planar3r.answers`), with lengths and times to 4 decimals and angles in
+    answer object (:mod:`planar3r.exam.answers`), with lengths and times to 4 decimals and angles in
     degrees to 2.
 
     Examples

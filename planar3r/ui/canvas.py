@@ -25,7 +25,7 @@ import zlib
 import numpy as np
 from matplotlib.figure import Figure
 
-from .notebook import display_scale
+from .environment import display_scale
 
 #: The ipympl versions whose internals :class:`LiveCanvas` relies on: [0.9.4, 0.11).
 IPYMPL_TESTED = ((0, 9, 4), (0, 11))
@@ -98,7 +98,7 @@ def live_figure(width: float = 8.0, height: float = 4.0, dpi: float = 80) -> Fig
         Size in inches.
     dpi : float
         Resolution in dots per inch: pixel cost (draw and transfer) grows with ``dpi**2``.
-        It is multiplied by :func:`planar3r.notebook.display_scale` (``make present`` draws
+        It is multiplied by :func:`planar3r.ui.environment.display_scale` (``make present`` draws
         everything larger), so the figure looks the same, only larger on the page.
     """
     from ipympl.backend_nbagg import FigureManager

@@ -8,7 +8,8 @@ the practice checker) import them from here; their old names (``answers.TIME_RTO
 The practice key's tolerances for a student's answer (``practice.LENGTH_TOL_M``, ``T_TOL_S``,
 ...) are not here: they are the marking scheme, not round-off, and live with the key.
 
->>> from planar3r import answers, tolerances, trajectory, workspace
+>>> from planar3r.core import tolerances, trajectory, workspace
+>>> from planar3r.exam import answers
 >>> answers.TIME_RTOL is tolerances.TIME_RTOL, trajectory.CASE_B_RTOL == tolerances.CASE_B_RTOL
 (True, True)
 >>> workspace.RADIUS_RTOL == tolerances.RADIUS_RTOL
@@ -23,12 +24,12 @@ _EPS = float(np.finfo(float).eps)
 
 # -- workspaces: radii (m) ---------------------------------------------------------------------
 #: Whether two radii are equal, relative to the arm's size ``l1 + l2 + l3`` (for a
-#: :class:`~planar3r.workspace.Region` alone, relative to its outermost radius). It decides every
-#: question about the ends of a piece: empty or a circle, a circle or an annulus, the base point
-#: or a disk, two pieces touching (they merge), a radius snapped to the value it is meant to be,
-#: and '=' in a sentence comparing two lengths. Radii are sums of two or three lengths, so they
-#: carry a few ulps of the arm's size: ``0.45 - 0.15 < 0.15 + 0.15`` by 5.6e-17. One tolerance
-#: for all of them, so that a shape and every sentence about it agree.
+#: :class:`~planar3r.core.workspace.Region` alone, relative to its outermost radius). It decides
+#: every question about the ends of a piece: empty or a circle, a circle or an annulus, the base
+#: point or a disk, two pieces touching (they merge), a radius snapped to the value it is meant to
+#: be, and '=' in a sentence comparing two lengths. Radii are sums of two or three lengths, so they
+#: carry a few ulps of the arm's size: ``0.45 - 0.15 < 0.15 + 0.15`` by 5.6e-17. One tolerance for
+#: all of them, so that a shape and every sentence about it agree.
 RADIUS_RTOL = 8 * _EPS
 
 #: Whether a point lies in a region with its boundary (:meth:`Region.contains`), relative to the

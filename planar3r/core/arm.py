@@ -47,33 +47,33 @@ class Planar3R:
 
     def fk(self, q) -> np.ndarray:
         """Pose ``[x, y, phi]`` (m, m, rad in (-pi, pi]) for ``q`` of shape ``(..., 3)``.
-        See :func:`planar3r.kinematics.fk`."""
+        See :func:`planar3r.core.kinematics.fk`."""
         return kinematics.fk(*self.lengths, self._q(q))
 
     def joint_positions(self, q) -> np.ndarray:
         """Base, elbow, wrist and tip positions, shape ``(..., 4, 2)`` in m.
-        See :func:`planar3r.kinematics.joint_positions`."""
+        See :func:`planar3r.core.kinematics.joint_positions`."""
         return kinematics.joint_positions(*self.lengths, self._q(q))
 
     def jacobian(self, q) -> np.ndarray:
         """The exam's 2x3 position Jacobian, shape ``(..., 2, 3)`` in m/rad.
-        See :func:`planar3r.kinematics.jacobian`."""
+        See :func:`planar3r.core.kinematics.jacobian`."""
         return kinematics.jacobian(*self.lengths, self._q(q))
 
     def ik(self, x: float, y: float, phi: float) -> np.ndarray:
         """All ``n`` (0, 1 or 2) joint solutions for the pose ``(x, y, phi)``, shape ``(n, 3)``.
-        See :func:`planar3r.kinematics.ik`."""
+        See :func:`planar3r.core.kinematics.ik`."""
         return kinematics.ik(*self.lengths, x, y, phi)
 
     def manipulability(self, q2, q3) -> np.ndarray:
         """``H = sqrt(det(J J^T))`` in m^2 by eq. (1) of the exam; ``q2``, ``q3`` in rad, broadcast.
-        See :func:`planar3r.manipulability.manipulability`."""
+        See :func:`planar3r.core.manipulability.manipulability`."""
         return manipulability.manipulability(*self.lengths, q2, q3)  # it checks q2, q3
 
     def singular_configurations(self) -> np.ndarray:
         """The ``(q2, q3)`` pairs where ``H = 0``, shape ``(4, 2)`` in rad (any ``q1``), the same
         for every set of positive lengths. See
-        :func:`planar3r.manipulability.singular_configurations`.
+        :func:`planar3r.core.manipulability.singular_configurations`.
 
         Examples
         --------
@@ -86,22 +86,22 @@ class Planar3R:
         self, step: float = GRID_STEP
     ) -> manipulability.ManipulabilityMaximum:
         """Global maximum ``H*`` and its two maximisers, refined from a grid.
-        See :func:`planar3r.manipulability.max_manipulability`."""
+        See :func:`planar3r.core.manipulability.max_manipulability`."""
         return manipulability.max_manipulability(*self.lengths, step=step)
 
     def manipulability_critical_points(self) -> manipulability.CriticalPoints:
         """Every critical point of ``H(q2, q3)``: maxima, saddles, minima (the singular zeros).
-        See :func:`planar3r.manipulability.critical_points`."""
+        See :func:`planar3r.core.manipulability.critical_points`."""
         return manipulability.critical_points(*self.lengths)
 
     def primary_workspace(self) -> workspace.Region:
         """Points reachable with some orientation.
-        See :func:`planar3r.workspace.primary_workspace`."""
+        See :func:`planar3r.core.workspace.primary_workspace`."""
         return workspace.primary_workspace(*self.lengths)
 
     def secondary_workspace(self) -> workspace.Region:
         """Points reachable with every orientation.
-        See :func:`planar3r.workspace.secondary_workspace`."""
+        See :func:`planar3r.core.workspace.secondary_workspace`."""
         return workspace.secondary_workspace(*self.lengths)
 
     def auxiliary_workspace(self) -> workspace.Region:
@@ -110,10 +110,10 @@ class Planar3R:
 
     def innermost_configuration(self) -> np.ndarray:
         """A configuration (rad) with the tip on the inner rim of the primary workspace.
-        See :func:`planar3r.workspace.innermost_configuration`."""
+        See :func:`planar3r.core.workspace.innermost_configuration`."""
         return workspace.innermost_configuration(*self.lengths)
 
     def secondary_rim_configurations(self) -> list[workspace.RimPose]:
         """One configuration per rim of the secondary workspace.
-        See :func:`planar3r.workspace.secondary_rim_configurations`."""
+        See :func:`planar3r.core.workspace.secondary_rim_configurations`."""
         return workspace.secondary_rim_configurations(*self.lengths)

@@ -3,7 +3,7 @@
 Left panel: the primary workspace with the arm stretched (outer rim) and folded (inner rim).
 Right panel: the secondary workspace over the primary, the two-link sub-arm's annulus dashed,
 and the arm on each rim of the secondary workspace with the circle of its wrist positions dotted.
-The readout formats the answer objects of :mod:`planar3r.answers` (the radii, the two candidate
+The readout formats the answer objects of :mod:`planar3r.exam.answers` (the radii, the two candidate
 pieces of the secondary workspace with the condition that decides each, the shape), so an empty
 secondary workspace is explained rather than just drawn empty. With the answers hidden the
 panels show only the arm and the readout only the lengths and the questions.
@@ -11,7 +11,7 @@ panels show only the arm and the readout only the lengths and the questions.
 Every artist is made once and moved in place (``set_path`` for the regions, ``set_data`` for
 circles and arms); the axis limits are fixed once for the longest reach the sliders allow.
 
->>> from planar3r.explorers.workspaces import WorkspaceExplorer
+>>> from planar3r.ui.explorers.workspaces import WorkspaceExplorer
 >>> explorer = WorkspaceExplorer(answers=True)
 >>> explorer.secondary.region.annuli
 ((0.75, 1.25),)
@@ -24,8 +24,19 @@ from __future__ import annotations
 
 import numpy as np
 
-from .. import answers, exam, plotting
-from ..arm import Planar3R
+from ... import exam, plotting
+from ...core.arm import Planar3R
+from ...core.workspace import Region
+from ...exam import answers
+from ...plotting import (
+    SECONDARY_COLOR,
+    circle_xy,
+    draw_arm,
+    draw_region,
+    region_path,
+    set_arm,
+    square_axes,
+)
 from ..live import (
     LIVE_DPI,
     Explorer,
@@ -36,16 +47,6 @@ from ..live import (
     text,
     triple,
 )
-from ..plotting import (
-    SECONDARY_COLOR,
-    circle_xy,
-    draw_arm,
-    draw_region,
-    region_path,
-    set_arm,
-    square_axes,
-)
-from ..workspace import Region
 
 #: Link lengths (m) that show each shape of the secondary workspace, one click away, with what
 #: sets them apart (if anything besides their shape).

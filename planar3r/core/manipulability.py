@@ -74,7 +74,7 @@ def _squared_or_root(l1: float, l2: float, l3: float, q2, q3, root: bool) -> np.
     A grid is recognised whether it comes as two axes (``q2[:, None]``, ``q3[None, :]``) or as
     the full arrays of ``np.meshgrid`` (either indexing): then only its axes are checked and
     only their sines and cosines computed. An arm far from size 1 is computed at size 1
-    (:func:`planar3r.kinematics.arm_scale`, exact) and scaled back: ``H`` goes as length^2.
+    (:func:`planar3r.core.kinematics.arm_scale`, exact) and scaled back: ``H`` goes as length^2.
     """
     l1, l2, l3 = link_lengths(l1, l2, l3)
     q2, q3 = _float_array("q2", q2), _float_array("q3", q3)

@@ -32,7 +32,8 @@ from .tolerances import BOUNDS_RTOL, CASE_B_RTOL, MIN_TIME_RTOL, NO_MOTION_RAD
 
 # CASE_B_RTOL (``Delta = V^2 / A`` is the bang-bang case ``'b'``) and NO_MOTION_RAD (joint
 # displacements below it, rad, count as no motion in the arm's motions, case ``'d'``;
-# :func:`min_time_profile` itself treats only 0 as no motion) are in :mod:`planar3r.tolerances`.
+# :func:`min_time_profile` itself treats only 0 as no motion) are in
+# :mod:`planar3r.core.tolerances`.
 
 
 @dataclass(frozen=True)

@@ -1,24 +1,24 @@
 """Live figures and sliders for the notebooks' interactive sections, written once.
 
-An :class:`Explorer` is a figure drawn by ipympl's canvas widget (:mod:`planar3r.canvas`), a
+An :class:`Explorer` is a figure drawn by ipympl's canvas widget (:mod:`planar3r.ui.canvas`), a
 row of sliders, an HTML readout, a "Show answers" toggle and, below, the worked solution
 question by question. A subclass builds its artists once (:meth:`Explorer.build`) and, on every
 slider change, moves them in place (:meth:`Explorer.update`), returning the readout's text. The
 figure is never rebuilt, so nothing flickers and no new figure piles up.
 
 **Answers held back.** :attr:`Explorer.answers_shown` (the toggle, ``Show answers`` /
-``Hide answers``) starts off in app mode (:func:`planar3r.notebook.app_mode`: a presenter asks
-the room first) and on elsewhere, or as ``answers=`` says. While off, :meth:`~Explorer.update`
+``Hide answers``) starts off in app mode (:func:`planar3r.ui.environment.app_mode`: a presenter
+asks the room first) and on elsewhere, or as ``answers=`` says. While off, :meth:`~Explorer.update`
 formats only the data, the current parameters and the question -- the answers come from the same
-answer objects (:mod:`planar3r.answers`) either way, so hiding is a matter of what is formatted --
-the artists registered with :meth:`~Explorer.answer_artists` are not drawn, and those registered
+answer objects (:mod:`planar3r.exam.answers`) either way, so hiding is a matter of what is formatted
+-- the artists registered with :meth:`~Explorer.answer_artists` are not drawn, and those registered
 with :meth:`~Explorer.question_artists` (a question on the figure) are drawn instead. A slider moved
 with answers off keeps them off. **One question at a time**: each of :attr:`Explorer.questions`
 has its own toggle (:attr:`Explorer.reveal_buttons`, "<question> — show its answers"); a
 subclass formats and draws question ``k``'s answers while :meth:`~Explorer.revealed` ``(k)``,
 and ``Show answers`` turns every question's toggle on (off). Under the figure,
 :attr:`Explorer.figure_text` says what it shows (:meth:`~Explorer.describe`, holding back what
-the readout holds back), a polite live region in a page (:mod:`planar3r.a11y`). Below the
+the readout holds back), a polite live region in a page (:mod:`planar3r.ui.a11y`). Below the
 figure each of :attr:`Explorer.questions` has a
 button, "<question> — show the solution", that reveals :meth:`~Explorer.solution_html` for the
 current parameters.
@@ -62,10 +62,11 @@ import ipywidgets as widgets
 from matplotlib.artist import Artist
 from traitlets import TraitError
 
-from . import a11y, angles
-from ._checks import positive_scalar
+from ..core import angles
+from ..core._checks import positive_scalar
+from . import a11y
 from .canvas import live_figure
-from .notebook import app_mode, display_scale
+from .environment import app_mode, display_scale
 
 #: The toggle's description while the answers are hidden, and while they are shown.
 SHOW_ANSWERS, HIDE_ANSWERS = "Show answers", "Hide answers"
@@ -133,7 +134,7 @@ def length_slider(name: str, value: float, low: float = 0.05, high: float = 2.0,
 
 def wrap_degrees(value: float) -> float:
     """An angle in deg wrapped to (-180, 180], reduced exactly: see
-    :func:`planar3r.angles.wrap_degrees`.
+    :func:`planar3r.core.angles.wrap_degrees`.
 
     >>> wrap_degrees(400), wrap_degrees(-180), wrap_degrees(180)
     (40.0, 180.0, 180.0)
@@ -651,7 +652,7 @@ def _extent(axis, renderer):
 
 
 def text(sentence: str) -> str:
-    """A sentence of :mod:`planar3r.answers` for HTML (``<``, ``>`` and ``&`` escaped).
+    """A sentence of :mod:`planar3r.exam.answers` for HTML (``<``, ``>`` and ``&`` escaped).
 
     >>> text("Δ1 = 53.13° < V1²/A1")
     'Δ1 = 53.13° &lt; V1²/A1'
@@ -672,7 +673,7 @@ def html_table(rows: Iterable[tuple[str, str]]) -> str:
 
 def figure_html(figure, width: str = "100%", alt: str | None = None) -> str:
     """A static matplotlib Figure as an ``<img>`` (an embedded PNG), for a solution panel, with
-    ``alt`` as its text alternative (default :func:`planar3r.a11y.figure_alt`)."""
+    ``alt`` as its text alternative (default :func:`planar3r.ui.a11y.figure_alt`)."""
     from io import BytesIO
 
     from matplotlib.backends.backend_agg import FigureCanvasAgg

@@ -1,9 +1,8 @@
-"""What the notebooks need besides the package's mathematics: the first cell's set-up (the same in
-JupyterLab, Voila, VS Code and Colab), what a notebook may ask about where it runs
-(:func:`app_mode`, :func:`display_scale`), tables with units in their header, and the arm's
+"""What a notebook's cells call besides the package's mathematics: the first cell's set-up (the
+same in JupyterLab, Voila, VS Code and Colab), tables with units in their header, and the arm's
 animation.
 
->>> from planar3r.notebook import setup, table
+>>> from planar3r.ui.cells import setup, table
 >>> print(table(["joint", "T_i [s]"], [[1, 1.19029], [2, 1.5]], formats=[None, ".4f"]))
 joint  T_i [s]
     1   1.1903
@@ -13,87 +12,13 @@ joint  T_i [s]
 from __future__ import annotations
 
 import html
-import os
 import sys
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 
 import numpy as np
 
-#: True when a test (nbval, the benchmark) executes the notebook: long animations are shortened.
-UNDER_TEST = os.environ.get("PLANAR3R_UNDER_TEST", "") not in ("", "0")
-
-#: The environment variable that enlarges the live figures and readouts (``make present SCALE=``).
-SCALE_VARIABLE = "PLANAR3R_SCALE"
-#: The scales allowed: from half to four times the notebook's size.
-SCALE_RANGE = (0.5, 4.0)
-
-
-def app_mode() -> bool:
-    """Whether this kernel runs a notebook served by Voila (app mode: no code, the answers hidden
-    at first), rather than in JupyterLab, VS Code, nbval or plain Python.
-
-    Voila marks the environment of every kernel it starts, which is all a kernel can see of it:
-
-    - a kernel started for a page (``voila nb.ipynb``, ``make present``, or the
-      ``/voila/render/...`` pages of Jupyter Server's Voila extension, i.e. Binder and
-      JupyterLab's "Render with Voila") gets ``VOILA_PREHEAT=False`` and
-      ``SERVER_SOFTWARE=voila/<version>``, next to the request's CGI-style variables;
-    - a preheated kernel (``--preheat_kernel=True``, which ``make present`` uses) is started
-      before any page is asked for and runs the notebook then: it gets ``VOILA_PREHEAT=True``
-      but no ``SERVER_SOFTWARE`` (the request's variables reach it only if the notebook waits
-      for them with ``voila.utils.wait_for_request``).
-
-    Both set ``VOILA_PREHEAT``, which nothing else sets; ``SERVER_SOFTWARE`` is also looked at,
-    in case a future Voila drops the first. Kernels that JupyterLab or nbval start inherit the
-    environment of a server or test that is not Voila, and get neither.
-
-    >>> app_mode()  # a plain Python process, or nbval's kernel
-    False
-    """
-    return ("VOILA_PREHEAT" in os.environ
-            or os.environ.get("SERVER_SOFTWARE", "").startswith("voila/"))
-
-
-def display_scale() -> float:
-    """How much larger than in the notebook the live figures and their readouts are drawn:
-    ``$PLANAR3R_SCALE`` (``make present`` sets it from ``SCALE``, 1.5 unless told), else 1.
-
-    The figures' resolution (dpi) and the readouts' font size are multiplied by it, so a figure
-    looks the same, only larger: the explorers do not know about it. A frame costs about
-    ``scale**2`` times as much to draw and send.
-
-    Raises
-    ------
-    ValueError
-        If the variable is set to something other than a number in ``SCALE_RANGE``.
-
-    >>> display_scale()  # in a notebook or a test: as the explorers ask
-    1.0
-    """
-    text = os.environ.get(SCALE_VARIABLE, "").strip()
-    return parse_scale(text) if text else 1.0
-
-
-def parse_scale(text: str) -> float:
-    """A display scale from its text, e.g. ``"1.5"``, checked against ``SCALE_RANGE``.
-
-    >>> parse_scale("1.5")
-    1.5
-    >>> parse_scale("12")
-    Traceback (most recent call last):
-    ...
-    ValueError: PLANAR3R_SCALE (SCALE) must be a number from 0.5 to 4, got '12'
-    """
-    low, high = SCALE_RANGE
-    try:
-        scale = float(text)
-    except ValueError:
-        scale = float("nan")
-    if not low <= scale <= high:
-        raise ValueError(f"{SCALE_VARIABLE} (SCALE) must be a number from {low:g} to {high:g}, "
-                         f"got {text!r}")
-    return scale
+from . import environment
 
 
 def setup() -> None:
@@ -102,7 +27,7 @@ def setup() -> None:
     manager that ipympl and ipywidgets need."""
     import matplotlib
 
-    from .plotting.basics import DPI
+    from ..plotting.basics import DPI
 
     matplotlib.rcParams.update({
         "figure.dpi": DPI,
@@ -131,7 +56,7 @@ def setup() -> None:
 
 def figure_img(fig) -> str:
     """A static figure as an HTML ``<img>`` (an embedded PNG at the figure's dpi) with its
-    text alternative (:func:`planar3r.a11y.figure_alt`: what its panels show)."""
+    text alternative (:func:`planar3r.ui.a11y.figure_alt`: what its panels show)."""
     import base64
     from io import BytesIO
 
@@ -260,9 +185,9 @@ def animation(arm, motion, frames: int = 31):
     GitHub and without a kernel too); under a test, 10 frames instead of ``frames``."""
     from IPython.display import HTML
 
-    from .plotting import motion_animation
+    from ..plotting import motion_animation
 
-    anim = motion_animation(arm, motion, frames=10 if UNDER_TEST else frames)
+    anim = motion_animation(arm, motion, frames=10 if environment.UNDER_TEST else frames)
     # matplotlib's player: its frame slider gets a name, its picture a text alternative.
     page = anim.to_jshtml().replace(
         '<input id="_anim_slider', '<input aria-label="animation frame" id="_anim_slider')

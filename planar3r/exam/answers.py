@@ -17,7 +17,7 @@ formats fewer fields; it never rephrases them.
 - :func:`joint_case` -- a joint's profile case (a-d), decided by ``Delta`` against ``V^2/A``;
 - :func:`motion_times` -- a motion's time, the joints that set it and those with slack;
 - :func:`choose` -- the candidate motions of a task, the fastest, and ties (one tolerance,
-  :data:`~planar3r.tolerances.TIME_RTOL`);
+  :data:`~planar3r.core.tolerances.TIME_RTOL`);
 - :func:`uniqueness` -- whether the minimum-time trajectory is unique, and why.
 
 Lengths in m, angles in rad, times in s, as everywhere in the package; sentences show degrees.
@@ -40,14 +40,14 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from . import kinematics, workspace
-from ._checks import finite_scalar, link_lengths
-from .planning import RestToRestPlan
-from .tolerances import HALF_TURN_RTOL, RADIUS_RTOL, TIME_RTOL
-from .trajectory import JointProfile, Motion, case_b_displacement
-from .workspace import Region
+from ..core import kinematics, workspace
+from ..core._checks import finite_scalar, link_lengths
+from ..core.planning import RestToRestPlan
+from ..core.tolerances import HALF_TURN_RTOL, RADIUS_RTOL, TIME_RTOL
+from ..core.trajectory import JointProfile, Motion, case_b_displacement
+from ..core.workspace import Region
 
-# TIME_RTOL (:mod:`planar3r.tolerances`): two times within this fraction of the larger one are
+# TIME_RTOL (:mod:`planar3r.core.tolerances`): two times within this fraction of the larger one are
 # the same time, for ties between candidates and for the joints that finish exactly at ``T``.
 
 
@@ -194,7 +194,7 @@ class SecondaryPiece:
     lo, hi : float
         The piece's radii before emptiness is decided, m (``lo > hi``: empty).
     empty : bool
-        Whether the piece holds no point (to round-off, :func:`planar3r.workspace.
+        Whether the piece holds no point (to round-off, :func:`planar3r.core.workspace.
         interval_is_empty`).
     reason : str
         The interval and the condition that decides it, with the numbers.
@@ -225,7 +225,7 @@ class SecondaryWorkspace:
     pieces : (SecondaryPiece, SecondaryPiece)
         The annulus piece and the disk piece.
     region : Region
-        Their union (:func:`planar3r.workspace.secondary_workspace`): touching pieces merge.
+        Their union (:func:`planar3r.core.workspace.secondary_workspace`): touching pieces merge.
     """
 
     lengths: tuple[float, float, float]
@@ -295,7 +295,7 @@ def secondary_workspace(l1: float, l2: float, l3: float) -> SecondaryWorkspace:
     The annulus piece ``[l3 + ra, Ra - l3]`` holds points iff the wrist circle's diameter
     ``2 l3`` fits in the sub-arm's ring, of width ``Ra - ra = 2 min(l1, l2)``; the disk piece
     ``[0, min(l3 - ra, Ra - l3)]`` iff the circle can go round the sub-arm's hole and stay within
-    its reach, ``ra <= l3 <= Ra`` (see :mod:`planar3r.workspace`).
+    its reach, ``ra <= l3 <= Ra`` (see :mod:`planar3r.core.workspace`).
 
     Examples
     --------
@@ -365,7 +365,7 @@ class Reachability:
     ra, Ra : float
         The sub-arm's annulus, m.
     solutions : ndarray, shape (n, 3)
-        The inverse-kinematics solutions in rad (:func:`planar3r.kinematics.ik`).
+        The inverse-kinematics solutions in rad (:func:`planar3r.core.kinematics.ik`).
     free_q1 : bool
         True when the wrist is on the base (``l1 = l2``): every ``q1`` is a solution.
     """
@@ -619,7 +619,7 @@ class JointCase:
 def joint_case(joint: int, profile: JointProfile) -> JointCase:
     """The explained case of ``profile``, the fastest profile of joint ``joint`` (1-3).
 
-    >>> from planar3r.trajectory import min_time_profile
+    >>> from planar3r.core.trajectory import min_time_profile
     >>> import textwrap
     >>> print(textwrap.fill(joint_case(2, min_time_profile(math.pi / 2, math.radians(120),
     ...                                                    math.radians(160))).reason, 90))

@@ -7,11 +7,11 @@ spaced between 0 and ``H*``, coloured by ``H / H*``, the singular pairs crossed.
 arm at ``q1 = 0`` in the current configuration, over the optimal one (dashed).
 
 A link-length slider recomputes ``H`` on both grids from their 1-D axes
-(:func:`planar3r.manipulability.manipulability_grid`), re-runs
-:func:`planar3r.manipulability.max_manipulability` and updates the level curves and the surface
+(:func:`planar3r.core.manipulability.manipulability_grid`), re-runs
+:func:`planar3r.core.manipulability.max_manipulability` and updates the level curves and the surface
 in place (:func:`planar3r.plotting.set_level_curves`, :func:`planar3r.plotting.set_surface`).
 
-Drawing is done in the layers of :class:`planar3r.live.Explorer`, so that a change redraws only
+Drawing is done in the layers of :class:`planar3r.ui.live.Explorer`, so that a change redraws only
 what it changed:
 
 0. the decorations (axes, ticks, labels, the legend, the colour bar, the crosses on the
@@ -19,7 +19,7 @@ what it changed:
    are fractions of ``H*``, and the limits of the ``H`` axis and of the arm's plane are round
    values kept while they are filled enough (:func:`planar3r.plotting.snap_limit`). When one
    does change, only that panel's column of the figure is blanked and its axes drawn again
-   (:meth:`~planar3r.live.Explorer.redraw_background`);
+   (:meth:`~planar3r.ui.live.Explorer.redraw_background`);
 1. what the lengths change (surface, level curves, maxima, optimal arm, ``H*`` in the title):
    drawn over a copy of layer 0 after a length change;
 2. what the pose changes (markers, arm, ``H`` in the title): drawn over a copy of layer 1 after
@@ -28,7 +28,7 @@ what it changed:
 The layout is computed once, at the first draw, and then frozen: the constrained layout would
 otherwise cost more than the whole recomputation at every full draw.
 
->>> from planar3r.explorers.surface import SurfaceExplorer
+>>> from planar3r.ui.explorers.surface import SurfaceExplorer
 >>> explorer = SurfaceExplorer(q=(0, 180))
 >>> "singular" in explorer.readout.value
 True
@@ -44,14 +44,17 @@ from matplotlib.colors import Normalize
 from matplotlib.patches import Rectangle
 from matplotlib.transforms import Bbox, IdentityTransform
 
-from .. import answers, exam, live, plotting, tolerances
-from ..arm import Planar3R
-from ..manipulability import (
+from ... import exam, plotting
+from ...core import tolerances
+from ...core.arm import Planar3R
+from ...core.manipulability import (
     manipulability,
     manipulability_grid,
     max_manipulability,
     singular_points_deg,
 )
+from ...exam import answers
+from .. import live
 
 #: Nodes per axis of the 3D surface: 41 covers [-180, 180] deg every 9 deg, with 0 and +-180
 #: among the nodes, so the surface touches 0 at every singular pair. 40 x 40 = 1600 polygons.

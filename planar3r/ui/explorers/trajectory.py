@@ -2,7 +2,7 @@
 
 Sliders set the joint bounds ``V1..V3`` (deg/s) and ``A1..A3`` (deg/s^2) and the goal pose
 ``(x_B, y_B, phi_B)`` (m, m, deg); on every change :func:`planar3r.plan_rest_to_rest` plans every
-inverse-kinematics candidate again, and :func:`planar3r.answers.choose` names them, picks the
+inverse-kinematics candidate again, and :func:`planar3r.exam.answers.choose` names them, picks the
 fastest and finds ties. The figure shows the arm at the start and at the goal, the end-effector's
 path and where a goal with orientation ``phi_B`` can be reached (left), and the velocity and
 acceleration of each joint of the fastest candidate (or of a chosen one) with their bounds
@@ -15,10 +15,10 @@ Scales: each profile's axis holds its bound (1.15 times it, a round value kept w
 fills 60 % of it, :func:`planar3r.plotting.snap_limit`), and the time axis the slowest
 candidate's time, whichever candidate is shown (with the answers hidden, the time of the
 slowest joint turning half a turn, which answers nothing). When a scale must change, only the
-axes that changed are drawn again (:meth:`planar3r.live.Explorer.redraw_axes`), never the
+axes that changed are drawn again (:meth:`planar3r.ui.live.Explorer.redraw_axes`), never the
 whole figure.
 
->>> from planar3r.explorers.trajectory import TrajectoryExplorer
+>>> from planar3r.ui.explorers.trajectory import TrajectoryExplorer
 >>> ex = TrajectoryExplorer(answers=True)
 >>> "T = min{T', T''} = 1.5 s" in ex.readout.value
 True
@@ -34,9 +34,13 @@ import numpy as np
 from matplotlib.path import Path
 from matplotlib.ticker import MaxNLocator
 
-from .. import a11y, answers, exam, plotting
-from ..angles import radians_of_degrees
-from ..arm import Planar3R
+from ... import exam, plotting
+from ...core.angles import radians_of_degrees
+from ...core.arm import Planar3R
+from ...core.planning import RestToRestPlan, plan_rest_to_rest
+from ...core.trajectory import Motion, coordinated_motion, min_time_profile
+from ...exam import answers
+from .. import a11y
 from ..live import (
     LIVE_DPI,
     Explorer,
@@ -47,8 +51,6 @@ from ..live import (
     text,
     triple,
 )
-from ..planning import RestToRestPlan, plan_rest_to_rest
-from ..trajectory import Motion, coordinated_motion, min_time_profile
 
 _RED = "#c0392b"
 

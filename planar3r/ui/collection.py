@@ -2,7 +2,7 @@
 
 One registry, read by everything that goes over the notebooks -- the benchmark
 (``benchmarks/sliders.py``), the browser tests, ``make present NB=..`` (through the file
-name), the README's pictures (:mod:`planar3r.figures`) and :mod:`planar3r.explorers` -- so that a
+name), the README's pictures (:mod:`planar3r.figures`) and :mod:`planar3r.ui.explorers` -- so that a
 fifth notebook is registered here, once.
 
 >>> [n.number for n in NOTEBOOKS]
@@ -30,7 +30,7 @@ class Notebook:
     topic : str
         What it covers, in a few words.
     explorer : str
-        Its interactive section, ``module:Class`` in :mod:`planar3r.explorers`.
+        Its interactive section, ``module:Class`` in :mod:`planar3r.ui.explorers`.
     picture : str
         Its picture in the README, a file in ``docs/``.
     """
@@ -44,7 +44,7 @@ class Notebook:
     def explorer_class(self) -> type:
         """The explorer's class (imported on demand: it needs ipywidgets and ipympl)."""
         module, name = self.explorer.split(":")
-        return getattr(importlib.import_module(f"planar3r.explorers.{module}"), name)
+        return getattr(importlib.import_module(f"{__package__}.explorers.{module}"), name)
 
 
 #: The notebooks, in order.

@@ -1,0 +1,15 @@
+"""The notebooks' live side, on top of the exam and the pictures: what runs in a kernel with
+ipywidgets and ipympl.
+
+- :mod:`~planar3r.ui.environment` -- where a notebook runs: app mode, display scale, a test;
+- :mod:`~planar3r.ui.cells` -- the first cell's :func:`~planar3r.ui.cells.setup`, tables, the
+  arm's animation;
+- :mod:`~planar3r.ui.a11y` -- text alternatives, names of controls, keyboard focus;
+- :mod:`~planar3r.ui.canvas` -- the live figure's ipympl canvas;
+- :mod:`~planar3r.ui.live` -- :class:`~planar3r.ui.live.Explorer`: sliders, a live figure in
+  layers, answers held back;
+- :mod:`~planar3r.ui.explorers` -- one interactive section per notebook;
+- :mod:`~planar3r.ui.collection` -- the registry of the notebooks.
+
+Importing this package imports none of them (ipywidgets is loaded by the modules that need it).
+"""
