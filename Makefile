@@ -52,8 +52,9 @@ practice: venv  ## your own exam, answers checked as you go: make practice SEED=
 test: venv  ## run the whole test suite: unit tests, doctests, notebooks (nbval), browser tests
 	$(BIN)/python -m pytest
 
-lint: venv  ## ruff over the package, the tests and the notebooks
+lint: venv  ## ruff over the package, the tests and the notebooks; the package's layers (lint-imports)
 	$(BIN)/ruff check .
+	$(BIN)/lint-imports
 
 bench: venv  ## print the benchmark table (slider costs, H on large grids, nbval wall time, time to interactive)
 	$(BIN)/python -m benchmarks
@@ -71,7 +72,7 @@ figures: venv  ## regenerate the README's pictures in docs/
 	$(BIN)/python -m planar3r.figures docs
 
 clean:  ## remove the virtual environment and caches
-	rm -rf $(VENV) .pytest_cache .hypothesis .ruff_cache artifacts
+	rm -rf $(VENV) .pytest_cache .hypothesis .ruff_cache .import_linter_cache artifacts
 
 notebooks: venv  ## re-execute every notebook in place (refresh the committed outputs)
 	$(BIN)/python tools/execute_notebooks.py

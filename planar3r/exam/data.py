@@ -135,10 +135,11 @@ class ExamData:
     ...                 (150, 160, 240))
     >>> data.arm, data.V.round(4).tolist()
     (Planar3R(l1=1.0, l2=0.5, l3=0.25), [1.5708, 2.0944, 1.0472])
-    >>> ExamData((1, -1, 0.25), (1.75, 0, 0), (1.25, 0.5, 0), (90, 120, 60), (150, 160, 240))
-    Traceback (most recent call last):
-    ...
-    planar3r.exam.data.DataError: lengths: L2 must be a positive length in m from 1e-06 to 1e+06, got -1
+    >>> try:
+    ...     ExamData((1, -1, 0.25), (1.75, 0, 0), (1.25, 0.5, 0), (90, 120, 60), (150, 160, 240))
+    ... except DataError as error:
+    ...     print(f"{type(error).__name__}: {error}")
+    DataError: lengths: L2 must be a positive length in m from 1e-06 to 1e+06, got -1
     """
 
     lengths_m: tuple[float, float, float]
