@@ -12,6 +12,12 @@ Markdown) and :mod:`~planar3r.exam.variant` draws new variants.
 ((1.0, 0.5, 0.25), Planar3R(l1=1.0, l2=0.5, l3=0.25))
 """
 
+# Names of the core that exam.py (now data.py) had too, so that ``from planar3r.exam import
+# Planar3R`` still works: handed on, not the exam's own (not in __all__).
+from ..core.angles import radians_of_degrees as radians_of_degrees
+from ..core.arm import Planar3R as Planar3R
+from ..core.planning import RestToRestPlan as RestToRestPlan
+from ..core.planning import plan_rest_to_rest as plan_rest_to_rest
 from .data import (
     A_DEG_S2,
     ARM,
