@@ -60,7 +60,7 @@ def trajectory_answers(V, A) -> list[tuple[float, int]]:
 
 
 def test_the_workspace_explorer_hides_radii_and_shapes_until_asked():
-    ex = WorkspaceExplorer(answers=False)
+    ex = WorkspaceExplorer(show_answers=False)
     assert ex.answers_button.description == SHOW_ANSWERS
     hidden = pixels(ex)
     text = ex.readout.value
@@ -83,7 +83,7 @@ def test_the_workspace_explorer_hides_radii_and_shapes_until_asked():
 
 
 def test_the_singularity_explorer_gives_no_verdict_and_no_h_star_until_asked():
-    ex = SingularityExplorer(q_deg=(30, 0, 0), answers=False)  # a singular pose
+    ex = SingularityExplorer(q_deg=(30, 0, 0), show_answers=False)  # a singular pose
     text = ex.readout.value
     assert "singular" not in text and "regular" not in text
     H_star = exam.ARM.max_manipulability().value
@@ -101,7 +101,7 @@ def test_the_singularity_explorer_gives_no_verdict_and_no_h_star_until_asked():
 
 @pytest.mark.parametrize("lengths", [exam.LENGTHS, (1.0, 1.0, 0.5)])
 def test_the_surface_explorer_hides_h_star_and_the_maximisers(lengths):
-    ex = SurfaceExplorer(lengths=lengths, answers=False)
+    ex = SurfaceExplorer(lengths=lengths, show_answers=False)
     for value, decimals in surface_answers(*lengths):
         assert not printed(value, ex.readout.value, decimals), value
     assert "0.7955" not in ex.readout.value
@@ -116,7 +116,7 @@ def test_the_surface_explorer_hides_h_star_and_the_maximisers(lengths):
 
 
 def test_the_trajectory_explorer_hides_times_cases_and_the_fastest_mark():
-    ex = TrajectoryExplorer(answers=False)
+    ex = TrajectoryExplorer(show_answers=False)
     text = ex.readout.value
     for value, decimals in trajectory_answers(exam.V_DEG_S, exam.A_DEG_S2):
         assert not printed(value, text, decimals), value
@@ -135,7 +135,7 @@ def test_the_trajectory_explorer_hides_times_cases_and_the_fastest_mark():
 
 @pytest.mark.parametrize("entry", NOTEBOOKS, ids=lambda e: e.number)
 def test_every_question_has_a_worked_solution_for_the_current_parameters(entry):
-    ex = entry.explorer_class()(answers=False)
+    ex = entry.explorer_class()(show_answers=False)
     assert ex.questions and all(q.startswith(("Question", "Bonus")) for q in ex.questions)
     for k, (button, panel) in enumerate(ex._solutions):
         assert button.description == f"{ex.questions[k]} — show the solution"
@@ -148,7 +148,7 @@ def test_every_question_has_a_worked_solution_for_the_current_parameters(entry):
 
 
 def test_a_changed_arm_gets_its_own_solution():
-    ex = WorkspaceExplorer(answers=False)
+    ex = WorkspaceExplorer(show_answers=False)
     button, panel = ex._solutions[1]
     button.value = True
     assert "[0.75, 1.25] m" in panel.value
@@ -159,7 +159,7 @@ def test_a_changed_arm_gets_its_own_solution():
 
 
 def test_the_solutions_of_the_trajectory_follow_the_bounds():
-    ex = TrajectoryExplorer(answers=False)
+    ex = TrajectoryExplorer(show_answers=False)
     button, panel = ex._solutions[0]
     button.value = True
     assert "T = min{T', T''} = 1.5 s" in panel.value
@@ -180,26 +180,46 @@ def test_initial_values_outside_a_slider_widen_it():
 
 
 def test_initial_angles_wrap():
-    assert SingularityExplorer(q=(400, 0, 0)).controls["q1"].value == 40
+    assert SingularityExplorer(q_deg=(400, 0, 0)).controls["q1"].value == 40
     assert SingularityExplorer(q_deg=(-190, 540, 180)).values()["q2"] == 180
     assert SurfaceExplorer(q_deg=(370, -370)).values()["q2"] == 10
 
 
 @pytest.mark.parametrize("make, name", [
-    (lambda: TrajectoryExplorer(V=(0, 120, 60)), "V1"),
+    (lambda: TrajectoryExplorer(V_deg_s=(0, 120, 60)), "V1"),
     (lambda: TrajectoryExplorer(V_deg_s=(90, -1, 60)), "V2"),
     (lambda: TrajectoryExplorer(A_deg_s2=(150, 160, float("nan"))), "A3"),
-    (lambda: TrajectoryExplorer(V=(90, 120)), "V"),
+    (lambda: TrajectoryExplorer(V_deg_s=(90, 120)), "V_deg_s"),
     (lambda: TrajectoryExplorer(goal=(1, 2)), "goal"),
     (lambda: TrajectoryExplorer(show=7), "show"),
     (lambda: WorkspaceExplorer(step=0), "step"),
     (lambda: WorkspaceExplorer(lengths=(1, 0, 0.25)), "l2"),
-    (lambda: SingularityExplorer(q=(0, float("inf"), 0)), "q2"),
+    (lambda: SingularityExplorer(q_deg=(0, float("inf"), 0)), "q2"),
     (lambda: SurfaceExplorer(q_deg=(1, 2, 3)), "q_deg"),
 ])
 def test_invalid_initial_values_are_refused_naming_the_argument(make, name):
     with pytest.raises(ValueError, match=rf"^{name} must"):
         make()
+
+
+@pytest.mark.parametrize("make, old, new", [
+    (lambda: WorkspaceExplorer(answers=True), "answers", "show_answers"),
+    (lambda: SingularityExplorer(answers=False), "answers", "show_answers"),
+    (lambda: SurfaceExplorer(answers=False), "answers", "show_answers"),
+    (lambda: TrajectoryExplorer(answers=False), "answers", "show_answers"),
+    (lambda: TrajectoryExplorer(V=(90, 120, 60)), "V", "V_deg_s"),
+    (lambda: TrajectoryExplorer(A=(150, 160, 150)), "A", "A_deg_s2"),
+    (lambda: SingularityExplorer(q=(30, 90, 0)), "q", "q_deg"),
+    (lambda: SurfaceExplorer(q=(60, 45)), "q", "q_deg"),
+])
+def test_a_keyword_of_the_first_releases_is_refused_naming_the_new_one(make, old, new):
+    with pytest.raises(TypeError, match=rf": {old}= is now {new}= \("):
+        make()
+
+
+def test_an_unknown_keyword_is_the_usual_type_error():
+    with pytest.raises(TypeError, match=r"unexpected keyword argument 'colour'"):
+        WorkspaceExplorer(colour="red")
 
 
 def test_setting_a_value_outside_a_slider_is_refused_not_clamped():

@@ -161,7 +161,7 @@ def test_extreme_slider_values_do_not_raise(explorer, values):
 
 
 def test_initial_pose_and_lengths_come_from_keywords():
-    explorer = SingularityExplorer(q=(10, 0, 180), lengths=(1, 0.8, 0.5))
+    explorer = SingularityExplorer(q_deg=(10, 0, 180), lengths=(1, 0.8, 0.5))
     assert [explorer.controls[k].value for k in ("q1", "q2", "q3", "l1", "l2", "l3")] == [
         10, 0, 180, 1, 0.8, 0.5]
     assert "singular" in explorer.readout.value

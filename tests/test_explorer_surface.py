@@ -146,7 +146,7 @@ def test_singular_poses_are_reported_not_raised(explorer, q2, q3):
 
 
 def test_extreme_lengths_do_not_raise():
-    explorer = SurfaceExplorer(q=(0.0, 0.0))
+    explorer = SurfaceExplorer(q_deg=(0.0, 0.0))
     for lengths in [(0.05, 0.05, 0.05), (2.0, 2.0, 2.0), (0.05, 2.0, 2.0), (2.0, 0.05, 2.0)]:
         explorer.set(l1=lengths[0], l2=lengths[1], l3=lengths[2])
         assert "singular" in explorer.readout.value
@@ -166,7 +166,7 @@ def test_the_figure_is_updated_in_place(explorer):
 
 
 def test_keyword_arguments_set_the_initial_sliders():
-    explorer = SurfaceExplorer(q=(45, 65), lengths=(1, 0.8, 0.5))
+    explorer = SurfaceExplorer(q_deg=(45, 65), lengths=(1, 0.8, 0.5))
     assert [c.value for c in explorer.controls.values()] == [45, 65, 1, 0.8, 0.5]
     assert "(1.00, 0.80, 0.50) m" in explorer.readout.value
 

@@ -148,7 +148,7 @@ def test_goal_arm_and_path_end_at_the_goal(explorer):
 
 
 def test_slow_joint_1_makes_the_other_elbow_win_with_a_flat_case_d_line():
-    ex = TrajectoryExplorer(V=(30, 120, 60))
+    ex = TrajectoryExplorer(V_deg_s=(30, 120, 60))
     assert ex.controls["V1"].value == 30
     assert ex.shown.cases == ("d", "b", "a")
     assert "joint 1: Δ1 = 0, case d: no motion, the joint stays still" in ex.readout.value

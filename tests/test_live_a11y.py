@@ -38,7 +38,7 @@ def _parents(artist):
 @pytest.mark.parametrize("cls", explorers())
 @pytest.mark.parametrize("shown", [False, True])
 def test_every_text_of_a_live_figure_is_as_large_as_the_body_text(cls, shown):
-    explorer = cls(answers=shown)
+    explorer = cls(show_answers=shown)
     explorer.png()
     fig = explorer.fig
     small = [(t.get_text(), round(t.get_fontsize() * fig.dpi / 72, 1))
@@ -53,7 +53,7 @@ def _grey(rgb) -> bool:
 
 @pytest.mark.parametrize("cls", explorers())
 def test_every_line_is_an_okabe_ito_colour_or_a_grey(cls):
-    explorer = cls(answers=True)
+    explorer = cls(show_answers=True)
     palette = [to_rgb(c) for c in OKABE_ITO]
     for line in drawn(explorer.fig, Line2D):
         rgb = to_rgb(line.get_color())

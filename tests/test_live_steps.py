@@ -28,7 +28,7 @@ def pixels(explorer) -> np.ndarray:
 @pytest.mark.parametrize("number", [n.number for n in NOTEBOOKS])
 def test_every_slider_step_changes_the_figures_pixels(number, answers):
     entry = next(n for n in NOTEBOOKS if n.number == number)
-    explorer = entry.explorer_class()(answers=answers)
+    explorer = entry.explorer_class()(show_answers=answers)
     unchanged = []
     for name, control in explorer.controls.items():
         if not isinstance(control, widgets.FloatSlider):

@@ -241,7 +241,7 @@ def test_the_peak_is_elongated_as_the_text_says():
 
 def test_the_trajectory_explorer_does_not_count_ik_solutions_before_the_answers():
     from planar3r.ui.explorers.trajectory import TrajectoryExplorer
-    ex = TrajectoryExplorer(answers=False)
+    ex = TrajectoryExplorer(show_answers=False)
     assert "IK solution" not in ex.readout.value
     ex.set(x_B=2.1)                                   # out of reach: said, but not why
     reason = answers.reachability(*ex.arm.lengths, 2.1, 0.5, 0.0).reason
@@ -254,7 +254,7 @@ def test_the_trajectory_explorer_does_not_count_ik_solutions_before_the_answers(
 
 def test_the_surface_explorer_does_not_say_singular_before_the_answers():
     from planar3r.ui.explorers.surface import SurfaceExplorer
-    ex = SurfaceExplorer(answers=False)
+    ex = SurfaceExplorer(show_answers=False)
     ex.set(q2=0, q3=180)
     assert "singular" not in ex.readout.value
     ex.answers_button.value = True

@@ -123,4 +123,4 @@ def test_every_registered_explorer_is_importable_from_planar3r_explorers_and_is_
         module, name = entry.explorer.split(":")
         assert getattr(explorers, name) is entry.explorer_class()
         source = (ROOT / "notebooks" / entry.filename).read_text()
-        assert f"from planar3r.explorers.{module} import {name}" in source, entry.filename
+        assert f"from planar3r.ui.explorers.{module} import {name}" in source, entry.filename

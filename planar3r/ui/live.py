@@ -6,22 +6,22 @@ question by question. A subclass builds its artists once (:meth:`Explorer.build`
 slider change, moves them in place (:meth:`Explorer.update`), returning the readout's text. The
 figure is never rebuilt, so nothing flickers and no new figure piles up.
 
-**Answers held back.** :attr:`Explorer.answers_shown` (the toggle, ``Show answers`` /
-``Hide answers``) starts off in app mode (:func:`planar3r.ui.environment.app_mode`: a presenter
-asks the room first) and on elsewhere, or as ``answers=`` says. While off, :meth:`~Explorer.update`
+**Answers held back.** :attr:`Explorer.answers_shown` (the toggle, ``Show answers`` / ``Hide
+answers``) starts off in app mode (:func:`planar3r.ui.environment.app_mode`: a presenter asks the
+room first) and on elsewhere, or as ``show_answers=`` says. While off, :meth:`~Explorer.update`
 formats only the data, the current parameters and the question -- the answers come from the same
-answer objects (:mod:`planar3r.exam.answers`) either way, so hiding is a matter of what is formatted
--- the artists registered with :meth:`~Explorer.answer_artists` are not drawn, and those registered
-with :meth:`~Explorer.question_artists` (a question on the figure) are drawn instead. A slider moved
-with answers off keeps them off. **One question at a time**: each of :attr:`Explorer.questions`
-has its own toggle (:attr:`Explorer.reveal_buttons`, "<question> — show its answers"); a
-subclass formats and draws question ``k``'s answers while :meth:`~Explorer.revealed` ``(k)``,
-and ``Show answers`` turns every question's toggle on (off). Under the figure,
-:attr:`Explorer.figure_text` says what it shows (:meth:`~Explorer.describe`, holding back what
-the readout holds back), a polite live region in a page (:mod:`planar3r.ui.a11y`). Below the
-figure each of :attr:`Explorer.questions` has a
-button, "<question> — show the solution", that reveals :meth:`~Explorer.solution_html` for the
-current parameters.
+answer objects (:mod:`planar3r.exam.answers`) either way, so hiding is a matter of what is
+formatted -- the artists registered with :meth:`~Explorer.answer_artists` are not drawn, and those
+registered with :meth:`~Explorer.question_artists` (a question on the figure) are drawn instead. A
+slider moved with answers off keeps them off. **One question at a time**: each of
+:attr:`Explorer.questions` has its own toggle (:attr:`Explorer.reveal_buttons`, "<question> — show
+its answers"); a subclass formats and draws question ``k``'s answers while
+:meth:`~Explorer.revealed` ``(k)``, and ``Show answers`` turns every question's toggle on (off).
+Under the figure, :attr:`Explorer.figure_text` says what it shows (:meth:`~Explorer.describe`,
+holding back what the readout holds back), a polite live region in a page
+(:mod:`planar3r.ui.a11y`). Below the figure each of :attr:`Explorer.questions` has a button,
+"<question> — show the solution", that reveals :meth:`~Explorer.solution_html` for the current
+parameters.
 
 **Drawing in layers.** A slider change redraws only what it can have changed:
 
@@ -191,6 +191,36 @@ def triple(name: str, values, unit: str) -> tuple[float, float, float]:
     return (a, b, c)
 
 
+#: The keywords of the first releases, each with the one that replaced it and what it holds
+#: (``V`` was in deg/s, where the core's ``V`` is in rad/s: the unit is now in the name).
+RENAMED = {"answers": ("show_answers", "whether the answers are shown at first"),
+           "V": ("V_deg_s", "the velocity bounds, deg/s"),
+           "A": ("A_deg_s2", "the acceleration bounds, deg/s²"),
+           "q": ("q_deg", "the joint angles, deg")}
+
+
+class RenamedKeywordError(TypeError):
+    """An explorer was given a keyword of the first releases (:data:`RENAMED`)."""
+
+
+def refuse_renamed(owner: str, given: Mapping[str, object]) -> None:
+    """Refuse keywords beyond ``owner``'s own: for a keyword of the first releases, a
+    :class:`RenamedKeywordError` naming the one that replaced it; for any other, Python's usual
+    ``TypeError``. Nothing happens when ``given`` is empty.
+
+    >>> try:
+    ...     refuse_renamed("TrajectoryExplorer", {"V": (90, 120, 60)})
+    ... except RenamedKeywordError as error:
+    ...     print(error)
+    TrajectoryExplorer: V= is now V_deg_s= (the velocity bounds, deg/s)
+    """
+    for name in given:
+        if name in RENAMED:
+            new, what = RENAMED[name]
+            raise RenamedKeywordError(f"{owner}: {name}= is now {new}= ({what})")
+        raise TypeError(f"{owner}() got an unexpected keyword argument {name!r}")
+
+
 class SliderRangeError(TraitError, ValueError):
     """A value set outside a slider's range: refused (ipywidgets itself would clamp it)."""
 
@@ -233,9 +263,10 @@ class Explorer:
         The sliders, by the keyword :meth:`update` receives.
     width, height, dpi : float
         The live figure's size (in, in, dots per inch).
-    answers : bool, optional
+    show_answers : bool, optional
         Whether the answers are shown at first; by default not in app mode (Voila), and so
-        elsewhere.
+        elsewhere. (The first releases called it ``answers``: that keyword now raises a
+        :class:`RenamedKeywordError`, see :func:`refuse_renamed`.)
 
     Attributes
     ----------
@@ -259,9 +290,9 @@ class Explorer:
 
     >>> class Line(Explorer):
     ...     layers = {"slope": 1}
-    ...     def __init__(self, answers=None):
+    ...     def __init__(self, show_answers=None):
     ...         super().__init__({"slope": widgets.FloatSlider(value=1.0)}, 3, 2,
-    ...                          answers=answers)
+    ...                          show_answers=show_answers)
     ...     def build(self):
     ...         ax = self.fig.subplots()
     ...         (self.line,) = ax.plot([0, 1], [0, 1])
@@ -269,7 +300,7 @@ class Explorer:
     ...     def update(self, slope):
     ...         self.line.set_ydata([0, slope])
     ...         return f"slope {slope:.1f}" + (", rising" if self.answers_shown else "")
-    >>> explorer = Line(answers=False)
+    >>> explorer = Line(show_answers=False)
     >>> explorer.set(slope=0.5)
     >>> explorer.readout.value, explorer.answers_button.description
     ('slope 0.5', 'Show answers')
@@ -285,7 +316,8 @@ class Explorer:
 
     def __init__(self, controls: dict[str, widgets.ValueWidget], width: float = 8.0,
                  height: float = 4.0, dpi: float = LIVE_DPI,
-                 answers: bool | None = None) -> None:
+                 show_answers: bool | None = None, **renamed) -> None:
+        refuse_renamed(type(self).__name__, renamed)
         self.controls = controls
         self.fig = live_figure(width, height, dpi)
         self.readout = widgets.HTML(layout=widgets.Layout(min_width="16em"))
@@ -293,7 +325,7 @@ class Explorer:
         if scale != 1:
             self.readout.style.font_size = f"{scale:g}em"
             self.readout.layout.min_width = f"{16 * scale:g}em"
-        shown = (not app_mode()) if answers is None else bool(answers)
+        shown = (not app_mode()) if show_answers is None else bool(show_answers)
         self.answers_button = widgets.ToggleButton(
             value=shown, description=HIDE_ANSWERS if shown else SHOW_ANSWERS,
             tooltip="show or hide the answers of every question at once", icon="",

@@ -13,7 +13,7 @@ the whole figure): the view's half-width snaps to round values (:func:`view_half
 that happens rarely, and the map is normalised by ``H*`` so that its colour bar never changes.
 
 >>> from planar3r.ui.explorers.singularities import SingularityExplorer
->>> explorer = SingularityExplorer(q=(30, 0, 0))
+>>> explorer = SingularityExplorer(q_deg=(30, 0, 0))
 >>> "singular" in explorer.readout.value
 True
 """
@@ -79,9 +79,10 @@ class SingularityExplorer(live.Explorer):
                    "(q2, q3) (right), described in words below it")
 
     def __init__(self, q_deg=(30.0, 90.0, 0.0), lengths=exam.LENGTHS,
-                 ellipse_scale: float = ELLIPSE_SCALE, answers: bool | None = None,
-                 q=None) -> None:
-        q_deg = live.triple("q_deg", q_deg if q is None else q, "deg")
+                 ellipse_scale: float = ELLIPSE_SCALE, show_answers: bool | None = None,
+                 **renamed) -> None:
+        live.refuse_renamed(type(self).__name__, renamed)
+        q_deg = live.triple("q_deg", q_deg, "deg")
         lengths = Planar3R(*live.triple("lengths", lengths, "m")).lengths
         self.ellipse_scale = float(ellipse_scale)
         self._lengths = None
@@ -89,7 +90,8 @@ class SingularityExplorer(live.Explorer):
         controls = {f"q{i + 1}": live.angle_slider(f"q{i + 1}", v) for i, v in enumerate(q_deg)}
         controls |= {f"l{i + 1}": live.length_slider(f"l{i + 1}", v)
                      for i, v in enumerate(lengths)}
-        super().__init__(controls, width=8.0, height=4.0, dpi=live.LIVE_DPI, answers=answers)
+        super().__init__(controls, width=8.0, height=4.0, dpi=live.LIVE_DPI,
+                         show_answers=show_answers)
         # The first draw laid the panels out; keep that layout, so that a redraw after a change
         # of view does not pay for the constrained-layout solver again.
         self.fig.set_layout_engine("none")

@@ -29,7 +29,7 @@ The layout is computed once, at the first draw, and then frozen: the constrained
 otherwise cost more than the whole recomputation at every full draw.
 
 >>> from planar3r.ui.explorers.surface import SurfaceExplorer
->>> explorer = SurfaceExplorer(q=(0, 180))
+>>> explorer = SurfaceExplorer(q_deg=(0, 180))
 >>> "singular" in explorer.readout.value
 True
 """
@@ -114,8 +114,9 @@ class SurfaceExplorer(live.Explorer):
 
     def __init__(self, q_deg=(60.0, 45.0), lengths=exam.LENGTHS,
                  surface_points: int = SURFACE_POINTS, step: float = STEP,
-                 levels: int = LEVELS, answers: bool | None = None, q=None) -> None:
-        q_deg = q_deg if q is None else q
+                 levels: int = LEVELS, show_answers: bool | None = None,
+                 **renamed) -> None:
+        live.refuse_renamed(type(self).__name__, renamed)
         try:
             q2, q3 = (float(v) for v in q_deg)
         except (TypeError, ValueError):
@@ -131,7 +132,8 @@ class SurfaceExplorer(live.Explorer):
         controls = {"q2": live.angle_slider("q2", q2), "q3": live.angle_slider("q3", q3)}
         controls |= {f"l{i + 1}": live.length_slider(f"l{i + 1}", v)
                      for i, v in enumerate(lengths)}
-        super().__init__(controls, width=9.6, height=3.4, dpi=live.LIVE_DPI, answers=answers)
+        super().__init__(controls, width=9.6, height=3.4, dpi=live.LIVE_DPI,
+                         show_answers=show_answers)
         # The first draw (in super().__init__) ran the constrained layout; keep its positions.
         self.fig.set_layout_engine("none")
         self._blanks = self._panel_blanks()

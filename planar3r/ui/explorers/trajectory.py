@@ -19,7 +19,7 @@ axes that changed are drawn again (:meth:`planar3r.ui.live.Explorer.redraw_axes`
 whole figure.
 
 >>> from planar3r.ui.explorers.trajectory import TrajectoryExplorer
->>> ex = TrajectoryExplorer(answers=True)
+>>> ex = TrajectoryExplorer(show_answers=True)
 >>> "T = min{T', T''} = 1.5 s" in ex.readout.value
 True
 >>> ex.set(x_B=2.1)
@@ -48,6 +48,7 @@ from ..live import (
     bound_slider,
     figure_html,
     question_html,
+    refuse_renamed,
     text,
     triple,
 )
@@ -121,12 +122,11 @@ class TrajectoryExplorer(Explorer):
 
     def __init__(self, V_deg_s=exam.V_DEG_S, A_deg_s2=exam.A_DEG_S2, goal=exam.GOAL,
                  start=exam.START, lengths=exam.LENGTHS, show: int = 0, samples: int = 241,
-                 answers: bool | None = None, width: float = 10.0, height: float = 4.4,
-                 dpi: float = LIVE_DPI, V=None, A=None) -> None:
-        V_deg_s = triple("V", V, "deg/s") if V is not None else triple("V_deg_s", V_deg_s,
-                                                                       "deg/s")
-        A_deg_s2 = triple("A", A, "deg/s^2") if A is not None else triple("A_deg_s2", A_deg_s2,
-                                                                          "deg/s^2")
+                 show_answers: bool | None = None, width: float = 10.0, height: float = 4.4,
+                 dpi: float = LIVE_DPI, **renamed) -> None:
+        refuse_renamed(type(self).__name__, renamed)
+        V_deg_s = triple("V_deg_s", V_deg_s, "deg/s")
+        A_deg_s2 = triple("A_deg_s2", A_deg_s2, "deg/s^2")
         goal, start = triple("goal", goal, "(m, m, deg)"), triple("start", start, "(m, m, deg)")
         self.arm = Planar3R(*triple("lengths", lengths, "m"))
         if show not in range(5):
@@ -152,7 +152,8 @@ class TrajectoryExplorer(Explorer):
         self.shown: Motion | None = None
         self._tops = [None] * 6  # the profiles' y-limits (deg/s, deg/s^2), by axes
         self._span: float | None = None  # the time axis' limit, s
-        super().__init__(controls, width=width, height=height, dpi=dpi, answers=answers)
+        super().__init__(controls, width=width, height=height, dpi=dpi,
+                         show_answers=show_answers)
         # The layout is computed once, at the first draw: later tick labels have the same
         # widths, and skipping the layout engine halves the cost of every redraw.
         self.fig.set_layout_engine("none")

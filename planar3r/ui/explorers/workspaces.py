@@ -12,7 +12,7 @@ Every artist is made once and moved in place (``set_path`` for the regions, ``se
 circles and arms); the axis limits are fixed once for the longest reach the sliders allow.
 
 >>> from planar3r.ui.explorers.workspaces import WorkspaceExplorer
->>> explorer = WorkspaceExplorer(answers=True)
+>>> explorer = WorkspaceExplorer(show_answers=True)
 >>> explorer.secondary.region.annuli
 ((0.75, 1.25),)
 >>> explorer.set(l1=1.0, l2=1.0, l3=0.5)
@@ -44,6 +44,7 @@ from ..live import (
     html_table,
     length_slider,
     question_html,
+    refuse_renamed,
     text,
     triple,
 )
@@ -110,8 +111,9 @@ class WorkspaceExplorer(Explorer):
                    "the arm, described in words below it")
 
     def __init__(self, lengths=exam.LENGTHS, max_length: float = 1.0, step: float = 0.05,
-                 answers: bool | None = None, width: float = 8.0, height: float = 4.6,
-                 dpi: float = LIVE_DPI) -> None:
+                 show_answers: bool | None = None, width: float = 8.0, height: float = 4.6,
+                 dpi: float = LIVE_DPI, **renamed) -> None:
+        refuse_renamed(type(self).__name__, renamed)
         self.arm = Planar3R(*triple("lengths", lengths, "m"))  # validates the lengths
         try:
             step = float(step)
@@ -122,7 +124,8 @@ class WorkspaceExplorer(Explorer):
         self.max_length = max(float(max_length), *self.arm.lengths)
         controls = {name: length_slider(name, value, low=step, high=self.max_length, step=step)
                     for name, value in zip(("l1", "l2", "l3"), self.arm.lengths, strict=True)}
-        super().__init__(controls, width=width, height=height, dpi=dpi, answers=answers)
+        super().__init__(controls, width=width, height=height, dpi=dpi,
+                         show_answers=show_answers)
         # The layout was computed by the first draw and nothing resizes: keep it, so a full
         # redraw (a new view of the widget) does not run the layout engine again.
         self.fig.set_layout_engine("none")
