@@ -14,7 +14,10 @@ trap). The page script (:data:`SCRIPT`), installed through an HTML widget
 - makes the figure an image (``role="img"``) named and described by the explorer's text
   alternative (:func:`figure_text`, :func:`figure_text_html`), a polite ARIA live region;
 - lets Tab and Shift-Tab leave the figure: the key never reaches ipympl's handler;
-- draws a visible focus ring (:data:`FOCUS_COLOR`, 3 px) around whatever has the focus.
+- draws a visible focus ring (:data:`FOCUS_COLOR`, 3 px) around whatever has the focus;
+- (the style sheet, :data:`STYLE`) sets the figure's toolbar in the page's flow, a row below
+  the figure, instead of over it: its buttons, named by their titles ("Reset original view",
+  "Download plot", ...), come right after the figure in the Tab order.
 
 Where the fix belongs upstream (see the README's accessibility section): slider labels in
 ipywidgets, the figure's keyboard handling and name in ipympl.
@@ -41,6 +44,9 @@ STYLE = f"""
 .{EXPLORER} :focus-visible, .{EXPLORER} .noUi-handle:focus,
 .{EXPLORER} .jupyter-matplotlib-canvas-div:focus {{
   outline: 3px solid {FOCUS_COLOR} !important; outline-offset: 2px !important;
+}}
+.{EXPLORER} .jupyter-matplotlib-toolbar {{
+  position: static !important; flex-direction: row !important; margin: 0 0 4px 0;
 }}
 .{EXPLORER} .{FIGURE_TEXT} {{ max-width: 60em; }}
 .{EXPLORER} .{FIGURE_TEXT} p {{ margin: 0.2em 0; color: #222; }}

@@ -111,9 +111,12 @@ def live_figure(width: float = 8.0, height: float = 4.0, dpi: float = 80) -> Fig
     FigureManager(canvas, 0)
     canvas.header_visible = False
     canvas.footer_visible = False
-    # No toolbar: ipympl 0.10 draws it over the figure (it would hide titles and tick labels);
-    # the explorers' figures have fixed views, nothing to pan, zoom or save (README).
-    canvas.toolbar_visible = False
+    # The toolbar always shown (home, back, forward, pan, zoom, download: buttons that Tab
+    # reaches and Enter operates), in a row: ipympl 0.10 lays it over the figure, where it would
+    # hide titles and tick labels; the explorers' style sheet (planar3r.ui.a11y.STYLE) puts it
+    # in the page's flow instead, below the figure.
+    canvas.toolbar_visible = True
+    canvas.toolbar_position = "top"
     canvas.resizable = False
     canvas.capture_scroll = False
     return fig

@@ -310,8 +310,15 @@ def test_the_keyboard_alone_reaches_every_control_and_leaves_the_figure(as_opene
     assert inside, f"the figure is never focused: {names}"
     k = inside[0]
     assert not (walk[k + 1] or {}).get("canvas"), "Tab does not leave the figure (a trap)"
-    # ipympl's toolbar is hidden (planar3r/ui/canvas.py): none may be focused while invisible
-    assert not any(s and s["toolbar"] for s in walk), "a hidden toolbar took the focus"
+    # the figure's toolbar (a row below it, planar3r/ui/a11y.py): every button reached with Tab
+    # right after the figure, each named
+    tools = explorer.scope.locator(".jupyter-matplotlib-toolbar button")
+    assert tools.count() >= 5, f"the figure's toolbar has {tools.count()} buttons"
+    reached = [s for s in walk[k + 1:k + 1 + tools.count()] if s and s["toolbar"]]
+    assert len(reached) == tools.count(), \
+        f"the toolbar's {tools.count()} buttons are not all reached right after the figure: {names}"
+    assert all(s["name"] for s in reached), f"a toolbar button without a name: {reached}"
+    assert {"Reset original view", "Download plot"} <= {s["name"] for s in reached}, reached
     after = [s["text"] for s in walk[k + 1:] if s and s["text"]]
     assert any(t.endswith(" — show the solution") for t in after), \
         f"after the figure the questions' buttons are never reached: {after}"
@@ -323,6 +330,11 @@ def test_the_keyboard_alone_reaches_every_control_and_leaves_the_figure(as_opene
                     key="Shift+Tab")
     assert back[0]["canvas"] and back[1] and not back[1]["canvas"], \
         f"Shift-Tab does not leave the figure: {back}"
+    # Enter on a toolbar button operates it (the view reset: a draw, no error)
+    home = explorer.scope.locator(".jupyter-matplotlib-toolbar button[title='Reset original view']")
+    home.focus()
+    page.keyboard.press("Enter")
+    explorer.wait_settled()
     # Enter on a focused button operates it
     toggle = explorer.answers_toggle
     toggle.focus()
