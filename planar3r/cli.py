@@ -194,7 +194,8 @@ def write_figures(data: ExamData, directory: Path) -> list[Path]:
 
     The figures are drawn by :mod:`planar3r.plotting` (workspaces, the manipulability surface
     and level curves with its maxima, the chosen motion's velocity and acceleration profiles) as
-    pyplot-free :class:`~matplotlib.figure.Figure` objects, rendered by the Agg canvas.
+    pyplot-free :class:`~matplotlib.figure.Figure` objects, written by
+    :func:`planar3r.plotting.save_png` (the Agg canvas, at :data:`planar3r.plotting.DPI`).
 
     Parameters
     ----------
@@ -208,8 +209,6 @@ def write_figures(data: ExamData, directory: Path) -> list[Path]:
     list of Path
         The files written: ``workspaces.png``, ``manipulability.png``, ``profiles.png``.
     """
-    from matplotlib.backends.backend_agg import FigureCanvasAgg
-
     from . import plotting
 
     directory.mkdir(parents=True, exist_ok=True)
@@ -222,10 +221,8 @@ def write_figures(data: ExamData, directory: Path) -> list[Path]:
     }
     written = []
     for name, draw in figures.items():
-        figure = draw()
-        FigureCanvasAgg(figure)  # the Agg canvas, whatever the default backend
         path = directory / name
-        figure.savefig(path, dpi=100, metadata={"Software": None})
+        plotting.save_png(draw(), path)
         written.append(path)
     return written
 

@@ -36,7 +36,7 @@ def write_all(folder: Path) -> list[Path]:
     for entry in NOTEBOOKS:
         draw = pictures[entry.number]
         path = folder / entry.picture
-        draw().savefig(path, dpi=plotting.DPI, metadata={"Software": None})
+        plotting.save_png(draw(), path)
         paths.append(path)
     return paths
 

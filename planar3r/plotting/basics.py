@@ -42,6 +42,25 @@ def figure(width: float, height: float) -> Figure:
     return Figure(figsize=(min(width, MAX_WIDTH), height), dpi=DPI, layout="constrained")
 
 
+def save_png(fig: Figure, path, dpi: float = DPI) -> None:
+    """Write ``fig`` to ``path`` (a file name or a binary file) as a PNG at ``dpi``, through the
+    Agg canvas whatever the default backend, without the software's name in its metadata (the
+    same bytes on every machine with the same libraries). The one writer of the collection's
+    static figures: the README's (:mod:`planar3r.figures`) and a solution's (``planar3r solve
+    --figures``).
+
+    >>> import io
+    >>> buffer = io.BytesIO()
+    >>> save_png(figure(2, 1), buffer)
+    >>> buffer.getvalue()[:4]
+    b'\x89PNG'
+    """
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+
+    FigureCanvasAgg(fig)
+    fig.savefig(path, format="png", dpi=dpi, metadata={"Software": None})
+
+
 def finish(fig: Figure) -> Figure:
     """Lay the figure out once before it is shown: constrained layout needs the size of a legend
     placed outside the axes, known only after a first draw (a notebook draws a figure once)."""
