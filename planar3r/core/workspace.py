@@ -144,19 +144,36 @@ def snap(x: float, scale: float, to: float = 0.0) -> float:
     return float(to) if abs(float(x) - float(to)) <= RADIUS_RTOL * scale else float(x)
 
 
+def merge_intervals(pieces, tol: float = 0.0) -> list[tuple[float, float]]:
+    """The union of closed intervals: ``pieces`` ``(n, 2)`` of ``(low, high)`` with
+    ``low <= high``, sorted and merged where they overlap or come within ``tol`` (vectorised:
+    100 000 pieces take milliseconds). The one interval union of the package: a workspace's
+    annuli and a practice answer's pieces are merged by it.
+
+    >>> merge_intervals([(0.75, 1.25), (0.2, 0.5), (0.5, 0.6)])
+    [(0.2, 0.6), (0.75, 1.25)]
+    >>> merge_intervals([(0, 1), (1.001, 2)], tol=0.01), merge_intervals([])
+    ([(0.0, 2.0)], [])
+    """
+    pieces = np.asarray(pieces, dtype=float).reshape(-1, 2)
+    if len(pieces) == 0:
+        return []
+    order = np.argsort(pieces[:, 0], kind="stable")
+    lo, hi = pieces[order, 0], pieces[order, 1]
+    reach = np.maximum.accumulate(hi)
+    starts = np.ones(len(lo), dtype=bool)
+    starts[1:] = lo[1:] > reach[:-1] + tol
+    first = np.flatnonzero(starts)
+    last = np.r_[first[1:] - 1, len(lo) - 1]
+    return [(float(lo[a]), float(reach[b])) for a, b in zip(first, last, strict=True)]
+
+
 def _union(intervals, scale: float) -> Region:
     """The union of closed intervals ``(inner, outer)``, dropping empty ones (see
     :func:`interval_is_empty`); pieces that touch up to round-off merge."""
-    tol = RADIUS_RTOL * scale
-    kept = sorted((max(a, 0.0), max(a, b, 0.0)) for a, b in intervals
-                  if not interval_is_empty(a, b, scale))
-    merged: list[list[float]] = []
-    for inner, outer in kept:
-        if merged and inner <= merged[-1][1] + tol:
-            merged[-1][1] = max(merged[-1][1], outer)
-        else:
-            merged.append([inner, outer])
-    return Region(tuple((float(a), float(b)) for a, b in merged))
+    kept = [(max(a, 0.0), max(a, b, 0.0)) for a, b in intervals
+            if not interval_is_empty(a, b, scale)]
+    return Region(tuple(merge_intervals(kept, RADIUS_RTOL * scale)))
 
 
 def two_link_workspace(l1: float, l2: float) -> Region:

@@ -18,6 +18,7 @@ from ..core.tolerances import (
     NEGATIVE_LENGTH_RTOL,
     RADIANS_SLACK_RAD,
 )
+from ..core.workspace import merge_intervals
 from ..exam import GRID_STEP, ExamData
 from .key import ANGLE_TOL_DEG, ANSWERS, H_MAX_DIGITS, NAMES, T_TOL_S, _Truth, _truth
 
@@ -286,21 +287,6 @@ def _check_radius(name: str, value: Any, truth: _Truth) -> Verdict:
                         "minus the other two); otherwise the arm can fold its tip onto the base.")
 
 
-def _merged(pieces: np.ndarray, tol: float) -> list[tuple[float, float]]:
-    """Intervals ``(n, 2)`` sorted, and merged where they overlap or come within ``tol``
-    (vectorised: a list of 100 000 pieces takes milliseconds)."""
-    if len(pieces) == 0:
-        return []
-    order = np.argsort(pieces[:, 0], kind="stable")
-    lo, hi = pieces[order, 0], pieces[order, 1]
-    reach = np.maximum.accumulate(hi)
-    starts = np.ones(len(lo), dtype=bool)
-    starts[1:] = lo[1:] > reach[:-1] + tol
-    first = np.flatnonzero(starts)
-    last = np.r_[first[1:] - 1, len(lo) - 1]
-    return [(float(lo[a]), float(reach[b])) for a, b in zip(first, last, strict=True)]
-
-
 _SECONDARY_RULE = ("at distance ρ the wrist circle (radius l3 around the tip) spans "
                    "[|ρ − l3|, ρ + l3], and every orientation is reached where that stays inside "
                    "the sub-arm's annulus [|l1 − l2|, l1 + l2].")
@@ -317,8 +303,8 @@ def _check_secondary(name: str, value: Any, truth: _Truth) -> Verdict:
         if _negative(float(pieces.min()), truth):
             return _wrong(name, "ρ is a distance from the base, never negative.")
         pieces = np.sort(pieces, axis=1)  # lo a round-off above hi: the same point or circle
-    mine = _merged(pieces, tol)
-    correct = _merged(np.array(truth.key.secondary, dtype=float).reshape(-1, 2), tol)
+    mine = merge_intervals(pieces, tol)  # as a workspace's annuli are
+    correct = merge_intervals(np.array(truth.key.secondary, dtype=float).reshape(-1, 2), tol)
 
     def same(p: tuple[float, float], c: tuple[float, float]) -> bool:
         return _close(p[0], c[0], tol) and _close(p[1], c[1], tol)
