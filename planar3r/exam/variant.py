@@ -20,6 +20,8 @@ from __future__ import annotations
 import numpy as np
 
 from ..core.angles import wrap
+from ..core.kinematics import fk
+from ..core.trajectory import case_b_displacement
 from .data import ExamData
 
 #: Two candidate times must differ by at least this (s) to tell them apart on paper.
@@ -60,11 +62,8 @@ def _draw(rng: np.random.Generator) -> ExamData:
     A = tuple(10.0 * int(a) for a in rng.integers(6, 31, size=3))
 
     def pose(q: np.ndarray, step_m: float, step_deg: float) -> tuple[float, float, float]:
-        l1_, l2_, l3_ = lengths
-        angles = np.cumsum(q)
-        x = l1_ * np.cos(angles[0]) + l2_ * np.cos(angles[1]) + l3_ * np.cos(angles[2])
-        y = l1_ * np.sin(angles[0]) + l2_ * np.sin(angles[1]) + l3_ * np.sin(angles[2])
-        phi = _round(np.degrees(wrap(angles[2])), step_deg)
+        x, y, phi = fk(*lengths, q)
+        phi = _round(np.degrees(wrap(phi)), step_deg)
         return (_round(x, step_m), _round(y, step_m), 180.0 if phi == -180.0 else phi)
 
     return ExamData(lengths, pose(q_start, 0.05, 90.0), pose(q_goal, 0.05, 5.0), V, A)
@@ -125,7 +124,8 @@ def good_exam_problems(data: ExamData) -> list[str]:
         problems.append(f"the candidate times {times} differ by less than {MIN_TIME_GAP_S} s")
     if len(set(plan.best.cases)) < 2:
         problems.append(f"the fastest candidate has a single case {plan.best.cases[0]!r}")
-    threshold = data.V**2 / data.A
+    threshold = np.array([case_b_displacement(v, a) for v, a in zip(data.V, data.A,
+                                                                      strict=True)])
     for m in plan.candidates:
         delta = np.degrees(np.abs(m.delta))
         if np.any((delta > 0) & (delta < MIN_DISPLACEMENT_DEG)):
