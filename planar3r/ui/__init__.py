@@ -6,8 +6,11 @@ ipywidgets and ipympl.
   arm's animation;
 - :mod:`~planar3r.ui.a11y` -- text alternatives, names of controls, keyboard focus;
 - :mod:`~planar3r.ui.canvas` -- the live figure's ipympl canvas;
-- :mod:`~planar3r.ui.live` -- :class:`~planar3r.ui.live.Explorer`: sliders, a live figure in
-  layers, answers held back;
+- :mod:`~planar3r.ui.live` -- :class:`~planar3r.ui.live.Explorer`: sliders, a live figure and a
+  readout, made of :mod:`~planar3r.ui.layers` (the figure drawn in layers),
+  :mod:`~planar3r.ui.reveal` (answers held back, question by question, and the solutions),
+  :mod:`~planar3r.ui.sliders` (sliders that take only valid values) and
+  :mod:`~planar3r.ui.markup` (the readouts' HTML);
 - :mod:`~planar3r.ui.explorers` -- one interactive section per notebook;
 - :mod:`~planar3r.ui.collection` -- the registry of the notebooks.
 

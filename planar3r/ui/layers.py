@@ -1,0 +1,212 @@
+"""A live figure drawn in layers, so that a change redraws only what it can have changed
+(:class:`LayeredCanvas`, which an :class:`planar3r.ui.live.Explorer` holds):
+
+- layer 0, the static picture: axes, ticks, labels, legends -- every artist not registered with
+  :meth:`LayeredCanvas.animate`, drawn by a full draw of the figure;
+- layers 1, 2, ...: the artists registered with ``animate(..., layer=k)``, drawn in that order
+  over the layers below; e.g. an H map that only the link lengths change (layer 1) under an arm
+  that every joint slider moves (layer 2). One layer is enough for most figures.
+
+After each full draw the picture below every layer is cached. A change names the lowest layer it
+can have altered (:meth:`~LayeredCanvas.redraw`): the cached picture below that layer is restored,
+that layer and the ones above are drawn over it, and the result is blitted. Layer 0 redraws the
+whole figure, and so does a change that calls :meth:`~LayeredCanvas.request_full_redraw`;
+:meth:`~LayeredCanvas.redraw_background` redraws a few static artists only into the cached
+picture (one panel whose axis limits moved, say), and :meth:`~LayeredCanvas.redraw_axes` works
+out which: the axes whose limits moved, over blanks of what they covered and will cover, and
+every other axes that a blank reaches. While the
+figure is saved (``savefig``), which draws every artist, nothing is cached.
+
+The canvas must keep a copy of its pixels (``copy_from_bbox``, ``restore_region``): Agg's does,
+and so do ipympl's and every interactive backend's.
+
+>>> from matplotlib.backends.backend_agg import FigureCanvasAgg
+>>> from matplotlib.figure import Figure
+>>> fig = Figure(figsize=(2, 1.5), dpi=50)
+>>> canvas = FigureCanvasAgg(fig)
+>>> drawing = LayeredCanvas(fig)
+>>> (line,) = fig.subplots().plot([0, 1], [0, 1])
+>>> drawing.animate(line)  # layer 1, over the static axes
+>>> canvas.draw()  # a full draw caches the axes without the line, then draws the line
+>>> drawing.begin()  # a change starts...
+>>> line.set_ydata([1, 0])
+>>> drawing.redraw(lowest=1)  # ...and ends: the cached axes, the line over them, blitted
+True
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable
+
+from matplotlib.artist import Artist
+from matplotlib.figure import Figure
+from matplotlib.transforms import Bbox
+
+#: How far a blank of :meth:`LayeredCanvas.redraw_axes` reaches beyond the boxes, px: the
+#: antialiased edge of a line on a box's border (a spine of 1.3 px at 121 dpi) spills into the
+#: next pixel column.
+BLANK_PAD = 2.0
+
+
+class LayeredCanvas:
+    """A figure's artists in layers, the picture below each layer cached after every full draw,
+    and the redraw of a change from its lowest layer up (see the module's docstring).
+
+    Parameters
+    ----------
+    fig : Figure
+        The figure, on its canvas already (its draw events are listened to from now on).
+    """
+
+    def __init__(self, fig: Figure) -> None:
+        self.fig = fig
+        self._layers: dict[int, list[Artist]] = {}  # the animated artists, by layer
+        self._backgrounds: dict[int, object] = {}  # the picture below each layer
+        self._full_redraw = False
+        self._background_patch: list[Artist] = []
+        fig.canvas.mpl_connect("draw_event", self._on_draw)
+
+    # -- what a figure's owner calls once --------------------------------------------------
+    def animate(self, *artists: Artist, layer: int = 1) -> None:
+        """Register artists that change, in ``layer`` (>= 1): left out of a full draw of the
+        figure and drawn, in the order registered, over the cached picture of the layers below
+        whenever a change alters this layer or one below it."""
+        if layer < 1:
+            raise ValueError(f"layer must be 1 or more (0 is the static picture), got {layer}")
+        for artist in artists:
+            artist.set_animated(True)
+            self._layers.setdefault(layer, []).append(artist)
+
+    @property
+    def numbers(self) -> list[int]:
+        """The layers that hold artists, ascending."""
+        return sorted(self._layers)
+
+    # -- what a change calls -----------------------------------------------------------------
+    def begin(self, full: bool = False) -> None:
+        """A change starts: nothing is asked yet but, with ``full``, a full redraw."""
+        self._full_redraw = full
+        self._background_patch = []
+
+    def request_full_redraw(self) -> None:
+        """This change redraws the whole figure, whatever the layers it alters."""
+        self._full_redraw = True
+
+    def redraw_background(self, *artists: Artist) -> None:
+        """Draw these static (layer 0) artists again, in this order, into the cached picture
+        below the animated layers, which are then all redrawn: cheaper than a full redraw when a
+        change alters one panel. They must cover what they change (e.g. a rectangle of the
+        figure's colour blanking the panel, then its axes). Nothing is done when the change
+        redraws the whole figure anyway."""
+        self._background_patch.extend(artists)
+
+    def axes_extents(self, axes: Iterable) -> dict | None:
+        """Pixel boxes of ``axes`` with all they draw (:func:`extent`), to pass to
+        :meth:`redraw_axes` after their limits change; ``None`` before the first draw (then
+        nothing needs patching)."""
+        if not self._backgrounds:
+            return None
+        renderer = self.fig.canvas.get_renderer()
+        return {axis: extent(axis, renderer) for axis in axes}
+
+    def axes_patch(self, changed: Iterable, before: dict | None) -> list[Artist]:
+        """What :meth:`redraw_axes` draws again, in order: blanks of the figure's colour over
+        what the axes ``changed`` covered (``before``, from :meth:`axes_extents`) and will
+        cover, then those axes and every other axes whose box a blank reaches; nothing when
+        ``before`` is ``None``."""
+        from matplotlib.patches import Rectangle
+        from matplotlib.transforms import IdentityTransform
+
+        if before is None:
+            return []
+        fig = self.fig
+        renderer = fig.canvas.get_renderer()
+        boxes = {axis: extent(axis, renderer) for axis in fig.axes
+                 if axis.get_visible()}  # axes drawn without axis lines too (a legend's)
+        todo = [axis for axis in changed if axis in boxes]
+        areas = [Bbox.union([before.get(a, boxes[a]), boxes[a]]).padded(BLANK_PAD) for a in todo]
+        grown = True
+        while grown:  # the artists that a blank reaches are drawn again too
+            grown = False
+            for axis, box in boxes.items():
+                if axis not in todo and any(box.overlaps(area) for area in areas):
+                    todo.append(axis)
+                    areas.append(Bbox.union([before.get(axis, box), box]).padded(BLANK_PAD))
+                    grown = True
+        blanks = []
+        for area in areas:
+            blank = Rectangle((area.x0, area.y0), area.width, area.height,
+                              transform=IdentityTransform(), facecolor=fig.get_facecolor(),
+                              edgecolor="none")
+            blank.set_figure(fig)
+            blanks.append(blank)
+        return [*blanks, *todo]
+
+    def redraw_axes(self, changed: Iterable, before: dict | None) -> None:
+        """The limits of the axes ``changed`` moved (their extents ``before`` from
+        :meth:`axes_extents`): blank what they covered and will cover, and draw them again into
+        the cached static picture -- with every other axes whose box a blank reaches
+        (:meth:`axes_patch`) -- instead of redrawing the whole figure
+        (:meth:`redraw_background`)."""
+        self.redraw_background(*self.axes_patch(changed, before))
+
+    def redraw(self, lowest: int | None = None) -> bool:
+        """The change ends: draw from layer ``lowest`` up (default: the top layer), over the
+        cached picture below it, and blit; or draw the whole figure -- when ``lowest`` is 0, a
+        full redraw was requested, or nothing is cached yet. Whether it was blitted."""
+        numbers = self.numbers
+        if lowest is None:
+            lowest = numbers[-1] if numbers else 0
+        if self._background_patch and numbers:
+            lowest = min(lowest, numbers[0])
+        redrawn = [n for n in numbers if n >= lowest] or numbers[-1:]
+        canvas = self.fig.canvas
+        if (self._full_redraw or lowest < 1 or not redrawn
+                or redrawn[0] not in self._backgrounds):
+            canvas.draw()  # caches the backgrounds again (_on_draw)
+            return False
+        canvas.restore_region(self._backgrounds[redrawn[0]])
+        if self._background_patch:
+            for artist in self._background_patch:
+                self.fig.draw_artist(artist)
+            self._backgrounds[redrawn[0]] = canvas.copy_from_bbox(self.fig.bbox)
+        self._draw_layers(redrawn)
+        canvas.blit(self.fig.bbox)
+        return True
+
+    # -- plumbing ----------------------------------------------------------------------------
+    def _draw_layers(self, numbers: list[int]) -> None:
+        """Draw the layers ``numbers`` (ascending) over the canvas, caching the picture below
+        each of them but the first (that one is cached already, or being restored)."""
+        canvas = self.fig.canvas
+        for k, number in enumerate(numbers):
+            if k:
+                self._backgrounds[number] = canvas.copy_from_bbox(self.fig.bbox)
+            for artist in self._layers[number]:
+                if not artist.get_visible():
+                    continue
+                # 3D collections and patches (mplot3d) are projected by their axes' draw,
+                # which a blit skips: project them with the current view first.
+                project = getattr(artist, "do_3d_projection", None)
+                if project is not None:
+                    project()
+                self.fig.draw_artist(artist)
+
+    def _on_draw(self, event) -> None:
+        """After a full draw (layer 0): cache the picture below each layer and draw it."""
+        if self.fig.canvas.is_saving():
+            return  # savefig draws animated artists itself; its picture is not cached
+        numbers = self.numbers
+        if numbers:
+            self._backgrounds[numbers[0]] = self.fig.canvas.copy_from_bbox(self.fig.bbox)
+            self._draw_layers(numbers)
+
+
+def extent(axis, renderer) -> Bbox:
+    """Pixel box of ``axis`` with everything it draws: its tight box, and its legends' boxes
+    (an axes without axis lines holding a legend reports only its own patch)."""
+    from matplotlib.legend import Legend
+
+    legends = [c.get_window_extent(renderer) for c in axis.get_children()
+               if isinstance(c, Legend) and c.get_visible()]
+    return Bbox.union([axis.get_tightbbox(renderer), *legends])
