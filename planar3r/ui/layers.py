@@ -14,7 +14,7 @@ whole figure, and so does a change that calls :meth:`~LayeredCanvas.request_full
 :meth:`~LayeredCanvas.redraw_background` redraws a few static artists only into the cached
 picture (one panel whose axis limits moved, say), and :meth:`~LayeredCanvas.redraw_axes` works
 out which: the axes whose limits moved, over blanks of what they covered and will cover, and
-every other axes that a blank reaches. While the
+every other axes, legend or text of the figure that a blank reaches, 3D axes included. While the
 figure is saved (``savefig``), which draws every artist, nothing is cached.
 
 The canvas must keep a copy of its pixels (``copy_from_bbox``, ``restore_region``): Agg's does,
@@ -112,8 +112,9 @@ class LayeredCanvas:
     def axes_patch(self, changed: Iterable, before: dict | None) -> list[Artist]:
         """What :meth:`redraw_axes` draws again, in order: blanks of the figure's colour over
         what the axes ``changed`` covered (``before``, from :meth:`axes_extents`) and will
-        cover, then those axes and every other axes whose box a blank reaches; nothing when
-        ``before`` is ``None``."""
+        cover, then those axes and every other axes, legend or text of the figure whose box a
+        blank reaches, in the order a full draw draws them; nothing when ``before`` is
+        ``None``."""
         from matplotlib.patches import Rectangle
         from matplotlib.transforms import IdentityTransform
 
@@ -121,17 +122,18 @@ class LayeredCanvas:
             return []
         fig = self.fig
         renderer = fig.canvas.get_renderer()
-        boxes = {axis: extent(axis, renderer) for axis in fig.axes
-                 if axis.get_visible()}  # axes drawn without axis lines too (a legend's)
+        drawn = [*fig.axes,  # axes drawn without axis lines too (a legend's)
+                 *(a for a in (*fig.legends, *fig.texts) if not a.get_animated())]
+        boxes = {artist: extent(artist, renderer) for artist in drawn if artist.get_visible()}
         todo = [axis for axis in changed if axis in boxes]
         areas = [Bbox.union([before.get(a, boxes[a]), boxes[a]]).padded(BLANK_PAD) for a in todo]
         grown = True
         while grown:  # the artists that a blank reaches are drawn again too
             grown = False
-            for axis, box in boxes.items():
-                if axis not in todo and any(box.overlaps(area) for area in areas):
-                    todo.append(axis)
-                    areas.append(Bbox.union([before.get(axis, box), box]).padded(BLANK_PAD))
+            for artist, box in boxes.items():
+                if artist not in todo and any(box.overlaps(area) for area in areas):
+                    todo.append(artist)
+                    areas.append(Bbox.union([before.get(artist, box), box]).padded(BLANK_PAD))
                     grown = True
         blanks = []
         for area in areas:
@@ -140,13 +142,15 @@ class LayeredCanvas:
                               edgecolor="none")
             blank.set_figure(fig)
             blanks.append(blank)
+        children = fig.get_children()  # a full draw: by zorder, then in this order
+        todo.sort(key=lambda artist: (artist.get_zorder(), children.index(artist)))
         return [*blanks, *todo]
 
     def redraw_axes(self, changed: Iterable, before: dict | None) -> None:
         """The limits of the axes ``changed`` moved (their extents ``before`` from
         :meth:`axes_extents`): blank what they covered and will cover, and draw them again into
-        the cached static picture -- with every other axes whose box a blank reaches
-        (:meth:`axes_patch`) -- instead of redrawing the whole figure
+        the cached static picture -- with every other axes, legend or text whose box a blank
+        reaches (:meth:`axes_patch`) -- instead of redrawing the whole figure
         (:meth:`redraw_background`)."""
         self.redraw_background(*self.axes_patch(changed, before))
 
@@ -202,11 +206,39 @@ class LayeredCanvas:
             self._draw_layers(numbers)
 
 
-def extent(axis, renderer) -> Bbox:
-    """Pixel box of ``axis`` with everything it draws: its tight box, and its legends' boxes
-    (an axes without axis lines holding a legend reports only its own patch)."""
+def extent(artist: Artist, renderer) -> Bbox:
+    """Pixel box of all that ``artist`` -- an axes, or a legend or text of the figure -- draws.
+
+    For an axes: its tight box and its legends' boxes (an axes without axis lines holding a
+    legend reports only its own patch); for a 3D axes, also each axis's whole box, its label
+    included (matplotlib 3.8's tight box of a 3D axes leaves the axis labels out), and the panes
+    its projection drew last (they fill the box its view of the cube reaches).
+
+    >>> from matplotlib.backends.backend_agg import FigureCanvasAgg
+    >>> from matplotlib.figure import Figure
+    >>> fig = Figure(figsize=(2, 2), dpi=50)
+    >>> ax = fig.add_subplot(projection="3d")
+    >>> _ = ax.set_zlabel("H [m²]")
+    >>> canvas = FigureCanvasAgg(fig)
+    >>> canvas.draw()  # places the panes
+    >>> renderer = canvas.get_renderer()
+    >>> box, label = extent(ax, renderer), ax.zaxis.label.get_window_extent(renderer)
+    >>> bool(box.x0 <= label.x0 and box.y0 <= label.y0 and label.x1 <= box.x1)
+    True
+    """
+    from matplotlib.axes import Axes
     from matplotlib.legend import Legend
 
-    legends = [c.get_window_extent(renderer) for c in axis.get_children()
-               if isinstance(c, Legend) and c.get_visible()]
-    return Bbox.union([axis.get_tightbbox(renderer), *legends])
+    if not isinstance(artist, Axes):
+        return artist.get_window_extent(renderer)
+    boxes = [artist.get_tightbbox(renderer)]
+    boxes += [c.get_window_extent(renderer) for c in artist.get_children()
+              if isinstance(c, Legend) and c.get_visible()]
+    if getattr(artist, "name", "") == "3d":
+        for axis in (artist.xaxis, artist.yaxis, artist.zaxis):
+            if axis.get_visible():
+                boxes.append(axis.get_tightbbox(renderer))
+                pane = getattr(axis, "pane", None)
+                if pane is not None and pane.get_visible():
+                    boxes.append(pane.get_window_extent(renderer))
+    return Bbox.union([box for box in boxes if box is not None])

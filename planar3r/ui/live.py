@@ -276,7 +276,7 @@ class Explorer:
         self.drawing.redraw_background(*artists)
 
     def axes_extents(self, axes: Iterable) -> dict | None:
-        """Pixel boxes of ``axes`` with their tick labels and titles, to pass to
+        """Pixel boxes of ``axes`` with their tick labels and titles (3D axes too), to pass to
         :meth:`redraw_axes` after their limits change; ``None`` before the first draw (then
         nothing needs patching)."""
         return self.drawing.axes_extents(axes)
@@ -284,8 +284,9 @@ class Explorer:
     def redraw_axes(self, changed: Iterable, before: dict | None) -> None:
         """From :meth:`update`: the limits of the axes ``changed`` moved (their extents
         ``before`` from :meth:`axes_extents`). Blank what they covered and will cover, and draw
-        them again into the cached static picture -- with every other axes whose box a blank
-        reaches -- instead of redrawing the whole figure (:meth:`redraw_background`)."""
+        them again into the cached static picture -- with every other axes, legend or text of
+        the figure whose box a blank reaches -- instead of redrawing the whole figure
+        (:meth:`redraw_background`)."""
         self.redraw_background(*self.drawing.axes_patch(changed, before))
 
     @property
