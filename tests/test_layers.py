@@ -209,3 +209,54 @@ def test_a_3d_axes_drawn_again_after_its_limits_moved_equals_a_full_draw(top):
 
     redraw_axes_after(fig, drawing, change, ax)
     assert np.array_equal(pixels(fig), full_draw(fig)), top
+
+
+def test_an_axes_a_change_drew_again_itself_is_measured_again_before_the_next_blank():
+    """Extents are kept from change to change, but not that of an artist that a change drew
+    again itself (redraw_background): it may have grown since, into the next blank."""
+    fig = figure(4, 2.4)
+    drawing = LayeredCanvas(fig)
+    left, right = fig.subplots(1, 2)
+    fig.subplots_adjust(wspace=0.5, top=0.75)
+    left.plot([0, 1], [0, 1])
+    left.set_title("left")
+    (moving,) = right.plot([0.5], [0.5], "ro")
+    drawing.animate(moving)
+    fig.canvas.draw()
+    redraw_axes_after(fig, drawing, lambda: left.set_ylim(-2, 2), left)  # `right` measured
+
+    drawing.begin()  # `right` grows a title over `left`, drawn again by the change itself
+    right.set_title("a long title that reaches over the left axes", loc="right")
+    blank = Rectangle((0, 0), 1, 1, transform=fig.transFigure, facecolor="white")
+    blank.set_figure(fig)
+    drawing.redraw_background(blank, left, right)
+    assert drawing.redraw(1) is True
+
+    redraw_axes_after(fig, drawing, lambda: left.set_ylim(-3, 3), left)  # reaches the title
+    assert np.array_equal(pixels(fig), full_draw(fig))
+
+
+def test_from_change_to_change_only_the_axes_whose_limits_moved_are_measured(monkeypatch):
+    """Measuring an axes costs about as much as drawing it: the others' extents are kept."""
+    from planar3r.ui import layers
+
+    fig = figure(4, 2.4)
+    drawing = LayeredCanvas(fig)
+    left, right = fig.subplots(1, 2)
+    (moving,) = right.plot([0.5], [0.5], "ro")
+    drawing.animate(moving)
+    fig.canvas.draw()
+    measured = []
+
+    def counted(artist, renderer):
+        measured.append(artist)
+        return extent(artist, renderer)
+
+    monkeypatch.setattr(layers, "extent", counted)
+    redraw_axes_after(fig, drawing, lambda: left.set_ylim(-2, 2), left)
+    assert measured == [left, left, right]  # before, after; its neighbour once
+    measured.clear()
+    for top in (3, 4):
+        redraw_axes_after(fig, drawing, lambda top=top: left.set_ylim(-top, top), left)
+    assert measured == [left, left]  # after each change; before: as it was drawn
+    assert np.array_equal(pixels(fig), full_draw(fig))

@@ -14,8 +14,11 @@ whole figure, and so does a change that calls :meth:`~LayeredCanvas.request_full
 :meth:`~LayeredCanvas.redraw_background` redraws a few static artists only into the cached
 picture (one panel whose axis limits moved, say), and :meth:`~LayeredCanvas.redraw_axes` works
 out which: the axes whose limits moved, over blanks of what they covered and will cover, and
-every other axes, legend or text of the figure that a blank reaches, 3D axes included. While the
-figure is saved (``savefig``), which draws every artist, nothing is cached.
+every other axes, legend or text of the figure that a blank reaches, 3D axes included
+(:func:`extent`). Measuring an axes costs about as much as drawing it, so the extents are kept
+from change to change and measured again only after a full draw, for the axes whose limits moved,
+and for an artist a change draws again itself. While the figure is saved (``savefig``), which
+draws every artist, nothing is cached.
 
 The canvas must keep a copy of its pixels (``copy_from_bbox``, ``restore_region``): Agg's does,
 and so do ipympl's and every interactive backend's.
@@ -64,6 +67,13 @@ class LayeredCanvas:
         self._backgrounds: dict[int, object] = {}  # the picture below each layer
         self._full_redraw = False
         self._background_patch: list[Artist] = []
+        # The extents of static artists as the cached picture shows them (measuring a figure's
+        # axes costs about as much as drawing one): forgotten at every full draw, and for the
+        # artists a change draws again itself (redraw_background); those of the axes this
+        # change draws again (axes_patch), kept once it is drawn.
+        self._extents: dict[Artist, Bbox] = {}
+        self._measured: dict[Artist, Bbox] = {}
+        self._vouched: list[Artist] = []  # from axes_patch, not yet in redraw_background
         fig.canvas.mpl_connect("draw_event", self._on_draw)
 
     # -- what a figure's owner calls once --------------------------------------------------
@@ -87,6 +97,7 @@ class LayeredCanvas:
         """A change starts: nothing is asked yet but, with ``full``, a full redraw."""
         self._full_redraw = full
         self._background_patch = []
+        self._measured, self._vouched = {}, []
 
     def request_full_redraw(self) -> None:
         """This change redraws the whole figure, whatever the layers it alters."""
@@ -98,16 +109,21 @@ class LayeredCanvas:
         change alters one panel. They must cover what they change (e.g. a rectangle of the
         figure's colour blanking the panel, then its axes). Nothing is done when the change
         redraws the whole figure anyway."""
+        for artist in artists:
+            if artist in self._vouched:  # measured by axes_patch
+                self._vouched.remove(artist)
+            else:  # changed, maybe: measured again when needed
+                self._extents.pop(artist, None)
+                self._measured.pop(artist, None)
         self._background_patch.extend(artists)
 
     def axes_extents(self, axes: Iterable) -> dict | None:
-        """Pixel boxes of ``axes`` with all they draw (:func:`extent`), to pass to
-        :meth:`redraw_axes` after their limits change; ``None`` before the first draw (then
-        nothing needs patching)."""
+        """Pixel boxes of ``axes`` with all they draw (:func:`extent`) as the cached picture
+        shows them, to pass to :meth:`redraw_axes` after their limits change; ``None`` before
+        the first draw (then nothing needs patching)."""
         if not self._backgrounds:
             return None
-        renderer = self.fig.canvas.get_renderer()
-        return {axis: extent(axis, renderer) for axis in axes}
+        return {axis: self._extent(axis) for axis in axes}
 
     def axes_patch(self, changed: Iterable, before: dict | None) -> list[Artist]:
         """What :meth:`redraw_axes` draws again, in order: blanks of the figure's colour over
@@ -122,9 +138,13 @@ class LayeredCanvas:
             return []
         fig = self.fig
         renderer = fig.canvas.get_renderer()
+        changed = list(changed)
+        for axis in changed:  # as they will be drawn
+            self._measured[axis] = extent(axis, renderer)
         drawn = [*fig.axes,  # axes drawn without axis lines too (a legend's)
                  *(a for a in (*fig.legends, *fig.texts) if not a.get_animated())]
-        boxes = {artist: extent(artist, renderer) for artist in drawn if artist.get_visible()}
+        boxes = {artist: self._measured.get(artist) or self._extent(artist)
+                 for artist in drawn if artist.get_visible()}
         todo = [axis for axis in changed if axis in boxes]
         areas = [Bbox.union([before.get(a, boxes[a]), boxes[a]]).padded(BLANK_PAD) for a in todo]
         grown = True
@@ -144,6 +164,7 @@ class LayeredCanvas:
             blanks.append(blank)
         children = fig.get_children()  # a full draw: by zorder, then in this order
         todo.sort(key=lambda artist: (artist.get_zorder(), children.index(artist)))
+        self._vouched = [*blanks, *todo]
         return [*blanks, *todo]
 
     def redraw_axes(self, changed: Iterable, before: dict | None) -> None:
@@ -174,11 +195,18 @@ class LayeredCanvas:
             for artist in self._background_patch:
                 self.fig.draw_artist(artist)
             self._backgrounds[redrawn[0]] = canvas.copy_from_bbox(self.fig.bbox)
+            self._extents.update(self._measured)
         self._draw_layers(redrawn)
         canvas.blit(self.fig.bbox)
         return True
 
     # -- plumbing ----------------------------------------------------------------------------
+    def _extent(self, artist: Artist) -> Bbox:
+        """The extent of a static ``artist`` as the cached picture shows it."""
+        if artist not in self._extents:
+            self._extents[artist] = extent(artist, self.fig.canvas.get_renderer())
+        return self._extents[artist]
+
     def _draw_layers(self, numbers: list[int]) -> None:
         """Draw the layers ``numbers`` (ascending) over the canvas, caching the picture below
         each of them but the first (that one is cached already, or being restored)."""
@@ -200,6 +228,7 @@ class LayeredCanvas:
         """After a full draw (layer 0): cache the picture below each layer and draw it."""
         if self.fig.canvas.is_saving():
             return  # savefig draws animated artists itself; its picture is not cached
+        self._extents = {}
         numbers = self.numbers
         if numbers:
             self._backgrounds[numbers[0]] = self.fig.canvas.copy_from_bbox(self.fig.bbox)
@@ -209,10 +238,11 @@ class LayeredCanvas:
 def extent(artist: Artist, renderer) -> Bbox:
     """Pixel box of all that ``artist`` -- an axes, or a legend or text of the figure -- draws.
 
-    For an axes: its tight box and its legends' boxes (an axes without axis lines holding a
-    legend reports only its own patch); for a 3D axes, also each axis's whole box, its label
-    included (matplotlib 3.8's tight box of a 3D axes leaves the axis labels out), and the panes
-    its projection drew last (they fill the box its view of the cube reaches).
+    For an axes: its tight box, its legends' boxes (an axes without axis lines holding a legend
+    reports only its own patch) and its axis labels' whole boxes (the tight box of matplotlib
+    3.9 keeps only their thickness, as a layout needs, and leaves a 3D axes' labels out); for a
+    3D axes, also the panes its projection drew last (they fill the box its view of the cube
+    reaches).
 
     >>> from matplotlib.backends.backend_agg import FigureCanvasAgg
     >>> from matplotlib.figure import Figure
@@ -231,14 +261,15 @@ def extent(artist: Artist, renderer) -> Bbox:
 
     if not isinstance(artist, Axes):
         return artist.get_window_extent(renderer)
-    boxes = [artist.get_tightbbox(renderer)]
+    boxes = [artist.get_tightbbox(renderer)]  # places the axis labels, too
     boxes += [c.get_window_extent(renderer) for c in artist.get_children()
               if isinstance(c, Legend) and c.get_visible()]
-    if getattr(artist, "name", "") == "3d":
-        for axis in (artist.xaxis, artist.yaxis, artist.zaxis):
-            if axis.get_visible():
-                boxes.append(axis.get_tightbbox(renderer))
-                pane = getattr(axis, "pane", None)
-                if pane is not None and pane.get_visible():
-                    boxes.append(pane.get_window_extent(renderer))
+    three_d = getattr(artist, "name", "") == "3d"
+    for axis in (artist.xaxis, artist.yaxis, *((artist.zaxis,) if three_d else ())):
+        if axis.get_visible():  # (an axis switched off: a box too many, harmless)
+            if axis.label.get_visible() and axis.label.get_text():
+                boxes.append(axis.label.get_window_extent(renderer))
+            pane = getattr(axis, "pane", None) if three_d else None
+            if pane is not None and pane.get_visible():
+                boxes.append(pane.get_window_extent(renderer))
     return Bbox.union([box for box in boxes if box is not None])
