@@ -18,8 +18,8 @@ what it changed:
    surface): drawn by the first, full draw of the figure. They rarely change: colours and levels
    are fractions of ``H*``, and the limits of the ``H`` axis and of the arm's plane are round
    values kept while they are filled enough (:func:`planar3r.plotting.snap_limit`). When one
-   does change, only that panel's column of the figure is blanked and its axes drawn again
-   (:meth:`~planar3r.ui.live.Explorer.redraw_background`);
+   does change, only that panel's axes are drawn again, over blanks of what they covered and
+   will cover (:meth:`~planar3r.ui.live.Explorer.redraw_axes`, 3D axes too);
 1. what the lengths change (surface, level curves, maxima, optimal arm, ``H*`` in the title):
    drawn over a copy of layer 0 after a length change;
 2. what the pose changes (markers, arm, ``H`` in the title): drawn over a copy of layer 1 after
@@ -41,8 +41,6 @@ import time
 import numpy as np
 from matplotlib.cm import ScalarMappable
 from matplotlib.colors import Normalize
-from matplotlib.patches import Rectangle
-from matplotlib.transforms import Bbox, IdentityTransform
 
 from ... import exam, plotting
 from ...core import tolerances
@@ -128,7 +126,6 @@ class SurfaceExplorer(live.Explorer):
         self.timings: dict[str, float] = {}
         self._lengths = None
         self._limits = None
-        self._blanks: dict = {}  # by panel: a rectangle that blanks its column, once laid out
         controls = {"q2": live.angle_slider("q2", q2), "q3": live.angle_slider("q3", q3)}
         controls |= {f"l{i + 1}": live.length_slider(f"l{i + 1}", v)
                      for i, v in enumerate(lengths)}
@@ -136,7 +133,6 @@ class SurfaceExplorer(live.Explorer):
                          show_answers=show_answers)
         # The first draw (in super().__init__) ran the constrained layout; keep its positions.
         self.fig.set_layout_engine("none")
-        self._blanks = self._panel_blanks()
 
     # -- figure ------------------------------------------------------------------------------
     def build(self) -> None:
@@ -207,30 +203,6 @@ class SurfaceExplorer(live.Explorer):
         self.answer_artists(*self.surface_optima, *self.map_optima, self.optimal_arm,
                             self.map_singular, surface_singular, self.legend)
 
-    def _panel_blanks(self) -> dict:
-        """For the surface's and the arm's panel, a rectangle of the figure's colour covering
-        its column of the figure above the legend (the map's panel, between them, never
-        changes), in pixels of the laid-out figure."""
-        renderer = self.fig.canvas.get_renderer()
-        width, height = self.fig.bbox.width, self.fig.bbox.height
-        middle = Bbox.union([self.ax_map.get_tightbbox(renderer),
-                             *(a.get_tightbbox(renderer) for a in self.ax_map.child_axes)])
-        bottom = self.legend.get_window_extent(renderer).y1
-        blanks = {}
-        for ax, (x0, x1) in ((self.ax_surface, (0.0, middle.x0 - 1.0)),
-                             (self.ax_arm, (middle.x1 + 1.0, width))):
-            blanks[ax] = Rectangle((x0, bottom), x1 - x0, height - bottom,
-                                   transform=IdentityTransform(),
-                                   facecolor=self.fig.get_facecolor(), edgecolor="none")
-            blanks[ax].set_figure(self.fig)
-        return blanks
-
-    def _redraw_panel(self, ax) -> None:
-        """A limit of ``ax`` changed: blank its column and draw its axes again, into the
-        cached decorations (layer 0). Before the first draw there is nothing to patch."""
-        if ax in self._blanks:
-            self.redraw_background(self._blanks[ax], ax)
-
     def _set_lengths(self, lengths: tuple[float, float, float]) -> None:
         """Work done only when a link length changed: both grids of H, the maximum, the level
         curves, the surface, the optimal arm and, if they must change, the limits."""
@@ -252,13 +224,17 @@ class SurfaceExplorer(live.Explorer):
         limits = (plotting.snap_limit(1.05 * h_star, old[0]),
                   plotting.snap_limit(1.1 * sum(lengths), old[1]))
         self._limits = limits
-        if limits[0] != old[0]:  # the decorations of a panel change: redrawn (layer 0)
+        # The decorations of a panel whose limit changes are drawn again (layer 0), alone.
+        changed = [ax for ax, new, was in zip((self.ax_surface, self.ax_arm), limits, old,
+                                              strict=True) if new != was]
+        before = self.axes_extents(changed)
+        if limits[0] != old[0]:
             self.ax_surface.set_zlim(0.0, limits[0])
-            self._redraw_panel(self.ax_surface)
         if limits[1] != old[1]:
             self.ax_arm.set_xlim(-limits[1], limits[1])
             self.ax_arm.set_ylim(-limits[1], limits[1])
-            self._redraw_panel(self.ax_arm)
+        if changed:
+            self.redraw_axes(changed, before)
         plotting.set_surface(self.surface, d(qs), d(qs), H_surface.T)
         self.surface.set_array(self.surface.get_array() / h_star)  # colour: H / H*
         t4 = time.perf_counter()
