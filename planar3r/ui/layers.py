@@ -143,8 +143,8 @@ class LayeredCanvas:
             self._measured[axis] = extent(axis, renderer)
         drawn = [*fig.axes,  # axes drawn without axis lines too (a legend's)
                  *(a for a in (*fig.legends, *fig.texts) if not a.get_animated())]
-        boxes = {artist: self._measured.get(artist) or self._extent(artist)
-                 for artist in drawn if artist.get_visible()}
+        boxes = {artist: self._measured[artist] if artist in self._measured
+                 else self._extent(artist) for artist in drawn if artist.get_visible()}
         todo = [axis for axis in changed if axis in boxes]
         areas = [Bbox.union([before.get(a, boxes[a]), boxes[a]]).padded(BLANK_PAD) for a in todo]
         grown = True
