@@ -1,0 +1,275 @@
+"""A live figure drawn in layers, so that a change redraws only what it can have changed
+(:class:`LayeredCanvas`, which an :class:`planar3r.ui.live.Explorer` holds):
+
+- layer 0, the static picture: axes, ticks, labels, legends -- every artist not registered with
+  :meth:`LayeredCanvas.animate`, drawn by a full draw of the figure;
+- layers 1, 2, ...: the artists registered with ``animate(..., layer=k)``, drawn in that order
+  over the layers below; e.g. an H map that only the link lengths change (layer 1) under an arm
+  that every joint slider moves (layer 2). One layer is enough for most figures.
+
+After each full draw the picture below every layer is cached. A change names the lowest layer it
+can have altered (:meth:`~LayeredCanvas.redraw`): the cached picture below that layer is restored,
+that layer and the ones above are drawn over it, and the result is blitted. Layer 0 redraws the
+whole figure, and so does a change that calls :meth:`~LayeredCanvas.request_full_redraw`;
+:meth:`~LayeredCanvas.redraw_background` redraws a few static artists only into the cached
+picture (one panel whose axis limits moved, say), and :meth:`~LayeredCanvas.redraw_axes` works
+out which: the axes whose limits moved, over blanks of what they covered and will cover, and
+every other axes, legend or text of the figure that a blank reaches, 3D axes included
+(:func:`extent`). Measuring an axes costs about as much as drawing it, so the extents are kept
+from change to change and measured again only after a full draw, for the axes whose limits moved,
+and for an artist a change draws again itself. While the figure is saved (``savefig``), which
+draws every artist, nothing is cached.
+
+The canvas must keep a copy of its pixels (``copy_from_bbox``, ``restore_region``): Agg's does,
+and so do ipympl's and every interactive backend's.
+
+>>> from matplotlib.backends.backend_agg import FigureCanvasAgg
+>>> from matplotlib.figure import Figure
+>>> fig = Figure(figsize=(2, 1.5), dpi=50)
+>>> canvas = FigureCanvasAgg(fig)
+>>> drawing = LayeredCanvas(fig)
+>>> (line,) = fig.subplots().plot([0, 1], [0, 1])
+>>> drawing.animate(line)  # layer 1, over the static axes
+>>> canvas.draw()  # a full draw caches the axes without the line, then draws the line
+>>> drawing.begin()  # a change starts...
+>>> line.set_ydata([1, 0])
+>>> drawing.redraw(lowest=1)  # ...and ends: the cached axes, the line over them, blitted
+True
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable
+
+from matplotlib.artist import Artist
+from matplotlib.figure import Figure
+from matplotlib.transforms import Bbox
+
+#: How far a blank of :meth:`LayeredCanvas.redraw_axes` reaches beyond the boxes, px: the
+#: antialiased edge of a line on a box's border (a spine of 1.3 px at 121 dpi) spills into the
+#: next pixel column.
+BLANK_PAD = 2.0
+
+
+class LayeredCanvas:
+    """A figure's artists in layers, the picture below each layer cached after every full draw,
+    and the redraw of a change from its lowest layer up (see the module's docstring).
+
+    Parameters
+    ----------
+    fig : Figure
+        The figure, on its canvas already (its draw events are listened to from now on).
+    """
+
+    def __init__(self, fig: Figure) -> None:
+        self.fig = fig
+        self._layers: dict[int, list[Artist]] = {}  # the animated artists, by layer
+        self._backgrounds: dict[int, object] = {}  # the picture below each layer
+        self._full_redraw = False
+        self._background_patch: list[Artist] = []
+        # The extents of static artists as the cached picture shows them (measuring a figure's
+        # axes costs about as much as drawing one): forgotten at every full draw, and for the
+        # artists a change draws again itself (redraw_background); those of the axes this
+        # change draws again (axes_patch), kept once it is drawn.
+        self._extents: dict[Artist, Bbox] = {}
+        self._measured: dict[Artist, Bbox] = {}
+        self._vouched: list[Artist] = []  # from axes_patch, not yet in redraw_background
+        fig.canvas.mpl_connect("draw_event", self._on_draw)
+
+    # -- what a figure's owner calls once --------------------------------------------------
+    def animate(self, *artists: Artist, layer: int = 1) -> None:
+        """Register artists that change, in ``layer`` (>= 1): left out of a full draw of the
+        figure and drawn, in the order registered, over the cached picture of the layers below
+        whenever a change alters this layer or one below it."""
+        if layer < 1:
+            raise ValueError(f"layer must be 1 or more (0 is the static picture), got {layer}")
+        for artist in artists:
+            artist.set_animated(True)
+            self._layers.setdefault(layer, []).append(artist)
+
+    @property
+    def numbers(self) -> list[int]:
+        """The layers that hold artists, ascending."""
+        return sorted(self._layers)
+
+    # -- what a change calls -----------------------------------------------------------------
+    def begin(self, full: bool = False) -> None:
+        """A change starts: nothing is asked yet but, with ``full``, a full redraw."""
+        self._full_redraw = full
+        self._background_patch = []
+        self._measured, self._vouched = {}, []
+
+    def request_full_redraw(self) -> None:
+        """This change redraws the whole figure, whatever the layers it alters."""
+        self._full_redraw = True
+
+    def redraw_background(self, *artists: Artist) -> None:
+        """Draw these static (layer 0) artists again, in this order, into the cached picture
+        below the animated layers, which are then all redrawn: cheaper than a full redraw when a
+        change alters one panel. They must cover what they change (e.g. a rectangle of the
+        figure's colour blanking the panel, then its axes). Nothing is done when the change
+        redraws the whole figure anyway."""
+        for artist in artists:
+            if artist in self._vouched:  # measured by axes_patch
+                self._vouched.remove(artist)
+            else:  # changed, maybe: measured again when needed
+                self._extents.pop(artist, None)
+                self._measured.pop(artist, None)
+        self._background_patch.extend(artists)
+
+    def axes_extents(self, axes: Iterable) -> dict | None:
+        """Pixel boxes of ``axes`` with all they draw (:func:`extent`) as the cached picture
+        shows them, to pass to :meth:`redraw_axes` after their limits change; ``None`` before
+        the first draw (then nothing needs patching)."""
+        if not self._backgrounds:
+            return None
+        return {axis: self._extent(axis) for axis in axes}
+
+    def axes_patch(self, changed: Iterable, before: dict | None) -> list[Artist]:
+        """What :meth:`redraw_axes` draws again, in order: blanks of the figure's colour over
+        what the axes ``changed`` covered (``before``, from :meth:`axes_extents`) and will
+        cover, then those axes and every other axes, legend or text of the figure whose box a
+        blank reaches, in the order a full draw draws them; nothing when ``before`` is
+        ``None``."""
+        from matplotlib.patches import Rectangle
+        from matplotlib.transforms import IdentityTransform
+
+        if before is None:
+            return []
+        fig = self.fig
+        renderer = fig.canvas.get_renderer()
+        changed = list(changed)
+        for axis in changed:  # as they will be drawn
+            self._measured[axis] = extent(axis, renderer)
+        drawn = [*fig.axes,  # axes drawn without axis lines too (a legend's)
+                 *(a for a in (*fig.legends, *fig.texts) if not a.get_animated())]
+        boxes = {artist: self._measured[artist] if artist in self._measured
+                 else self._extent(artist) for artist in drawn if artist.get_visible()}
+        todo = [axis for axis in changed if axis in boxes]
+        areas = [Bbox.union([before.get(a, boxes[a]), boxes[a]]).padded(BLANK_PAD) for a in todo]
+        grown = True
+        while grown:  # the artists that a blank reaches are drawn again too
+            grown = False
+            for artist, box in boxes.items():
+                if artist not in todo and any(box.overlaps(area) for area in areas):
+                    todo.append(artist)
+                    areas.append(Bbox.union([before.get(artist, box), box]).padded(BLANK_PAD))
+                    grown = True
+        blanks = []
+        for area in areas:
+            blank = Rectangle((area.x0, area.y0), area.width, area.height,
+                              transform=IdentityTransform(), facecolor=fig.get_facecolor(),
+                              edgecolor="none")
+            blank.set_figure(fig)
+            blanks.append(blank)
+        children = fig.get_children()  # a full draw: by zorder, then in this order
+        todo.sort(key=lambda artist: (artist.get_zorder(), children.index(artist)))
+        self._vouched = [*blanks, *todo]
+        return [*blanks, *todo]
+
+    def redraw_axes(self, changed: Iterable, before: dict | None) -> None:
+        """The limits of the axes ``changed`` moved (their extents ``before`` from
+        :meth:`axes_extents`): blank what they covered and will cover, and draw them again into
+        the cached static picture -- with every other axes, legend or text whose box a blank
+        reaches (:meth:`axes_patch`) -- instead of redrawing the whole figure
+        (:meth:`redraw_background`)."""
+        self.redraw_background(*self.axes_patch(changed, before))
+
+    def redraw(self, lowest: int | None = None) -> bool:
+        """The change ends: draw from layer ``lowest`` up (default: the top layer), over the
+        cached picture below it, and blit; or draw the whole figure -- when ``lowest`` is 0, a
+        full redraw was requested, or nothing is cached yet. Whether it was blitted."""
+        numbers = self.numbers
+        if lowest is None:
+            lowest = numbers[-1] if numbers else 0
+        if self._background_patch and numbers:
+            lowest = min(lowest, numbers[0])
+        redrawn = [n for n in numbers if n >= lowest] or numbers[-1:]
+        canvas = self.fig.canvas
+        if (self._full_redraw or lowest < 1 or not redrawn
+                or redrawn[0] not in self._backgrounds):
+            canvas.draw()  # caches the backgrounds again (_on_draw)
+            return False
+        canvas.restore_region(self._backgrounds[redrawn[0]])
+        if self._background_patch:
+            for artist in self._background_patch:
+                self.fig.draw_artist(artist)
+            self._backgrounds[redrawn[0]] = canvas.copy_from_bbox(self.fig.bbox)
+            self._extents.update(self._measured)
+        self._draw_layers(redrawn)
+        canvas.blit(self.fig.bbox)
+        return True
+
+    # -- plumbing ----------------------------------------------------------------------------
+    def _extent(self, artist: Artist) -> Bbox:
+        """The extent of a static ``artist`` as the cached picture shows it."""
+        if artist not in self._extents:
+            self._extents[artist] = extent(artist, self.fig.canvas.get_renderer())
+        return self._extents[artist]
+
+    def _draw_layers(self, numbers: list[int]) -> None:
+        """Draw the layers ``numbers`` (ascending) over the canvas, caching the picture below
+        each of them but the first (that one is cached already, or being restored)."""
+        canvas = self.fig.canvas
+        for k, number in enumerate(numbers):
+            if k:
+                self._backgrounds[number] = canvas.copy_from_bbox(self.fig.bbox)
+            for artist in self._layers[number]:
+                if not artist.get_visible():
+                    continue
+                # 3D collections and patches (mplot3d) are projected by their axes' draw,
+                # which a blit skips: project them with the current view first.
+                project = getattr(artist, "do_3d_projection", None)
+                if project is not None:
+                    project()
+                self.fig.draw_artist(artist)
+
+    def _on_draw(self, event) -> None:
+        """After a full draw (layer 0): cache the picture below each layer and draw it."""
+        if self.fig.canvas.is_saving():
+            return  # savefig draws animated artists itself; its picture is not cached
+        self._extents = {}
+        numbers = self.numbers
+        if numbers:
+            self._backgrounds[numbers[0]] = self.fig.canvas.copy_from_bbox(self.fig.bbox)
+            self._draw_layers(numbers)
+
+
+def extent(artist: Artist, renderer) -> Bbox:
+    """Pixel box of all that ``artist`` -- an axes, or a legend or text of the figure -- draws.
+
+    For an axes: its tight box, its legends' boxes (an axes without axis lines holding a legend
+    reports only its own patch) and its axis labels' whole boxes (the tight box of matplotlib
+    3.9 keeps only their thickness, as a layout needs, and leaves a 3D axes' labels out); for a
+    3D axes, also the panes its projection drew last (they fill the box its view of the cube
+    reaches).
+
+    >>> from matplotlib.backends.backend_agg import FigureCanvasAgg
+    >>> from matplotlib.figure import Figure
+    >>> fig = Figure(figsize=(2, 2), dpi=50)
+    >>> ax = fig.add_subplot(projection="3d")
+    >>> _ = ax.set_zlabel("H [m²]")
+    >>> canvas = FigureCanvasAgg(fig)
+    >>> canvas.draw()  # places the panes
+    >>> renderer = canvas.get_renderer()
+    >>> box, label = extent(ax, renderer), ax.zaxis.label.get_window_extent(renderer)
+    >>> bool(box.x0 <= label.x0 and box.y0 <= label.y0 and label.x1 <= box.x1)
+    True
+    """
+    from matplotlib.axes import Axes
+    from matplotlib.legend import Legend
+
+    if not isinstance(artist, Axes):
+        return artist.get_window_extent(renderer)
+    boxes = [artist.get_tightbbox(renderer)]  # places the axis labels, too
+    boxes += [c.get_window_extent(renderer) for c in artist.get_children()
+              if isinstance(c, Legend) and c.get_visible()]
+    three_d = getattr(artist, "name", "") == "3d"
+    for axis in (artist.xaxis, artist.yaxis, *((artist.zaxis,) if three_d else ())):
+        if axis.get_visible():  # (an axis switched off: a box too many, harmless)
+            if axis.label.get_visible() and axis.label.get_text():
+                boxes.append(axis.label.get_window_extent(renderer))
+            pane = getattr(axis, "pane", None) if three_d else None
+            if pane is not None and pane.get_visible():
+                boxes.append(pane.get_window_extent(renderer))
+    return Bbox.union([box for box in boxes if box is not None])
