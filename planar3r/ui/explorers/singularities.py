@@ -59,14 +59,15 @@ class SingularityExplorer(live.Explorer):
     Parameters
     ----------
     q_deg : (float, float, float)
-        Initial joint angles in deg (the sliders' unit), wrapped to (-180, 180]; ``q`` is
-        accepted for it too (the name of the first release, in instructors' scripts).
+        Initial joint angles in deg (the sliders' unit), wrapped to (-180, 180].
     lengths : (float, float, float)
         Initial link lengths in m; the exam's by default.
     ellipse_scale : float
         Drawing scale of the ellipse, m of plot per m/s of tip speed.
-    answers : bool, optional
-        Whether the answers are shown at first (default: not in app mode).
+    show_answers : bool, optional
+        Whether the answers are shown at first (default: not in app mode). The first
+        releases' ``answers=`` (and ``q=``, ``V=``, ``A=``) raise a TypeError naming the new
+        keyword (:func:`planar3r.ui.sliders.refuse_renamed`).
     """
 
     #: A pose slider moves the pose artists (layer 2); a length slider the map too (layer 1).

@@ -80,8 +80,7 @@ class SurfaceExplorer(live.Explorer):
     Parameters
     ----------
     q_deg : (float, float)
-        Initial ``(q2, q3)`` in deg (the sliders' unit), wrapped to (-180, 180]; ``q`` is
-        accepted for it too (the name of the first release, in instructors' scripts).
+        Initial ``(q2, q3)`` in deg (the sliders' unit), wrapped to (-180, 180].
     lengths : (float, float, float)
         Initial link lengths in m; the exam's by default (a slider's range widens to hold it).
     surface_points : int
@@ -90,8 +89,10 @@ class SurfaceExplorer(live.Explorer):
         Step of the level curves' grid in rad.
     levels : int
         Number of level curves.
-    answers : bool, optional
-        Whether the answers are shown at first (default: not in app mode).
+    show_answers : bool, optional
+        Whether the answers are shown at first (default: not in app mode). The first
+        releases' ``answers=`` (and ``q=``, ``V=``, ``A=``) raise a TypeError naming the new
+        keyword (:func:`planar3r.ui.sliders.refuse_renamed`).
 
     Attributes
     ----------

@@ -77,9 +77,8 @@ class TrajectoryExplorer(Explorer):
     ----------
     V_deg_s, A_deg_s2 : sequence of 3 float, optional
         Initial velocity (deg/s) and acceleration (deg/s^2) bounds, positive; the exam's by
-        default. ``V`` and ``A`` are accepted for them too (the names of the first release, in
-        instructors' scripts; in deg/s and deg/s^2 here, unlike the rad/s of
-        :func:`planar3r.min_time_motion`).
+        default (in deg/s and deg/s^2, the sliders' units, unlike the rad/s of
+        :func:`planar3r.min_time_motion`: the unit is in the name).
     goal : (float, float, float), optional
         Initial goal pose ``(x_B, y_B, phi_B)`` in m, m, deg; the exam's ``(1.25, 0.5, 0)``.
     start : (float, float, float), optional
@@ -90,8 +89,10 @@ class TrajectoryExplorer(Explorer):
         Whose profiles are drawn: 0 the fastest candidate (default), ``k`` candidate ``k``.
     samples : int, optional
         Sample times per profile.
-    answers : bool, optional
-        Whether the answers are shown at first (default: not in app mode).
+    show_answers : bool, optional
+        Whether the answers are shown at first (default: not in app mode). The first
+        releases' ``answers=`` (and ``q=``, ``V=``, ``A=``) raise a TypeError naming the new
+        keyword (:func:`planar3r.ui.sliders.refuse_renamed`).
     width, height, dpi
         Size of the live figure (in, in, dots per inch).
 

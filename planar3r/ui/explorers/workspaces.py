@@ -86,8 +86,10 @@ class WorkspaceExplorer(Explorer):
         axes are fixed once to the reach ``3 * max_length``, so nothing jumps while sliding.
     step : float
         Slider step and smallest length, m, positive.
-    answers : bool, optional
-        Whether the answers are shown at first (default: not in app mode).
+    show_answers : bool, optional
+        Whether the answers are shown at first (default: not in app mode). The first
+        releases' ``answers=`` (and ``q=``, ``V=``, ``A=``) raise a TypeError naming the new
+        keyword (:func:`planar3r.ui.sliders.refuse_renamed`).
     width, height, dpi
         Size of the live figure (inches, dots per inch).
 
