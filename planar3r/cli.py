@@ -38,6 +38,7 @@ from pathlib import Path
 from typing import Any, NoReturn
 
 from . import __version__, exam
+from .core import formats
 from .exam import DataError, ExamData
 from .exam.solution import Solution, build_solution, solution_markdown
 from .exam.variant import draw_variant, statement_markdown
@@ -88,8 +89,9 @@ def _as_typed(value: Any) -> Any:
     return value
 
 
-def _fmt_default(values: Sequence[float]) -> str:
-    return " ".join(f"{v:g}" for v in values)
+def _typed(values: Sequence[float]) -> str:
+    """Default values as they are typed on the command line, e.g. ``'1 0.5 0.25'``."""
+    return formats.listed(values, formats.number, sep=" ")
 
 
 def _add_data_options(parser: argparse.ArgumentParser, defaults: ExamData) -> None:
@@ -98,26 +100,26 @@ def _add_data_options(parser: argparse.ArgumentParser, defaults: ExamData) -> No
         "--lengths", nargs=3, metavar=("L1", "L2", "L3"),
         default=[str(v) for v in defaults.lengths_m],
         help=f"link lengths l1, l2, l3 in m, positive (default: "
-             f"{_fmt_default(defaults.lengths_m)})")
+             f"{_typed(defaults.lengths_m)})")
     group.add_argument(
         "--start", nargs=3, metavar=("X", "Y", "PHI"),
         default=[str(v) for v in defaults.start],
         help=f"start pose r_A: position x, y in m and orientation phi in deg from the x0 axis "
-             f"(default: {_fmt_default(defaults.start)})")
+             f"(default: {_typed(defaults.start)})")
     group.add_argument(
         "--goal", nargs=3, metavar=("X", "Y", "PHI"),
         default=[str(v) for v in defaults.goal],
-        help=f"goal pose r_B: x, y in m, phi in deg (default: {_fmt_default(defaults.goal)})")
+        help=f"goal pose r_B: x, y in m, phi in deg (default: {_typed(defaults.goal)})")
     group.add_argument(
         "--vmax", nargs=3, metavar=("V1", "V2", "V3"),
         default=[str(v) for v in defaults.vmax_deg_s],
         help=f"joint velocity bounds V1, V2, V3 in deg/s, positive (default: "
-             f"{_fmt_default(defaults.vmax_deg_s)})")
+             f"{_typed(defaults.vmax_deg_s)})")
     group.add_argument(
         "--amax", nargs=3, metavar=("A1", "A2", "A3"),
         default=[str(v) for v in defaults.amax_deg_s2],
         help=f"joint acceleration bounds A1, A2, A3 in deg/s^2, positive (default: "
-             f"{_fmt_default(defaults.amax_deg_s2)})")
+             f"{_typed(defaults.amax_deg_s2)})")
 
 
 def _add_output_options(parser: argparse.ArgumentParser, what: str) -> None:

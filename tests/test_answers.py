@@ -18,6 +18,7 @@ from hypothesis import strategies as st
 from support import every_orientation_reachable, length
 
 from planar3r import exam
+from planar3r.core import formats
 from planar3r.core.kinematics import fk
 from planar3r.core.trajectory import min_time_profile
 from planar3r.exam import ExamData, answers
@@ -168,7 +169,7 @@ def test_reachability_says_where_the_wrist_is_against_the_sub_arms_annulus(lengt
     elif abs(l1 - l2) + tol < r < l1 + l2 - tol:
         assert len(answer.solutions) == 2 and answer.reason.startswith("two solutions")
     if answer.reachable and not answer.free_q1:
-        assert f"{answers.fmt(r)} m from the base" in answer.reason
+        assert f"{formats.length(r)} from the base" in answer.reason
 
 
 def test_a_pose_with_the_wrist_on_the_base_says_any_q1():
@@ -188,7 +189,7 @@ def test_a_joints_case_sentence_compares_delta_with_v2_over_a_as_the_case_does(d
     assert case.case == expected
     sign = {"a": ">", "b": "=", "c": "<"}[expected]
     assert f" {sign} V2²/A2 = " in case.reason and f"case {expected}:" in case.reason
-    assert case.reason.endswith(f"= {answers.fmt(case.profile.T)} s")
+    assert case.reason.endswith(f"= {formats.time(case.profile.T)}")
 
 
 @given(st.floats(10, 360))

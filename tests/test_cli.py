@@ -205,11 +205,11 @@ def test_solve_markdown_prints_the_exams_numbers_in_the_exams_order(exam_solutio
     text = result.stdout
     assert text == run("solve").stdout  # python -m planar3r prints the same
     for expected in ("0.25 ≤ ρ ≤ 1.75 m", "0.75 ≤ ρ ≤ 1.25 m",
-                     "(0, 0) deg, (0, 180) deg, (180, 0) deg, (180, 180) deg",
-                     "H* = 0.7955 m^2", "q_A = (0, 0, 0) deg", "q_B' = (0, 90, -90) deg",
-                     "q_B'' = (53.13, -90, 36.87) deg", "T' = max{0, 1.5, 1.75} = 1.75 s",
+                     "(0°, 0°), (0°, 180°), (180°, 0°), (180°, 180°)",
+                     "H* = 0.7955 m²", "q_A = (0°, 0°, 0°)", "q_B' = (0°, 90°, -90°)",
+                     "q_B'' = (53.13°, -90°, 36.87°)", "T' = max{0, 1.5, 1.75} = 1.75 s",
                      "T'' = max{1.1903, 1.5, 0.8645} = 1.5 s", "T = min{T', T''} = 1.5 s",
-                     "q(T) = (53.13, -90, 36.87) deg", "Not unique",
+                     "q(T) = (53.13°, -90°, 36.87°)", "Not unique",
                      "d: Δ = 0: no motion, the joint stays still; T = 0"):
         assert expected in text, expected
     headings = ["Primary workspace", "Secondary workspace", "Singular configurations",

@@ -14,13 +14,21 @@ formats fewer fields; it never rephrases them.
 - :func:`reachability` -- whether a pose is reached, and where its wrist point lies against the
   sub-arm's annulus (outside, in the hole, on a rim, on the base: any ``q1``);
 - :func:`singular_configurations` -- the four singular ``(q2, q3)`` and what the arm looks like;
+- :func:`singularities` -- how they follow from eq. (1): ``H²`` a sum of three squares that does
+  not depend on ``q1`` (:data:`SUM_OF_SQUARES`), zero iff each square is
+  (:data:`VANISHING_RULE`);
+- :func:`max_manipulability` -- ``H*``, its two maximisers (:data:`MAXIMISER_SYMMETRY`), the
+  exam's grid value and the ascent's accuracy;
 - :func:`joint_case` -- a joint's profile case (a-d), decided by ``Delta`` against ``V^2/A``;
 - :func:`motion_times` -- a motion's time, the joints that set it and those with slack;
 - :func:`choose` -- the candidate motions of a task, the fastest, and ties (one tolerance,
   :data:`~planar3r.core.tolerances.TIME_RTOL`);
-- :func:`uniqueness` -- whether the minimum-time trajectory is unique, and why.
+- :func:`uniqueness` -- whether the minimum-time trajectory is unique, and why (and
+  :func:`free_q1`, the sentence for a pose whose wrist is on the base).
 
 Lengths in m, angles in rad, times in s, as everywhere in the package; sentences show degrees.
+Every number in a sentence is written by the formatter of its quantity
+(:mod:`planar3r.core.formats`).
 
 >>> answer = secondary_workspace(1, 1, 1.5)
 >>> [(p.piece, p.empty) for p in answer.pieces], answer.region.annuli
@@ -40,8 +48,11 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..core import kinematics, workspace
+from ..core import formats, kinematics, manipulability, workspace
 from ..core._checks import finite_scalar, link_lengths
+from ..core.angles import wrap
+from ..core.formats import angle, interval, length, time, vector
+from ..core.manipulability import GRID_STEP, ManipulabilityMaximum
 from ..core.planning import RestToRestPlan
 from ..core.tolerances import HALF_TURN_RTOL, RADIUS_RTOL, TIME_RTOL
 from ..core.trajectory import JointProfile, Motion, case_b_displacement
@@ -60,28 +71,25 @@ def same_time(a: float, b: float) -> bool:
     return abs(a - b) <= TIME_RTOL * max(abs(a), abs(b))
 
 
-# -- numbers in sentences --------------------------------------------------------------------
+# -- numbers in sentences: planar3r.core.formats ------------------------------------------------
 def fmt(x: float, digits: int = 4) -> str:
-    """``x`` for a sentence: ``digits`` decimals without trailing zeros (no ``-0``), or 4
-    significant digits for very large or very small numbers; ``inf`` as ``∞``.
+    """The old name of :func:`planar3r.core.formats.number` (the one rule for a number in a
+    sentence); the package writes each quantity with its own formatter of that module.
 
     >>> fmt(0.75), fmt(1.0), fmt(-0.0), fmt(1.19029), fmt(180, 0), fmt(1e200), fmt(math.inf)
     ('0.75', '1', '0', '1.1903', '180', '1e+200', '∞')
     """
-    x = float(x)
-    if math.isinf(x):
-        return "∞" if x > 0 else "−∞"
-    if x != 0 and not 10.0 ** -digits <= abs(x) < 1e6:
-        return f"{x:.4g}"
-    text = f"{round(x, digits) + 0.0:.{digits}f}"
-    if "." in text:
-        text = text.rstrip("0").rstrip(".")
-    return "0" if text in ("-0", "") else text
+    return formats.number(x, digits)
 
 
-def fmt_deg(angle: float, digits: int = 2) -> str:
-    """An angle in rad as degrees for a sentence, e.g. ``'53.13°'``."""
-    return fmt(math.degrees(angle), digits) + "°"
+def fmt_deg(angle: float, digits: int = formats.ANGLE_DECIMALS) -> str:
+    """The old name of :func:`planar3r.core.formats.angle`: an angle in rad as degrees, e.g.
+    ``'53.13°'`` (to ``digits`` decimals).
+
+    >>> fmt_deg(math.pi / 2), fmt_deg(2 * math.atan(0.5))
+    ('90°', '53.13°')
+    """
+    return formats.number(math.degrees(angle), digits) + "°"
 
 
 def joints_text(joints: Sequence[int]) -> str:
@@ -147,9 +155,9 @@ class PrimaryWorkspace:
     @property
     def formula(self) -> str:
         """The radii by the exam's formula, with the numbers."""
-        return (f"R1 = l1 + l2 + l3 = {fmt(self.R1)} m; r1 = max{{|l1 − l2| − l3, |l2 − l3| − l1, "
-                f"|l1 − l3| − l2, 0}} = max{{{', '.join(fmt(t) for t in self.terms)}, 0}} = "
-                f"{fmt(self.r1)} m")
+        terms = ", ".join(length(t, unit=False) for t in self.terms)
+        return (f"R1 = l1 + l2 + l3 = {length(self.R1)}; r1 = max{{|l1 − l2| − l3, "
+                f"|l2 − l3| − l1, |l1 − l3| − l2, 0}} = max{{{terms}, 0}} = {length(self.r1)}")
 
     @property
     def reason(self) -> str:
@@ -158,12 +166,12 @@ class PrimaryWorkspace:
         others = [i + 1 for i in range(3) if i + 1 != k]
         rest = sum(self.lengths) - self.lengths[k - 1]
         if self.has_hole:
-            return (f"link {k} ({fmt(self.lengths[k - 1])} m) is longer than links "
-                    f"{others[0]} and {others[1]} together ({fmt(rest)} m), so the tip stays at "
-                    f"least r1 = {fmt(self.lengths[k - 1])} − {fmt(rest)} = {fmt(self.r1)} m "
-                    f"from the base")
+            return (f"link {k} ({length(self.lengths[k - 1])}) is longer than links "
+                    f"{others[0]} and {others[1]} together ({length(rest)}), so the tip stays at "
+                    f"least r1 = {length(self.lengths[k - 1], unit=False)} − "
+                    f"{length(rest, unit=False)} = {length(self.r1)} from the base")
         return (f"no link is longer than the other two together (the longest, link {k}, "
-                f"{fmt(self.lengths[k - 1])} m ≤ {fmt(rest)} m), so the links can close a "
+                f"{length(self.lengths[k - 1])} ≤ {length(rest)}), so the links can close a "
                 f"triangle and bring the tip onto the base: no hole")
 
 
@@ -249,8 +257,8 @@ class SecondaryWorkspace:
         """The construction, in one sentence with the numbers."""
         l3 = self.lengths[2]
         return (f"With every orientation φ the wrist runs round the circle of radius l3 = "
-                f"{fmt(l3)} m about the end-effector, so that whole circle must lie in the "
-                f"sub-arm's annulus [|l1 − l2|, l1 + l2] = [{fmt(self.ra)}, {fmt(self.Ra)}] m; "
+                f"{length(l3)} about the end-effector, so that whole circle must lie in the "
+                f"sub-arm's annulus [|l1 − l2|, l1 + l2] = {interval(self.ra, self.Ra)}; "
                 f"at distance ρ from the base the circle spans [|ρ − l3|, ρ + l3]")
 
     @property
@@ -261,7 +269,7 @@ class SecondaryWorkspace:
             return "both pieces are empty: no point is reached with every orientation"
         if self.merged:
             annulus, disk = self.pieces
-            return (f"both pieces hold points, and they touch at ρ = {fmt(disk.hi)} m, so they "
+            return (f"both pieces hold points, and they touch at ρ = {length(disk.hi)}, so they "
                     f"merge into one {self.shape}")
         if len(kept) == 2:
             return "both pieces hold points"
@@ -269,10 +277,14 @@ class SecondaryWorkspace:
 
 
 def region_text(region: Region) -> str:
-    """The region as bounds on ``ρ = sqrt(x² + y²)`` (m), e.g. ``'0.75 ≤ ρ ≤ 1.25 m'``.
+    """The region as bounds on ``ρ = sqrt(x² + y²)`` (m), e.g. ``'0.75 ≤ ρ ≤ 1.25 m'``
+    (:func:`planar3r.core.formats.bounds`: ``ρ = 1 m`` for an annulus thinner than the printed
+    decimals).
 
     >>> region_text(Region(((0.0, 0.5), (0.75, 1.25))))
     'ρ ≤ 0.5 m or 0.75 ≤ ρ ≤ 1.25 m'
+    >>> region_text(Region(((0.99999999, 1.00000001),)))
+    'ρ = 1 m'
     """
     if region.is_empty:
         return "no point"
@@ -281,11 +293,11 @@ def region_text(region: Region) -> str:
         if shape == "point":
             parts.append("only the base itself (ρ = 0, a single point)")
         elif shape == "circle":
-            parts.append(f"only the circle ρ = {fmt(outer)} m (a single circle)")
+            parts.append(f"only the circle ρ = {length(outer)} (a single circle)")
         elif shape == "disk":
-            parts.append(f"ρ ≤ {fmt(outer)} m")
+            parts.append(f"ρ ≤ {length(outer)}")
         else:
-            parts.append(f"{fmt(inner)} ≤ ρ ≤ {fmt(outer)} m")
+            parts.append(formats.bounds(inner, outer, "ρ", length))
     return " or ".join(parts)
 
 
@@ -314,9 +326,6 @@ def secondary_workspace(l1: float, l2: float, l3: float) -> SecondaryWorkspace:
     a_empty = workspace.interval_is_empty(a_lo, a_hi, scale)
     d_empty = workspace.interval_is_empty(d_lo, d_hi, scale)
 
-    def interval(lo: float, hi: float) -> str:
-        return f"[{fmt(lo)}, {fmt(hi)}] m"
-
     width = Ra - ra  # 2 min(l1, l2)
     # A piece's radii were snapped equal up to RADIUS_RTOL of the arm (workspace.snap): the same
     # test as the region's shapes, so "exactly" here is said when, and only when, the shape says
@@ -325,23 +334,23 @@ def secondary_workspace(l1: float, l2: float, l3: float) -> SecondaryWorkspace:
     head = f"Annulus piece [l3 + |l1 − l2|, l1 + l2 − l3] = {interval(a_lo, a_hi)}"
     if a_empty:
         annulus = (f"{head} is empty: the wrist circle is wider than the sub-arm's ring, "
-                   f"2 l3 = {fmt(2 * l3)} m > 2 min(l1, l2) = {fmt(width)} m.")
+                   f"2 l3 = {length(2 * l3)} > 2 min(l1, l2) = {length(width)}.")
     else:
         annulus = (f"{head}: the wrist circle fits between the sub-arm's rims, since "
-                   f"2 l3 = {fmt(2 * l3)} m {_WEAK[ring]} 2 min(l1, l2) = {fmt(width)} m"
+                   f"2 l3 = {length(2 * l3)} {_WEAK[ring]} 2 min(l1, l2) = {length(width)}"
                    + (" (exactly: the piece is a circle)." if ring == "=" else "."))
     head = f"Disk piece [0, min(l3 − |l1 − l2|, l1 + l2 − l3)] = {interval(d_lo, d_hi)}"
     if d_empty and l3 < ra:
         disk = (f"{head} is empty: the wrist circle is too small to go round the sub-arm's "
-                f"hole, l3 = {fmt(l3)} m < |l1 − l2| = {fmt(ra)} m.")
+                f"hole, l3 = {length(l3)} < |l1 − l2| = {length(ra)}.")
     elif d_empty:
         disk = (f"{head} is empty: around the base the wrist circle leaves the sub-arm's "
-                f"reach, l3 = {fmt(l3)} m > l1 + l2 = {fmt(Ra)} m.")
+                f"reach, l3 = {length(l3)} > l1 + l2 = {length(Ra)}.")
     else:
         low, high = _compare(ra, l3, scale), _compare(l3, Ra, scale)
         disk = (f"{head}: the wrist circle goes round the sub-arm's hole, since "
-                f"|l1 − l2| = {fmt(ra)} m {_WEAK[low]} l3 = {fmt(l3)} m {_WEAK[high]} "
-                f"l1 + l2 = {fmt(Ra)} m"
+                f"|l1 − l2| = {length(ra)} {_WEAK[low]} l3 = {length(l3)} {_WEAK[high]} "
+                f"l1 + l2 = {length(Ra)}"
                 + (" (exactly: the piece is the base point alone)." if d_hi == 0 else "."))
     pieces = (SecondaryPiece("annulus", a_lo, a_hi, a_empty, annulus),
               SecondaryPiece("disk", d_lo, d_hi, d_empty, disk))
@@ -409,14 +418,14 @@ class Reachability:
         r, ra, Ra = self.wrist_distance, self.ra, self.Ra
         if math.isinf(r):
             x, y, _ = self.pose
-            return (f"out of reach: the end-effector would be {_distance_text(x, y)} m from "
+            return (f"out of reach: the end-effector would be {_distance_text(x, y)} from "
                     f"the base, beyond the stretched arm's l1 + l2 + l3 = "
-                    f"{fmt(sum(self.lengths))} m")
-        wrist = f"the wrist point (x − l3 cos φ, y − l3 sin φ) is {fmt(r)} m from the base"
-        annulus = f"[|l1 − l2|, l1 + l2] = [{fmt(ra)}, {fmt(Ra)}] m"
+                    f"{length(sum(self.lengths))}")
+        wrist = f"the wrist point (x − l3 cos φ, y − l3 sin φ) is {length(r)} from the base"
+        annulus = f"[|l1 − l2|, l1 + l2] = {interval(ra, Ra)}"
         where = self.where
         if where == "beyond reach":
-            return (f"out of reach: {wrist}, beyond the l1 + l2 = {fmt(Ra)} m that links 1 and 2 "
+            return (f"out of reach: {wrist}, beyond the l1 + l2 = {length(Ra)} that links 1 and 2 "
                     f"reach")
         if where == "in the hole":
             return (f"out of reach: {wrist}, inside the hole of the annulus {annulus} that "
@@ -433,15 +442,17 @@ class Reachability:
 
 
 def _distance_text(x: float, y: float) -> str:
-    """``fmt(hypot(x, y))``, also for a distance beyond the largest float (as a decimal).
+    """``length(hypot(x, y))``, also for a distance beyond the largest float (as a decimal, to
+    the significant digits of :func:`planar3r.core.formats.number`).
 
     >>> _distance_text(3, 4), _distance_text(1.7e308, 1.7e308)
-    ('5', '2.404e+308')
+    ('5 m', '2.404e+308 m')
     """
     d = math.hypot(x, y)
     if math.isfinite(d):
-        return fmt(d)
-    return f"{decimal.Decimal(math.hypot(x / 2, y / 2)) * 2:.4g}"
+        return length(d)
+    half = decimal.Decimal(math.hypot(x / 2, y / 2))
+    return f"{half * 2:.{formats.SIGNIFICANT}g} m"
 
 
 def reachability(l1: float, l2: float, l3: float, x: float, y: float,
@@ -486,7 +497,7 @@ class SingularConfiguration:
     def reason(self) -> str:
         """The pair and the arm's shape there, e.g. ``'(q2, q3) = (0°, 180°): link 3 folded back
         onto link 2'``."""
-        return f"(q2, q3) = ({fmt_deg(self.q2, 0)}, {fmt_deg(self.q3, 0)}): {self.kind}"
+        return f"(q2, q3) = {vector((self.q2, self.q3))}: {self.kind}"
 
 
 #: Why every singular configuration is singular, in words (the same for all four).
@@ -522,6 +533,229 @@ def nearest_singular(q2: float, q3: float) -> SingularConfiguration:
         return abs(math.cos(q2) - math.cos(s.q2)) + abs(math.cos(q3) - math.cos(s.q3))
 
     return min(singular_configurations(), key=distance)
+
+
+#: Eq. (1) of the exam, squared: ``H²`` as the sum of the squares of J's three 2×2 minors.
+SUM_OF_SQUARES = ("H² = det(J Jᵀ) = (l1 (l2 s2 + l3 s23))² + (l3 (l1 s23 + l2 s3))² + "
+                  "(l2 l3 s3)²")
+
+#: When that sum vanishes, without the configurations it gives (a practice hint says it).
+VANISHING_RULE = ("H vanishes iff all three squares do: s3 = 0, s23 = 0 and s2 = 0, for any q1 "
+                  "and any positive lengths")
+
+#: What the four singular configurations have in common, seen from the base.
+SINGULAR_SHAPE = "the arm stretched or folded along a ray from the base"
+
+
+@dataclass(frozen=True)
+class Singularities:
+    """Question 3 and 4 of Exercise 1 derived: ``H²`` as a sum of three squares that does not
+    depend on ``q1``, when it vanishes, and the four singular configurations.
+
+    Attributes
+    ----------
+    lengths : (float, float, float)
+        ``l1, l2, l3`` in m.
+    configurations : tuple of SingularConfiguration
+        The four singular ``(q2, q3)``, the same for every set of positive lengths.
+    """
+
+    lengths: tuple[float, float, float]
+    configurations: tuple[SingularConfiguration, ...]
+
+    @property
+    def squares(self) -> str:
+        """Eq. (1) squared, a sum of three squares."""
+        return f"{SUM_OF_SQUARES}, a sum of three squares (eq. (1)) that does not depend on q1"
+
+    @property
+    def rule(self) -> str:
+        """When it vanishes, and the angles that follows for."""
+        return (f"{VANISHING_RULE}, so q2, q3 ∈ {{{angle(0.0)}, {angle(math.pi)}}} "
+                f"({angle(-math.pi)} being the same angle as {angle(math.pi)})")
+
+    @property
+    def pairs(self) -> str:
+        """The singular pairs, e.g. ``'(0°, 0°), (0°, 180°), (180°, 0°), (180°, 180°)'``."""
+        return ", ".join(vector((s.q2, s.q3)) for s in self.configurations)
+
+    @property
+    def reason(self) -> str:
+        """Why each of them is singular (:data:`SINGULAR_REASON`)."""
+        return SINGULAR_REASON
+
+    @property
+    def steps(self) -> tuple[str, ...]:
+        """Question 3 derived, one sentence each: the squares, the rule, each configuration,
+        and why they are singular."""
+        return (f"{self.squares}.", f"{capital_first(self.rule)}.",
+                *(f"{s.reason}." for s in self.configurations), f"In each, {self.reason}.")
+
+    @property
+    def frame(self) -> str:
+        """Why ``det(J Jᵀ)`` does not depend on ``q1``."""
+        return ("Seen from link 1, ¹J = ¹R₀ J depends on q2 and q3 only, and rotating the "
+                "velocities by ¹R₀ (det = 1) does not change det(J Jᵀ)")
+
+    @property
+    def minors(self) -> str:
+        """The sum of squares by Cauchy-Binet."""
+        return ("By Cauchy–Binet, det(J Jᵀ) is the sum of the squares of J's three 2×2 minors: "
+                "l1 (l2 s2 + l3 s23), l3 (l1 s23 + l2 s3) and l2 l3 s3")
+
+    @property
+    def with_numbers(self) -> str:
+        """The sum of squares for these lengths, e.g. ``'With l = (1, 0.5, 0.25) m: H² = (0.5
+        s2 + 0.25 s23)² + ...'``."""
+        l1, l2, l3 = self.lengths
+
+        def f(x: float) -> str:
+            return formats.manipulability(x, unit=False)
+
+        return (f"With l = {vector(self.lengths, length)}: H² = ({f(l1 * l2)} s2 + "
+                f"{f(l1 * l3)} s23)² + ({f(l1 * l3)} s23 + {f(l2 * l3)} s3)² + "
+                f"({f(l2 * l3)} s3)² [m⁴]")
+
+    @property
+    def independence(self) -> tuple[str, ...]:
+        """Question 4 derived, one sentence each: the frame of link 1, the minors, the sum of
+        squares with the numbers."""
+        return (f"{self.frame}.", f"{self.minors}.", f"{self.with_numbers}.")
+
+
+def singularities(l1: float, l2: float, l3: float) -> Singularities:
+    """The derivation of the singular configurations for the arm ``l1, l2, l3`` (m).
+
+    >>> answer = singularities(1, 0.5, 0.25)
+    >>> answer.pairs
+    '(0°, 0°), (0°, 180°), (180°, 0°), (180°, 180°)'
+    >>> import textwrap
+    >>> print(textwrap.fill(answer.with_numbers, 80))
+    With l = (1, 0.5, 0.25) m: H² = (0.5 s2 + 0.25 s23)² + (0.25 s23 + 0.125 s3)² +
+    (0.125 s3)² [m⁴]
+    """
+    return Singularities(link_lengths(l1, l2, l3), singular_configurations())
+
+
+# -- Bonus exercise: the maximum of H --------------------------------------------------------
+#: The symmetry of ``H`` that gives the second maximiser (no number: a practice hint says it).
+MAXIMISER_SYMMETRY = ("H(q2, q3) = H(−q2, −q3) (sines are odd, squares even), so (−q2*, −q3*) "
+                      "is a maximum too, for any q1")
+
+
+@dataclass(frozen=True)
+class MaxManipulability:
+    """The maximum ``H*`` of ``H``, its two maximisers, and how the exam's method finds them.
+
+    Attributes
+    ----------
+    maximum : ManipulabilityMaximum
+        :func:`planar3r.core.manipulability.max_manipulability` on the grid of step ``step``.
+    step : float
+        The grid's step in rad (the exam's 0.02).
+    """
+
+    maximum: ManipulabilityMaximum
+    step: float = GRID_STEP
+
+    @property
+    def value(self) -> float:
+        """``H*``, m²."""
+        return self.maximum.value
+
+    @property
+    def configurations(self) -> np.ndarray:
+        """The maximisers ``(q2*, q3*)`` and ``(-q2*, -q3*)`` in rad, ``q2* > 0`` first."""
+        return self.maximum.configurations
+
+    @property
+    def accuracy(self) -> float:
+        """An estimate of ``|H* - value|``, m²."""
+        return self.maximum.accuracy
+
+    @property
+    def grid_value(self) -> float:
+        """The best value on the grid, m²."""
+        return self.maximum.grid_value
+
+    @property
+    def grid_configuration(self) -> np.ndarray:
+        """Where on the grid, in rad, wrapped to (-pi, pi]."""
+        return wrap(self.maximum.grid_configuration)
+
+    @property
+    def accuracy_bound(self) -> str:
+        """:attr:`accuracy` as the power of ten it stays below, e.g. ``'1e-15 m²'`` (an estimate
+        of an error, not a value: its leading digits would be round-off)."""
+        bound = 10.0 ** math.ceil(math.log10(self.accuracy)) if self.accuracy > 0 else 0.0
+        return formats.manipulability(bound)
+
+    @property
+    def grid(self) -> str:
+        """The exam's method: the grid and its best point."""
+        return (f"on the exam's grid (step {formats.radians(self.step)} over "
+                f"[{angle(-math.pi)}, {angle(math.pi)}]²) the largest value of H is "
+                f"{formats.manipulability(self.grid_value)}, at (q2, q3) = "
+                f"{vector(self.grid_configuration)}")
+
+    @property
+    def refinement(self) -> str:
+        """The ascent from the grid's best point: ``H*``, its maximiser and its accuracy."""
+        return (f"a quasi-Newton ascent on H² from there gives H* = "
+                f"{formats.manipulability(self.value)} at (q2*, q3*) = "
+                f"{vector(self.configurations[0])} (accuracy {self.accuracy_bound})")
+
+    @property
+    def symmetry(self) -> str:
+        """The second maximiser (:data:`MAXIMISER_SYMMETRY`, with its numbers)."""
+        head, tail = MAXIMISER_SYMMETRY.split(" is ", 1)
+        return f"{head} = {vector(self.configurations[1])} is {tail}"
+
+    @property
+    def steps(self) -> tuple[str, ...]:
+        """The grid, the ascent and the symmetry, each a sentence."""
+        return tuple(f"{capital_first(step)}." for step in (self.grid, self.refinement, self.symmetry))
+
+    @property
+    def reason(self) -> str:
+        """:attr:`steps` in one paragraph."""
+        return " ".join(self.steps)
+
+
+def max_manipulability(l1: float, l2: float, l3: float,
+                       step: float = GRID_STEP) -> MaxManipulability:
+    """The maximum of ``H`` for the arm ``l1, l2, l3`` (m), found as the exam does (a grid of
+    step ``step`` rad, then refined), with its explanation.
+
+    >>> import textwrap
+    >>> answer = max_manipulability(1, 0.5, 0.25)
+    >>> print(textwrap.fill(answer.steps[1], 90))
+    A quasi-Newton ascent on H² from there gives H* = 0.7955 m² at (q2*, q3*) = (84.24°,
+    14.17°) (accuracy 1e-15 m²).
+    >>> print(textwrap.fill(answer.symmetry, 90))
+    H(q2, q3) = H(−q2, −q3) (sines are odd, squares even), so (−q2*, −q3*) = (-84.24°,
+    -14.17°) is a maximum too, for any q1
+    """
+    return MaxManipulability(manipulability.max_manipulability(l1, l2, l3, step=step), step)
+
+
+def capital_first(text: str) -> str:
+    """``text`` with a capital first letter (a sentence of its own)."""
+    return text[:1].upper() + text[1:]
+
+
+def free_q1(ends: str) -> str:
+    """The sentence for a free ``q1`` at ``ends`` (``'start'``, ``'goal'`` or ``'start and
+    goal'``, as :attr:`Candidate.free_q1`): the wrist on the base, any ``q1`` reaching the pose.
+
+    >>> free_q1("goal")
+    "the goal's q1 is free (the wrist is on the base: every q1 reaches the pose)"
+    >>> free_q1("start and goal")
+    "the start's and the goal's q1 are free (the wrist is on the base: every q1 reaches the pose)"
+    """
+    named = " and ".join(f"the {end}'s" for end in ends.split(" and "))
+    verb = "are" if " and " in ends else "is"
+    return f"{named} q1 {verb} free (the wrist is on the base: every q1 reaches the pose)"
 
 
 # -- Exercise 2: profile cases, motions, candidates ------------------------------------------
@@ -600,9 +834,9 @@ class JointCase:
         if self.case == "d":
             return f"Δ{i} = 0"
         sign = {"a": ">", "b": "=", "c": "<"}[self.case]
-        return (f"Δ{i} = {fmt_deg(delta)} {sign} V{i}²/A{i} = "
-                f"{fmt(math.degrees(p.V), 2)}²/{fmt(math.degrees(p.A), 2)} = "
-                f"{fmt_deg(self.threshold)}")
+        return (f"Δ{i} = {angle(delta)} {sign} V{i}²/A{i} = "
+                f"{formats.velocity(p.V, unit=False)}²/{formats.acceleration(p.A, unit=False)} = "
+                f"{angle(self.threshold)}")
 
     @property
     def reason(self) -> str:
@@ -613,7 +847,7 @@ class JointCase:
         if self.case == "d":
             return f"joint {i}: {self.comparison}, case d: {self.rule.profile}; {time} s"
         return (f"joint {i}: {self.comparison}, case {self.case}: {self.rule.profile}; "
-                f"{time} = {fmt(p.T)} s")
+                f"{time} = {formats.time(p.T)}")
 
 
 def joint_case(joint: int, profile: JointProfile) -> JointCase:
@@ -655,8 +889,8 @@ class MotionTimes:
 
     def formula(self, name: str = "T") -> str:
         """``T = max{T1, T2, T3}`` with the numbers, under the time's ``name`` (e.g. ``"T'"``)."""
-        times = ", ".join(fmt(j.profile.T) for j in self.joints)
-        return f"{name} = max{{{times}}} = {fmt(self.T)} s"
+        times = ", ".join(time(j.profile.T, unit=False) for j in self.joints)
+        return f"{name} = max{{{times}}} = {time(self.T)}"
 
     def explain(self, name: str = "T") -> str:
         """:meth:`formula` and the joints that set the time (and those that finish early)."""
@@ -769,7 +1003,7 @@ class Choice:
     def formula(self) -> str:
         """``T = min{T', T''} = 1.5 s``-style, as the exam writes it."""
         names = ", ".join(c.time_name for c in self.candidates)
-        return f"T = min{{{names}}} = {fmt(self.T)} s"
+        return f"T = min{{{names}}} = {time(self.T)}"
 
     @property
     def tie_reason(self) -> str:
@@ -784,14 +1018,14 @@ class Choice:
         every = "both" if len(others) == 1 else "all"
         if shared:
             j = shared[0]
-            deltas = {fmt_deg(abs(c.times.joints[j - 1].profile.delta)) for c in [best, *others]}
+            deltas = {angle(abs(c.times.joints[j - 1].profile.delta)) for c in [best, *others]}
             why = (f"{every} are set by joint {j}, which turns by {deltas.pop()} in each"
                    if len(deltas) == 1 else
                    f"{every} are set by joint {j}, whose profiles take the same time")
         else:
             why = "their slowest joints take the same time"
-        return (f"{names} take the same time T = {fmt(self.T)} s (within {TIME_RTOL:g} of it): "
-                f"{why}; either is a minimum-time solution")
+        return (f"{names} take the same time T = {time(self.T)} (within "
+                f"{formats.number(TIME_RTOL)} of it): {why}; either is a minimum-time solution")
 
 
 def _primes(n: int) -> list[str]:
@@ -878,8 +1112,9 @@ def uniqueness(choice: Choice) -> Uniqueness:
         reasons.append(f"{joints_text(half)} turn{'s' if one else ''} by 180°, which takes the "
                        f"same time either way round")
     if best.free_q1 and {1, 3} & set(slack):
-        reasons.append(f"the {best.free_q1}'s q1 is free (the wrist on the base), and other "
-                       f"values of it keep every joint within T")
+        them = "them" if " and " in best.free_q1 else "it"
+        reasons.append(f"{free_q1(best.free_q1)}, and other values of {them} keep every joint "
+                       f"within T")
     if reasons:
         return Uniqueness(False, "Not unique: " + "; ".join(reasons) + ".")
     return Uniqueness(True, "Unique: every joint needs exactly T, and each joint's "

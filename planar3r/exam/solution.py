@@ -20,11 +20,9 @@ from typing import Any
 
 import numpy as np
 
-from ..core.angles import wrap
-from ..core.manipulability import ManipulabilityMaximum
+from ..core.formats import acceleration, angle, interval, length, time, vector, velocity
 from ..core.workspace import Region
 from . import answers
-from .answers import fmt
 from .data import GRID_STEP, DataError, ExamData
 
 
@@ -40,10 +38,10 @@ class Solution:
         The workspaces of Exercise 1 with what decides them.
     auxiliary : Region
         The two-link sub-arm's annulus ``[|l1 - l2|, l1 + l2]``.
-    singular : tuple of answers.SingularConfiguration
-        The four singular ``(q2, q3)``.
-    maximum : ManipulabilityMaximum
-        ``H*``, its maximisers and the exam's grid value.
+    singularities : answers.Singularities
+        The four singular ``(q2, q3)`` (also :attr:`singular`) and how eq. (1) gives them.
+    maximum : answers.MaxManipulability
+        ``H*``, its maximisers and the exam's grid value, with the sentences that explain them.
     start, goal : answers.Reachability
         The two poses of Exercise 2, their inverse-kinematics solutions and why.
     choice : answers.Choice
@@ -56,12 +54,17 @@ class Solution:
     primary: answers.PrimaryWorkspace
     secondary: answers.SecondaryWorkspace
     auxiliary: Region
-    singular: tuple[answers.SingularConfiguration, ...]
-    maximum: ManipulabilityMaximum
+    singularities: answers.Singularities
+    maximum: answers.MaxManipulability
     start: answers.Reachability
     goal: answers.Reachability
     choice: answers.Choice
     uniqueness: answers.Uniqueness
+
+    @property
+    def singular(self) -> tuple[answers.SingularConfiguration, ...]:
+        """The four singular ``(q2, q3)``."""
+        return self.singularities.configurations
 
     @property
     def best(self) -> answers.Candidate:
@@ -119,7 +122,7 @@ class Solution:
                 "accuracy_m2": mh.accuracy,
                 "grid_step_rad": GRID_STEP,
                 "grid_H_m2": mh.grid_value,
-                "grid_q2_q3_deg": _deg(wrap(mh.grid_configuration)),
+                "grid_q2_q3_deg": _deg(mh.grid_configuration),  # wrapped to (-180, 180]
                 "H": mh.value,  # the keys without a unit, kept for scripts written before
                 "accuracy": mh.accuracy,
                 "grid_H": mh.grid_value,
@@ -177,10 +180,10 @@ def _reachability(data: ExamData, option: str) -> answers.Reachability:
     pose, r = (data.start, data.r_start) if option == "start" else (data.goal, data.r_goal)
     answer = answers.reachability(*data.lengths_m, *r)
     if not answer.reachable:
-        x, y, phi = (fmt(v) for v in pose)
-        raise DataError(option, f"pose (x={x} m, y={y} m, phi={phi} deg) is {answer.reason}; "
-                                f"choose x, y, phi that put the wrist point within "
-                                f"[|l1 - l2|, l1 + l2] = [{fmt(answer.ra)}, {fmt(answer.Ra)}] m "
+        x, y, phi = answer.pose
+        raise DataError(option, f"pose (x={length(x)}, y={length(y)}, phi={angle(phi)}) is "
+                                f"{answer.reason}; choose x, y, phi that put the wrist point "
+                                f"within [|l1 - l2|, l1 + l2] = {interval(answer.ra, answer.Ra)} "
                                 f"of the base")
     return answer
 
@@ -211,8 +214,8 @@ def build_solution(data: ExamData) -> Solution:
         primary=answers.primary_workspace(*arm.lengths),
         secondary=answers.secondary_workspace(*arm.lengths),
         auxiliary=arm.auxiliary_workspace(),
-        singular=answers.singular_configurations(),
-        maximum=arm.max_manipulability(step=GRID_STEP),  # the exam's grid, then refined
+        singularities=answers.singularities(*arm.lengths),
+        maximum=answers.max_manipulability(*arm.lengths, step=GRID_STEP),  # the exam's grid
         start=start,
         goal=goal,
         choice=choice,
@@ -223,19 +226,11 @@ def build_solution(data: ExamData) -> Solution:
 # --- Markdown -------------------------------------------------------------------------------
 
 
-def _vec(values, digits: int = 2) -> str:
-    return "(" + ", ".join(fmt(v, digits) for v in values) + ")"
-
-
-def _q(q) -> str:
-    """A configuration in rad as ``(0, 90, -90) deg``."""
-    return _vec(np.degrees(q)) + " deg"
-
-
 def solution_markdown(sol: Solution) -> str:
     """The solution sheet for ``sol``, in the exam's order: every sentence is a field of an
-    answer object (:mod:`planar3r.exam.answers`), with lengths and times to 4 decimals and angles in
-    degrees to 2.
+    answer object (:mod:`planar3r.exam.answers`), every number written by the formatter of its
+    quantity (:mod:`planar3r.core.formats`: lengths and times to 4 decimals, angles in degrees
+    to 2).
 
     Examples
     --------
@@ -250,11 +245,11 @@ def solution_markdown(sol: Solution) -> str:
     add = out.append
     add("# Solution")
     add("")
-    add(f"Data: l1 = {fmt(l1)} m, l2 = {fmt(l2)} m, l3 = {fmt(l3)} m; "
-        f"r_A = (x, y, phi) = ({fmt(d.start[0])} m, {fmt(d.start[1])} m, "
-        f"{fmt(d.start[2], 2)} deg), r_B = ({fmt(d.goal[0])} m, {fmt(d.goal[1])} m, "
-        f"{fmt(d.goal[2], 2)} deg); V = {_vec(d.vmax_deg_s)} deg/s, "
-        f"A = {_vec(d.amax_deg_s2)} deg/s^2.")
+    (xa, ya, pa), (xb, yb, pb) = d.r_start, d.r_goal
+    add(f"Data: l1 = {length(l1)}, l2 = {length(l2)}, l3 = {length(l3)}; "
+        f"r_A = (x, y, φ) = ({length(xa)}, {length(ya)}, {angle(pa)}), "
+        f"r_B = ({length(xb)}, {length(yb)}, {angle(pb)}); V = {vector(d.V, velocity)}, "
+        f"A = {vector(d.A, acceleration)}.")
     add("")
     add("## Exercise 1")
     add("")
@@ -283,30 +278,19 @@ def solution_markdown(sol: Solution) -> str:
     add("")
     add("### Singular configurations")
     add("")
-    add("H² = det(J Jᵀ) = (l1 (l2 s2 + l3 s23))² + (l3 (l1 s23 + l2 s3))² + (l2 l3 s3)² "
-        "(eq. (1)), independent of q1. It vanishes iff s3 = 0, s23 = 0 and s2 = 0, so for any "
-        "q1 and any positive lengths the singular (q2, q3) are")
+    singular = sol.singularities
+    add(f"{singular.squares}. {answers.capital_first(singular.rule)}. The singular (q2, q3) are")
     add("")
-    add(", ".join(f"({fmt(np.degrees(s.q2), 0)}, {fmt(np.degrees(s.q3), 0)}) deg"
-                  for s in sol.singular)
-        + " (180 deg being the same as -180 deg): the arm stretched or folded along a ray from "
-          "the base.")
+    add(f"{singular.pairs}: {answers.SINGULAR_SHAPE}.")
     add("")
-    for s in sol.singular:
+    for s in singular.configurations:
         add(f"- {s.reason}.")
     add("")
-    add(f"In each, {answers.SINGULAR_REASON}.")
+    add(f"In each, {singular.reason}.")
     add("")
     add("### Maximum manipulability")
     add("")
-    mh = sol.maximum
-    (a2, a3), (b2, b3) = np.degrees(mh.configurations)
-    g2, g3 = np.degrees(wrap(mh.grid_configuration))
-    add(f"H* = {fmt(mh.value)} m^2 at (q2*, q3*) = ({fmt(a2, 2)}, {fmt(a3, 2)}) deg and at "
-        f"the symmetric ({fmt(b2, 2)}, {fmt(b3, 2)}) deg, since H(q2, q3) = H(-q2, -q3); any "
-        f"q1. On the exam's grid (step {GRID_STEP} rad) the best value is "
-        f"{fmt(mh.grid_value)} m^2 at ({fmt(g2, 2)}, {fmt(g3, 2)}) deg; refined by a "
-        f"quasi-Newton ascent (accuracy {mh.accuracy:.1e} m^2).")
+    add(sol.maximum.reason)
     add("")
     add("## Exercise 2")
     add("")
@@ -314,10 +298,11 @@ def solution_markdown(sol: Solution) -> str:
     add("")
     for name, pose in (("A", sol.start), ("B", sol.goal)):
         names = [f"{name}{p}" for p in answers._primes(len(pose.solutions))]
-        listed = "; ".join(f"q_{n} = {_q(q)}" for n, q in zip(names, pose.solutions,
-                                                                strict=True))
+        listed = "; ".join(f"q_{n} = {vector(q)}" for n, q in zip(names, pose.solutions,
+                                                                    strict=True))
         if pose.free_q1:
-            listed = f"q_{name} = (q1, 180, {fmt(np.degrees(pose.pose[2]), 2)} - q1 - 180) deg"
+            half = angle(np.pi)
+            listed = f"q_{name} = (q1, {half}, {angle(pose.pose[2])} − q1 − {half})"
         add(f"- r_{name}: {pose.reason}. {listed}.")
     add("")
     add("Every pairing of a start and a goal solution is a candidate; each joint moves on its "
@@ -326,8 +311,8 @@ def solution_markdown(sol: Solution) -> str:
     for pose, end in ((sol.start, "start"), (sol.goal, "goal")):
         if pose.free_q1:
             add("")
-            add(f"The {end}'s q1 is free, so each candidate is a one-parameter family: joint 2's "
-                f"displacement is fixed and only the split of Δ1 + Δ3 between joints 1 and 3 "
+            add(f"{answers.capital_first(answers.free_q1(end))}, so each candidate is a one-parameter "
+                f"family: joint 2's displacement is fixed and only the split of Δ1 + Δ3 between joints 1 and 3 "
                 f"changes with q1. Each candidate below is the member that is fastest, found "
                 f"exactly (both joints turning the same way, balanced so that T1 = T3).")
     add("")
@@ -335,16 +320,15 @@ def solution_markdown(sol: Solution) -> str:
     for c in sol.choice.candidates:
         m = c.motion
         add("")
-        add(f"**{c.label}**: from {_q(m.q_start)} to {_q(m.q_goal)}.")
+        add(f"**{c.label}**: from {vector(m.q_start)} to {vector(m.q_goal)}.")
         add("")
-        add("| joint | Δ (deg) | V²/A (deg) | case | Ts (s) | peak velocity (deg/s) "
-            "| Ti (s) |")
+        add("| joint | Δ (°) | V²/A (°) | case | Ts (s) | peak velocity (deg/s) | Ti (s) |")
         add("|---|---|---|---|---|---|---|")
         for j in c.times.joints:
             p = j.profile
-            add(f"| {j.joint} | {fmt(np.degrees(abs(p.delta)), 2)} | "
-                f"{fmt(np.degrees(j.threshold), 2)} | {j.case} | {fmt(p.Ts)} | "
-                f"{fmt(np.degrees(p.peak_velocity), 2)} | {fmt(p.T)} |")
+            add(f"| {j.joint} | {angle(abs(p.delta), unit=False)} | "
+                f"{angle(j.threshold, unit=False)} | {j.case} | {time(p.Ts, unit=False)} | "
+                f"{velocity(p.peak_velocity, unit=False)} | {time(p.T, unit=False)} |")
         add("")
         for j in c.times.joints:
             add(f"- {j.reason}.")
@@ -360,11 +344,12 @@ def solution_markdown(sol: Solution) -> str:
     add("")
     best = sol.best
     add(f"{sol.choice.formula}, with the motion {best.label}: from q(0) = "
-        f"{_q(best.motion.q_start)} to the goal configuration q(T) = {_q(best.motion.q_goal)} "
+        f"{vector(best.motion.q_start)} to the goal configuration q(T) = "
+        f"{vector(best.motion.q_goal)} "
         f"(joint cases {', '.join(best.motion.cases)}).")
     if sol.choice.tie_reason:
         add("")
-        add(sol.choice.tie_reason[0].upper() + sol.choice.tie_reason[1:] + ".")
+        add(f"{answers.capital_first(sol.choice.tie_reason)}.")
     add("")
     add("### Uniqueness")
     add("")

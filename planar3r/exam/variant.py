@@ -19,6 +19,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from ..core import formats
 from ..core.angles import wrap
 from .data import ExamData
 
@@ -177,9 +178,13 @@ def draw_variant(seed: int) -> ExamData:
 
 
 def _n(x: float) -> str:
-    """A drawn number as written in the statement: ``1``, ``0.35``, ``-90``."""
-    text = f"{float(x) + 0.0:.6f}".rstrip("0").rstrip(".")
-    return "0" if text == "-0" else text
+    """A drawn number as written in the statement: ``1``, ``0.35``, ``-90`` (the data as drawn,
+    to 6 decimals, in the statement's units).
+
+    >>> _n(1.0), _n(0.35), _n(-90.0), _n(-0.0)
+    ('1', '0.35', '-90', '0')
+    """
+    return formats.number(x, 6)
 
 
 def statement_markdown(data: ExamData, seed: int | None = None) -> str:
