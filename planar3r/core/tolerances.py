@@ -107,6 +107,15 @@ MAXIMISER_GTOL = 1e-14
 #: explorers' 1-degree steps a regular configuration has ``H / H*`` above 1e-3.
 SINGULAR_FRACTION = 1e-9
 
+# -- printing --------------------------------------------------------------------------------------
+#: Whether a printed value is round-off, printed 0, as a fraction of its quantity's scale
+#: (:mod:`planar3r.core.formats`: half a turn for an angle, a whole for a fraction, and in the
+#: readouts the arm's reach for a tip or a tip speed, ``H*`` for ``H``): a tip at
+#: ``x = 6e-17 m`` when ``q1 = 90°``, ``H = 6e-17 m²`` at a singular configuration. Far below every
+#: decimal the exam's numbers are printed to, and above the round-off of a computation (a few
+#: ulps of its scale).
+PRINTED_ZERO_RTOL = 1e-12
+
 # -- the practice checker: a student's answers ---------------------------------------------------
 #: How far beyond its tolerance an answer is still within it, relative to the tolerance: an
 #: answer exactly on the edge (``0.5`` deg off, ``1`` ms off) is within, whatever the round-off

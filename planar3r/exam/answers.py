@@ -714,7 +714,8 @@ class MaxManipulability:
     @property
     def steps(self) -> tuple[str, ...]:
         """The grid, the ascent and the symmetry, each a sentence."""
-        return tuple(f"{capital_first(step)}." for step in (self.grid, self.refinement, self.symmetry))
+        return tuple(f"{capital_first(step)}."
+                     for step in (self.grid, self.refinement, self.symmetry))
 
     @property
     def reason(self) -> str:

@@ -311,10 +311,11 @@ def solution_markdown(sol: Solution) -> str:
     for pose, end in ((sol.start, "start"), (sol.goal, "goal")):
         if pose.free_q1:
             add("")
-            add(f"{answers.capital_first(answers.free_q1(end))}, so each candidate is a one-parameter "
-                f"family: joint 2's displacement is fixed and only the split of Δ1 + Δ3 between joints 1 and 3 "
-                f"changes with q1. Each candidate below is the member that is fastest, found "
-                f"exactly (both joints turning the same way, balanced so that T1 = T3).")
+            add(f"{answers.capital_first(answers.free_q1(end))}, so each candidate is a "
+                f"one-parameter family: joint 2's displacement is fixed and only the split of "
+                f"Δ1 + Δ3 between joints 1 and 3 changes with q1. Each candidate below is the "
+                f"member that is fastest, found exactly (both joints turning the same way, "
+                f"balanced so that T1 = T3).")
     add("")
     add("### Candidate motions")
     for c in sol.choice.candidates:
