@@ -129,7 +129,7 @@ def test_the_trajectory_explorer_hides_times_cases_and_the_fastest_mark():
         assert not printed(value, ex.readout.value, decimals), value
     hidden = pixels(ex)
     ex.answers_button.value = True
-    assert "★" in ex.readout.value and "T = 1.7500 s" in ex.readout.value
+    assert "★" in ex.readout.value and "T = min{T', T''} = 1.75 s" in ex.readout.value
     assert not np.array_equal(pixels(ex), hidden)
 
 

@@ -13,6 +13,7 @@ import numpy as np
 import pytest
 from support import exam_fk, exam_H, exam_jacobian
 
+from planar3r.core import formats
 from planar3r.ui.explorers.singularities import ELLIPSE_SCALE, SingularityExplorer
 
 
@@ -46,10 +47,10 @@ def test_pose_sliders_move_arm_ellipse_and_marker_and_print_H(explorer, q_deg):
     np.testing.assert_allclose(points, joint_points(*lengths, q), atol=1e-12)
 
     H = exam_H(*lengths, q[1], q[2])
-    assert readout_number(explorer, "H =") == f"{H:.4f} m²"
+    assert readout_number(explorer, "H =") == formats.manipulability(H)  # 4 decimals
 
     sigma = np.linalg.svd(exam_jacobian(*lengths, q), compute_uv=False)
-    assert readout_number(explorer, "semi-axes") == f"{sigma[0]:.4f}, {sigma[1]:.4f} m/s"
+    assert readout_number(explorer, "semi-axes") == formats.listed(sigma, formats.speed)
     outline = np.column_stack(explorer.ellipse.get_data())
     radii = np.hypot(*(outline - points[-1]).T) / ELLIPSE_SCALE
     np.testing.assert_allclose([radii.max(), radii.min()], sigma, rtol=1e-9, atol=1e-12)
@@ -75,7 +76,7 @@ def test_singular_pose_is_reported_with_its_kind_and_a_collapsed_ellipse(explore
     explorer.set(q1=30, q2=q2, q3=q3, l1=1.0, l2=0.5, l3=0.25)
     text = explorer.readout.value
     assert "singular" in text and kind in text
-    assert readout_number(explorer, "H =") == "0.0000 m²"
+    assert readout_number(explorer, "H =") == "0 m²"  # its round-off, of H*, printed 0
     # The ellipse is a segment across the line through the base and the tip: every point of it
     # lies on the line through the tip perpendicular to the tip's direction.
     points = np.column_stack(explorer.arm_line.get_data())
@@ -135,12 +136,12 @@ def test_length_sliders_update_view_map_and_readout(explorer):
     assert low == -high and 1.1 * reach <= high <= 1.5 * reach  # the arm fits, not too small
     q = np.radians([45, 60, -30])
     H = exam_H(*lengths, q[1], q[2])
-    assert readout_number(explorer, "H =") == f"{H:.4f} m²"
+    assert readout_number(explorer, "H =") == formats.manipulability(H)
     np.testing.assert_allclose(np.column_stack(explorer.arm_line.get_data()),
                                joint_points(*lengths, q), atol=1e-12)
     H_star = float(readout_number(explorer, "H* =").split()[0])
     assert H_star == pytest.approx(brute_force_H_max(lengths), abs=1e-3)
-    assert readout_number(explorer, "H / H*") == f"{H / H_star:.3f}"
+    assert readout_number(explorer, "H / H*") == formats.percentage(H / H_star)
     image = np.asarray(explorer.image.get_array())
     axis = np.radians(np.arange(-180, 181, 2.0))
     expected = exam_H(*lengths, axis[None, :], axis[:, None])  # rows q3, columns q2

@@ -8,12 +8,14 @@ a fine grid for the maximum, and -- for the layered drawing -- a full redraw of 
 from __future__ import annotations
 
 import io
+import re
 
 import numpy as np
 import pytest
 from PIL import Image
 from support import exam_H
 
+from planar3r.core import formats
 from planar3r.exam import answers
 from planar3r.plotting import round_up
 from planar3r.ui.explorers.surface import SurfaceExplorer
@@ -45,6 +47,13 @@ def joint_points(lengths, q) -> np.ndarray:
     return np.array(points)
 
 
+def row(readout: str, label: str) -> str:
+    """The value the readout's table prints in the row ``label``."""
+    match = re.search(rf"<td>{re.escape(label)}</td><td[^>]*><b>([^<]*)</b>", readout)
+    assert match, f"no row {label!r} in {readout}"
+    return match.group(1)
+
+
 def brute_force_maximum(lengths):
     """max of eq. (1) on a fine grid: the whole square every 0.5 deg, then +-2 deg around the
     best point every 0.05 deg; returns (H*, (q2*, q3*))."""
@@ -62,12 +71,12 @@ def brute_force_maximum(lengths):
 def test_starts_with_the_exam_answer_in_the_readout():
     explorer = SurfaceExplorer()
     text = explorer.readout.value
-    assert "0.795537 m²" in text                       # H*, refined
+    assert row(text, "H* (refined)") == "0.7955 m²"    # H*, as the sheet prints it
     assert "(84.24°, 14.17°)" in text and "(-84.24°, -14.17°)" in text
-    assert "0.7955 m² at (1.48, 0.24) rad" in text     # the exam's grid answer
+    assert "0.7955 m² at (84.71°, 13.66°)" in text     # the exam's grid answer, in degrees
     assert explorer.best.value == pytest.approx(brute_force_maximum(EXAM)[0], abs=1e-6)
     H = exam_H(*EXAM, np.radians(60.0), np.radians(45.0))
-    assert f"{H:.4f} m²" in text                       # at the initial (60°, 45°)
+    assert formats.manipulability(H) in text           # at the initial (60°, 45°)
 
 
 def test_pose_sliders_move_the_arm_and_the_markers_and_print_H(explorer):
@@ -79,9 +88,9 @@ def test_pose_sliders_move_the_arm_and_the_markers_and_print_H(explorer):
     H = exam_H(*EXAM, q[1], q[2])
     xs, ys, zs = explorer.surface_marker.get_data_3d()
     assert (xs[0], ys[0]) == (30.0, -40.0) and zs[0] == pytest.approx(H, abs=1e-12)
-    assert f"{H:.4f} m²" in explorer.readout.value
-    assert f"{100 * H / explorer.best.value:.1f} %" in explorer.readout.value
-    assert f"H = {H:.4g} m²" in explorer.h_text.get_text()
+    assert formats.manipulability(H) in explorer.readout.value
+    assert formats.percentage(H / explorer.best.value) in explorer.readout.value
+    assert f"H = {formats.manipulability(H)}" in explorer.h_text.get_text()
 
 
 @pytest.mark.parametrize("lengths", [(1.0, 1.0, 1.0), (0.5, 1.0, 0.25), (0.05, 2.0, 0.05),
@@ -95,7 +104,7 @@ def test_length_sliders_recompute_the_maximum_surface_and_level_curves(explorer,
     maximiser = best.configurations[0] if best.configurations[0] @ [a, b] > 0 \
         else best.configurations[1]
     assert np.allclose(maximiser, [a, b], atol=np.radians(0.1))
-    assert f"{best.value:.6f} m²" in explorer.readout.value
+    assert row(explorer.readout.value, "H* (refined)") == formats.manipulability(best.value)
     # The maxima on both panels sit at the two maximisers, at height H* on the surface.
     for k, (q2, q3) in enumerate(np.degrees(best.configurations)):
         assert explorer.map_optima[k].get_data() == ([q2], [q3])
@@ -126,7 +135,8 @@ def test_equal_links_keep_the_maximiser_and_scale_H_star_as_the_square():
     assert np.allclose(small.configurations, large.configurations, atol=1e-7)
     assert large.value == pytest.approx(9 * small.value, rel=1e-10)
     assert "equal links" in explorer.readout.value.lower()
-    assert f"{large.value / 1.5**2:.4f}" in explorer.readout.value
+    assert f"{formats.manipulability(large.value / 1.5**2, unit=False)} ℓ²" in \
+        explorer.readout.value
 
 
 @pytest.mark.parametrize(("q2", "q3"), [(0, 0), (0, 180), (180, 0), (180, 180), (-180, 0),
@@ -142,7 +152,7 @@ def test_singular_poses_are_reported_not_raised(explorer, q2, q3):
         (1 if q2 == 0 else -1, 1 if q3 == 0 else -1)]
     assert kind in text
     assert answers.nearest_singular(np.radians(q2), np.radians(q3)).kind.startswith(kind)
-    assert "0.0000 m²" in text
+    assert row(text, "H = √det(J Jᵀ)") == "0 m²"  # its round-off, of H*, printed 0
 
 
 def test_extreme_lengths_do_not_raise():
@@ -168,7 +178,7 @@ def test_the_figure_is_updated_in_place(explorer):
 def test_keyword_arguments_set_the_initial_sliders():
     explorer = SurfaceExplorer(q_deg=(45, 65), lengths=(1, 0.8, 0.5))
     assert [c.value for c in explorer.controls.values()] == [45, 65, 1, 0.8, 0.5]
-    assert "(1.00, 0.80, 0.50) m" in explorer.readout.value
+    assert "(1, 0.8, 0.5) m" in explorer.readout.value
 
 
 def test_layered_drawing_shows_what_a_full_redraw_shows():

@@ -12,6 +12,7 @@ import numpy as np
 import pytest
 
 from planar3r import exam
+from planar3r.core import formats
 from planar3r.ui.explorers.trajectory import TrajectoryExplorer
 
 #: The exam's goal solutions in degrees, from geometry: q_B' = (0, 90, -90) and
@@ -53,8 +54,8 @@ def explorer():
 
 def test_starts_with_the_exams_numbers(explorer):
     text = explorer.readout.value
-    assert "T = 1.5000 s" in text and "(candidate 2)" in text
-    for needle in ("1.7500", "1.1903c", "1.5000b", "0.8645a", "0.0000d"):
+    assert "Minimum time T = min{T', T''} = 1.5 s</b> (candidate 2)" in text
+    for needle in ("<td>1.75</td>", "1.1903c", "1.5b", "0.8645a", "0d"):
         assert needle in text
     assert np.allclose(np.degrees(explorer.shown.q_goal), Q_B2_DEG)
 
@@ -68,8 +69,9 @@ def test_bound_slider_replans_and_readout_shows_closed_form_times(V1):
     A = exam_A = (150.0, 160.0, 240.0)
     T1, T2 = candidate_times(V, A)
     best, T = (1, T1) if T1 < T2 - 1e-9 else (2, T2)
-    assert f"Minimum time T = {T:.4f} s</b> (candidate {best})" in ex.readout.value
-    assert f"{T1:.4f}" in ex.readout.value and f"{T2:.4f}" in ex.readout.value
+    assert f"= {formats.time(T)}</b> (candidate {best})" in ex.readout.value
+    assert f"<td>{formats.time(T1, unit=False)}</td>" in ex.readout.value
+    assert f"<td>{formats.time(T2, unit=False)}</td>" in ex.readout.value
     # The same figure, updated in place: no new axes, no new lines.
     assert ex.fig is fig and [len(ax.lines) for ax in ex.fig.axes] == n_lines
     # The velocity lines are the closed-form trapezoids of the best candidate.
@@ -131,7 +133,7 @@ def test_acceleration_slider_moves_bounds_and_acceleration_lines():
     _, acc = ex.profile_lines[1, 2].get_data()
     assert np.abs(acc).max() == pytest.approx(100.0)
     T3 = closed_form_time(Q_B2_DEG[2], 60.0, 100.0)
-    assert f"{T3:.4f}" in ex.readout.value
+    assert f"{formats.time(T3, unit=False)}a" in ex.readout.value
 
 
 def test_goal_arm_and_path_end_at_the_goal(explorer):
@@ -213,4 +215,4 @@ def test_extreme_slider_values_do_not_raise(explorer):
             explorer.set(**{name: value})
             assert explorer.readout.value
     explorer.set(V1=90, V2=120, V3=60, A1=150, A2=160, A3=240, x_B=1.25, y_B=0.5, phi_B=0)
-    assert "T = 1.5000 s" in explorer.readout.value
+    assert "T = min{T', T''} = 1.5 s" in explorer.readout.value

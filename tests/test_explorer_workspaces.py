@@ -10,6 +10,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
+from planar3r.core import formats
 from planar3r.ui.explorers.workspaces import PRESETS, WorkspaceExplorer
 
 EXAM = (1.0, 0.5, 0.25)
@@ -51,9 +52,9 @@ def radii(xy):
 def test_starts_with_the_exam_numbers_in_the_readout(explorer):
     explorer.set(l1=1.0, l2=0.5, l3=0.25)
     text = explorer.readout.value
-    assert "[0.250, 1.750] m" in text          # primary: r1, R1
-    assert "[0.500, 1.500] m" in text          # the sub-arm's annulus
-    assert "[0.750, 1.250] m" in text          # secondary: r2, R2
+    assert "[0.25, 1.75] m" in text            # primary: r1, R1
+    assert "[0.5, 1.5] m" in text              # the sub-arm's annulus
+    assert "[0.75, 1.25] m" in text            # secondary: r2, R2
     assert "annulus" in text and "agrees" in text
 
 
@@ -61,7 +62,8 @@ def test_starts_with_the_exam_numbers_in_the_readout(explorer):
 def test_readout_shows_the_primary_radii_of_the_closed_form(explorer, lengths):
     explorer.set(**dict(zip(("l1", "l2", "l3"), lengths, strict=True)))
     r1 = max(0.0, 2 * max(lengths) - sum(lengths))
-    assert f"[{r1:.3f}, {sum(lengths):.3f}] m" in explorer.readout.value
+    reach = sum(lengths)  # the scale of the closed form's round-off (printed 0)
+    assert formats.interval(r1, reach, scale=reach) in explorer.readout.value
 
 
 @pytest.mark.parametrize("lengths", CASES)
@@ -86,7 +88,7 @@ def test_secondary_workspace_drawn_and_printed_matches_brute_force(explorer, len
         return
     assert not explorer.empty_note.get_visible()
     for inner, outer in explorer.secondary.region.annuli:
-        assert f"[{inner:.3f}, {outer:.3f}]" in text
+        assert formats.interval(inner, outer) in text
     if truth.any():  # (a piece may be a mere circle, thinner than the grid)
         # The filled patch reaches out as far as the brute force finds dexterous points.
         r = radii(explorer.secondary_patch.get_path().vertices)
@@ -148,7 +150,7 @@ def test_figure_is_updated_in_place_not_rebuilt(explorer):
 def test_moving_one_slider_updates_the_readout(explorer):
     explorer.set(l1=1.0, l2=0.5, l3=0.25)
     explorer.controls["l3"].value = 0.3   # as a student's drag does: the observer path
-    assert "[0.800, 1.200] m" in explorer.readout.value   # [l1 - l2 + l3, l1 + l2 - l3]
+    assert "[0.8, 1.2] m" in explorer.readout.value   # [l1 - l2 + l3, l1 + l2 - l3]
 
 
 def test_degenerate_pieces_are_named_not_hidden(explorer):
@@ -156,7 +158,7 @@ def test_degenerate_pieces_are_named_not_hidden(explorer):
     explorer.set(l1=1.0, l2=0.5, l3=0.5)
     text = explorer.readout.value
     assert "point + circle" in text
-    assert "[1.000, 1.000]" in text
+    assert "[1, 1] m" in text
 
 
 @pytest.mark.parametrize("name", list(PRESETS))
@@ -203,7 +205,7 @@ def test_length_changes_are_blitted_without_a_full_redraw(explorer):
     finally:
         explorer.fig.canvas.mpl_disconnect(cid)
     assert draws == []
-    assert "0.90, 0.40" in explorer.readout.value
+    assert "0.9, 0.4, 0.25 m" in explorer.readout.value
 
 
 def test_widget_has_sliders_preset_buttons_figure_and_readout(explorer):

@@ -98,7 +98,7 @@ def surface_expected(v: dict[str, float]) -> Expected:
     q2, q3 = np.radians([v["q2 [deg]"], v["q3 [deg]"]])
     best = planar3r.Planar3R(l1, l2, l3).max_manipulability()
     return [("H = √det(J Jᵀ)", [float(exam_H(l1, l2, l3, q2, q3))], 4),
-            ("H* (refined)", [best.value], 6)]
+            ("H* (refined)", [best.value], 4)]  # as the sheet prints H* (formats.manipulability)
 
 
 def trajectory_expected(v: dict[str, float]) -> Expected:

@@ -24,8 +24,9 @@ import numpy as np
 from matplotlib import colormaps
 
 from ... import exam, plotting
-from ...core import tolerances
+from ...core import formats, tolerances
 from ...core.arm import Planar3R
+from ...core.formats import length, listed, manipulability, percentage, speed, vector
 from ...core.manipulability import manipulability_grid, singular_points_deg, velocity_ellipse
 from ...exam import answers
 from .. import live
@@ -103,7 +104,7 @@ class SingularityExplorer(live.Explorer):
         (self.radial_line,) = ax.plot([], [], "k--", linewidth=1,
                                       label="line through base and tip")
         (self.ellipse,) = ax.plot([], [], color="#D55E00", linewidth=1.5,
-                                  label=f"velocity ellipse (x{self.ellipse_scale:g})")
+                                  label=f"velocity ellipse (x{formats.number(self.ellipse_scale)})")
         self.arm_line = plotting.draw_arm(ax, exam.ARM, [0.0, 0.0, 0.0], label="arm",
                                           markersize=5)
         arm_legend = ax.legend(loc="lower left", fontsize="small", framealpha=0.8)
@@ -174,10 +175,14 @@ class SingularityExplorer(live.Explorer):
             return self._question(q, tip)
         return self._readout(q, tip, self.H, self.semi_axes)
 
+    def _tip(self, tip) -> str:
+        """The tip ``(x, y)`` in m, its round-off (of the arm's reach) printed 0."""
+        return vector(tip[:2], length, scale=sum(self._lengths))
+
     def _question(self, q, tip) -> str:
-        rows = [("q", "(" + ", ".join(f"{a:.0f}°" for a in np.degrees(q)) + ")"),
-                ("l1, l2, l3", ", ".join(f"{v:.2f}" for v in self._lengths) + " m"),
-                ("tip (x, y)", f"({tip[0]:.3f}, {tip[1]:.3f}) m")]
+        rows = [("q", vector(q)),
+                ("l1, l2, l3", listed(self._lengths)),
+                ("tip (x, y)", self._tip(tip))]
         return live.html_table(rows) + live.question_html(
             "can the tip move in every direction here? For which (q2, q3) does the Jacobian "
             "lose rank? Write H = √det(J Jᵀ) so that it shows it does not depend on q1.")
@@ -195,19 +200,22 @@ class SingularityExplorer(live.Explorer):
         """The configuration, then question 4's answers (H, independent of q1) and question
         3's (the ellipse, singular or regular), each if shown, its question if not."""
         s1, s2 = (float(s) for s in semi_axes)
+        reach, H_max = sum(self._lengths), self.H_max
         rows = [
-            ("q", "(" + ", ".join(f"{a:.0f}°" for a in np.degrees(q)) + ")"),
-            ("tip (x, y)", f"({tip[0]:.3f}, {tip[1]:.3f}) m"),
+            ("q", vector(q)),
+            ("tip (x, y)", self._tip(tip)),
         ]
         if self.revealed(1):
-            rows += [("H = √det(J Jᵀ)", f"{H:.4f} m²"), ("", "independent of q1")]
+            rows += [("H = √det(J Jᵀ)", manipulability(H, scale=H_max)),
+                     ("", "independent of q1")]
         if not self.revealed(0):
             return live.html_table(rows) + live.question_html(self.ASKED[0])
         rows += [
-            ("H* = max of H", f"{self.H_max:.4f} m²"),
-            ("H / H*", f"{H / self.H_max:.3f}"),
-            ("semi-axes σ1, σ2 (|q̇| ≤ 1 rad/s)", f"{s1:.4f}, {s2:.4f} m/s"),
-            ("σ1 · σ2", f"{s1 * s2:.4f} m²" + (" (= H)" if self.revealed(1) else "")),
+            ("H* = max of H", manipulability(H_max)),
+            ("H / H*", percentage(H / H_max)),
+            ("semi-axes σ1, σ2 (|q̇| ≤ 1 rad/s)", listed((s1, s2), speed, scale=reach)),
+            ("σ1 · σ2", manipulability(s1 * s2, scale=H_max)
+             + (" (= H)" if self.revealed(1) else "")),
         ]
         table = live.html_table(rows)
         if not self.revealed(1):
@@ -219,32 +227,33 @@ class SingularityExplorer(live.Explorer):
                     "the dashed line.</p>")
         else:
             note = ("<p>regular: J has rank 2, the tip can move in every direction.<br>"
-                    f"Ellipse drawn x{self.ellipse_scale:g} (semi-axes in m/s per rad/s).</p>")
+                    f"Ellipse drawn x{formats.number(self.ellipse_scale)} (semi-axes in m/s per "
+                    "rad/s).</p>")
         return table + note
 
     def describe(self) -> list[str]:
         """Both panels in words: the arm's configuration and tip, then the ellipse and the map
         (question 3) and H (question 4) if their answers are shown."""
-        q, tip = self.q, self.tip
-        angles = ", ".join(f"{a:.0f}°" for a in np.degrees(q))
-        lines = [f"Left panel: the arm at q = ({angles}), links "
-                 + ", ".join(f"{v:.2f}" for v in self._lengths)
-                 + f" m, its tip at ({tip[0]:.2f}, {tip[1]:.2f}) m."]
+        q, tip, H_max = self.q, self.tip, self.H_max
+        lines = [f"Left panel: the arm at q = {vector(q)}, links {listed(self._lengths)}, its "
+                 f"tip at {self._tip(tip)}."]
         if self.revealed(0):
             s1, s2 = (float(s) for s in self.semi_axes)
             shape = ("collapsed to a segment across the dashed line through base and tip: the "
                      "configuration is singular" if self.singular_here()
                      else "a true ellipse: the configuration is regular")
-            lines.append(f"Around the tip, the velocity ellipse (semi-axes {s1:.3f} and "
-                         f"{s2:.3f} m/s, drawn x{self.ellipse_scale:g}), {shape}.")
+            axes = listed((s1, s2), speed, " and ", scale=sum(self._lengths))
+            lines.append(f"Around the tip, the velocity ellipse (semi-axes {axes}, drawn "
+                         f"x{formats.number(self.ellipse_scale)}), {shape}.")
             lines.append(f"Right panel: H / H* over (q2, q3) from −180° to 180°, H* = "
-                         f"{self.H_max:.4f} m², in ten bands; H = 0 (crosses) at q2, q3 ∈ {{0°, "
-                         f"180°}}; the current (q2, q3) marked, at H / H* = "
-                         f"{self.H / self.H_max:.3f}.")
+                         f"{manipulability(H_max)}, in ten bands; H = 0 (crosses) at q2, q3 ∈ "
+                         f"{{0°, 180°}}; the current (q2, q3) marked, at H / H* = "
+                         f"{percentage(self.H / H_max)}.")
         else:
             lines.append("Right panel: asked: where is H = 0? (answers hidden)")
         if self.revealed(1):
-            lines.append(f"H = √det(J Jᵀ) = {self.H:.4f} m² here, the same for every q1.")
+            lines.append(f"H = √det(J Jᵀ) = {manipulability(self.H, scale=H_max)} here, the same "
+                         "for every q1.")
         return lines
 
     # -- the worked solution -------------------------------------------------------------------
@@ -252,21 +261,15 @@ class SingularityExplorer(live.Explorer):
         from matplotlib.figure import Figure
 
         arm = self.arm
-        l1, l2, l3 = arm.lengths
+        derivation = answers.singularities(*arm.lengths)
         if k == 0:
-            singular = answers.singular_configurations()
+            singular = derivation.configurations
             q1 = np.radians(30.0)
             fig = plotting.plot_configurations(
                 arm, [[q1, s.q2, s.q3] for s in singular], [s.kind for s in singular],
-                title="The singular configurations at q1 = 30°")
-            steps = ["H² = det(J Jᵀ) = (l1 (l2 s2 + l3 s23))² + (l3 (l1 s23 + l2 s3))² + "
-                     "(l2 l3 s3)², a sum of three squares (eq. (1)).",
-                     "It vanishes iff all three do: s3 = 0, then s23 = 0, then s2 = 0, so "
-                     "q2, q3 ∈ {0°, 180°}, for every q1 and every positive lengths.",
-                     *(f"{s.reason}." for s in singular),
-                     f"In each, {answers.SINGULAR_REASON}."]
+                title=f"The singular configurations at q1 = {formats.angle(q1)}")
+            steps = list(derivation.steps)
         else:
-            f = answers.fmt
             fig = Figure(figsize=(4.4, 3.8), layout="constrained")
             ax = fig.subplots()
             q_axis, H = manipulability_grid(*arm.lengths, MAP_STEP)
@@ -276,13 +279,8 @@ class SingularityExplorer(live.Explorer):
             plotting.manipulability_axes(ax, "H over (q2, q3): the same for every q1")
             H_here = float(arm.manipulability(*np.radians([self.controls["q2"].value,
                                                            self.controls["q3"].value])))
-            steps = ["Seen from link 1, ¹J = ¹R₀ J depends on q2 and q3 only, and rotating the "
-                     "velocities by ¹R₀ (det = 1) does not change det(J Jᵀ).",
-                     "By Cauchy–Binet, det(J Jᵀ) is the sum of the squares of J's three 2×2 "
-                     "minors: l1 (l2 s2 + l3 s23), l3 (l1 s23 + l2 s3) and l2 l3 s3.",
-                     f"With l = ({f(l1)}, {f(l2)}, {f(l3)}) m: H² = ({f(l1 * l2)} s2 + "
-                     f"{f(l1 * l3)} s23)² + ({f(l1 * l3)} s23 + {f(l2 * l3)} s3)² + "
-                     f"({f(l2 * l3)} s3)² [m⁴].",
-                     f"At the sliders' (q2, q3): H = {H_here:.4f} m², for any q1."]
+            steps = [*derivation.independence,
+                     f"At the sliders' (q2, q3): H = "
+                     f"{manipulability(H_here, scale=self.H_max)}, for any q1."]
         items = "".join(f"<li>{live.text(step)}</li>" for step in steps)
         return f"<ol>{items}</ol>{live.figure_html(fig, '520px')}"

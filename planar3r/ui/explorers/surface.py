@@ -45,8 +45,9 @@ from matplotlib.patches import Rectangle
 from matplotlib.transforms import Bbox, IdentityTransform
 
 from ... import exam, plotting
-from ...core import tolerances
+from ...core import formats, tolerances
 from ...core.arm import Planar3R
+from ...core.formats import length, listed, percentage, vector
 from ...core.manipulability import (
     manipulability,
     manipulability_grid,
@@ -268,7 +269,7 @@ class SurfaceExplorer(live.Explorer):
             self.surface_optima[k].set_data_3d([q2], [q3], [h_star])
             self.map_optima[k].set_data([q2], [q3])
         plotting.set_arm(self.optimal_arm, self.arm, [0.0, *best.configurations[0]])
-        self._h_star_title = f"H(q2, q3), H* = {h_star:.4g} m²"
+        self._h_star_title = f"H(q2, q3), H* = {formats.manipulability(h_star)}"
 
     def update(self, q2, q3, l1, l2, l3) -> str:
         lengths = (float(l1), float(l2), float(l3))
@@ -283,38 +284,42 @@ class SurfaceExplorer(live.Explorer):
         self.q, self.H = q, H
         if not self.revealed(0):
             self.surface_title.set_text("H(q2, q3): where is it largest?")
-            self.h_text.set_text(f"arm at q1 = 0\nH = {H:.4g} m²")
+            self.h_text.set_text(f"arm at q1 = 0\nH = {self._H_text(H)}")
             return self._question(q, H)
         self.surface_title.set_text(self._h_star_title)
-        self.h_text.set_text(f"arm at q1 = 0\nH = {H:.4g} m² = {100 * fraction:.1f}% of H*")
+        self.h_text.set_text(f"arm at q1 = 0\nH = {self._H_text(H)} = {percentage(fraction)} of "
+                             "H*")
         return self._readout(q, H, fraction)
 
+    def _H_text(self, H: float) -> str:
+        """``H`` in m², its round-off (of ``H*``, at a singular configuration) printed 0."""
+        return formats.manipulability(H, scale=self.best.value)
+
     def _question(self, q, H: float) -> str:
-        rows = [("(q2, q3)", f"({np.degrees(q[1]):.0f}°, {np.degrees(q[2]):.0f}°)"),
-                ("H = √det(J Jᵀ)", f"{H:.4f} m²"),
-                ("ℓ", "(" + ", ".join(f"{v:.2f}" for v in self._lengths) + ") m")]
+        rows = [("(q2, q3)", vector(q[1:])),
+                ("H = √det(J Jᵀ)", self._H_text(H)),
+                ("ℓ", vector(self._lengths, length))]
         return live.html_table(rows) + live.question_html(
             "which configuration (q2*, q3*) makes H largest, and what is its value H*? How many "
             "such configurations are there?")
 
     def _readout(self, q, H: float, fraction: float) -> str:
-        best, lengths = self.best, self._lengths
-        (q2s, q3s), _ = np.degrees(best.configurations)
-        g2, g3 = best.grid_configuration
+        best, lengths = answers.MaxManipulability(self.best, self.step), self._lengths
         rows = [
-            ("(q2, q3)", f"({np.degrees(q[1]):.0f}°, {np.degrees(q[2]):.0f}°)"),
-            ("H = √det(J Jᵀ)", f"{H:.4f} m²"),
-            ("H / H*", f"{100 * fraction:.1f} %"),
-            ("H* (refined)", f"{best.value:.6f} m²"),
-            ("", f"± {best.accuracy:.1e} m²"),
-            ("maximisers (q2*, q3*)", f"({q2s:.2f}°, {q3s:.2f}°)"),
-            ("", f"({-q2s:.2f}°, {-q3s:.2f}°)"),
-            (f"grid max ({self.step:g} rad)",
-             f"{best.grid_value:.4f} m² at ({g2:.2f}, {g3:.2f}) rad"),
-            ("ℓ", "(" + ", ".join(f"{v:.2f}" for v in lengths) + ") m"),
+            ("(q2, q3)", vector(q[1:])),
+            ("H = √det(J Jᵀ)", self._H_text(H)),
+            ("H / H*", percentage(fraction)),
+            ("H* (refined)", formats.manipulability(best.value)),
+            ("", f"± {best.accuracy_bound}"),
+            ("maximisers (q2*, q3*)", vector(best.configurations[0])),
+            ("", vector(best.configurations[1])),
+            (f"grid max ({formats.radians(self.step)})",
+             f"{formats.manipulability(best.grid_value)} at {vector(best.grid_configuration)}"),
+            ("ℓ", vector(lengths, length)),
         ]
+        per_square = formats.manipulability(best.value / lengths[0] ** 2, unit=False)  # H* / ℓ²
         if _equal(lengths):
-            rows.append(("equal links: H*/ℓ²", f"{best.value / lengths[0] ** 2:.4f}"))
+            rows.append(("equal links: H*/ℓ²", per_square))
         table = live.html_table(rows)
         if fraction < SINGULAR_FRACTION:
             singular = answers.nearest_singular(q[1], q[2])
@@ -328,24 +333,23 @@ class SurfaceExplorer(live.Explorer):
                     "H is the same for every q1.</p>")
         if _equal(lengths):
             note += ("<p>Equal links: the maximisers do not depend on ℓ and H* = "
-                     f"{best.value / lengths[0] ** 2:.4f} ℓ².</p>")
+                     f"{per_square} ℓ².</p>")
         return table + note
 
     def describe(self) -> list[str]:
         """The three panels in words: the current configuration and its H, and, with the
         answers shown, the maximum H* and its two maximisers."""
         q, H = self.q, self.H
-        q2, q3 = np.degrees(q[1:])
-        lengths = ", ".join(f"{v:.2f}" for v in self._lengths)
-        lines = [f"Link lengths {lengths} m. Left: the surface H(q2, q3) over −180° to 180°; "
-                 f"middle: its level curves; right: the arm at q1 = 0. The current (q2, q3) = "
-                 f"({q2:.0f}°, {q3:.0f}°), where H = {H:.4f} m², is marked on both maps."]
+        lines = [f"Link lengths {listed(self._lengths)}. Left: the surface H(q2, q3) over −180° "
+                 f"to 180°; middle: its level curves; right: the arm at q1 = 0. The current "
+                 f"(q2, q3) = {vector(q[1:])}, where H = {self._H_text(H)}, is marked on both "
+                 "maps."]
         if self.revealed(0):
             best = self.best
-            (a2, a3), _ = np.degrees(best.configurations)
-            lines.append(f"Marked too: the two maxima, H* = {best.value:.4f} m² at (q2*, q3*) = "
-                         f"({a2:.1f}°, {a3:.1f}°) and ({-a2:.1f}°, {-a3:.1f}°); here H is "
-                         f"{100 * H / best.value:.1f}% of H*; the optimal arm is drawn dashed "
+            first, second = (vector(c) for c in best.configurations)
+            lines.append(f"Marked too: the two maxima, H* = {formats.manipulability(best.value)} "
+                         f"at (q2*, q3*) = {first} and {second}; here H is "
+                         f"{percentage(H / best.value)} of H*; the optimal arm is drawn dashed "
                          "and the singular pairs (H = 0) crossed.")
         else:
             lines.append("Asked: where is H largest, and how large? (answers hidden)")
@@ -353,15 +357,8 @@ class SurfaceExplorer(live.Explorer):
 
     # -- the worked solution -------------------------------------------------------------------
     def solution_html(self, k: int) -> str:
-        best = self.best
-        (q2s, q3s), _ = np.degrees(best.configurations)
-        g2, g3 = np.degrees(best.grid_configuration)
+        best = answers.MaxManipulability(self.best, self.step)
         fig = plotting.plot_manipulability(self.arm)
-        steps = [f"H on the exam's grid (step {self.step:g} rad over [−180°, 180°]²): its "
-                 f"largest value is {best.grid_value:.4f} m² at ({g2:.1f}°, {g3:.1f}°).",
-                 f"Climbing from there (quasi-Newton on H²): H* = {best.value:.6f} m² at "
-                 f"(q2*, q3*) = ({q2s:.2f}°, {q3s:.2f}°), to ±{best.accuracy:.1e} m².",
-                 f"H(q2, q3) = H(−q2, −q3) (sines are odd, squares even): the mirror "
-                 f"({-q2s:.2f}°, {-q3s:.2f}°) is a maximum too, for any q1."]
+        steps = best.steps
         items = "".join(f"<li>{live.text(step)}</li>" for step in steps)
         return f"<ol>{items}</ol>{live.figure_html(fig, '720px')}"

@@ -37,6 +37,7 @@ from matplotlib.ticker import MaxNLocator
 from ... import exam, plotting
 from ...core.angles import radians_of_degrees
 from ...core.arm import Planar3R
+from ...core.formats import acceleration, angle, length, time, vector, velocity
 from ...core.planning import RestToRestPlan, plan_rest_to_rest
 from ...core.trajectory import Motion, coordinated_motion, min_time_profile
 from ...exam import answers
@@ -64,10 +65,6 @@ def _coordinate_slider(name: str, value: float, reach: float) -> widgets.FloatSl
                                  continuous_update=True,
                                  style={"description_width": "initial"})
     return a11y.name_control(slider, f"goal {name[0]} coordinate {name}", "m")
-
-
-def _deg(values) -> str:
-    return "(" + ", ".join(f"{v:.2f}°" for v in np.degrees(values)) + ")"
 
 
 class TrajectoryExplorer(Explorer):
@@ -340,22 +337,26 @@ class TrajectoryExplorer(Explorer):
                 title.set_text(f"joint {i + 1}\n" + (" " if motion is not None else "no motion"))
             else:
                 j = shown.times.joints[i]
-                title.set_text(f"joint {i + 1}: case {j.case}\n$T_{i + 1}$ = {j.profile.T:.4f} s")
-        self.time_text.set_text(f"T = {T:.4g} s")
+                title.set_text(f"joint {i + 1}: case {j.case}\n$T_{i + 1}$ = {time(j.profile.T)}")
+        self.time_text.set_text(f"T = {time(T)}")
 
     # -- readout -----------------------------------------------------------------------------
     def _goal_line(self, plan: RestToRestPlan, count: bool = True) -> str:
         x, y, phi = plan.r_goal
         # The number of IK solutions answers notebook 04's first Predict: only with the answers.
         solutions = f": {len(plan.q_goal_solutions)} IK solution(s)" if count else ""
-        return (f"<b>Goal</b> r<sub>B</sub> = ({x:.2f} m, {y:.2f} m, {np.degrees(phi):.0f}°)"
+        return (f"<b>Goal</b> r<sub>B</sub> = ({length(x)}, {length(y)}, {angle(phi)})"
                 f"{solutions}<br>")
+
+    def _bounds(self, sep: str = ", ") -> str:
+        """The sliders' bounds, ``'V = (90, 120, 60) deg/s, A = (150, 160, 240) deg/s²'``."""
+        V = np.radians([self.controls[f"V{i}"].value for i in (1, 2, 3)])
+        A = np.radians([self.controls[f"A{i}"].value for i in (1, 2, 3)])
+        return f"V = {vector(V, velocity)}{sep}A = {vector(A, acceleration)}"
 
     def _question(self, plan: RestToRestPlan) -> str:
         head = self._goal_line(plan, count=False)
-        V = ", ".join(f"{self.controls[f'V{i}'].value:g}" for i in (1, 2, 3))
-        A = ", ".join(f"{self.controls[f'A{i}'].value:g}" for i in (1, 2, 3))
-        head += f"Bounds V = ({V}) deg/s, A = ({A}) deg/s²<br>"
+        head += f"Bounds {self._bounds()}<br>"
         for which, r in (("start", plan.r_start), ("goal", plan.r_goal)):
             reach = answers.reachability(*self.arm.lengths, *r)
             if not reach.reachable:  # what the figure says; why is the room's question
@@ -402,21 +403,21 @@ class TrajectoryExplorer(Explorer):
             best = k - 1 == choice.best
             mark = " ★" if best else ""
             style = ' style="font-weight:bold"' if best else ""
-            times = " / ".join(f"{j.profile.T:.4f}{j.case}" for j in c.times.joints)
-            rows.append(f"<tr{style}><td>{k}{mark}</td><td>{_deg(c.motion.q_goal)}</td>"
-                        f"<td>{times}</td><td>{c.T:.4f}</td></tr>")
+            times = " / ".join(f"{time(j.profile.T, unit=False)}{j.case}"
+                               for j in c.times.joints)
+            rows.append(f"<tr{style}><td>{k}{mark}</td><td>{vector(c.motion.q_goal)}</td>"
+                        f"<td>{times}</td><td>{time(c.T, unit=False)}</td></tr>")
         table = ("<table><tr><th>#</th><th>q<sub>B</sub></th>"
                  "<th>T<sub>i</sub> [s] and case</th><th>T [s]</th></tr>"
                  + "".join(rows) + "</table>")
         lines = [table,
-                 f"<b>Minimum time T = {choice.T:.4f} s</b> (candidate {choice.best + 1}): "
-                 f"{choice.formula}<br>"]
+                 f"<b>Minimum time {choice.formula}</b> (candidate {choice.best + 1})<br>"]
         if choice.tie_reason:
             lines.append(f"{text(choice.tie_reason)}.<br>")
         for pose, end in ((plan.start_free_q1, "start"), (plan.goal_free_q1, "goal")):
             if pose:
-                lines.append(f"The {end}'s q1 is free (any q1: the wrist is on the base): each "
-                             "candidate uses the value that makes it fastest.<br>")
+                lines.append(f"{answers.capital_first(answers.free_q1(end))}: each candidate "
+                             "uses the value that makes it fastest.<br>")
         return "".join(lines)
 
     def _joints(self, c: answers.Candidate, k: int) -> str:
@@ -433,16 +434,12 @@ class TrajectoryExplorer(Explorer):
         (question 2) and whether it is unique (question 3), each if its answers are shown."""
         plan, choice = self.plan, self.choice
         x, y, phi = plan.r_goal
-        c = self.controls
-        V = ", ".join(f"{c[f'V{i}'].value:g}" for i in (1, 2, 3))
-        A = ", ".join(f"{c[f'A{i}'].value:g}" for i in (1, 2, 3))
         # The start pose is not a slider: its numbers are left out (an answer could match one).
         lines = [f"Left panel, the task: the arm at its start pose, grey; the goal p_B = "
-                 f"({x:.2f} m, {y:.2f} m) with heading "
-                 f"φ_B = {np.degrees(phi):.0f}°, "
+                 f"{vector((x, y), length)} with heading φ_B = {angle(phi)}, "
                  + ("inside" if plan.reachable else "outside: unreachable,")
                  + " the shaded region where a goal with this orientation is reachable. "
-                 f"Right panel: each joint's bounds, V = ({V}) deg/s and A = ({A}) deg/s², "
+                 f"Right panel: each joint's bounds, {self._bounds(' and ')}, "
                  "dashed."]
         if choice is None or choice.fastest is None or not plan.reachable:
             lines.append("No motion to plan: a pose is out of reach.")
@@ -450,17 +447,17 @@ class TrajectoryExplorer(Explorer):
         shown = choice.fastest if self.shown is None else next(
             (k for k in choice.candidates if k.motion is self.shown), choice.fastest)
         if self.revealed(0):
-            times = "; ".join(f"candidate {k} in {cand.T:.4f} s"
+            times = "; ".join(f"candidate {k} in {time(cand.T)}"
                               for k, cand in enumerate(choice.candidates, start=1))
             lines.append(f"Drawn: the arm at the goal for the profiles shown, the other goal "
                          f"solution dashed and the end-effector's path; {times}; the fastest, "
-                         f"candidate {choice.best + 1}, takes T = {choice.T:.4f} s (dotted "
+                         f"candidate {choice.best + 1}, takes T = {time(choice.T)} (dotted "
                          "on the profiles).")
         else:
             lines.append("Asked: the fastest goal configuration and its time T (answers "
                          "hidden).")
         if self.revealed(1):
-            joints = "; ".join(f"joint {i}: case {j.case}, T{i} = {j.profile.T:.4f} s"
+            joints = "; ".join(f"joint {i}: case {j.case}, T{i} = {time(j.profile.T)}"
                                for i, j in enumerate(shown.times.joints, start=1))
             lines.append(f"Profiles drawn (velocity top, acceleration bottom): {joints}.")
         else:
@@ -482,12 +479,12 @@ class TrajectoryExplorer(Explorer):
             steps = []
             for name, r in (("r_A", plan.r_start), ("r_B", plan.r_goal)):
                 reach = answers.reachability(*self.arm.lengths, *r)
-                solutions = "; ".join(_deg(q) for q in reach.solutions)
+                solutions = "; ".join(vector(q) for q in reach.solutions)
                 steps.append(f"{name}: {reach.reason}: {solutions}.")
             for c in choice.candidates:
                 cases = "; ".join(j.reason for j in c.times.joints)
                 steps.append(f"{c.label}: {cases}; {c.times.explain(c.time_name)}.")
-            steps.append(f"{choice.formula}, going to {_deg(best.motion.q_goal)}."
+            steps.append(f"{choice.formula}, going to {vector(best.motion.q_goal)}."
                          + (f" {choice.tie_reason}." if choice.tie_reason else ""))
             fig = plotting.plot_configurations(
                 self.arm, [best.motion.q_start, *plan.q_goal_solutions],

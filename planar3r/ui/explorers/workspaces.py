@@ -25,7 +25,9 @@ from __future__ import annotations
 import numpy as np
 
 from ... import exam, plotting
+from ...core import formats
 from ...core.arm import Planar3R
+from ...core.formats import interval, length, listed
 from ...core.workspace import Region
 from ...exam import answers
 from ...plotting import (
@@ -197,8 +199,8 @@ class WorkspaceExplorer(Explorer):
             self.primary_patch.set_path(primary_path)
             set_arm(self.stretched, arm, [0.0, 0.0, 0.0])
             set_arm(self.folded, arm, arm.innermost_configuration())
-            self.ax_primary.set_title(f"Primary workspace: [{self.primary.r1:.2f}, "
-                                      f"{self.primary.R1:.2f}] m")
+            self.ax_primary.set_title(
+                f"Primary workspace: {interval(self.primary.r1, self.primary.R1)}")
         else:
             self.ax_primary.set_title("Primary workspace: ?")
         if self.revealed(1):
@@ -231,7 +233,7 @@ class WorkspaceExplorer(Explorer):
 
     def _readout(self, l1: float, l2: float, l3: float) -> str:
         """The lengths, then each question's answers if shown (its question if not)."""
-        head = html_table([("l1, l2, l3", f"{l1:.2f}, {l2:.2f}, {l3:.2f} m")])
+        head = html_table([("l1, l2, l3", listed((l1, l2, l3)))])
         if not self.revealed():  # the question as a whole, as before any answer is shown
             return head + question_html(
                 "which points of the plane can the end-effector reach (the primary workspace), "
@@ -245,7 +247,7 @@ class WorkspaceExplorer(Explorer):
 
     def _primary_html(self, l1: float, l2: float, l3: float) -> str:
         primary = self.primary
-        rows = [("primary [r1, R1]", f"[{primary.r1:.3f}, {primary.R1:.3f}] m"),
+        rows = [("primary [r1, R1]", interval(primary.r1, primary.R1)),
                 ("primary shape", primary.region.describe()),
                 ("hole", f"by link {primary.longest}" if primary.has_hole else "none")]
         return html_table(rows) + f"<p>Primary: {text(primary.reason)}.</p>"
@@ -259,20 +261,18 @@ class WorkspaceExplorer(Explorer):
                                                        atol=1e-12)
 
         def piece(p: answers.SecondaryPiece) -> str:
-            interval = f"[{answers.fmt(p.lo, 3)}, {answers.fmt(p.hi, 3)}] m"
-            return f"{interval}: " + ("empty" if p.empty else "holds points")
+            return f"{interval(p.lo, p.hi)}: " + ("empty" if p.empty else "holds points")
 
         rows = [
-            ("sub-arm [|l1 − l2|, l1 + l2]", f"[{secondary.ra:.3f}, {secondary.Ra:.3f}] m"),
+            ("sub-arm [|l1 − l2|, l1 + l2]", interval(secondary.ra, secondary.Ra)),
             ("annulus piece", piece(annulus)),
             ("disk piece", piece(disk)),
-            ("secondary", " ∪ ".join(f"[{a:.3f}, {b:.3f}]" for a, b in annuli) + " m"
-             if annuli else "none"),
+            ("secondary", " ∪ ".join(interval(a, b) for a, b in annuli) if annuli else "none"),
             ("secondary shape", secondary.shape),
-            ("secondary area", f"{secondary.region.area:.3f} m² of "
-                               f"{primary.region.area:.3f} m²"),
+            ("secondary area", f"{formats.area(secondary.region.area)} of "
+                               f"{formats.area(primary.region.area)}"),
             ("exam's [l1 − l2 + l3, l1 + l2 − l3]",
-             f"[{exam_r2:.3f}, {exam_R2:.3f}] m: " + ("agrees" if exam_agrees else "does not")),
+             f"{interval(exam_r2, exam_R2)}: " + ("agrees" if exam_agrees else "does not")),
         ]
         why = "".join(f"<li>{text(p.reason)}</li>" for p in secondary.pieces)
         color = " style='color:#b00'" if secondary.region.is_empty else ""
@@ -283,24 +283,23 @@ class WorkspaceExplorer(Explorer):
         """The two panels in words: the arm's lengths, then each workspace's radii and shape if
         its question's answers are shown (what is asked if not)."""
         l1, l2, l3 = self.arm.lengths
-        lines = [f"Link lengths l1, l2, l3 = {l1:.2f}, {l2:.2f}, {l3:.2f} m."]
+        lines = [f"Link lengths l1, l2, l3 = {listed((l1, l2, l3))}."]
         if self.revealed(0):
             p = self.primary
             lines.append(f"Left panel: the primary workspace, {p.region.describe()} "
                          f"{answers.region_text(p.region)}, shaded; the arm drawn stretched "
-                         f"(outer rim, {p.R1:.2f} m) and folded (inner rim, {p.r1:.2f} m).")
+                         f"(outer rim, {length(p.R1)}) and folded (inner rim, {length(p.r1)}).")
         else:
             lines.append("Left panel: the arm in one configuration; asked: which points can "
                          "the tip reach? (answers hidden)")
         if self.revealed(1):
             s = self.secondary
-            pieces = "; ".join(f"the {name} piece [{answers.fmt(p.lo, 3)}, "
-                               f"{answers.fmt(p.hi, 3)}] m is "
+            pieces = "; ".join(f"the {name} piece {interval(p.lo, p.hi)} is "
                                + ("empty" if p.empty else "part of it")
                                for name, p in zip(("annulus", "disk"), s.pieces, strict=True))
             lines.append(f"Right panel: the secondary workspace, {s.shape}: "
                          f"{answers.region_text(s.region)}, shaded dark over the primary one; "
-                         f"{pieces}; the sub-arm's annulus [{s.ra:.2f}, {s.Ra:.2f}] m dashed, "
+                         f"{pieces}; the sub-arm's annulus {interval(s.ra, s.Ra)} dashed, "
                          "and the arm on each rim of the secondary workspace with its wrist's "
                          "circle dotted.")
         else:
