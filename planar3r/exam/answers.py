@@ -539,9 +539,10 @@ def nearest_singular(q2: float, q3: float) -> SingularConfiguration:
 SUM_OF_SQUARES = ("H² = det(J Jᵀ) = (l1 (l2 s2 + l3 s23))² + (l3 (l1 s23 + l2 s3))² + "
                   "(l2 l3 s3)²")
 
-#: When that sum vanishes, without the configurations it gives (a practice hint says it).
-VANISHING_RULE = ("H vanishes iff all three squares do: s3 = 0, s23 = 0 and s2 = 0, for any q1 "
-                  "and any positive lengths")
+#: When that sum vanishes, without the configurations it gives and without a number (a practice
+#: hint says it).
+VANISHING_RULE = ("H² is a sum of three squares, so H vanishes iff each of them does: iff s3, "
+                  "s23 and s2 all vanish, for any q1 and any positive lengths")
 
 #: What the four singular configurations have in common, seen from the base.
 SINGULAR_SHAPE = "the arm stretched or folded along a ray from the base"
@@ -566,7 +567,7 @@ class Singularities:
     @property
     def squares(self) -> str:
         """Eq. (1) squared, a sum of three squares."""
-        return f"{SUM_OF_SQUARES}, a sum of three squares (eq. (1)) that does not depend on q1"
+        return f"{SUM_OF_SQUARES} (eq. (1)), independent of q1"
 
     @property
     def rule(self) -> str:

@@ -44,8 +44,9 @@ Examples
 ✓ R1 is right (to within 1.75 mm)
 … T not answered yet
 ✓ q_goal is right (a goal configuration reached in the minimum time, to within half a degree)
-✗ singular is not right: some singular pairs are missing: H vanishes only where s3, s23 and \
-s2 all vanish (any q1): list every pair (q2, q3) where they do, each once modulo a full turn.
+✗ singular is not right: some singular pairs are missing: H² is a sum of three squares, so H \
+vanishes iff each of them does: iff s3, s23 and s2 all vanish, for any q1 and any positive \
+lengths: list every pair (q2, q3) where all three vanish, each once modulo a full turn.
 """
 
 from .checking import ANSWERS_MIME, Verdict, check, verdicts

@@ -12,13 +12,14 @@ from typing import Any, NamedTuple
 
 import numpy as np
 
+from ..core.formats import area, number
 from ..core.tolerances import (
     CHECK_EDGE_DEG,
     CHECK_EDGE_RTOL,
     NEGATIVE_LENGTH_RTOL,
     RADIANS_SLACK_RAD,
 )
-from ..exam import GRID_STEP, ExamData
+from ..exam import GRID_STEP, ExamData, answers
 from .key import ANGLE_TOL_DEG, ANSWERS, H_MAX_DIGITS, NAMES, T_TOL_S, _Truth, _truth
 
 _WORDS = ("none", "one", "two", "three", "four", "five", "six", "seven", "eight", "nine", "ten")
@@ -205,12 +206,13 @@ def _length_text(tol: float) -> str:
     """A length tolerance for a sentence: ``'1 mm'``, ``'0.571 µm'``, ``'2.5 m'``."""
     for factor, unit in ((1.0, "m"), (1e-3, "mm"), (1e-6, "µm")):
         if tol >= factor or unit == "µm":
-            return f"{tol / factor:.3g} {unit}"
+            return f"{number(tol / factor)} {unit}"
     raise AssertionError  # pragma: no cover
 
 
 def _area_text(tol: float) -> str:
-    return f"{tol:.3g} m²"
+    """An area tolerance for a sentence: ``'0.01 m²'``."""
+    return area(tol)
 
 
 # --- the verdicts -----------------------------------------------------------------------------
@@ -248,7 +250,7 @@ def _wrong(name: str, hint: str) -> Verdict:
     return Verdict(name, "wrong", f"is not right: {hint}")
 
 
-_HALF_DEGREE = "half a degree" if ANGLE_TOL_DEG == 0.5 else f"{ANGLE_TOL_DEG:g} deg"
+_HALF_DEGREE = "half a degree" if ANGLE_TOL_DEG == 0.5 else f"{number(ANGLE_TOL_DEG)} deg"
 
 
 def _mm(truth: _Truth) -> str:
@@ -386,8 +388,8 @@ def _check_singular(name: str, value: Any, truth: _Truth) -> Verdict:
                             f"{_HALF_DEGREE})")
     if len(pairs) and verdict_for(np.degrees(pairs)) == ([], 0):
         return _wrong(name, "angles in degrees, please (your pairs look like radians).")
-    rule = ("H vanishes only where s3, s23 and s2 all vanish (any q1): list every pair "
-            "(q2, q3) where they do, each once modulo a full turn.")
+    rule = (f"{answers.VANISHING_RULE}: list every pair (q2, q3) where all three vanish, each "
+            f"once modulo a full turn.")
     if extra:
         which = _ordinal(extra[0])
         return _wrong(name, f"your {which} pair is not singular (H does not vanish there); {rule}")
@@ -446,7 +448,7 @@ def _check_q_max(name: str, value: Any, truth: _Truth) -> Verdict:
     if np.all(np.abs(q) <= _FULL_TURN_RAD) and _is_maximiser(np.degrees(q), truth):
         return _wrong(name, "angles in degrees, please (your values look like radians).")
     return _wrong(name, "H is lower there than its maximum: look where the map of H(q2, q3) "
-                        "peaks (there are two maximisers, (q2*, q3*) and (−q2*, −q3*)).")
+                        f"peaks (there are two maximisers: {answers.MAXIMISER_SYMMETRY}).")
 
 
 def _check_T(name: str, value: Any, truth: _Truth) -> Verdict:
@@ -455,7 +457,7 @@ def _check_T(name: str, value: Any, truth: _Truth) -> Verdict:
     if x < 0:
         return _wrong(name, "a time is never negative.")
     if _close(x, correct, T_TOL_S):
-        return _right(name, f"(to within {T_TOL_S * 1000:g} ms)")
+        return _right(name, f"(to within {number(T_TOL_S * 1000)} ms)")
     if correct != 0 and _close(x / 1000, correct, T_TOL_S):
         return _wrong(name, "times in seconds, please (your value looks like ms).")
     rule = ("which joint is the slowest? compare Δ with V²/A for each joint (cases a–d), take "

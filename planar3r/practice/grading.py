@@ -12,6 +12,7 @@ from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from ..core.formats import number, percentage
 from ..exam import DataError, ExamData
 from ..exam.variant import draw_variant
 from ._files import write_atomically
@@ -217,7 +218,7 @@ def summary_lines(report: Report) -> list[str]:
                 lines.append(f"- `{name}` ({count}×): {hint}")
     if n:
         mean = sum(row.score for row in report.rows) / n
-        lines += ["", f"Mean score {mean:.1f} of {len(NAMES)}."]
+        lines += ["", f"Mean score {number(mean, 1)} of {len(NAMES)}."]
     return lines
 
 
@@ -227,12 +228,13 @@ def write_chart(report: Report, path: Path) -> Path:
     from matplotlib.figure import Figure
 
     n = max(len(report.rows), 1)
-    shares = [100.0 * report.right(name) / n for name in NAMES]
+    shares = [report.right(name) / n for name in NAMES]  # fractions of the class
     figure = Figure(figsize=(7.5, 3.6), dpi=100)
     FigureCanvasAgg(figure)
     axes = figure.add_subplot()
-    bars = axes.bar(NAMES, shares, color="#1f5f99", edgecolor="black", linewidth=0.8)
-    axes.bar_label(bars, labels=[f"{s:.0f} %" for s in shares], fontsize=10)
+    bars = axes.bar(NAMES, [100 * s for s in shares], color="#1f5f99", edgecolor="black",
+                    linewidth=0.8)
+    axes.bar_label(bars, labels=[percentage(s) for s in shares], fontsize=10)
     axes.set_ylim(0, 110)
     axes.set_ylabel("right (% of the class)", fontsize=11)
     axes.set_xlabel("answer", fontsize=11)

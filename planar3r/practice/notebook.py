@@ -7,6 +7,7 @@ import re
 from collections.abc import Iterable, Sequence
 from pathlib import Path
 
+from ..core.formats import number
 from ..exam import ExamData
 from ..exam.variant import statement_markdown
 from ._files import write_atomically
@@ -104,10 +105,11 @@ def _introduction(seed: int | None, student: str | None) -> str:
         "",
         "Change an answer and check again as often as you like: the check says whether an answer "
         "is right, never what it is. Numbers are checked, not strings: lengths to "
-        f"{LENGTH_TOL_M * 1000:g} mm per metre of the arm's reach (l1 + l2 + l3), H* to "
-        f"{_count(H_MAX_DIGITS)} significant digits, T to {T_TOL_S * 1000:g} ms, angles to "
-        f"{ANGLE_TOL_DEG:g} deg modulo a full turn (180 and −180 are the same), lists of pairs "
-        "in any order; a configuration where H is H* to the digits asked is a maximiser.",
+        f"{number(LENGTH_TOL_M * 1000)} mm per metre of the arm's reach (l1 + l2 + l3), H* to "
+        f"{_count(H_MAX_DIGITS)} significant digits, T to {number(T_TOL_S * 1000)} ms, angles "
+        f"to {number(ANGLE_TOL_DEG)} deg modulo a full turn (180 and −180 are the same), lists "
+        "of pairs in any order; a configuration where H is H* to the digits asked is a "
+        "maximiser.",
         "",
         "The questions that ask for a sketch or an explanation (Exercise 1, question 4; "
         "Exercise 2, questions 2 and 3) are not checked here.",
