@@ -14,6 +14,7 @@ from matplotlib.figure import Figure
 from matplotlib.lines import Line2D
 
 from ..core.arm import Planar3R
+from ..core.formats import length, vector
 from ..core.manipulability import velocity_ellipse
 
 #: The Okabe-Ito palette (Okabe and Ito, 2008): colours that readers with any common colour-vision
@@ -242,9 +243,8 @@ def plot_dh_frames(arm: Planar3R, q, axis_length: float | None = None) -> Figure
     ax.set_xlabel("$x_0$ [m]")
     ax.set_ylabel("$y_0$ [m]")
     ax.grid(True, linewidth=0.3)
-    d = np.degrees(q)
-    ax.set_title("Denavit–Hartenberg frames, $\\ell$ = ({:g}, {:g}, {:g}) m, ".format(*arm.lengths)
-                 + f"q = ({d[0]:.0f}°, {d[1]:.0f}°, {d[2]:.0f}°)"
+    ax.set_title(f"Denavit–Hartenberg frames, $\\ell$ = {vector(arm.lengths, length)}, "
+                 f"q = {vector(q)}"
                  "\n$z_0, \\dots, z_3$ point out of the page; $\\phi = q_1 + q_2 + q_3$")
     legend_below(fig, ncols=2)
     return finish(fig)

@@ -15,8 +15,10 @@ from matplotlib.figure import Figure
 from matplotlib.ticker import MaxNLocator
 from mpl_toolkits.mplot3d.art3d import Poly3DCollection
 
+from ..core import formats
 from ..core.angles import wrap
 from ..core.arm import Planar3R
+from ..core.formats import length, listed, speed, vector
 from ..core.manipulability import (
     GRID_STEP,
     manipulability_grid,
@@ -242,7 +244,8 @@ def plot_manipulability(arm: Planar3R, step: float = GRID_STEP, levels: int = 30
         ax.plot(points[:, 0], points[:, 1], zorder=5, label="saddles", **SADDLE_STYLE)
     for (q2, q3), color in zip(optima, OPTIMUM_COLORS, strict=True):
         ax.plot(q2, q3, "o", color=color, markersize=9, markeredgecolor="white", zorder=6,
-                label=f"$H^* = {best.value:.4f}$ m$^2$ at ({q2:.1f}°, {q3:.1f}°)")
+                label=f"$H^*$ = {formats.manipulability(best.value)} at "
+                      f"{vector(np.radians([q2, q3]))}")
     manipulability_axes(ax, f"Level curves of $H$ ({levels} levels)")
     legend_below(fig, ax, ncols=2)
     return finish(fig)
@@ -261,7 +264,7 @@ def plot_H_along_q1(arm: Planar3R, shapes_deg) -> Figure:
         J = arm.jacobian(qs)
         ax.plot(np.degrees(q1), np.sqrt(np.linalg.det(J @ J.swapaxes(-1, -2))), "o",
                 color=color, markersize=4,
-                label=f"$\\sqrt{{\\det JJ^T}}$ at $(q_2, q_3)$ = ({q2:g}°, {q3:g}°)")
+                label=f"$\\sqrt{{\\det JJ^T}}$ at $(q_2, q_3)$ = {vector(np.radians([q2, q3]))}")
         ax.axhline(float(arm.manipulability(np.radians(q2), np.radians(q3))), color=color,
                    linewidth=1.2, linestyle="--")
     ax.plot([], [], "k--", linewidth=1.2, label="eq. (1), no $q_1$ in it")
@@ -282,16 +285,17 @@ def plot_ellipses(arm: Planar3R, qs_deg, scale: float = 0.3, title: str = "") ->
     each one's semi-axes ``sigma1``, ``sigma2`` (m/s) and ``H = sigma1 sigma2`` (m^2)."""
     fig = figure(6.4, 7.4)
     ax = fig.subplots()
+    reach = sum(arm.lengths)  # the scale of a semi-axis's round-off (m/s per rad/s), printed 0
     for k, q_deg in enumerate(qs_deg):
         color = f"C{k}"
         q = np.radians(q_deg)
         sigma, _ = velocity_ellipse(arm.jacobian(q))
         draw_arm(ax, arm, q, color=color, markersize=5,
-                 label=f"q = ({q_deg[0]:g}°, {q_deg[1]:g}°, {q_deg[2]:g}°): "
-                       f"σ = {sigma[0]:.3f}, {sigma[1]:.3f} m/s, H = {sigma[0] * sigma[1]:.3f} m²")
+                 label=f"q = {vector(q)}: σ = {listed(sigma, speed, scale=reach)}, "
+                       f"H = {formats.manipulability(sigma[0] * sigma[1], scale=reach**2)}")
         ax.plot(*ellipse_xy(arm, q, scale=scale).T, color=color, linewidth=2)
     square_axes(ax, sum(arm.lengths),
-                title or f"Velocity manipulability ellipses (drawn ×{scale:g})")
+                title or f"Velocity manipulability ellipses (drawn ×{formats.number(scale)})")
     legend_below(fig, ncols=1)
     return finish(fig)
 
@@ -327,10 +331,11 @@ def plot_singular_configurations(arm: Planar3R, q1: float = 0.0,
                 "k--", linewidth=1, label="line through the base")
         outline = ellipse_xy(arm, q, scale=ellipse_scale)
         ax.plot(outline[:, 0], outline[:, 1], color=ELLIPSE_COLOR, linewidth=2.5,
-                label=f"velocity ellipse (×{ellipse_scale:g}): a segment")
+                label=f"velocity ellipse (×{formats.number(ellipse_scale)}): a segment")
         draw_links(ax, arm, q, lane_width=0.045 * reach)
         H = float(arm.manipulability(q2, q3))
-        ax.set_title(f"$(q_2, q_3)$ = {pair_label(q2, q3)}: H = {H:.4f} m²")
+        H_text = formats.manipulability(H, scale=reach**2)  # round-off printed 0
+        ax.set_title(f"$(q_2, q_3)$ = {pair_label(q2, q3)}: H = {H_text}")
         ax.set_aspect("equal")
         ax.grid(True, linewidth=0.3)
         extent.append(np.vstack([arm.joint_positions(q), outline]))
@@ -342,8 +347,8 @@ def plot_singular_configurations(arm: Planar3R, q1: float = 0.0,
         ax.set_xlabel("$x_0$ [m]")
     for ax in axes[::2]:
         ax.set_ylabel("$y_0$ [m]")
-    fig.suptitle("$\\ell$ = ({:g}, {:g}, {:g}) m, $q_1$ = {:g}°: the four singular "
-                 "configurations".format(*arm.lengths, np.degrees(q1)))
+    fig.suptitle(f"$\\ell$ = {vector(arm.lengths, length)}, $q_1$ = {formats.angle(q1)}: the "
+                 "four singular configurations")
     legend_below(fig, axes[:1], ncols=3)
     return finish(fig)
 
@@ -356,9 +361,9 @@ def plot_equal_link_optima(ells) -> Figure:
     for k, ell in enumerate(ells):
         equal = Planar3R(ell, ell, ell)
         best = equal.max_manipulability()
-        q2, q3 = np.degrees(best.configurations[0])
         draw_arm(ax, equal, [0.0, *best.configurations[0]], color=f"C{k + 2}",
-                 label=f"$\\ell$ = {ell:g} m: ({q2:.1f}°, {q3:.1f}°), $H^*$ = {best.value:.3f} m²")
+                 label=f"$\\ell$ = {length(ell)}: {vector(best.configurations[0])}, $H^*$ = "
+                       f"{formats.manipulability(best.value)}")
     square_axes(ax, 3 * max(ells), "Optimal arms with equal links, at $q_1 = 0$")
     legend_below(fig, ncols=1)
     return finish(fig)
@@ -374,12 +379,13 @@ def plot_maximiser_path(l1: float, l2: float, l3_values, mark_l3: float | None =
     fig = figure(6.6, 6.0)
     ax = fig.subplots()
     points = ax.scatter(path[:, 0], path[:, 1], c=l3_values, cmap="plasma", s=28,
-                        label=f"$(q_2^*, q_3^*)$ for $\\ell$ = ({l1:g}, {l2:g}, $\\ell_3$) m")
+                        label=f"$(q_2^*, q_3^*)$ for $\\ell$ = ({length(l1, unit=False)}, "
+                              f"{length(l2, unit=False)}, $\\ell_3$) m")
     fig.colorbar(points, ax=ax, label="$\\ell_3$ [m]")
     if mark_l3 is not None:
         mark = np.degrees(Planar3R(l1, l2, mark_l3).max_manipulability().configurations[0])
         ax.plot(*mark, "o", color=OPTIMUM_COLORS[0], markersize=11, markeredgecolor="white",
-                label=f"$\\ell_3$ = {mark_l3:g} m")
+                label=f"$\\ell_3$ = {length(mark_l3)}")
     unit = np.degrees(Planar3R(1, 1, 1).max_manipulability().configurations[0])
     ax.plot(*unit, "s", color="#E69F00", markersize=9, label="equal links, any length")
     ax.set_xlim(0, 120)

@@ -9,6 +9,7 @@ from matplotlib.axes import Axes
 from matplotlib.figure import Figure
 
 from ..core.arm import Planar3R
+from ..core.formats import acceleration, angle, time, velocity
 from ..core.trajectory import Motion, min_time_profile
 from .basics import draw_arm, figure, finish, legend_below, set_arm, square_axes
 
@@ -84,7 +85,7 @@ def set_bounds(lines: np.ndarray, V, A) -> None:
 
 def joint_title(motion: Motion, i: int) -> str:
     """``'joint 1: case c, $T_1$ = 1.1903 s'``: joint ``i`` (0-based) of a motion."""
-    return f"joint {i + 1}: case {motion.cases[i]}, $T_{i + 1}$ = {motion.profiles[i].T:.4f} s"
+    return f"joint {i + 1}: case {motion.cases[i]}, $T_{i + 1}$ = {time(motion.profiles[i].T)}"
 
 def plot_profile_cases(deltas_deg, V: float, A: float) -> Figure:
     """The fastest rest-to-rest velocity profile of one joint with bounds ``V`` (rad/s) and
@@ -99,14 +100,14 @@ def plot_profile_cases(deltas_deg, V: float, A: float) -> Figure:
         _, qd, _ = p.sample(t)
         ax.plot(t, np.degrees(qd), label="velocity $\\dot q(t)$")
         ax.axhline(np.degrees(V), label="bound $V$", **BOUND_STYLE)
-        ax.set_title(f"case {p.case}: $\\Delta$ = {delta:g}°\nT = {p.T:.3g} s")
+        ax.set_title(f"case {p.case}: $\\Delta$ = {angle(np.radians(delta))}\nT = {time(p.T)}")
         ax.set_xlabel("t [s]")
         ax.grid(True, linewidth=0.3)
     axes[0].set_ylabel("velocity [deg/s]")
     axes[0].set_ylim(-0.05 * np.degrees(V), 1.15 * np.degrees(V))
     legend_below(fig, axes[:1], ncols=2)
-    fig.suptitle(f"One joint, V = {np.degrees(V):g} deg/s, A = {np.degrees(A):g} deg/s², "
-                 f"$V^2/A$ = {np.degrees(V ** 2 / A):g}°")
+    fig.suptitle(f"One joint, V = {velocity(V)}, A = {acceleration(A)}, "
+                 f"$V^2/A$ = {angle(V ** 2 / A)}")
     return finish(fig)
 
 
@@ -119,7 +120,7 @@ def plot_profiles(motion: Motion, V, A, n: int = 601, title: str = "") -> Figure
     draw_bounds(axes, V, A)
     for i in range(3):
         axes[0, i].set_title(joint_title(motion, i))
-    fig.suptitle(title or f"Minimum-time motion, T = {motion.T:.4g} s (bounds dashed)")
+    fig.suptitle(title or f"Minimum-time motion, T = {time(motion.T)} (bounds dashed)")
     return finish(fig)
 
 def plot_profiles_compared(motions, labels, V, A, n: int = 601, title: str = "") -> Figure:
@@ -137,7 +138,7 @@ def plot_profiles_compared(motions, labels, V, A, n: int = 601, title: str = "")
     draw_bounds(axes, V, A)
     names = ["solid", "dashed", "dotted"]
     for i in range(3):
-        parts = [f"{names[min(k, 2)]}: case {m.cases[i]}, {m.profiles[i].T:.4f} s"
+        parts = [f"{names[min(k, 2)]}: case {m.cases[i]}, {time(m.profiles[i].T)}"
                  for k, m in enumerate(motions)]
         axes[0, i].set_title(f"joint {i + 1}\n" + "\n".join(parts))
     fig.legend(loc="outside lower center", ncols=len(motions), fontsize=10, frameon=False)
@@ -182,7 +183,7 @@ def plot_tip_path(arm: Planar3R, motion: Motion, n: int = 301, ghosts: int = 6) 
     for tk, color in zip(instants, colors, strict=True):
         qk = motion.sample([tk])[0][0]
         draw_arm(plane, arm, qk, color=color, linewidth=1.5, markersize=3, alpha=0.8,
-                 label=f"arm at t = {tk:.2f} s" if tk in (instants[0], instants[-1]) else None)
+                 label=f"arm at t = {time(tk)}" if tk in (instants[0], instants[-1]) else None)
     plane.plot(pose[:, 0], pose[:, 1], color="#E69F00", linewidth=2.5,
                label="end-effector path")
     plane.plot(*pose[0, :2], "o", color="#009E73", label="start $p_A$")
@@ -194,7 +195,8 @@ def plot_tip_path(arm: Planar3R, motion: Motion, n: int = 301, ghosts: int = 6) 
     orient.axhline(np.degrees(pose[0, 2]), color="0.4", linestyle=":", label="$\\phi_A$")
     k = int(np.argmax(np.abs(phi - phi[0])))
     orient.plot(t[k], phi[k], "o", color="#CC79A7",
-                label=f"largest deviation {phi[k] - phi[0]:.1f}° at t = {t[k]:.2f} s")
+                label=f"largest deviation {angle(np.radians(phi[k] - phi[0]))} at "
+                      f"t = {time(t[k])}")
     orient.set_xlabel("t [s]")
     orient.set_ylabel("$\\phi$ [deg]")
     orient.grid(True, linewidth=0.3)
@@ -235,7 +237,7 @@ def motion_animation(arm: Planar3R, motion: Motion, frames: int = 40, dpi: float
     def frame(k: int):
         set_arm(line, arm, q[k])
         trace.set_data(tip[: k + 1, 0], tip[: k + 1, 1])
-        title.set_text(f"t = {times[k]:.2f} s of T = {motion.T:.3g} s")
+        title.set_text(f"t = {time(times[k])} of T = {time(motion.T)}")
         return line, trace, title
 
     return FuncAnimation(fig, frame, frames=frames, interval=1000 * motion.T / max(frames - 1, 1))

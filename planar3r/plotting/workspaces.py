@@ -11,6 +11,7 @@ from matplotlib.patches import PathPatch
 from matplotlib.path import Path
 
 from ..core.arm import Planar3R
+from ..core.formats import interval, length, vector
 from ..core.workspace import Region, orientations_reached
 from .basics import (
     SECONDARY_COLOR,
@@ -54,11 +55,11 @@ def draw_region(ax: Axes, region: Region, **style) -> PathPatch:
 def _radius_label(region: Region) -> str:
     if region.is_empty:
         return "empty"
-    return ", ".join(f"[{a:.3g}, {b:.3g}] m" for a, b in region.annuli)
+    return ", ".join(interval(a, b) for a, b in region.annuli)
 
 
 def _lengths_label(arm: Planar3R) -> str:
-    return "$\\ell$ = ({:.3g}, {:.3g}, {:.3g}) m".format(*arm.lengths)
+    return f"$\\ell$ = {vector(arm.lengths, length)}"
 
 
 def plot_primary_workspace(arm: Planar3R, ax: Axes,
@@ -91,8 +92,8 @@ def plot_primary_workspaces(lengths) -> Figure:
     axes = np.atleast_1d(fig.subplots(rows, 2)).ravel()
     for ax, arm in zip(axes, arms, strict=False):
         (r1, R1), = arm.primary_workspace().annuli
-        plot_primary_workspace(arm, ax, f"{_lengths_label(arm)}\n$r_1$ = {r1:.3g} m, "
-                               f"$R_1$ = {R1:.3g} m", legend=False)
+        plot_primary_workspace(arm, ax, f"{_lengths_label(arm)}\n$r_1$ = {length(r1)}, "
+                               f"$R_1$ = {length(R1)}", legend=False)
     for ax in axes[len(arms):]:
         ax.set_visible(False)
     legend_below(fig, axes[:len(arms)], ncols=3)
@@ -107,7 +108,7 @@ def plot_sampled_workspace(arm: Planar3R, q) -> Figure:
     tips = arm.fk(q)[..., :2].reshape(-1, 2)
     fig = figure(5.8, 6.4)
     ax = fig.subplots()
-    draw_region(ax, region, label=f"primary workspace [{r1:.2f}, {R1:.2f}] m")
+    draw_region(ax, region, label=f"primary workspace {interval(r1, R1)}")
     ax.scatter(tips[:, 0], tips[:, 1], s=0.6, color="#0072B2", alpha=0.4, linewidths=0,
                label=f"{len(tips):,} random configurations".replace(",", " "), rasterized=True)
     for k, radius in enumerate((r1, R1)):
@@ -141,7 +142,7 @@ def plot_wrist_circles(arm: Planar3R, rhos, phis) -> Figure:
         ax.plot(np.where(held, np.nan, wx), np.where(held, np.nan, wy), "-",
                 color="#D55E00", linewidth=3, label="wrist out of reach")
         ax.plot(rho, 0.0, "ko", markersize=5, label="candidate point")
-        ax.set_title(f"ρ = {rho:.2f} m: {count} of {len(phis)} orientations")
+        ax.set_title(f"ρ = {length(rho)}: {count} of {len(phis)} orientations")
         ax.set_aspect("equal")
         ax.grid(True, linewidth=0.3)
     for ax in axes[len(rhos):]:
@@ -175,7 +176,7 @@ def plot_secondary_workspace(arm: Planar3R, ax: Axes, wrist_circles: bool = Fals
     for k, pose in enumerate(arm.secondary_rim_configurations()):
         color = RIM_COLORS[k % len(RIM_COLORS)]
         draw_arm(ax, arm, pose.q, color=color, linewidth=2.5,
-                 label=f"arm on the rim at {pose.radius:.3g} m" if legend else
+                 label=f"arm on the rim at {length(pose.radius)}" if legend else
                  ("arm on a rim" if k == 0 else None))
         if wrist_circles:
             tip = arm.fk(pose.q)[:2]
@@ -247,6 +248,5 @@ def plot_workspaces(arm: Planar3R) -> Figure:
     plot_primary_workspace(arm, left, legend=False)
     plot_secondary_workspace(arm, right, legend=False)
     legend_below(fig, ncols=3)
-    l1, l2, l3 = arm.lengths
-    fig.suptitle(f"Planar 3R arm, $\\ell$ = ({l1:g}, {l2:g}, {l3:g}) m")
+    fig.suptitle(f"Planar 3R arm, {_lengths_label(arm)}")
     return finish(fig)
