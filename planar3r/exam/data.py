@@ -14,7 +14,7 @@ from typing import Any
 
 import numpy as np
 
-from ..core import manipulability
+from ..core import formats, manipulability
 from ..core.angles import radians_of_degrees
 from ..core.arm import Planar3R
 from ..core.planning import RestToRestPlan, plan_rest_to_rest
@@ -86,7 +86,7 @@ def _number(option: str, what: str, value: Any, positive: bool) -> float:
         shown = repr(value)  # not a number: quoted
     low, high = DATA_RANGE
     if not math.isfinite(x) or (positive and not low <= x <= high):
-        where = f" from {low:g} to {high:g}" if positive else ""
+        where = f" from {formats.number(low)} to {formats.number(high)}" if positive else ""
         raise DataError(option, f"{what}{where}, got {shown}")
     return x
 
