@@ -77,8 +77,8 @@ def number(x: float, decimals: int = 4, scale: float | None = None) -> str:
     ('0.75', '1', '0', '1.1903', '180')
     >>> number(0.99995), number(-0.00004), number(1e-300), number(1e300), number(-math.inf)
     ('1', '-4e-05', '1e-300', '1e+300', '−∞')
-    >>> number(6.1e-17, scale=1.75), number(1e-9, scale=1.75)
-    ('0', '1e-09')
+    >>> number(6.1e-17, scale=1.75), number(1e-9, scale=1.75), number(999999.99999)
+    ('0', '1e-09', '1e+06')
     """
     x = float(x)
     if math.isinf(x):
@@ -87,8 +87,8 @@ def number(x: float, decimals: int = 4, scale: float | None = None) -> str:
         return "nan"
     if scale is not None and abs(x) <= PRINTED_ZERO_RTOL * abs(float(scale)):
         x = 0.0
-    if x != 0 and not 10.0 ** -decimals <= abs(x) < LARGE:
-        return f"{x:.{SIGNIFICANT}g}"
+    if x != 0 and not 10.0 ** -decimals <= abs(x) < LARGE or abs(round(x, decimals)) >= LARGE:
+        return f"{x:.{SIGNIFICANT}g}"  # (a number that rounds up to LARGE too: 1e+06)
     text = f"{round(x, decimals) + 0.0:.{decimals}f}"
     if "." in text:
         text = text.rstrip("0").rstrip(".")
