@@ -20,9 +20,14 @@ from typing import Any
 
 import numpy as np
 
+# Names the module had from others before its sentences moved to the answer objects, handed on
+# for the old module path planar3r.solution (tests/test_old_imports.py), not its own.
+from ..core.angles import wrap as wrap
 from ..core.formats import acceleration, angle, interval, length, time, vector, velocity
+from ..core.manipulability import ManipulabilityMaximum as ManipulabilityMaximum
 from ..core.workspace import Region
 from . import answers
+from .answers import fmt as fmt
 from .data import GRID_STEP, DataError, ExamData
 
 
