@@ -42,11 +42,10 @@ def figure_html(figure, width: str = "100%", alt: str | None = None) -> str:
     ``alt`` as its text alternative (default :func:`planar3r.ui.a11y.figure_alt`)."""
     from io import BytesIO
 
-    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    from ..plotting import save_png
 
-    FigureCanvasAgg(figure)
     buffer = BytesIO()
-    figure.savefig(buffer, format="png", dpi=80)
+    save_png(figure, buffer, dpi=80)  # the one writer of static figures, smaller for a panel
     data = base64.b64encode(buffer.getvalue()).decode("ascii")
     alt = html.escape(a11y.figure_alt(figure) if alt is None else alt, quote=True)
     return f'<img src="data:image/png;base64,{data}" alt="{alt}" style="max-width:{width}">'
