@@ -11,6 +11,7 @@ import urllib.error
 import urllib.parse
 import urllib.request
 
+import pace
 import pytest
 
 from .browser_support import PageWatch, free_port
@@ -75,8 +76,10 @@ def test_on_every_interface_a_post_without_the_xsrf_value_is_refused_the_beacon_
             "the page has no XSRF cookie for its beacon"
         closed_id = KERNEL_USED.findall(server.log_text())[0]
     finally:
-        close_page(watch)
-    server.wait_for(re.compile(rf"Kernel shutdown: {closed_id}"), timeout=60)
+        # with the server: the context stays until the beacon is seen (closed at once, the
+        # context may take the beacon's request with it)
+        close_page(watch, server)
+    server.wait_for(re.compile(rf"Kernel shutdown: {closed_id}"), timeout=pace.seconds(60))
     server.wait_pool_warm()
 
     # a page loaded as a browser would (cookies kept), then POSTs to shut its kernel down
@@ -96,5 +99,5 @@ def test_on_every_interface_a_post_without_the_xsrf_value_is_refused_the_beacon_
     assert kernel_id not in KERNEL_SHUT_DOWN.findall(server.log_text())
 
     assert post(opener, shutdown, {"_xsrf": cookies["_xsrf"]}) == 204
-    server.wait_for(re.compile(rf"Kernel shutdown: {kernel_id}"), timeout=60)
+    server.wait_for(re.compile(rf"Kernel shutdown: {kernel_id}"), timeout=pace.seconds(60))
     assert kernel_status(base, server.token, kernel_id) == 404
