@@ -88,6 +88,7 @@ from .sliders import (
     angle_slider,
     bound_slider,
     length_slider,
+    length_sliders,
     refuse_outside_range,
     refuse_renamed,
     spoken_name,
@@ -99,7 +100,8 @@ __all__ = [
     "BODY_TEXT_PX", "Explorer", "HIDE_ANSWERS", "HIDE_ITS", "HIDE_SOLUTION", "LIVE_DPI",
     "RENAMED", "RenamedKeywordError", "SHOW_ANSWERS", "SHOW_ITS", "SHOW_SOLUTION",
     "SliderRangeError", "angle_slider", "bound_slider", "figure_html", "html_table",
-    "length_slider", "question_html", "refuse_renamed", "spoken_name", "text", "triple",
+    "length_slider", "length_sliders", "question_html", "refuse_renamed", "spoken_name", "text",
+    "triple",
     "wrap_degrees",
 ]
 

@@ -83,6 +83,15 @@ def length_slider(name: str, value: float, low: float = 0.05, high: float = 2.0,
     return a11y.name_control(slider, label or spoken_name(name), "m")
 
 
+def length_sliders(lengths) -> dict[str, widgets.FloatSlider]:
+    """The three link-length sliders ``l1, l2, l3`` (m) at ``lengths``, by name.
+
+    >>> sorted(length_sliders((1, 0.5, 0.25)))
+    ['l1', 'l2', 'l3']
+    """
+    return {f"l{i + 1}": length_slider(f"l{i + 1}", v) for i, v in enumerate(lengths)}
+
+
 def wrap_degrees(value: float) -> float:
     """An angle in deg wrapped to (-180, 180], reduced exactly: see
     :func:`planar3r.core.angles.wrap_degrees`.

@@ -90,8 +90,7 @@ class SingularityExplorer(live.Explorer):
         self._lengths = None
         self._view = None
         controls = {f"q{i + 1}": live.angle_slider(f"q{i + 1}", v) for i, v in enumerate(q_deg)}
-        controls |= {f"l{i + 1}": live.length_slider(f"l{i + 1}", v)
-                     for i, v in enumerate(lengths)}
+        controls |= live.length_sliders(lengths)
         super().__init__(controls, width=8.0, height=4.0, dpi=live.LIVE_DPI,
                          show_answers=show_answers)
         # The first draw laid the panels out; keep that layout, so that a redraw after a change

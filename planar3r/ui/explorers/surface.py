@@ -129,8 +129,7 @@ class SurfaceExplorer(live.Explorer):
         self._lengths = None
         self._limits = None
         controls = {"q2": live.angle_slider("q2", q2), "q3": live.angle_slider("q3", q3)}
-        controls |= {f"l{i + 1}": live.length_slider(f"l{i + 1}", v)
-                     for i, v in enumerate(lengths)}
+        controls |= live.length_sliders(lengths)
         super().__init__(controls, width=9.6, height=3.4, dpi=live.LIVE_DPI,
                          show_answers=show_answers)
         # The first draw (in super().__init__) ran the constrained layout; keep its positions.
