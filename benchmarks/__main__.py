@@ -32,7 +32,7 @@ def main(argv: list[str] | None = None) -> int:
     # the machine first: every timing row is also given as a multiple of this baseline, and the
     # budgets are judged on that multiple
     base = baseline.measure(repeats=5 if args.quick else 9, together=True)
-    # the browser set-up's deadlines (tests/pace.py) stretched by the same measurement
+    # the browser set-up's deadlines (tests/support/pace.py) stretched by the same measurement
     os.environ.setdefault("PLANAR3R_PACE", f"{base.busy_factor:.3f}")
     os.environ["PLANAR3R_BASELINE_MS"] = f"{base.ms:.3f}"  # for the rows' notes' goals
     header = ["## planar3r benchmark", "", f"`{command}`", "", *machine.describe(),

@@ -9,7 +9,7 @@ fast (a slower CPU, or a busy one).
 
 Both the benchmark (every timing row is also given as a multiple of ``b``, and the budgets are
 judged on that multiple) and the tests (every deadline is stretched by the factor, see
-``tests/pace.py``) measure it once, at their start, with :func:`measure`.
+``tests/support/pace.py``) measure it once, at their start, with :func:`measure`.
 
 Nothing here imports planar3r: the baseline must not change when the package does.
 """

@@ -1,7 +1,7 @@
 """Rows 4: in a real browser, from a key press on a slider to the figure's new pixels.
 
 Every notebook of :mod:`planar3r.ui.collection` is served as an app, as the browser tests serve it
-(:mod:`tests/browser/browser_support.py <browser.browser_support>`: Voila on 127.0.0.1 in an
+(:mod:`tests/support/browser.py <support.browser>`: Voila on 127.0.0.1 in an
 isolated Jupyter environment, Debian's Chromium headless through Playwright, offline but for
 127.0.0.1). On each explorer, every slider (``--quick``: the first one of each kind) gets
 :data:`PRESSES` real key presses, one increment at a time in both directions (two steps one way,
@@ -169,12 +169,12 @@ class Press:
 
 
 def _support():
-    """The browser tests' set-up (``tests/browser/browser_support.py``), imported as pytest
+    """The browser tests' set-up (``tests/support/browser.py``), imported as pytest
     imports it (``tests/`` on the path, package ``browser``)."""
     tests = str(ROOT / "tests")
     if tests not in sys.path:
         sys.path.insert(0, tests)
-    from browser import browser_support
+    from support import browser as browser_support
 
     return browser_support
 

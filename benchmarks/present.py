@@ -1,6 +1,6 @@
 """Rows 4: time to interactive of ``make present``, from an address typed to a live slider.
 
-The same set-up as the browser tests (``tests/browser/present_support.py``): ``make present
+The same set-up as the browser tests (``tests/support/present.py``): ``make present
 NB=..`` on a free 127.0.0.1 port, in an isolated Jupyter environment, with its defaults (a pool
 of preheated kernels, figures at SCALE 1.5), and Debian's Chromium driven by Playwright, a fresh
 browser context (empty cache) per page. A page's time runs from asking for its address to the
@@ -39,7 +39,8 @@ NOTEBOOKS = ("01", "02", "03", "04")
 def _support():
     """The browser tests' helpers (``tests/browser``), or the reason they cannot run."""
     sys.path.insert(0, str(ROOT / "tests"))
-    from browser import browser_support, present_support
+    from support import browser as browser_support
+    from support import present as present_support
 
     try:
         import playwright.sync_api  # noqa: F401

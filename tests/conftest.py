@@ -7,9 +7,8 @@ from __future__ import annotations
 import atexit
 import signal
 
-import pace
-import reaper
 from hypothesis import HealthCheck, settings
+from support import pace, reaper
 
 settings.register_profile(
     "planar3r",
@@ -58,7 +57,8 @@ if signal.getsignal(signal.SIGINT) == signal.SIG_IGN:
 
 def pytest_report_header(config):
     return [f"pace: {pace.describe()}; every deadline is stretched by this factor",
-            f"run id: {RUN} (PLANAR3R_RUN_IDS; python tests/reaper.py {RUN} stops what is left)"]
+            f"run id: {RUN} (PLANAR3R_RUN_IDS; python tests/support/reaper.py {RUN} stops what "
+            "is left)"]
 
 
 def pytest_unconfigure(config):

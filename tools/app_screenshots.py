@@ -15,7 +15,7 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "tests"))
 
-from browser import browser_support as support  # noqa: E402
+from support import browser as support  # noqa: E402
 
 from planar3r.ui.collection import notebook  # noqa: E402
 

@@ -13,7 +13,7 @@ so any pyplot backend may be active). Two things of ipympl 0.10 are changed, and
 
 Those names are private to matplotlib and ipympl; :data:`IPYMPL_TESTED` is the range of ipympl
 versions this was written for (pyproject.toml holds the same upper bound), and
-``tests/test_canvas.py`` fails on a version that changes them.
+``tests/ui/test_canvas.py`` fails on a version that changes them.
 """
 
 from __future__ import annotations

@@ -9,8 +9,7 @@ Without Chromium the tests skip, saying how to get it; with PLANAR3R_REQUIRE_BRO
 from __future__ import annotations
 
 import pytest
-
-from .browser_support import (
+from support.browser import (
     NOTEBOOKS,
     SCREENSHOTS,
     PageWatch,

@@ -12,11 +12,9 @@ import shutil
 import time
 from pathlib import Path
 
-import pace
-import reaper
-
-from .browser_support import NOTEBOOKS, ExplorerView, lab_notebook, start_lab
-from .present_support import present_env, start_present
+from support import pace, reaper
+from support.browser import NOTEBOOKS, ExplorerView, lab_notebook, start_lab
+from support.present import present_env, start_present
 
 
 def test_held_open_until_stopped(voila, browser, page_watch, jupyter_dirs, tmp_path):
@@ -49,6 +47,6 @@ def test_held_open_until_stopped(voila, browser, page_watch, jupyter_dirs, tmp_p
 
 
 def _port() -> int:
-    from .browser_support import free_port
+    from support.browser import free_port
 
     return free_port()

@@ -20,16 +20,16 @@ from __future__ import annotations
 import re
 
 import pytest
-
-from planar3r.ui.collection import NOTEBOOKS as COLLECTION
-
-from .a11y_support import axe_violations, describe, tab_walk
-from .browser_support import (
+from support.a11y import axe_violations, describe, tab_walk
+from support.browser import (
     CHANGE_TIMEOUT_MS,
     PageWatch,
     assert_no_errors_on_page,
     keep_picture_if_failed,
 )
+
+from planar3r.ui.collection import NOTEBOOKS as COLLECTION
+
 from .test_lecture_mode import (
     NUMBERS,
     Answer,
@@ -371,7 +371,7 @@ def test_no_serious_axe_violation_in_the_practice_notebook(chromium_path, page_w
     import subprocess
     import sys
 
-    from .browser_support import isolated_env, start_voila
+    from support.browser import isolated_env, start_voila
 
     folder = tmp_path / "practice"
     folder.mkdir()

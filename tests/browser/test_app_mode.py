@@ -14,12 +14,11 @@ import urllib.request
 from pathlib import Path
 
 import nbformat
-import pace
 import pytest
 from nbclient import NotebookClient
-
-from .browser_support import isolated_env, lab_notebook, lab_run_all, start_lab, start_voila
-from .present_support import KERNEL_STARTED, present_tool
+from support import pace
+from support.browser import isolated_env, lab_notebook, lab_run_all, start_lab, start_voila
+from support.present import KERNEL_STARTED, present_tool
 
 pytestmark = pytest.mark.slow
 

@@ -19,14 +19,9 @@ from dataclasses import dataclass
 import nbformat
 import numpy as np
 import pytest
-from support import exam_H
-
-import planar3r
-from planar3r import exam
-from planar3r.ui.collection import NOTEBOOKS as COLLECTION
-
-from .a11y_support import axe_violations, describe
-from .browser_support import (
+from support.a11y import axe_violations, describe
+from support.arms import exam_H
+from support.browser import (
     CHANGE_TIMEOUT_MS,
     HIDE_ANSWERS,
     NOTEBOOKS,
@@ -38,6 +33,10 @@ from .browser_support import (
     numbers_in,
     readout_row,
 )
+
+import planar3r
+from planar3r import exam
+from planar3r.ui.collection import NOTEBOOKS as COLLECTION
 
 pytestmark = pytest.mark.browser
 

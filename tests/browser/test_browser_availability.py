@@ -5,8 +5,7 @@ from __future__ import annotations
 
 import pytest
 from _pytest.outcomes import Failed, Skipped
-
-from . import browser_support
+from support import browser as browser_support
 
 
 @pytest.fixture

@@ -1,7 +1,7 @@
 """A run leaves nothing running, however it ends: a pytest that started Voila (with a page's
 kernel), JupyterLab (with a notebook's kernel), ``make present`` (with its pool) and Chromium is
 stopped with SIGTERM (as CI's timeout does) or SIGINT (Ctrl-C), and
-afterwards no process of its run is left (``tests/reaper.py``: every process the run starts
+afterwards no process of its run is left (``tests/support/reaper.py``: every process the run starts
 carries its id in its environment, also the kernels, which run in sessions of their own)."""
 
 from __future__ import annotations
@@ -13,11 +13,9 @@ import subprocess
 import sys
 import time
 
-import pace
 import pytest
-import reaper
-
-from .browser_support import ROOT
+from support import pace, reaper
+from support.browser import ROOT
 
 pytestmark = [pytest.mark.browser, pytest.mark.slow]
 

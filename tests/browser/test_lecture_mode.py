@@ -26,13 +26,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 import pytest
-from support import exam_H
-
-import planar3r
-from planar3r import exam
-from planar3r.ui.collection import NOTEBOOKS as COLLECTION
-
-from .browser_support import (
+from support.arms import exam_H
+from support.browser import (
     CHANGE_TIMEOUT_MS,
     HIDE_ANSWERS,
     HIDE_SOLUTION,
@@ -43,6 +38,10 @@ from .browser_support import (
     images_differ,
     timing,
 )
+
+import planar3r
+from planar3r import exam
+from planar3r.ui.collection import NOTEBOOKS as COLLECTION
 
 pytestmark = pytest.mark.browser
 

@@ -12,11 +12,10 @@ import urllib.parse
 import urllib.request
 
 import nbformat
-import pace
 import pytest
-
-from .browser_support import NOTEBOOKS, ROOT, Server, free_port, isolated_env
-from .present_support import present_env, start_present
+from support import pace
+from support.browser import NOTEBOOKS, ROOT, Server, free_port, isolated_env
+from support.present import present_env, start_present
 
 pytestmark = pytest.mark.slow
 

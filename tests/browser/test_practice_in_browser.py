@@ -2,7 +2,7 @@
 notebook and opens it in JupyterLab, where typing an answer and running its check cell prints ✓
 (or ✗ with a hint); and a filled-in notebook shown as a Voila app prints its verdicts there too.
 The answers typed are those of ``planar3r practice --key`` (tested against independent truth
-in tests/test_practice_checker.py)."""
+in tests/practice/test_checking.py)."""
 
 from __future__ import annotations
 
@@ -15,11 +15,9 @@ import subprocess
 import sys
 
 import nbformat
-import pace
 import pytest
-from practice_truth import fill
-
-from .browser_support import (
+from support import pace
+from support.browser import (
     ROOT,
     Server,
     assert_no_errors_on_page,
@@ -29,6 +27,7 @@ from .browser_support import (
     start_voila,
     wait_kernel_idle,
 )
+from support.practice_truth import fill
 
 pytestmark = pytest.mark.browser
 

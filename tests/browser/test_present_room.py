@@ -19,15 +19,14 @@ import urllib.error
 import urllib.parse
 import urllib.request
 
-import pace
 import pytest
-
-from .browser_support import (
+from support import pace
+from support.browser import (
     PageWatch,
     assert_no_errors_on_page,
     free_port,
 )
-from .present_support import (
+from support.present import (
     KERNEL_SHUT_DOWN,
     KERNEL_USED,
     LIVE_SLIDER,
@@ -43,7 +42,7 @@ from .present_support import (
 pytestmark = [pytest.mark.browser, pytest.mark.slow]
 
 #: The issue's limit for ten pages opened at once on a 2-core machine, in seconds, on the
-#: reference machine: stretched by this machine's factor (``tests/pace.py``).
+#: reference machine: stretched by this machine's factor (``tests/support/pace.py``).
 TEN_PAGES_LIVE_WITHIN = 45.0
 #: How often Voila's culler looks at the kernels with ``CULL=4`` (every 4 s).
 CULL_INTERVAL_S = 4.0

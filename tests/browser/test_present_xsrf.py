@@ -11,11 +11,10 @@ import urllib.error
 import urllib.parse
 import urllib.request
 
-import pace
 import pytest
-
-from .browser_support import PageWatch, free_port
-from .present_support import (
+from support import pace
+from support.browser import PageWatch, free_port
+from support.present import (
     KERNEL_SHUT_DOWN,
     KERNEL_USED,
     LIVE_SLIDER,

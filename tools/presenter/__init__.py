@@ -10,5 +10,5 @@ one module per job, none of them tied to planar3r:
 - :mod:`.supervise`: the child process watched from outside: its log passed on, the banner once
   the server answers, signals passed on; kernels asked about over Jupyter Server's REST API.
 - :mod:`.voila_internals`: the one use of Voila's internals (gzip compression), with the
-  versions it was written for (checked by ``tests/test_present_internals.py``).
+  versions it was written for (checked by ``tests/presenting/test_internals.py``).
 """

@@ -1,5 +1,5 @@
 """The presenter's one use of Voila's internals, kept here with the versions it was written for
-(``tests/test_present_internals.py`` fails on a Voila or Jupyter Server that changes them, and
+(``tests/presenting/test_internals.py`` fails on a Voila or Jupyter Server that changes them, and
 ``pyproject.toml``'s ``present`` extra bounds both below the next version).
 
 **Gzip compression.** Tornado compresses responses when its ``Application`` is built with

@@ -1,0 +1,167 @@
+"""The presenter (``tools/presenter``) on Voila's and Jupyter Server's public interfaces, but for
+one use of Voila's internals, isolated in ``presenter.voila_internals``: this test fails on a
+version that changes what it relies on, so that it is revisited rather than silently wrong; and
+checks that what the rest relies on is public configuration and API, still there."""
+
+from __future__ import annotations
+
+import ast
+import inspect
+import re
+import sys
+from importlib.metadata import version
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[2]
+TOOLS = ROOT / "tools"
+sys.path.insert(0, str(TOOLS))
+
+pytest.importorskip("voila")
+
+from presenter import voila_internals  # noqa: E402
+
+
+def _version(text: str) -> tuple[int, ...]:
+    return tuple(int(part) for part in text.split(".")[:3] if part.isdigit())
+
+
+@pytest.mark.parametrize("package, tested", [("voila", voila_internals.VOILA_TESTED),
+                                             ("jupyter_server",
+                                              voila_internals.JUPYTER_SERVER_TESTED)])
+def test_the_installed_version_is_one_the_presenter_was_written_for(package, tested):
+    low, high = tested
+    assert low <= _version(version(package)) < high, (
+        f"{package} {version(package)}: tools/presenter was written for {low} <= version < "
+        f"{high}; check presenter.voila_internals (and the public options of presenter.launch) "
+        "against it, then widen the range (and the bound in pyproject.toml)")
+
+
+@pytest.mark.parametrize("package, tested", [("voila", voila_internals.VOILA_TESTED),
+                                             ("jupyter_server",
+                                              voila_internals.JUPYTER_SERVER_TESTED)])
+def test_pyproject_bounds_the_presenters_dependencies_as_tested(package, tested):
+    low, high = (".".join(map(str, v)) for v in tested)
+    present = re.search(r"^present = \[(.*)\]$", (ROOT / "pyproject.toml").read_text(), re.M)
+    assert present and f'"{package}>={low},<{high}"' in present.group(1)
+
+
+def test_voila_still_builds_its_application_from_init_settings_and_tornado_settings_too_late():
+    """RoomVoila adds compress_response to what init_settings returns, because Voila.start
+    builds tornado's Application from it and applies tornado_settings after, where Tornado no
+    longer reads compress_response (it adds its gzip transform in Application.__init__)."""
+    import tornado.web
+    from voila.app import Voila
+
+    start = inspect.getsource(Voila.start)
+    assert re.search(r"settings = self\.init_settings\(\)", start)
+    assert re.search(r"tornado\.web\.Application\(\*\*settings\)", start)
+    assert start.index("Application(**settings)") < start.index("self.tornado_settings")
+    assert "compress_response" in inspect.getsource(tornado.web.Application.__init__)
+    assert "GZipContentEncoding" in inspect.getsource(tornado.web.Application.__init__)
+
+
+def test_room_voila_settings_turn_compression_on():
+    from voila.app import Voila
+
+    assert issubclass(voila_internals.RoomVoila, Voila)
+    original = Voila.init_settings
+    try:
+        Voila.init_settings = lambda self: {"base_url": "/"}
+        made = voila_internals.RoomVoila.init_settings(object.__new__(voila_internals.RoomVoila))
+    finally:
+        Voila.init_settings = original
+    assert made == {"base_url": "/", "compress_response": True}
+
+
+def _private_uses(path: Path) -> set[str]:
+    """Attribute names starting with one underscore read or written on anything but ``self``'s
+    own attributes defined in the same file (the presenter's own private state)."""
+    tree = ast.parse(path.read_text())
+    own = {node.attr for node in ast.walk(tree) if isinstance(node, ast.Attribute)
+           and isinstance(node.value, ast.Name) and node.value.id == "self"
+           and isinstance(node.ctx, ast.Store)}
+    own |= {node.name for node in ast.walk(tree)
+            if isinstance(node, (ast.FunctionDef, ast.AsyncFunctionDef))}
+    return {node.attr for node in ast.walk(tree) if isinstance(node, ast.Attribute)
+            and node.attr.startswith("_") and not node.attr.startswith("__")
+            and node.attr not in own}
+
+
+@pytest.mark.parametrize("module", sorted(p.name for p in (TOOLS / "presenter").glob("*.py")))
+def test_no_module_but_voila_internals_touches_a_private_name(module):
+    """The kernel manager, the identity provider, the launch and the supervision use public
+    names only (``_kernels`` of Jupyter's kernel manager, for one, is not read)."""
+    assert _private_uses(TOOLS / "presenter" / module) == set(), module
+
+
+def test_nothing_is_injected_into_main_and_xsrf_checks_are_not_turned_off():
+    for path in [TOOLS / "present.py", *(TOOLS / "presenter").glob("*.py")]:
+        text = path.read_text()
+        assert "__main__\"]" not in text and "sys.modules[__name__]" not in text, path.name
+        if path.parent.name == "presenter":  # present.py names it only to refuse it
+            assert "disable_check_xsrf" not in text and "xsrf_cookies" not in text, path.name
+
+
+#: A stand-in for Voila that logs nothing: it answers HTTP, then exits after its first request.
+SILENT_SERVER = """
+import http.server, sys
+class Handler(http.server.BaseHTTPRequestHandler):
+    def do_GET(self):
+        self.send_response(302); self.send_header("Location", "/"); self.end_headers()
+    def log_message(self, *args):
+        pass
+server = http.server.HTTPServer(("127.0.0.1", int(sys.argv[1])), Handler)
+server.handle_request()
+sys.stdout.write("child: one request, first line\\nchild: second line\\n")
+"""
+
+
+def test_the_banner_is_printed_once_the_server_answers_whatever_it_logs(capsys):
+    """The supervisor reads no log line: a server that prints nothing gets its banner once it
+    answers HTTP (a redirect, not followed), and what it prints after is passed on whole."""
+    import signal
+    import socket
+
+    from presenter import supervise
+
+    with socket.socket() as probe:
+        probe.bind(("127.0.0.1", 0))
+        port = probe.getsockname()[1]
+    saved = {sig: signal.getsignal(sig) for sig in (signal.SIGINT, signal.SIGTERM,
+                                                     signal.SIGHUP)}
+    try:
+        status = supervise.run([sys.executable, "-c", SILENT_SERVER, str(port)], {},
+                               f"http://127.0.0.1:{port}/", None, "=== BANNER ===")
+    finally:
+        for sig, handler in saved.items():
+            signal.signal(sig, handler)
+    out = capsys.readouterr().out
+    assert status == 0
+    assert "=== BANNER ===\n" in out
+    assert "child: one request, first line\nchild: second line\n" in out
+
+
+def test_the_public_hooks_the_presenter_configures_are_there():
+    """What presenter.launch names in Voila's configuration, and the kernel manager's methods
+    that presenter.pool overrides or calls, exist as public, configurable names."""
+    from jupyter_server.auth.identity import IdentityProvider
+    from jupyter_server.services.kernels.kernelmanager import AsyncMappingKernelManager
+    from presenter.identity import RoomIdentityProvider
+    from presenter.pool import RoomKernelManager
+    from voila.app import Voila
+    from voila.configuration import VoilaConfiguration
+
+    assert Voila.class_traits(config=True).keys() >= {"identity_provider_class", "token", "ip",
+                                                      "port_retries", "tornado_settings"}
+    assert VoilaConfiguration.class_traits(config=True).keys() >= {
+        "multi_kernel_manager_class", "preheat_kernel", "default_pool_size"}
+    assert AsyncMappingKernelManager.class_traits(config=True).keys() >= {
+        "cull_idle_timeout", "cull_interval", "cull_connected"}
+    for name in ("start_kernel", "shutdown_all", "notify_connect", "cull_kernel_if_idle",
+                 "list_kernel_ids", "get_kernel", "kernel_model", "__contains__"):
+        assert callable(getattr(AsyncMappingKernelManager, name)), name
+    assert issubclass(RoomKernelManager, AsyncMappingKernelManager)
+    assert issubclass(RoomIdentityProvider, IdentityProvider)
+    assert "get_user" in vars(IdentityProvider)
