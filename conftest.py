@@ -14,13 +14,18 @@ def pytest_collection_modifyitems(config, items):
     """How ``make test`` spreads the suite over processes (``-n N --dist loadgroup``): every
     browser test in one process, one after another and first (they share one browser and its
     servers, time what a page does, and take longest), beside it every other module's tests
-    -- a notebook's cells, a module's doctests -- in one process each. Without ``-n`` nothing
+    -- a notebook's cells, a module's doctests -- in one process each (the real hub's tests,
+    tests/hub/, all in one: they share one hub). Without ``-n`` nothing
     changes but the order: the browser tests first (after pytest ordered them by their
     fixtures)."""
-    browser = [item for item in items if item.get_closest_marker("browser")]
-    rest = [item for item in items if not item.get_closest_marker("browser")]
-    for item in browser:
-        item.add_marker(pytest.mark.xdist_group("browser"))
-    for item in rest:
-        item.add_marker(pytest.mark.xdist_group(item.nodeid.split("::")[0]))
+    def group(item) -> str:
+        path = item.nodeid.split("::")[0]
+        if path.startswith("tests/hub/"):
+            return "hub"  # the real hub's tests share one hub (a session fixture) and browser
+        return "browser" if item.get_closest_marker("browser") else path
+
+    browser = [item for item in items if group(item) == "browser"]
+    rest = [item for item in items if group(item) != "browser"]
+    for item in items:
+        item.add_marker(pytest.mark.xdist_group(group(item)))
     items[:] = browser + rest

@@ -196,10 +196,7 @@ DEFINED = {
 #: The public names each of them had from another module of the package (``from .x import y``):
 #: they worked too (``planar3r.live.live_figure``, ``answers.TIME_RTOL``).
 HANDED_ON = {
-    "planar3r.answers": (
-        "HALF_TURN_RTOL", "JointProfile", "Motion", "RADIUS_RTOL", "Region", "RestToRestPlan",
-        "TIME_RTOL", "case_b_displacement", "finite_scalar", "link_lengths",
-    ),
+    "planar3r.answers": ("TIME_RTOL",),  # documented in the README ("Limits")
     "planar3r.arm": ("GRID_STEP", "finite_array", "positive_length"),
     "planar3r.canvas": ("display_scale",),
     "planar3r.cli": (
@@ -228,10 +225,6 @@ HANDED_ON = {
     "planar3r.figures": ("NOTEBOOKS", "plan_rest_to_rest"),
     "planar3r.kinematics": ("RIM_RTOL", "finite_scalar", "link_lengths", "wrap"),
     "planar3r.live": ("app_mode", "display_scale", "live_figure", "positive_scalar"),
-    "planar3r.manipulability": (
-        "CRITICAL_MERGE_RAD", "CRITICAL_RTOL", "CRITICAL_ZERO_RAD", "GRID_END_RAD",
-        "MAXIMISER_GTOL", "arm_scale", "finite_array", "link_lengths", "positive_scalar", "wrap",
-    ),
     "planar3r.planning": (
         "Motion", "Planar3R", "finite_array", "min_time_motion", "min_time_profile",
         "positive_bounds", "wrap", "wrist_on_base",
@@ -249,10 +242,6 @@ HANDED_ON = {
     "planar3r.plotting.workspaces": (
         "Planar3R", "Region", "SECONDARY_COLOR", "WORKSPACE_COLOR", "circle_xy", "draw_arm",
         "draw_links", "figure", "finish", "legend_below", "orientations_reached", "square_axes",
-    ),
-    "planar3r.practice.checking": (
-        "ANGLE_TOL_DEG", "ANSWERS", "CHECK_EDGE_DEG", "CHECK_EDGE_RTOL", "ExamData", "GRID_STEP",
-        "H_MAX_DIGITS", "NAMES", "NEGATIVE_LENGTH_RTOL", "RADIANS_SLACK_RAD", "T_TOL_S",
     ),
     "planar3r.practice.grading": (
         "DataError", "ExamData", "KEY_COLUMNS", "KEY_FILE", "MAX_NOTEBOOK_BYTES", "NAMES",

@@ -128,10 +128,16 @@ def arm_scale(l1: float, l2: float, l3: float) -> float:
     return math.ldexp(1.0, math.frexp(size)[1] - 1)
 
 
-def _wrist(l1: float, l2: float, l3: float, x: float, y: float, phi: float):
-    """The wrist point ``(wx, wy)``, its distance ``r`` from the base, and the tolerance ``tol``
-    (m) within which ``r`` is on a rim; ``r = inf`` for a pose beyond the arm's reach (so that
-    nothing overflows for a pose such as ``x = 1e200``)."""
+def wrist_point(l1: float, l2: float, l3: float, x: float, y: float,
+                phi: float) -> tuple[float, float, float, float]:
+    """The wrist point ``(wx, wy)`` of the pose ``(x, y, phi)`` (m, m, rad), its distance ``r``
+    from the base, and the tolerance ``tol`` (m) within which ``r`` is on a rim; ``r = inf`` for
+    a pose beyond the arm's reach (so that nothing overflows for a pose such as ``x = 1e200``).
+    The lengths are not checked (the public entries check them first).
+
+    >>> [round(float(v), 6) for v in wrist_point(1, 0.5, 0.25, 1.25, 0.5, 0.0)[:3]]
+    [1.0, 0.5, 1.118034]
+    """
     size = l1 + l2 + l3
     tol = RIM_RTOL * size
     with np.errstate(over="ignore"):  # |p| beyond the largest float: inf, out of reach
@@ -156,7 +162,7 @@ def wrist_on_base(l1: float, l2: float, l3: float, x: float, y: float, phi: floa
     x, y = finite_scalar("x", x, "m"), finite_scalar("y", y, "m")
     phi = wrap(finite_scalar("phi", phi, "rad"))
     l1, l2, l3, x, y = _scaled(l1, l2, l3, x, y)
-    _, _, r, tol = _wrist(l1, l2, l3, x, y, phi)
+    _, _, r, tol = wrist_point(l1, l2, l3, x, y, phi)
     return bool(abs(l1 - l2) <= tol and r <= tol)
 
 
@@ -226,7 +232,7 @@ def ik(l1: float, l2: float, l3: float, x: float, y: float, phi: float) -> np.nd
     # brought to size 1 (angles do not depend on the scale; (Ra - r)(Ra + r) would overflow).
     phi = wrap(finite_scalar("phi", phi, "rad"))
     l1, l2, l3, x, y = _scaled(l1, l2, l3, x, y)
-    wx, wy, r, tol = _wrist(l1, l2, l3, x, y, phi)
+    wx, wy, r, tol = wrist_point(l1, l2, l3, x, y, phi)
     ra, Ra = abs(l1 - l2), l1 + l2
     if r > Ra + tol or r < ra - tol:
         return np.empty((0, 3))

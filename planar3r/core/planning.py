@@ -106,15 +106,16 @@ def plan_rest_to_rest(arm: Planar3R, r_start, r_goal, V, A) -> RestToRestPlan:
     goals = arm.ik(*r_goal)
     free_start = len(starts) > 0 and wrist_on_base(*arm.lengths, *r_start)
     free_goal = len(goals) > 0 and wrist_on_base(*arm.lengths, *r_goal)
-    candidates = tuple(_fastest_member(qa, qb, free_start, free_goal, r_start[2], r_goal[2], V, A)
+    candidates = tuple(fastest_member(qa, qb, free_start, free_goal, r_start[2], r_goal[2], V, A)
                        for qa in starts for qb in goals)
     return RestToRestPlan(r_start, r_goal, starts, goals, candidates, free_start, free_goal)
 
 
-def _fastest_member(qa: np.ndarray, qb: np.ndarray, free_start: bool, free_goal: bool,
+def fastest_member(qa: np.ndarray, qb: np.ndarray, free_start: bool, free_goal: bool,
                     phi_a: float, phi_b: float, V: np.ndarray, A: np.ndarray) -> Motion:
-    """The fastest motion from ``qa`` to ``qb``, each taken over its family when its ``q1`` is
-    free (the sub-arm folded, ``q2 = pi``); see the module's docstring."""
+    """The fastest motion from ``qa`` to ``qb`` (rad), each taken over its family when its ``q1``
+    is free (the sub-arm folded, ``q2 = pi``; ``phi_a``, ``phi_b`` the poses' orientations in rad),
+    under the bounds ``V`` (rad/s), ``A`` (rad/s^2); see the module's docstring."""
     if not (free_start or free_goal):
         return min_time_motion(qa, qb, V, A)
     delta2 = float(wrap(qb[1] - qa[1]))

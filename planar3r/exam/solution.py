@@ -302,7 +302,7 @@ def solution_markdown(sol: Solution) -> str:
     add("### Inverse kinematics")
     add("")
     for name, pose in (("A", sol.start), ("B", sol.goal)):
-        names = [f"{name}{p}" for p in answers._primes(len(pose.solutions))]
+        names = [f"{name}{p}" for p in answers.prime_marks(len(pose.solutions))]
         listed = "; ".join(f"q_{n} = {vector(q)}" for n, q in zip(names, pose.solutions,
                                                                     strict=True))
         if pose.free_q1:

@@ -16,8 +16,8 @@ from ..core.formats import number, percentage
 from ..exam import DataError, ExamData
 from ..exam.variant import draw_variant
 from ._files import write_atomically
-from .checking import _verdicts, verdicts
-from .key import NAMES, _truth, truth_from_key
+from .checking import verdicts, verdicts_against
+from .key import NAMES, truth_from_key, truth_of
 from .reading import MAX_NOTEBOOK_BYTES, NotebookError, read_notebook
 from .roster import KEY_COLUMNS, KEY_FILE
 
@@ -130,8 +130,8 @@ def grade_notebook(raw: bytes | None, student: str, data: ExamData,
         try:
             truth = truth_from_key(data, key)
         except (ValueError, TypeError, KeyError, DataError):
-            truth = _truth(data)
-        checked = {v.name: v for v in _verdicts(truth, given)}
+            truth = truth_of(data)
+        checked = {v.name: v for v in verdicts_against(truth, given)}
     else:
         checked = {v.name: v for v in verdicts(data, **given)}
     for name in NAMES:

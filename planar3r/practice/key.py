@@ -220,7 +220,7 @@ def area_tol(h_max: float) -> float:
 
 
 @dataclass(frozen=True)
-class _Truth:
+class Truth:
     """What the checker needs: the key, both maximisers (and the exam grid's best point, in
     deg), the candidate motions, and the tolerances of this arm."""
 
@@ -234,7 +234,9 @@ class _Truth:
 
 
 @functools.lru_cache(maxsize=64)
-def _truth(data: ExamData) -> _Truth:
+def truth_of(data: ExamData) -> Truth:
+    """The :class:`Truth` of the exam ``data``: its key, maximisers, plan and tolerances (cached:
+    a class's notebooks share their exams' truths)."""
     arm = data.arm
     ((r1, R1),) = arm.primary_workspace().annuli
     size = sum(data.lengths_m)
@@ -251,15 +253,15 @@ def _truth(data: ExamData) -> _Truth:
     key = PracticeKey(_clean(r1, size), _clean(R1, size), secondary, singular,
                       _clean(best_h.value, size**2), maximisers[0], _clean(plan.T, plan.T),
                       _deg(plan.best.q_goal))
-    return _Truth(data, key, maximisers, plan, _deg(best_h.grid_configuration),
+    return Truth(data, key, maximisers, plan, _deg(best_h.grid_configuration),
                   length_tol(data), area_tol(best_h.value))
 
 
-def truth_from_key(data: ExamData, key: dict[str, Any]) -> _Truth:
+def truth_from_key(data: ExamData, key: dict[str, Any]) -> Truth:
     """What the checker needs for ``data``, its answers taken from ``key`` (a row of a roster's
     ``key.csv``, as :meth:`PracticeKey.as_json` writes it) instead of computed again: grading a
     class costs the candidate motions only. The exam grid's best point is not in the key; a
-    point as good is right through H (see :func:`~planar3r.practice.checking._is_maximiser`)."""
+    point as good is right through H (see :func:`~planar3r.practice.checks.is_maximiser`)."""
     plan = data.plan()
     if not plan.reachable:
         raise DataError("goal", "the pose is out of reach")
@@ -270,7 +272,7 @@ def truth_from_key(data: ExamData, key: dict[str, Any]) -> _Truth:
                          float(key["H_max"]), (q2, q3), float(key["T"]),
                          tuple(float(v) for v in key["q_goal"]))
     maximisers = ((q2, q3), (_clean(-q2, 180.0), _clean(-q3, 180.0)))
-    return _Truth(data, as_key, maximisers, plan, (q2, q3), length_tol(data),
+    return Truth(data, as_key, maximisers, plan, (q2, q3), length_tol(data),
                   area_tol(as_key.H_max))
 
 
@@ -303,4 +305,4 @@ def answer_key(data: ExamData) -> PracticeKey:
     >>> key.r1, round(key.H_max, 4), [round(q, 2) for q in key.q_goal]
     (0.25, 0.7955, [53.13, -90.0, 36.87])
     """
-    return _truth(data).key
+    return truth_of(data).key

@@ -11,7 +11,6 @@ from ..core.formats import number
 from ..exam import ExamData
 from ..exam.variant import statement_markdown
 from ._files import write_atomically
-from .checking import _count
 from .key import (
     ANGLE_TOL_DEG,
     ANSWER_TAG,
@@ -23,6 +22,7 @@ from .key import (
     QUESTIONS,
     T_TOL_S,
 )
+from .values import count_words
 
 
 def _demoted(markdown: str) -> str:
@@ -106,7 +106,7 @@ def _introduction(seed: int | None, student: str | None) -> str:
         "Change an answer and check again as often as you like: the check says whether an answer "
         "is right, never what it is. Numbers are checked, not strings: lengths to "
         f"{number(LENGTH_TOL_M * 1000)} mm per metre of the arm's reach (l1 + l2 + l3), H* to "
-        f"{_count(H_MAX_DIGITS)} significant digits, T to {number(T_TOL_S * 1000)} ms, angles "
+        f"{count_words(H_MAX_DIGITS)} significant digits, T to {number(T_TOL_S * 1000)} ms, angles "
         f"to {number(ANGLE_TOL_DEG)} deg modulo a full turn (180 and −180 are the same), lists "
         "of pairs in any order; a configuration where H is H* to the digits asked is a "
         "maximiser.",

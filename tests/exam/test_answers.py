@@ -213,16 +213,17 @@ def test_one_tolerance_decides_ties_and_slack():
 
 
 def test_no_second_copy_of_a_case_description_a_tie_tolerance_or_a_reachability_sentence():
-    """The sentences live in planar3r/exam/answers.py only: grep the rest of the package."""
+    """The sentences live in planar3r/exam/answers/ only: grep the rest of the package."""
     from pathlib import Path
 
-    package = Path(answers.__file__).parents[1]
+    package = Path(answers.__file__).parents[2]
     phrases = [r"coast at V", r"bang-bang", r"triangular", r"peak √", r"out of reach:",
                r"wrist point .* is .* from the base", r"TIE_S\b", r"TIME_RTOL\s*=", r"TIME_TOL",
                r"CASE_TEXT", r"CASE_MEANING", r"same time T"]
     offenders = []
     for path in package.rglob("*.py"):
-        if path.name in ("answers.py", "trajectory.py", "workspace.py", "tolerances.py"):
+        if path.parent.name == "answers" or path.name in ("trajectory.py", "workspace.py",
+                                                            "tolerances.py"):
             continue  # the sentences, and the two docstrings that derive cases and pieces
         text = path.read_text()
         offenders += [f"{path.name}: {p}" for p in phrases if re.search(p, text)]
