@@ -69,8 +69,17 @@ class Region:
 
     @property
     def area(self) -> float:
-        """Area in m^2: the sum of ``pi (outer^2 - inner^2)`` over the annuli."""
-        return float(sum(np.pi * (outer**2 - inner**2) for inner, outer in self.annuli))
+        """Area in m^2: the sum of ``pi (outer^2 - inner^2)`` over the annuli, computed as
+        ``pi (outer - inner) (outer + inner)``: infinite beyond the largest float (an annulus of
+        1e155 m), never an OverflowError, and without the cancellation of two squares.
+
+        >>> Region(((0.75, 1.25),)).area == np.pi * (1.25**2 - 0.75**2)
+        True
+        >>> Region(((0.0, 1e300),)).area
+        inf
+        """
+        return float(sum(np.pi * (outer - inner) * (outer + inner)
+                         for inner, outer in self.annuli))
 
     def contains(self, x, y) -> np.ndarray:
         """Whether the points ``(x, y)`` (m, broadcast together) lie in the region, boundaries

@@ -21,6 +21,7 @@ from .basics import (
     ROUND_LIMITS,
     SECONDARY_COLOR,
     WORKSPACE_COLOR,
+    base_tip_line,
     circle_xy,
     draw_arm,
     draw_links,
@@ -37,6 +38,8 @@ from .basics import (
     square_axes,
 )
 from .manipulability import (
+    area_unit,
+    h_limit,
     ELLIPSE_COLOR,
     MANIPULABILITY_CMAP,
     OPTIMUM_COLORS,
@@ -93,8 +96,9 @@ from .workspaces import (
 __all__ = [
     "ARM_COLOR", "BOUND_STYLE", "DPI", "ELLIPSE_COLOR", "LINK_COLORS", "MANIPULABILITY_CMAP",
     "MAX_WIDTH", "OPTIMUM_COLORS", "RIM_COLORS", "ROUND_LIMITS", "SADDLE_STYLE", "SECONDARY_COLOR",
-    "WORKSPACE_COLOR", "circle_xy", "draw_arm", "draw_bounds", "draw_level_curves", "draw_links",
-    "draw_profiles", "draw_region", "draw_surface", "ellipse_xy", "figure", "finish", "save_png",
+    "WORKSPACE_COLOR", "area_unit", "base_tip_line", "circle_xy", "draw_arm", "draw_bounds",
+    "draw_level_curves", "draw_links",
+    "draw_profiles", "draw_region", "draw_surface", "ellipse_xy", "figure", "finish", "h_limit", "save_png",
     "joint_title", "legend_below", "level_curves", "manipulability_axes", "manipulability_levels",
     "motion_animation", "pair_label", "plot_configurations", "plot_dh_frames", "plot_ellipses",
     "plot_equal_link_optima", "plot_H_along_q1", "plot_joint_positions", "plot_manipulability",

@@ -8,6 +8,9 @@ wide at :data:`DPI` dots per inch (960 px), every text at least 10 pt.
 
 from __future__ import annotations
 
+import decimal
+import math
+
 import numpy as np
 from matplotlib.axes import Axes
 from matplotlib.figure import Figure
@@ -16,6 +19,7 @@ from matplotlib.lines import Line2D
 from ..core.arm import Planar3R
 from ..core.formats import length, vector
 from ..core.manipulability import velocity_ellipse
+from ..core.tolerances import FOLDED_TIP_RTOL
 
 #: The Okabe-Ito palette (Okabe and Ito, 2008): colours that readers with any common colour-vision
 #: deficiency tell apart; the figures use these (and line styles, markers and labels besides).
@@ -171,6 +175,26 @@ def ellipse_xy(arm: Planar3R, q, scale: float = 1.0, n: int = 121) -> np.ndarray
     outline = (directions @ (semi_axes[:, None] * unit)).T * scale
     return outline + arm.fk(q)[:2]
 
+def base_tip_line(arm: Planar3R, q, extent: float = 1.1) -> np.ndarray:
+    """The line through the base and the tip at ``q`` (rad), ``extent`` times the reach on each
+    side of the base, shape (2, 2): its two ends. With the tip on the base (the arm folded onto
+    it, to :data:`~planar3r.core.tolerances.FOLDED_TIP_RTOL` of the reach), the line along link
+    1. At a singular configuration every joint lies on it.
+
+    >>> base_tip_line(Planar3R(1, 0.5, 0.25), [np.pi / 2, 0, 0]).round(3).tolist()
+    [[-0.0, -1.925], [0.0, 1.925]]
+    """
+    reach = sum(arm.lengths)
+    tip = arm.fk(q)[:2]
+    distance = float(np.hypot(*tip))
+    if distance > FOLDED_TIP_RTOL * reach:
+        direction = tip / distance
+    else:
+        direction = np.array([np.cos(q[0]), np.sin(q[0])])
+    end = extent * reach * direction
+    return np.array([-end, end])
+
+
 def square_axes(ax: Axes, reach: float, title: str = "") -> None:
     """Equal scales, a square view of +-1.1 reach, and axes labelled in m."""
     ax.set_aspect("equal")
@@ -284,11 +308,18 @@ def round_up(x: float) -> float:
 
     >>> round_up(0.835), round_up(1.925), round_up(0.0041), round_up(103.5)
     (1.0, 2.0, 0.005, 125.0)
+    >>> round_up(1e-300), round_up(1.7e308)  # a round value beyond the largest float: x itself
+    (1e-300, 1.7e+308)
     """
-    exponent = int(np.floor(np.log10(x)))
+    x = float(x)
+    if not (math.isfinite(x) and x > 0):
+        raise ValueError(f"x must be a positive finite number, got {x!r}")
+    exponent = math.floor(math.log10(x))
     power = 10.0**exponent
     step = next(v for v in ROUND_LIMITS if v * power >= x * (1 - 1e-12))
-    return round(step * power, 12 - exponent)
+    if not math.isfinite(step * power):
+        return x
+    return float(decimal.Decimal(step) * decimal.Decimal(10) ** exponent)
 
 
 def snap_limit(needed: float, current: float | None, min_fill: float = MIN_FILL) -> float:

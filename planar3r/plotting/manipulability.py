@@ -5,6 +5,8 @@ configurations link by link, H along q1, the optimum for other proportions)."""
 
 from __future__ import annotations
 
+import math
+
 import contourpy
 import numpy as np
 from matplotlib.axes import Axes
@@ -19,6 +21,7 @@ from ..core import formats
 from ..core.angles import wrap
 from ..core.arm import Planar3R
 from ..core.formats import length, listed, speed, vector
+from ..core.kinematics import arm_scale
 from ..core.manipulability import (
     GRID_STEP,
     manipulability_grid,
@@ -47,6 +50,34 @@ SADDLE_STYLE = {"marker": "^", "color": "white", "markeredgecolor": "k", "marker
 
 #: The colour of the velocity ellipse.
 ELLIPSE_COLOR = "#D55E00"
+
+
+def area_unit(lengths) -> tuple[tuple[float, float, float], float, str]:
+    """How ``H`` of the arm ``lengths`` (m) is drawn: the arm at size 1
+    (:func:`planar3r.core.kinematics.arm_scale`), the scale ``s`` by which its lengths were
+    divided, and the unit of the drawn ``H`` for an axis label: ``m$^2$`` for an arm near size 1,
+    ``$2^{2k}$ m$^2$`` (``s = 2^k``) otherwise, where ``H`` in m² would overflow or underflow.
+
+    >>> area_unit((1, 0.5, 0.25))
+    ((1, 0.5, 0.25), 1.0, 'm$^2$')
+    >>> area_unit((1e155, 5e154, 2.5e154))[2]
+    '$2^{1030}$ m$^2$'
+    """
+    scale = arm_scale(*lengths)
+    if scale == 1:
+        return tuple(lengths), 1.0, "m$^2$"
+    unit = tuple(float(v) / scale for v in lengths)
+    return unit, scale, f"$2^{{{2 * (math.frexp(scale)[1] - 1)}}}$ m$^2$"
+
+
+def h_limit(h_max: float) -> float:
+    """The top of an ``H`` axis holding ``h_max`` (m²): a little above it, or 1 when ``H`` is
+    0 everywhere (an arm whose links' ratios exceed what floats hold).
+
+    >>> h_limit(0.7955), h_limit(0.0)
+    (0.835275, 1.0)
+    """
+    return 1.05 * h_max if h_max > 0 else 1.0
 
 
 def manipulability_levels(h_max: float, n: int = 30) -> np.ndarray:
@@ -159,7 +190,7 @@ def surface_axes(ax, h_max: float, title: str = "") -> None:
     ``h_max`` in m^2."""
     ax.set_xlim(-180, 180)
     ax.set_ylim(-180, 180)
-    ax.set_zlim(0, 1.05 * h_max)
+    ax.set_zlim(0, h_limit(h_max))
     ax.set_xticks(np.arange(-180, 181, 90))
     ax.set_yticks(np.arange(-180, 181, 90))
     ax.zaxis.set_major_locator(MaxNLocator(4))
@@ -181,7 +212,7 @@ def wrapped_path_deg(path) -> tuple[np.ndarray, np.ndarray]:
 
 def plot_manipulability(arm: Planar3R, step: float = GRID_STEP, levels: int = 30,
                         surface_step: float = 0.06, saddles: bool = True,
-                        ridges: bool = True) -> Figure:
+                        ridges: bool = True, maxima: bool = True) -> Figure:
     """``H(q2, q3)`` as a 3D surface and as a contour map, with its critical points.
 
     The contour map uses the grid of step ``step`` (rad) and ``levels`` evenly spaced levels
@@ -191,14 +222,20 @@ def plot_manipulability(arm: Planar3R, step: float = GRID_STEP, levels: int = 30
     (red, blue); with ``saddles`` the saddle points of
     :func:`planar3r.core.manipulability.critical_points` are marked by diamonds, and with ``ridges``
     the contour map shows the lines of steepest ascent from each saddle to the peaks (the
-    ridges whose lowest points the saddles are).
+    ridges whose lowest points the saddles are). Without ``maxima`` neither the maximisers nor
+    the value of ``H*`` are marked (the surface and the level curves alone, for the question of
+    plotting ``H``).
     """
+    true_best = arm.max_manipulability()
+    # drawn for the arm at size 1, its H in units of the scale squared (area_unit)
+    lengths, _, unit = area_unit(arm.lengths)
+    arm = Planar3R(*lengths)
     q, H = manipulability_grid(*arm.lengths, step)
     qs = np.linspace(-np.pi, np.pi, 2 * round(np.pi / surface_step) + 1)
     Hs = arm.manipulability(qs[:, None], qs[None, :])
     best = arm.max_manipulability()
     critical = arm.manipulability_critical_points() if saddles or ridges else None
-    norm = Normalize(0.0, best.value)
+    norm = Normalize(0.0, h_limit(best.value) / 1.05)
     d = np.degrees
     sing = singular_points_deg()
     optima = d(best.configurations)
@@ -212,13 +249,14 @@ def plot_manipulability(arm: Planar3R, step: float = GRID_STEP, levels: int = 30
     ax3.plot(sing[:, 0], sing[:, 1], np.zeros(len(sing)), "kx", markersize=7,
              markeredgewidth=2, zorder=1)
     draw_surface(ax3, d(qs), d(qs), Hs.T, norm=norm, zorder=2)
-    for (q2, q3), color in zip(optima, OPTIMUM_COLORS, strict=True):
+    for (q2, q3), color in zip(optima if maxima else (), OPTIMUM_COLORS, strict=False):
         ax3.plot([q2], [q3], [best.value], "o", color=color, markeredgecolor="white",
                  markersize=8, zorder=3)
     if saddles:
         for p in critical.saddles:
             ax3.plot(*d(p.q)[:, None], [p.value], zorder=3, **SADDLE_STYLE)
     surface_axes(ax3, best.value, "Manipulability $H(q_2, q_3)$")
+    ax3.set_zlabel(f"$H$ [{unit}]")
     # Where the two horizontal axes meet, -180 of one would touch 180 of the other: q3 starts
     # at -90. The H label is upright and the axis labels kept clear of the tick labels.
     ax3.set_yticks(np.arange(-90, 181, 90))
@@ -230,7 +268,7 @@ def plot_manipulability(arm: Planar3R, step: float = GRID_STEP, levels: int = 30
     ax = fig.add_subplot(grid[1])
     draw_level_curves(ax, d(q), d(q), H.T, manipulability_levels(best.value, levels),
                       norm=norm)
-    fig.colorbar(ScalarMappable(norm, MANIPULABILITY_CMAP), ax=ax, label="$H$ [m$^2$]",
+    fig.colorbar(ScalarMappable(norm, MANIPULABILITY_CMAP), ax=ax, label=f"$H$ [{unit}]",
                  shrink=0.85)
     if ridges:
         for k, ridge in enumerate(critical.ridges()):
@@ -239,12 +277,12 @@ def plot_manipulability(arm: Planar3R, step: float = GRID_STEP, levels: int = 30
                         label="ridges: steepest ascent from a saddle" if k == 0 else None)
     ax.plot(sing[:, 0], sing[:, 1], "kx", markersize=8, markeredgewidth=2, clip_on=False,
             label="singular: $H = 0$", zorder=5)
-    if saddles:
+    if saddles and critical.saddles:
         points = d(np.array([p.q for p in critical.saddles]))
         ax.plot(points[:, 0], points[:, 1], zorder=5, label="saddles", **SADDLE_STYLE)
-    for (q2, q3), color in zip(optima, OPTIMUM_COLORS, strict=True):
+    for (q2, q3), color in zip(optima if maxima else (), OPTIMUM_COLORS, strict=False):
         ax.plot(q2, q3, "o", color=color, markersize=9, markeredgecolor="white", zorder=6,
-                label=f"$H^*$ = {formats.manipulability(best.value)} at "
+                label=f"$H^*$ = {formats.manipulability(true_best.value)} at "
                       f"{vector(np.radians([q2, q3]))}")
     manipulability_axes(ax, f"Level curves of $H$ ({levels} levels)")
     legend_below(fig, ax, ncols=2)

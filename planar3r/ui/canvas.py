@@ -9,7 +9,16 @@ so any pyplot backend may be active). Two things of ipympl 0.10 are changed, and
   (``_png_is_old``, ``_force_full``, ``_last_buff``);
 - the canvas sends real PNGs from the start (``syncing_data_url = False``): until a browser view
   says "initialized", ipympl 0.10 sends raw RGBA pixels labelled as PNG and stores a base64
-  string without its ``data:`` prefix, which a page showed as a broken image.
+  string without its ``data:`` prefix, which a page showed as a broken image;
+- the toolbar is built without a warning (:func:`toolbar_class`): ipympl's ``Toolbar`` is a
+  traitlets widget and a matplotlib toolbar at once, and traitlets' ``__init__`` passes on to
+  the toolbar's, which needs the canvas: a ``DeprecationWarning`` from traitlets on every
+  figure. Its subclass here ends traitlets' chain of ``__init__`` calls before the toolbar's,
+  which ipympl's ``Toolbar.__init__`` then calls itself, with the canvas.
+
+A figure's size is checked before anything is drawn (:func:`check_figure_size`): positive
+inches and dots per inch, and at most :data:`MAX_PIXELS` pixels, refused before any memory is
+taken.
 
 Those names are private to matplotlib and ipympl; :data:`IPYMPL_TESTED` is the range of ipympl
 versions this was written for (pyproject.toml holds the same upper bound), and
@@ -32,6 +41,46 @@ IPYMPL_TESTED = ((0, 9, 4), (0, 11))
 
 #: The private attributes of matplotlib's web canvas that :meth:`LiveCanvas.get_diff_image` uses.
 PRIVATE_STATE = ("_png_is_old", "_force_full", "_last_buff")
+
+#: The most pixels a live figure may have (at its display scale): 4 times a 4K screen's. A frame
+#: is 4 bytes a pixel, kept twice (the picture and the last frame sent) besides the cached
+#: layers: a larger figure would take gigabytes before showing anything.
+MAX_PIXELS = 4 * 3840 * 2160
+
+
+def check_figure_size(width: float, height: float, dpi: float) -> tuple[float, float, float]:
+    """``(width, height, dpi)`` of a live figure as floats, or a ``ValueError`` naming the one
+    that is not a positive finite number, or saying that the figure would have more than
+    :data:`MAX_PIXELS` pixels (at :func:`planar3r.ui.environment.display_scale`).
+
+    >>> check_figure_size(8, 4, 121)
+    (8.0, 4.0, 121.0)
+    >>> try:
+    ...     check_figure_size(8, 4, 1e5)
+    ... except ValueError as error:
+    ...     print(error)
+    dpi = 100000 makes a figure of 8 x 4 in 320,000,000,000 pixels: at most 33,177,600 (width x height x dpi² <= MAX_PIXELS)
+    """
+    checked = []
+    for name, value, unit in (("width", width, "in"), ("height", height, "in"),
+                              ("dpi", dpi, "dots per inch")):
+        try:
+            x = float(value)
+        except (TypeError, ValueError):
+            x = float("nan")
+        if not (np.isfinite(x) and x > 0):
+            raise ValueError(f"{name} must be a positive finite number of {unit}, got {value!r}")
+        checked.append(x)
+    width, height, dpi = checked
+    scaled = dpi * display_scale()
+    pixels = width * scaled * height * scaled
+    if pixels > MAX_PIXELS:
+        which = "dpi" if dpi > 1000 else "width" if width >= height else "height"
+        given = {"dpi": dpi, "width": width, "height": height}[which]
+        raise ValueError(f"{which} = {given:g} makes a figure of {width:g} x {height:g} in "
+                         f"{pixels:,.0f} pixels: at most {MAX_PIXELS:,} (width x height x dpi² "
+                         "<= MAX_PIXELS)")
+    return width, height, dpi
 
 
 def png_bytes(pixels: np.ndarray, level: int = 1) -> bytes:
@@ -89,6 +138,40 @@ def canvas_class() -> type:
     return LiveCanvas
 
 
+@functools.cache
+def toolbar_class() -> type:
+    """ipympl's toolbar widget, built without traitlets' ``DeprecationWarning`` (see the
+    module's docstring)."""
+    from ipympl.backend_nbagg import Toolbar
+    from matplotlib.backends.backend_webagg_core import NavigationToolbar2WebAgg
+
+    class EndOfTraits:
+        """Ends traitlets' chain of ``__init__`` calls: the toolbar's comes after, called by
+        ``Toolbar.__init__`` with the canvas."""
+
+        def __init__(self, *args, **kwargs) -> None:
+            pass
+
+    return type("LiveToolbar", (Toolbar, EndOfTraits, NavigationToolbar2WebAgg),
+                {"__module__": __name__, "__doc__": "ipympl's Toolbar, quiet."})
+
+
+@functools.cache
+def manager_class() -> type:
+    """ipympl's figure manager, with the toolbar of :func:`toolbar_class`."""
+    from ipympl.backend_nbagg import FigureManager
+    from matplotlib.backends.backend_webagg_core import FigureManagerWebAgg
+
+    class LiveManager(FigureManager):
+        def __init__(self, canvas, num) -> None:
+            # ipympl's FigureManager.__init__, with the quiet toolbar
+            FigureManagerWebAgg.__init__(self, canvas, num)
+            self.web_sockets = [self.canvas]
+            self.toolbar = toolbar_class()(self.canvas)
+
+    return LiveManager
+
+
 def live_figure(width: float = 8.0, height: float = 4.0, dpi: float = 80) -> Figure:
     """A matplotlib Figure on an ipympl canvas widget (``fig.canvas``), without pyplot.
 
@@ -101,14 +184,13 @@ def live_figure(width: float = 8.0, height: float = 4.0, dpi: float = 80) -> Fig
         It is multiplied by :func:`planar3r.ui.environment.display_scale` (``make present`` draws
         everything larger), so the figure looks the same, only larger on the page.
     """
-    from ipympl.backend_nbagg import FigureManager
-
+    width, height, dpi = check_figure_size(width, height, dpi)
     fig = Figure(figsize=(width, height), dpi=dpi * display_scale(), layout="constrained")
     canvas = canvas_class()(fig)
     # Real PNGs from the start (see the module's docstring): the view asks for a full picture
     # when it appears, and the explorer's own PNG covers static renderings (GitHub).
     canvas.syncing_data_url = False
-    FigureManager(canvas, 0)
+    manager_class()(canvas, 0)
     canvas.header_visible = False
     canvas.footer_visible = False
     # The toolbar always shown (home, back, forward, pan, zoom, download: buttons that Tab

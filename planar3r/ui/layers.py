@@ -87,6 +87,14 @@ class LayeredCanvas:
             artist.set_animated(True)
             self._layers.setdefault(layer, []).append(artist)
 
+    def replace(self, old: Artist, new: Artist) -> None:
+        """Put ``new`` in ``old``'s place, in its layer (a legend made anew)."""
+        for artists in self._layers.values():
+            if old in artists:
+                artists[artists.index(old)] = new
+                new.set_animated(True)
+        self._extents.pop(old, None)
+
     @property
     def numbers(self) -> list[int]:
         """The layers that hold artists, ascending."""

@@ -3,48 +3,49 @@
 An :class:`Explorer` is a figure drawn by ipympl's canvas widget (:mod:`planar3r.ui.canvas`), a
 row of sliders, an HTML readout, a "Show answers" toggle and, below, the worked solution
 question by question. A subclass builds its artists once (:meth:`Explorer.build`) and, on every
-slider change, moves them in place (:meth:`Explorer.update`), returning the readout's text. The
-figure is never rebuilt, so nothing flickers and no new figure piles up.
+slider change, moves them in place (:meth:`Explorer.update`). The figure is never rebuilt, so
+nothing flickers and no new figure piles up.
 
-The explorer is the layout and the update protocol; it holds the parts that do one job each:
+The explorer is the layout and the update protocol; it holds the parts that do one job each,
+which its subclasses use directly:
 
+- :mod:`planar3r.ui.views` -- :attr:`Explorer.views`, what each exam question shows: its
+  prompt, the answer-object fields and sentences of its readout, its artists in words, its
+  worked solution, the questions it presupposes. The explorer renders the readout, the text
+  alternative and the solution panels from them;
 - :mod:`planar3r.ui.reveal` -- :attr:`Explorer.reveal`, what is held back and revealed: the
-  answers toggle, one toggle per question, the solution panels;
+  answers toggle, one toggle per question, the solution panels, the artists each shows;
 - :mod:`planar3r.ui.layers` -- :attr:`Explorer.drawing`, the figure drawn in layers: a change
   redraws only what it can have changed, blitted over cached pictures;
 - :mod:`planar3r.ui.sliders` -- the sliders, which take only valid values, and the checks of the
   keywords;
 - :mod:`planar3r.ui.markup` -- the HTML of readouts and solution panels.
 
-Their public names are importable from here too, where they were first (``from
-planar3r.ui.live import SHOW_ANSWERS, length_slider, html_table``).
-
-**Answers held back.** :attr:`Explorer.answers_shown` (the toggle, ``Show answers`` / ``Hide
-answers``) starts off in app mode (:func:`planar3r.ui.environment.app_mode`: a presenter asks the
-room first) and on elsewhere, or as ``show_answers=`` says. While off, :meth:`~Explorer.update`
-formats only the data, the current parameters and the question -- the answers come from the same
-answer objects (:mod:`planar3r.exam.answers`) either way, so hiding is a matter of what is
-formatted -- the artists registered with :meth:`~Explorer.answer_artists` are not drawn, and those
-registered with :meth:`~Explorer.question_artists` (a question on the figure) are drawn instead. A
-slider moved with answers off keeps them off. **One question at a time**: each of
-:attr:`Explorer.questions` has its own toggle (:attr:`Explorer.reveal_buttons`, "<question> — show
-its answers"); a subclass formats and draws question ``k``'s answers while
-:meth:`~Explorer.revealed` ``(k)``, and ``Show answers`` turns every question's toggle on (off).
-Under the figure, :attr:`Explorer.figure_text` says what it shows (:meth:`~Explorer.describe`,
+**Answers held back.** The toggle (``Show answers`` / ``Hide answers``) starts off in app mode
+(:func:`planar3r.ui.environment.app_mode`: a presenter asks the room first) and on elsewhere, or
+as ``show_answers=`` says. **One question at a time**: each of :attr:`Explorer.questions` has its
+own toggle (:attr:`Explorer.reveal_buttons`, "<question> — show its answers"), and ``Show
+answers`` turns every question's on (off). While a question's answers are hidden the readout
+asks its prompt and names its toggle, the artists registered for it
+(:meth:`planar3r.ui.reveal.Reveal.answer_artists`) are not drawn -- nor listed in a legend
+(:class:`planar3r.ui.views.Key`) nor named in a title (:class:`planar3r.ui.views.Title`) --
+and those that stand in for it (:meth:`~planar3r.ui.reveal.Reveal.question_artists`) are.
+Revealing a question shows the answers of the earlier questions it presupposes too, and says
+so. The answers come from the same answer objects (:mod:`planar3r.exam.answers`) either way, so
+hiding is a matter of what is formatted. A slider moved with answers off keeps them off. Under
+the figure, :attr:`Explorer.figure_text` says what it shows (:meth:`~Explorer.describe`,
 holding back what the readout holds back), a polite live region in a page
-(:mod:`planar3r.ui.a11y`). Below the figure each of :attr:`Explorer.questions` has a button,
-"<question> — show the solution", that reveals :meth:`~Explorer.solution_html` for the current
-parameters.
+(:mod:`planar3r.ui.a11y`). Below the figure each question has a button, "<question> — show the
+solution", that reveals its worked solution for the current parameters.
 
 **Drawing in layers** (:mod:`planar3r.ui.layers`): layer 0 is the static picture, layers 1, 2,
-... the artists registered with ``animate(..., layer=k)``. :attr:`Explorer.layers` names, for
-each slider, the lowest layer its change redraws: the cached picture below that layer is
-restored, that layer and the ones above are drawn over it, and the result is blitted. A slider not
-in :attr:`Explorer.layers` (or in layer 0) redraws the whole figure, and so does a change whose
-:meth:`~Explorer.update` calls :meth:`~Explorer.request_full_redraw`;
-:meth:`~Explorer.redraw_background` redraws a few static artists only, and
-:meth:`~Explorer.redraw_axes` the axes whose limits moved (one panel, say). While the figure is
-saved (:meth:`~Explorer.png`), which draws every artist, nothing is cached.
+... the artists registered with ``explorer.drawing.animate(..., layer=k)``.
+:attr:`Explorer.layers` names, for each slider, the lowest layer its change redraws: the cached
+picture below that layer is restored, that layer and the ones above are drawn over it, and the
+result is blitted. A slider not in :attr:`Explorer.layers` (or in layer 0) redraws the whole
+figure, and so does a change whose :meth:`~Explorer.update` asks for it
+(``explorer.drawing.request_full_redraw()``). The layout is computed once, at the first draw,
+with every answer shown (the most any state draws), and then kept: a reveal moves nothing.
 
 The widget also carries a PNG of its figure, so a saved notebook shows a picture where widgets
 are not rendered (GitHub).
@@ -53,57 +54,31 @@ are not rendered (GitHub).
 range -- ``explorer.set(l1=5)`` or ``explorer.controls["l1"].value = 5`` -- is refused (a
 :class:`SliderRangeError`, a ``ValueError``, naming the slider and its range), not clamped as
 ipywidgets would; widen the slider first (``controls["l1"].max = 5``).
+
+The names that were importable from here before the explorer was split (``SHOW_ANSWERS``,
+``length_slider``, ``html_table``, ...) still are, with a ``DeprecationWarning`` naming their
+module.
 """
 
 from __future__ import annotations
 
 import base64
 import html
+import importlib
+import warnings
 from collections.abc import Iterable, Mapping, Sequence
 
 import ipywidgets as widgets
-from matplotlib.artist import Artist
 
-# Handed on: names that live.py imported before it was split (``planar3r.live.live_figure``,
-# which tests patch), not its own.
-from ..core._checks import positive_scalar as positive_scalar
 from . import a11y
-from .canvas import live_figure
+from .canvas import check_figure_size, live_figure
 from .environment import app_mode, display_scale
 from .layers import LayeredCanvas
-from .markup import figure_html, html_table, question_html, text
-from .reveal import (
-    HIDE_ANSWERS,
-    HIDE_ITS,
-    HIDE_SOLUTION,
-    SHOW_ANSWERS,
-    SHOW_ITS,
-    SHOW_SOLUTION,
-    Reveal,
-)
-from .sliders import (
-    RENAMED,
-    RenamedKeywordError,
-    SliderRangeError,
-    angle_slider,
-    bound_slider,
-    length_slider,
-    length_sliders,
-    refuse_outside_range,
-    refuse_renamed,
-    spoken_name,
-    triple,
-    wrap_degrees,
-)
+from .reveal import Reveal
+from .sliders import SliderRangeError, check_in_range, refuse_outside_range, refuse_renamed
+from .views import Key, Question, Title, figure_words, readout_html
 
-__all__ = [
-    "BODY_TEXT_PX", "Explorer", "HIDE_ANSWERS", "HIDE_ITS", "HIDE_SOLUTION", "LIVE_DPI",
-    "RENAMED", "RenamedKeywordError", "SHOW_ANSWERS", "SHOW_ITS", "SHOW_SOLUTION",
-    "SliderRangeError", "angle_slider", "bound_slider", "figure_html", "html_table",
-    "length_slider", "length_sliders", "question_html", "refuse_renamed", "spoken_name", "text",
-    "triple",
-    "wrap_degrees",
-]
+__all__ = ["BODY_TEXT_PX", "Explorer", "LIVE_DPI", "SliderRangeError"]
 
 #: The live figures' resolution (dots per inch) at ``SCALE=1``: their smallest text, matplotlib's
 #: "small" (8.33 pt), is then 14 px high, the notebook's body text (JupyterLab's and Voila's
@@ -112,27 +87,60 @@ LIVE_DPI = 121
 #: The smallest text of a live figure, px: the notebook's body text.
 BODY_TEXT_PX = 14.0
 
+#: The names this module handed on before it was split, by the module that holds them now:
+#: still importable from here, with a DeprecationWarning, until :data:`REMOVED_IN`.
+MOVED = {
+    "planar3r.ui.reveal": ("HIDE_ANSWERS", "HIDE_ITS", "HIDE_SOLUTION", "SHOW_ANSWERS",
+                           "SHOW_ITS", "SHOW_SOLUTION"),
+    "planar3r.ui.sliders": ("RENAMED", "RenamedKeywordError", "angle_slider", "bound_slider",
+                            "length_slider", "length_sliders", "refuse_outside_range",
+                            "refuse_renamed", "spoken_name", "triple", "wrap_degrees"),
+    "planar3r.ui.markup": ("figure_html", "html_table", "question_html", "text"),
+    "planar3r.core._checks": ("positive_scalar",),
+}
+#: The release that removes the names of :data:`MOVED` from this module.
+REMOVED_IN = "0.3.0"
+
+
+def __getattr__(name: str):
+    for module, names in MOVED.items():
+        if name in names:
+            warnings.warn(f"planar3r.ui.live.{name} is deprecated: import it from {module} "
+                          f"(planar3r.ui.live hands it on until planar3r {REMOVED_IN})",
+                          DeprecationWarning, stacklevel=2)
+            return getattr(importlib.import_module(module), name)
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+
+
+class _Everything:
+    """A stand-in for :class:`Reveal` that shows every question's answers (the layout pass)."""
+
+    @staticmethod
+    def shown(k: int | None = None) -> bool:
+        return True
+
 
 class Explorer:
     """Sliders, one live figure updated in place, a readout, and answers held back on demand.
 
     Subclasses set ``controls`` (a dict of slider name to widget) before calling
-    ``super().__init__``, implement :meth:`build`, :meth:`update` and (for the step-by-step
-    solution) :attr:`questions` and :meth:`solution_html`, register in :meth:`build` the
-    artists the sliders move (:meth:`animate`, one or more layers) and those that show answers
-    (:meth:`answer_artists`), and say in :attr:`layers` which layer each slider changes (see the
-    module's docstring).
+    ``super().__init__``, implement :meth:`build` and :meth:`update`, declare per question what
+    it shows (:attr:`views`) and in :meth:`build` the artists it draws
+    (``self.reveal.answer_artists(..., question=k)``, :meth:`key`, :meth:`title`), register the
+    artists the sliders move (``self.drawing.animate``, one or more layers), and say in
+    :attr:`layers` which layer each slider changes (see the module's docstring).
 
     Parameters
     ----------
     controls : dict of str to ipywidgets.ValueWidget
         The sliders, by the keyword :meth:`update` receives.
     width, height, dpi : float
-        The live figure's size (in, in, dots per inch).
+        The live figure's size (in, in, dots per inch): positive, and at most
+        :data:`planar3r.ui.canvas.MAX_PIXELS` pixels drawn.
     show_answers : bool, optional
         Whether the answers are shown at first; by default not in app mode (Voila), and so
         elsewhere. (The first releases called it ``answers``: that keyword now raises a
-        :class:`RenamedKeywordError`, see :func:`refuse_renamed`.)
+        :class:`planar3r.ui.sliders.RenamedKeywordError`.)
 
     Attributes
     ----------
@@ -147,50 +155,65 @@ class Explorer:
     reveal : planar3r.ui.reveal.Reveal
         What is held back and revealed: the toggles and the solution panels, in step.
     drawing : planar3r.ui.layers.LayeredCanvas
-        The figure drawn in layers, to which :meth:`animate`, :meth:`request_full_redraw`,
-        :meth:`redraw_background`, :meth:`axes_extents` and :meth:`redraw_axes` hand on.
+        The figure drawn in layers.
     layers : dict of str to int
         Class attribute: for a slider's name, the lowest layer of animated artists its change
         can alter; that layer and those above are redrawn over a cached picture of the ones
         below. A slider not listed (or listed with 0) redraws the whole figure.
         E.g. ``{"q1": 2, "l1": 1}``: ``q1`` moves only layer 2, ``l1`` layers 1 and 2.
+    views : tuple of planar3r.ui.views.Question
+        Class attribute: the exam's questions this explorer treats, in order, each with what it
+        shows.
     questions : tuple of str
-        Class attribute: the exam's questions this explorer's solution answers, in order.
+        Class attribute: their names (from :attr:`views`).
 
     Examples
     --------
-    An explorer whose slider moves a line over static axes (layer 1), blitted:
+    An explorer whose slider moves a line over static axes (layer 1), blitted, and whose one
+    question says whether it rises:
 
+    >>> from planar3r.ui.views import Question
     >>> class Line(Explorer):
     ...     layers = {"slope": 1}
+    ...     views = (Question("Question 1 — its slope", prompt="does it rise?",
+    ...                       fields=lambda self: [("rises", str(self.slope > 0))]),)
     ...     def __init__(self, show_answers=None):
     ...         super().__init__({"slope": widgets.FloatSlider(value=1.0)}, 3, 2,
     ...                          show_answers=show_answers)
     ...     def build(self):
     ...         ax = self.fig.subplots()
     ...         (self.line,) = ax.plot([0, 1], [0, 1])
-    ...         self.animate(self.line)
+    ...         self.drawing.animate(self.line)
     ...     def update(self, slope):
     ...         self.line.set_ydata([0, slope])
-    ...         return f"slope {slope:.1f}" + (", rising" if self.answers_shown else "")
+    ...         self.slope = slope
+    ...     def givens(self):
+    ...         return [("slope", f"{self.slope:.1f}")]
     >>> explorer = Line(show_answers=False)
     >>> explorer.set(slope=0.5)
-    >>> explorer.readout.value, explorer.answers_button.description
-    ('slope 0.5', 'Show answers')
+    >>> "does it rise?" in explorer.readout.value, "True" in explorer.readout.value
+    (True, False)
     >>> explorer.answers_button.value = True
-    >>> explorer.readout.value, explorer.answers_button.description
-    ('slope 0.5, rising', 'Hide answers')
+    >>> "True" in explorer.readout.value, explorer.answers_button.description
+    (True, 'Hide answers')
     """
 
     layers: Mapping[str, int] = {}
+    views: Sequence[Question] = ()
     questions: Sequence[str] = ()
     #: What the figure is, its accessible name (the text alternative says what it shows).
     figure_name: str = "figure (described in words below it)"
+
+    def __init_subclass__(cls, **kwargs) -> None:
+        super().__init_subclass__(**kwargs)
+        if "views" in cls.__dict__:
+            cls.questions = tuple(question.name for question in cls.views)
 
     def __init__(self, controls: dict[str, widgets.ValueWidget], width: float = 8.0,
                  height: float = 4.0, dpi: float = LIVE_DPI,
                  show_answers: bool | None = None, **renamed) -> None:
         refuse_renamed(type(self).__name__, renamed)
+        width, height, dpi = check_figure_size(width, height, dpi)
         self.controls = controls
         self.fig = live_figure(width, height, dpi)
         #: The figure drawn in layers (:class:`planar3r.ui.layers.LayeredCanvas`).
@@ -204,7 +227,8 @@ class Explorer:
         #: What is held back and revealed (:class:`planar3r.ui.reveal.Reveal`): a toggle's
         #: change redraws the whole figure.
         self.reveal = Reveal(self.questions, shown,
-                             solution_html=lambda k: self.solution_html(k),
+                             presupposes=[q.presupposes for q in self.views],
+                             solution_html=self.solution_html,
                              on_change=lambda: self.refresh(full=True))
         self.answers_button = self.reveal.answers_button
         #: One toggle per question: its answers alone, in the readout, the figure and its text.
@@ -213,9 +237,19 @@ class Explorer:
         #: The figure's text alternative (:meth:`describe`), a polite live region in a page.
         self.figure_text = a11y.figure_text()
         self._holding = False
+        self._keys: list[Key] = []
+        self._titles: list[Title] = []
         self.build()
+        text = self.update(**self.values())
+        # The layout, once, with every answer shown: no state draws more (a legend's entries, a
+        # title's parts), so none moves anything. Then kept.
+        self.reveal.show_artists(everything=True)
+        self._render_figure(_Everything())
+        self.fig.draw_without_rendering()
+        self.fig.set_layout_engine("none")
         self.reveal.show_artists()
-        self.readout.value = self.update(**self.values())
+        self._render_figure(self.reveal)
+        self.readout.value = self._readout(text)
         self._describe()
         self.fig.canvas.draw()
         for name, control in controls.items():
@@ -227,80 +261,64 @@ class Explorer:
         """Create the axes and artists once (subclasses)."""
         raise NotImplementedError
 
-    def update(self, **values) -> str:
-        """Move the artists to the slider ``values``; return the readout as HTML, with the
-        answers only if :attr:`answers_shown` (subclasses)."""
+    def update(self, **values) -> str | None:
+        """Move the artists to the slider ``values`` and compute the answer objects the views
+        format (subclasses). An explorer without :attr:`views` returns its readout's HTML."""
         raise NotImplementedError
+
+    def givens(self) -> Iterable[tuple[str, str]]:
+        """The readout's data rows, always shown: the parameters (subclasses)."""
+        return ()
+
+    def scene(self) -> Iterable[str]:
+        """What the figure always shows, in words: the first sentences of the text
+        alternative (subclasses)."""
+        return ()
 
     def describe(self) -> list[str]:
         """The figure in words, for the parameters of the last :meth:`update` and from the same
         answer objects as the readout, holding back what it holds back: the sentences of the
-        text alternative (subclasses; by default, the readout's text)."""
+        text alternative (:func:`planar3r.ui.views.figure_words`; without :attr:`views`, the
+        readout's text)."""
+        if self.views:
+            return figure_words(self.views, self.reveal, self, self.scene())
         import re
 
         return [html.unescape(re.sub(r"<[^>]+>", " ", self.readout.value)).strip()]
 
     def solution_html(self, k: int) -> str:
         """The worked solution of question ``k`` (of :attr:`questions`) for the current
-        parameters, as HTML: the key steps with the numbers, the formula, a picture
-        (subclasses)."""
-        return ""
+        parameters, as HTML: the key steps with the numbers, the formula, a picture."""
+        solution = self.views[k].solution if k < len(self.views) else None
+        return solution(self).html() if solution is not None else ""
 
-    # -- what subclasses call ----------------------------------------------------------------
-    def animate(self, *artists: Artist, layer: int = 1) -> None:
-        """Register artists that sliders move, in ``layer`` (>= 1): left out of a full draw of
-        the figure and drawn, in the order registered, over the cached picture of the layers
-        below whenever a slider changes this layer or one below it (:attr:`layers`)."""
-        self.drawing.animate(*artists, layer=layer)
+    # -- what subclasses declare in build ----------------------------------------------------
+    def key(self, make, handles: Sequence, layer: int | None = None) -> Key:
+        """A legend over ``handles`` that lists those drawn (:class:`planar3r.ui.views.Key`):
+        ``make(handles)`` makes it; with ``layer``, it is animated in that layer."""
+        def on_new(old, new):
+            if layer is not None:
+                self.drawing.replace(old, new)
 
-    def answer_artists(self, *artists: Artist, question: int | None = None) -> None:
-        """Register artists that show answers: drawn only while question ``question``'s answers
-        are shown (:meth:`revealed`); with ``question=None``, while any question's are."""
-        self.reveal.answer_artists(*artists, question=question)
+        key = Key(make, handles, on_new)
+        if layer is not None:
+            self.drawing.animate(key.legend, layer=layer)
+        self._keys.append(key)
+        return key
 
-    def question_artists(self, *artists: Artist, question: int | None = None) -> None:
-        """Register artists that stand in for the answers while they are hidden (a question, a
-        legend without the answers' entries): drawn only while question ``question``'s answers
-        are hidden; with ``question=None``, while every question's are."""
-        self.reveal.question_artists(*artists, question=question)
+    def title(self, artist, base: str, parts: Mapping[int, object] | None = None,
+              hidden: str = "") -> Title:
+        """A text made of ``base`` and a part per question, shown with its answers
+        (:class:`planar3r.ui.views.Title`)."""
+        title = Title(artist, base, parts or {}, hidden)
+        self._titles.append(title)
+        return title
 
-    def request_full_redraw(self) -> None:
-        """From :meth:`update`: this change redraws the whole figure, whatever the sliders'
-        layers."""
-        self.drawing.request_full_redraw()
-
-    def redraw_background(self, *artists: Artist) -> None:
-        """From :meth:`update`: draw these static (layer 0) artists again, in this order, into the
-        cached picture below the animated layers, which are then all redrawn: cheaper than a
-        full redraw when a change alters one panel. They must cover what they change (e.g. a
-        rectangle of the figure's colour blanking the panel, then its axes). Nothing is done
-        when the change redraws the whole figure anyway."""
-        self.drawing.redraw_background(*artists)
-
-    def axes_extents(self, axes: Iterable) -> dict | None:
-        """Pixel boxes of ``axes`` with their tick labels and titles (3D axes too), to pass to
-        :meth:`redraw_axes` after their limits change; ``None`` before the first draw (then
-        nothing needs patching)."""
-        return self.drawing.axes_extents(axes)
-
-    def redraw_axes(self, changed: Iterable, before: dict | None) -> None:
-        """From :meth:`update`: the limits of the axes ``changed`` moved (their extents
-        ``before`` from :meth:`axes_extents`). Blank what they covered and will cover, and draw
-        them again into the cached static picture -- with every other axes, legend or text of
-        the figure whose box a blank reaches -- instead of redrawing the whole figure
-        (:meth:`redraw_background`)."""
-        self.redraw_background(*self.drawing.axes_patch(changed, before))
-
-    @property
-    def answers_shown(self) -> bool:
-        """Whether the answers are shown (the toggle is on)."""
-        return self.reveal.answers_shown
-
-    def revealed(self, k: int | None = None) -> bool:
-        """Whether the answers of question ``k`` (of :attr:`questions`) are shown: by its own
-        toggle, or by ``Show answers``, which turns every question's on. ``k=None``: whether any
-        question's are (with no questions, :attr:`answers_shown`)."""
-        return self.reveal.revealed(k)
+    def drawn_as(self, question: int, answered, asked):
+        """Something the figure draws one way while question ``question``'s answers are shown
+        (``answered()``) and another while they are hidden (``asked()``): a scale that would
+        otherwise give an answer away. Returns a callable giving the current one."""
+        return lambda: answered() if self.reveal.shown(question) else asked()
 
     # -- plumbing ----------------------------------------------------------------------------
     def values(self) -> dict[str, float]:
@@ -312,15 +330,12 @@ class Explorer:
 
         Raises
         ------
-        ValueError
-            If a value is outside its slider's range (a slider would silently clamp it).
+        planar3r.ui.sliders.SliderRangeError
+            If a value is outside its slider's range (a slider would silently clamp it); then
+            no slider is set.
         """
         for name, value in values.items():
-            control = self.controls[name]
-            low, high = getattr(control, "min", None), getattr(control, "max", None)
-            if low is not None and not low <= value <= high:
-                raise ValueError(f"{name} must be within its slider's range [{low:g}, {high:g}], "
-                                 f"got {value!r}")
+            check_in_range(name, self.controls[name], value)
         self._holding = True
         try:
             for name, value in values.items():
@@ -336,15 +351,33 @@ class Explorer:
         changed = set(self.controls) if changed is None else set(changed)
         self.drawing.begin(full)
         text = self.update(**self.values())
+        if self._render_figure(self.reveal):
+            self.drawing.request_full_redraw()
         try:
             self.drawing.redraw(min((self.layers.get(name, 0) for name in changed),
                                     default=None))
         finally:
             # After the frame (ipympl sends it as the figure is drawn): a page sees the new
             # picture no later than the new numbers.
-            self.readout.value = text
+            self.readout.value = self._readout(text)
             self._describe()
             self.reveal.refresh_solutions()
+
+    def _render_figure(self, reveal) -> bool:
+        """The titles and legends as ``reveal`` says; whether a legend was made anew."""
+        for title in self._titles:
+            title.render(reveal)
+        remade = False
+        for key in self._keys:
+            before = key.legend
+            key.render()
+            remade |= key.legend is not before
+        return remade
+
+    def _readout(self, text: str | None) -> str:
+        if not self.views:
+            return text or ""
+        return readout_html(self.views, self.reveal, self, self.givens())
 
     def _on_change(self, name: str) -> None:
         if not self._holding:
@@ -393,3 +426,4 @@ class Explorer:
         data = bundle[0] if isinstance(bundle, tuple) else bundle
         data["image/png"] = base64.b64encode(self.png()).decode("ascii")
         return bundle
+

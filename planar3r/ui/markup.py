@@ -1,7 +1,6 @@
 """The HTML of an explorer's readout and solution panels: a sentence escaped, a table of
-numbers, a static figure as an image, and the question asked while the answers are hidden.
-
-Every name here is importable from :mod:`planar3r.ui.live` too, where it was first.
+numbers, a static figure as an image, a question asked while its answers are hidden and a
+question's answers once shown.
 
 >>> text("H < 1 m²"), "Press “Show answers”" in question_html("where is H largest?")
 ('H &lt; 1 m²', True)
@@ -27,14 +26,14 @@ def text(sentence: str) -> str:
 
 
 def html_table(rows: Iterable[tuple[str, str]]) -> str:
-    """A small two-column HTML table for an explorer's readout.
+    """A small two-column HTML table for an explorer's readout (empty without rows).
 
     >>> html_table([("H", "0.79 m²")])
     '<table><tr><td>H</td><td style="text-align:right"><b>0.79 m²</b></td></tr></table>'
     """
     cells = "".join(f'<tr><td>{k}</td><td style="text-align:right"><b>{v}</b></td></tr>'
                     for k, v in rows)
-    return f"<table>{cells}</table>"
+    return f"<table>{cells}</table>" if cells else ""
 
 
 def figure_html(figure, width: str = "100%", alt: str | None = None) -> str:
@@ -51,7 +50,35 @@ def figure_html(figure, width: str = "100%", alt: str | None = None) -> str:
     return f'<img src="data:image/png;base64,{data}" alt="{alt}" style="max-width:{width}">'
 
 
-def question_html(text: str) -> str:
-    """The question of the moment, for a readout whose answers are hidden."""
-    return (f"<p style='margin-top:0.6em'><b>Question:</b> {text}</p>"
-            f"<p style='color:#555'><i>Press “{SHOW_ANSWERS}” to see the answers.</i></p>")
+def question_html(prompt: str, toggle: str = SHOW_ANSWERS, name: str = "Question") -> str:
+    """A question asked while its answers are hidden: ``name``, the ``prompt`` (a sentence, to
+    be escaped) and the toggle that shows its answers.
+
+    >>> print(question_html("is it unique?", "Question 3 — is it unique? — show its answers",
+    ...                     "Question 3"))
+    <p style='margin:0.6em 0 0'><b>Question 3:</b> is it unique?</p><p style='margin:0;color:#555'><i>Press “Question 3 — is it unique? — show its answers” to see its answers.</i></p>
+    """
+    whose = "the" if toggle == SHOW_ANSWERS else "its"
+    return (f"<p style='margin:0.6em 0 0'><b>{text(name)}:</b> {text(prompt)}</p>"
+            f"<p style='margin:0;color:#555'><i>Press “{text(toggle)}” to see {whose} "
+            "answers.</i></p>")
+
+
+def answers_html(heading: str, tables: str = "", sentences: Iterable[str] = (),
+                 note: str = "") -> str:
+    """A question's answers once shown: its name as a heading (with ``note``, e.g. what it is
+    shown with), the HTML ``tables`` of its answer fields and its answer objects' sentences
+    (escaped).
+
+    >>> print(answers_html("Question 1", html_table([("T", "1.5 s")]), ["T = max{0, 1.5} = 1.5 s"]))
+    <p style='margin:0.6em 0 0'><b>Question 1</b></p><table><tr><td>T</td><td style="text-align:right"><b>1.5 s</b></td></tr></table><p style='margin:0'>T = max{0, 1.5} = 1.5 s</p>
+    """
+    note = f" <i>({text(note)})</i>" if note else ""
+    return (f"<p style='margin:0.6em 0 0'><b>{text(heading)}</b>{note}</p>" + tables
+            + "".join(f"<p style='margin:0'>{text(s)}</p>" for s in sentences))
+
+
+def solution_html(steps: Iterable[str], figure=None, width: str = "720px") -> str:
+    """A worked solution: its steps (sentences, escaped) as a numbered list, and its picture."""
+    items = "".join(f"<li>{text(step)}</li>" for step in steps)
+    return f"<ol>{items}</ol>" + ("" if figure is None else figure_html(figure, width))

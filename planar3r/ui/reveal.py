@@ -7,8 +7,14 @@ question has its own toggle (:attr:`Reveal.reveal_buttons`, "<question> — show
 "<question> — hide its answers"); ``Show answers`` turns every question's toggle on (off), and
 the main toggle reads ``Hide answers`` exactly while every question's is on (the last question's
 turned on turns it on, any question's turned off turns it off). :meth:`Reveal.revealed` says
-whether a question's answers are shown; the artists registered with
-:meth:`~Reveal.answer_artists` are drawn only while they are, and those registered with
+whether a question's own toggle is on.
+
+**What a question presupposes.** A question may build on earlier ones (``presupposes``: 04's
+profiles are those of the fastest motion, its Question 1's answer): revealing it shows those
+too, and says so. :meth:`Reveal.shown` says whether a question's answers are shown -- its toggle
+is on, or that of a question that presupposes it -- and :meth:`Reveal.pulled_in` which ones a
+revealed question brings along. The artists registered with :meth:`~Reveal.answer_artists` are
+drawn only while their question's answers are shown, and those registered with
 :meth:`~Reveal.question_artists` (a question on the figure) only while they are not.
 
 **Worked solutions.** Each question has a button, "<question> — show the solution" ("<question>
@@ -18,16 +24,16 @@ after a change.
 
 The labels are contracts (the notebooks' texts and the browser tests name them):
 :data:`SHOW_ANSWERS`, :data:`HIDE_ANSWERS`, :data:`SHOW_SOLUTION`, :data:`HIDE_SOLUTION`,
-:data:`SHOW_ITS`, :data:`HIDE_ITS`. Every name here is importable from :mod:`planar3r.ui.live`
-too, where they were first.
-
->>> reveal = Reveal(("Question 1", "Question 2"), shown=False)
+:data:`SHOW_ITS`, :data:`HIDE_ITS`. 
+>>> reveal = Reveal(("Question 1", "Question 2"), shown=False, presupposes=((), (0,)))
 >>> reveal.answers_button.value = True
 >>> [button.description for button in reveal.reveal_buttons]
 ['Question 1 — hide its answers', 'Question 2 — hide its answers']
 >>> reveal.reveal_buttons[0].value = False
 >>> reveal.answers_button.description, reveal.revealed(0), reveal.revealed(1)
 ('Show answers', False, True)
+>>> reveal.shown(0), reveal.pulled_in(1)  # question 2 builds on question 1: shown with it
+(True, (0,))
 """
 
 from __future__ import annotations
@@ -55,6 +61,23 @@ def _nothing() -> None:
     return None
 
 
+def _closure(questions: tuple[str, ...],
+             presupposes: Sequence[Sequence[int]]) -> tuple[tuple[int, ...], ...]:
+    """For each question, every earlier question it builds on, directly or through another
+    (ascending); a question may presuppose only earlier ones."""
+    given = [tuple(p) for p in presupposes] or [() for _ in questions]
+    if len(given) != len(questions):
+        raise ValueError(f"presupposes must give one tuple per question ({len(questions)}), "
+                         f"got {len(given)}")
+    closed: list[tuple[int, ...]] = []
+    for k, direct in enumerate(given):
+        if any(not 0 <= j < k for j in direct):
+            raise ValueError(f"question {k} may presuppose only earlier questions (0 to "
+                             f"{k - 1}), got {direct}")
+        closed.append(tuple(sorted({i for j in direct for i in (j, *closed[j])})))
+    return tuple(closed)
+
+
 class Reveal:
     """The answers toggle, a toggle and a worked-solution panel per question, and the artists
     each of them shows or hides (see the module's docstring).
@@ -65,6 +88,9 @@ class Reveal:
         The questions, in order (question ``k`` is ``questions[k]``).
     shown : bool
         Whether the answers are shown at first (every question's).
+    presupposes : sequence of sequence of int, optional
+        For each question, the earlier questions it builds on (indices into ``questions``):
+        revealing it shows theirs too. By default none.
     solution_html : callable (int) -> str, optional
         The worked solution of question ``k`` for the current parameters, as HTML.
     on_change : callable () -> None, optional
@@ -83,9 +109,11 @@ class Reveal:
     """
 
     def __init__(self, questions: Sequence[str], shown: bool,
+                 presupposes: Sequence[Sequence[int]] = (),
                  solution_html: Callable[[int], str] = _no_solution,
                  on_change: Callable[[], None] = _nothing) -> None:
         self.questions = tuple(questions)
+        self.presupposes = _closure(self.questions, presupposes)
         self.solution_html = solution_html
         self.on_change = on_change
         shown = bool(shown)
@@ -129,9 +157,24 @@ class Reveal:
             return any(button.value for button in self.reveal_buttons)
         return bool(self.reveal_buttons[k].value)
 
+    def shown(self, k: int | None = None) -> bool:
+        """Whether the answers of question ``k`` are shown: it is revealed, or a revealed
+        question presupposes it. ``k=None``: whether any question's are."""
+        if k is None or not self.reveal_buttons:
+            return self.revealed(k)
+        return self.revealed(k) or any(k in self.presupposes[j] and self.revealed(j)
+                                       for j in range(len(self.questions)))
+
+    def pulled_in(self, k: int) -> tuple[int, ...]:
+        """The questions that question ``k``, revealed, brings along with it: those it
+        presupposes whose own toggles are off (empty when ``k`` is not revealed)."""
+        if not self.revealed(k):
+            return ()
+        return tuple(j for j in self.presupposes[k] if not self.revealed(j))
+
     def answer_artists(self, *artists: Artist, question: int | None = None) -> None:
         """Register artists that show answers: drawn only while question ``question``'s answers
-        are shown (:meth:`revealed`); with ``question=None``, while any question's are."""
+        are shown (:meth:`shown`); with ``question=None``, while any question's are."""
         self._answer_artists.extend((artist, question) for artist in artists)
 
     def question_artists(self, *artists: Artist, question: int | None = None) -> None:
@@ -140,13 +183,14 @@ class Reveal:
         are hidden; with ``question=None``, while every question's are."""
         self._question_artists.extend((artist, question) for artist in artists)
 
-    def show_artists(self) -> None:
+    def show_artists(self, everything: bool = False) -> None:
         """Show and hide the registered artists as the toggles say (done after every toggle's
-        change, before ``on_change``)."""
+        change, before ``on_change``); with ``everything``, as if every question's answers were
+        shown (an explorer lays its figure out so)."""
         for artist, k in self._answer_artists:
-            artist.set_visible(self.revealed(k))
+            artist.set_visible(everything or self.shown(k))
         for artist, k in self._question_artists:
-            artist.set_visible(not self.revealed(k))
+            artist.set_visible(not (everything or self.shown(k)))
 
     def refresh_solutions(self) -> None:
         """Fill every open solution panel again, for the current parameters."""

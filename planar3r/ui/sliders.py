@@ -13,8 +13,6 @@ sliders refuse so (:func:`refuse_outside_range`) when it is built.
 An explorer's initial lengths, bounds or angles are three numbers (:func:`triple`), and a keyword
 of the first releases is refused with the one that replaced it (:func:`refuse_renamed`).
 
-Every name here is importable from :mod:`planar3r.ui.live` too, where it was first.
-
 >>> slider = length_slider("l1", 1.0)
 >>> refuse_outside_range("l1", slider)
 >>> try:
@@ -151,6 +149,46 @@ def triple(name: str, values, unit: str) -> tuple[float, float, float]:
     return (a, b, c)
 
 
+def positive_keyword(name: str, value, unit: str) -> float:
+    """An explorer's keyword that is one positive finite number in ``unit``, as a float, or a
+    ``ValueError`` naming it and what it may be.
+
+    >>> positive_keyword("ellipse_scale", 0.3, "m per m/s")
+    0.3
+    >>> try:
+    ...     positive_keyword("ellipse_scale", float("nan"), "m per m/s")
+    ... except ValueError as error:
+    ...     print(error)
+    ellipse_scale must be a positive finite number in m per m/s, got nan
+    """
+    return positive_scalar(name, value, unit)
+
+
+def whole_keyword(name: str, value, low: int, high: int, what: str = "") -> int:
+    """An explorer's keyword that is a whole number from ``low`` to ``high`` (a count of
+    samples, grid nodes, levels: bounded, so that no value takes more memory than a figure
+    needs), or a ``ValueError`` naming it and its range, before anything is computed.
+
+    >>> whole_keyword("levels", 30.0, 1, 1000)
+    30
+    >>> try:
+    ...     whole_keyword("samples", 10**9, 2, 100_000, "sample times per profile")
+    ... except ValueError as error:
+    ...     print(error)
+    samples (sample times per profile) must be a whole number from 2 to 100000, got 1000000000
+    """
+    try:
+        number = float(value)
+        whole = number.is_integer() and not isinstance(value, bool)
+    except (TypeError, ValueError, OverflowError):
+        whole = False
+    if not whole or not low <= number <= high:
+        what = f" ({what})" if what else ""
+        raise ValueError(f"{name}{what} must be a whole number from {low} to {high}, got "
+                         f"{value!r}")
+    return int(number)
+
+
 #: The keywords of the first releases, each with the one that replaced it and what it holds
 #: (``V`` was in deg/s, where the core's ``V`` is in rad/s: the unit is now in the name).
 RENAMED = {"answers": ("show_answers", "whether the answers are shown at first"),
@@ -185,6 +223,26 @@ class SliderRangeError(TraitError, ValueError):
     """A value set outside a slider's range: refused (ipywidgets itself would clamp it)."""
 
 
+def check_in_range(name: str, control: widgets.ValueWidget, value) -> None:
+    """Refuse, with :class:`SliderRangeError` naming the slider and its range, a ``value``
+    outside a bounded slider's ``[min, max]`` (NaN too); a control without bounds takes any.
+
+    >>> check_in_range("l1", length_slider("l1", 1.0), 1.5)
+    >>> try:
+    ...     check_in_range("l1", length_slider("l1", 1.0), float("nan"))
+    ... except SliderRangeError as error:
+    ...     print(str(error).split(" (")[0])
+    l1 must be within its slider's range [0.05, 2], got nan
+    """
+    low, high = getattr(control, "min", None), getattr(control, "max", None)
+    if low is None or high is None or isinstance(control, widgets.FloatLogSlider):
+        return
+    if not low <= value <= high:  # NaN is refused too
+        raise SliderRangeError(
+            f"{name} must be within its slider's range [{low:g}, {high:g}], got {value!r} "
+            f"(set controls[{name!r}].min or .max first to widen it)")
+
+
 def refuse_outside_range(name: str, control: widgets.ValueWidget) -> None:
     """Make a bounded slider refuse, with :class:`SliderRangeError` naming it and its range, a
     ``value`` set from Python outside ``[min, max]`` instead of silently clamping it (its range
@@ -199,9 +257,7 @@ def refuse_outside_range(name: str, control: widgets.ValueWidget) -> None:
         if not owner.min <= value <= owner.max:  # NaN is refused too
             if "value" in getattr(owner, "_property_lock", {}):  # sent by the page: clamped,
                 return min(max(value, owner.min), owner.max)    # as ipywidgets does
-            raise SliderRangeError(
-                f"{name} must be within its slider's range [{owner.min:g}, {owner.max:g}], got "
-                f"{value!r} (set controls[{name!r}].min or .max first to widen it)")
+            check_in_range(name, owner, value)
         return value
 
     control._register_validator(refuse, ("value",))

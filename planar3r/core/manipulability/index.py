@@ -86,8 +86,11 @@ def _squared_or_root(l1: float, l2: float, l3: float, q2, q3, root: bool) -> np.
         finite_array("q2", q2, "rad"), finite_array("q3", q3, "rad")
         H2 = _formula(l1, l2, l3, q2, q3, root)
     if scale != 1.0:
-        for _ in range(2 if root else 4):  # length^2 or length^4, without overflowing scale^4
-            H2 = H2 * scale
+        # length^2 or length^4, without overflowing scale^4; beyond the largest float the value
+        # is infinite, below the smallest it is 0 (as the README's "Limits" say), not a warning
+        with np.errstate(over="ignore", under="ignore"):
+            for _ in range(2 if root else 4):
+                H2 = H2 * scale
     return H2
 
 
@@ -198,6 +201,18 @@ def checked_grid_step(step: float) -> float:
     return step
 
 
+def grid_axis(step: float = GRID_STEP) -> np.ndarray:
+    """The axis of the exam's grid, rad: ``-pi, -pi + step, ...`` up to ``pi`` (the same for
+    ``q2`` and ``q3``); ``step`` in [:data:`MIN_GRID_STEP`, pi].
+
+    >>> grid_axis().shape, grid_axis(np.pi).tolist() == [-np.pi, 0.0, np.pi]
+    ((315,), True)
+    """
+    step = checked_grid_step(step)
+    q = np.arange(-np.pi, np.pi + step / 2, step)
+    return q[q <= np.pi + GRID_END_RAD]
+
+
 def manipulability_grid(
     l1: float, l2: float, l3: float, step: float = GRID_STEP
 ) -> tuple[np.ndarray, np.ndarray]:
@@ -223,7 +238,5 @@ def manipulability_grid(
     >>> q.shape, H.shape, round(float(H.max()), 2)
     ((315,), (315, 315), 0.8)
     """
-    step = checked_grid_step(step)
-    q = np.arange(-np.pi, np.pi + step / 2, step)
-    q = q[q <= np.pi + GRID_END_RAD]
+    q = grid_axis(step)
     return q, manipulability(l1, l2, l3, q[:, None], q[None, :])

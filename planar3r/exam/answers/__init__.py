@@ -17,6 +17,8 @@ formats fewer fields; it never rephrases them.
 - :func:`singularities` -- how they follow from eq. (1): ``H²`` a sum of three squares that does
   not depend on ``q1`` (:data:`SUM_OF_SQUARES`), zero iff each square is
   (:data:`VANISHING_RULE`);
+- :func:`configuration_verdict` -- whether a configuration is singular, and why;
+- :func:`manipulability_surface` -- ``H`` over the exam's grid of ``(q2, q3)``, and its zeros;
 - :func:`max_manipulability` -- ``H*``, its two maximisers (:data:`MAXIMISER_SYMMETRY`), the
   exam's grid value and the ascent's accuracy;
 - :func:`joint_case` -- a joint's profile case (a-d), decided by ``Delta`` against ``V^2/A``;
@@ -53,10 +55,13 @@ from .common import (
     fmt_deg,
     joints_text,
     same_time,
+    sentence,
 )
 from .manipulability import (
     MAXIMISER_SYMMETRY,
+    ManipulabilitySurface,
     MaxManipulability,
+    manipulability_surface,
     max_manipulability,
 )
 from .reachability import (
@@ -68,14 +73,17 @@ from .singularities import (
     SINGULAR_SHAPE,
     SUM_OF_SQUARES,
     VANISHING_RULE,
+    ConfigurationVerdict,
     SingularConfiguration,
     Singularities,
+    configuration_verdict,
     nearest_singular,
     singular_configurations,
     singularities,
 )
 from .trajectory import (
     CASES,
+    NO_MOTION,
     Candidate,
     CaseRule,
     Choice,
@@ -104,10 +112,13 @@ __all__ = [
     "Candidate",
     "CaseRule",
     "Choice",
+    "ConfigurationVerdict",
     "JointCase",
     "MAXIMISER_SYMMETRY",
+    "ManipulabilitySurface",
     "MaxManipulability",
     "MotionTimes",
+    "NO_MOTION",
     "PrimaryWorkspace",
     "Reachability",
     "SINGULAR_REASON",
@@ -123,11 +134,13 @@ __all__ = [
     "capital_first",
     "choose",
     "compare_lengths",
+    "configuration_verdict",
     "fmt",
     "fmt_deg",
     "free_q1",
     "joint_case",
     "joints_text",
+    "manipulability_surface",
     "max_manipulability",
     "motion_times",
     "nearest_singular",
@@ -137,6 +150,7 @@ __all__ = [
     "region_text",
     "same_time",
     "secondary_workspace",
+    "sentence",
     "singular_configurations",
     "singularities",
     "uniqueness",

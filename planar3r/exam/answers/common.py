@@ -68,3 +68,14 @@ WEAK_RELATION = {"<": "≤", "=": "=", ">": "≥"}
 def capital_first(text: str) -> str:
     """``text`` with a capital first letter (a sentence of its own)."""
     return text[:1].upper() + text[1:]
+
+
+def sentence(text: str) -> str:
+    """A clause of an answer as a sentence of its own: a capital first letter and a full stop
+    (not a second one).
+
+    >>> sentence("no link is longer"), sentence("Not unique: ... by T.")
+    ('No link is longer.', 'Not unique: ... by T.')
+    """
+    text = capital_first(text.strip())
+    return text if text.endswith((".", "?", "!")) else text + "."

@@ -5,9 +5,10 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-from ...core import formats
+from ...core import formats, kinematics, manipulability
 from ...core._checks import link_lengths
 from ...core.formats import angle, length, vector
+from ...core.tolerances import SINGULAR_FRACTION
 from .common import capital_first
 
 
@@ -40,8 +41,17 @@ SINGULAR_REASON = ("s2 = s3 = s23 = 0: every link lies on one line through the b
                    "three joints move the tip across that line and none along it (J has rank 1)")
 
 
+#: What the arm looks like at each singular pair, by whether ``q2`` and ``q3`` are half a turn.
+_KINDS = {(False, False): "stretched, all three links along one ray from the base",
+          (False, True): "link 3 folded back onto link 2",
+          (True, False): "links 2 and 3 folded back onto link 1",
+          (True, True): "link 2 folded back onto link 1, link 3 forward again"}
+
+
 def singular_configurations() -> tuple[SingularConfiguration, ...]:
-    """The four singular configurations, the same for every set of positive lengths.
+    """The four singular configurations of :func:`planar3r.core.manipulability.
+    singular_configurations` (the same for every set of positive lengths), each with what the
+    arm looks like there.
 
     ``H^2`` of eq. (1) is a sum of three squares; it vanishes iff ``s3 = 0``, ``s23 = 0`` and
     ``s2 = 0``: ``q2, q3`` in ``{0, pi}`` (-pi being the same angle).
@@ -49,12 +59,9 @@ def singular_configurations() -> tuple[SingularConfiguration, ...]:
     >>> [s.kind for s in singular_configurations()][1:3]
     ['link 3 folded back onto link 2', 'links 2 and 3 folded back onto link 1']
     """
-    kinds = {(0, 0): "stretched, all three links along one ray from the base",
-             (0, 1): "link 3 folded back onto link 2",
-             (1, 0): "links 2 and 3 folded back onto link 1",
-             (1, 1): "link 2 folded back onto link 1, link 3 forward again"}
-    return tuple(SingularConfiguration(a * math.pi, b * math.pi, kind)
-                 for (a, b), kind in kinds.items())
+    return tuple(SingularConfiguration(float(q2), float(q3),
+                                       _KINDS[(math.cos(q2) < 0, math.cos(q3) < 0)])
+                 for q2, q3 in manipulability.singular_configurations())
 
 
 def nearest_singular(q2: float, q3: float) -> SingularConfiguration:
@@ -171,3 +178,96 @@ def singularities(l1: float, l2: float, l3: float) -> Singularities:
     (0.125 s3)² [m⁴]
     """
     return Singularities(link_lengths(l1, l2, l3), singular_configurations())
+
+
+@dataclass(frozen=True)
+class ConfigurationVerdict:
+    """Whether a configuration ``(q2, q3)`` (rad, any ``q1``) is singular: ``H`` there against
+    the arm's maximum ``H*``.
+
+    Attributes
+    ----------
+    q2, q3 : float
+        The configuration, rad.
+    H, H_max : float
+        ``H`` there and the arm's ``H*``, m² (as far as floats hold them: 0 below 1e-308 m²,
+        infinite beyond 1.8e308 m²).
+    fraction : float
+        ``H / H*``, computed for the arm at size 1 (the same for every size).
+    """
+
+    q2: float
+    q3: float
+    H: float
+    H_max: float
+    fraction: float
+
+    @property
+    def decided(self) -> bool:
+        """Whether floats decide the verdict: not when ``H`` is below the smallest float
+        everywhere, even at size 1 (links in ratios beyond what floats hold, 1e300 to 1)."""
+        return not math.isnan(self.fraction)
+
+    @property
+    def singular(self) -> bool:
+        """Whether ``H`` is zero, to round-off: below
+        :data:`~planar3r.core.tolerances.SINGULAR_FRACTION` of ``H*``."""
+        return self.fraction < SINGULAR_FRACTION
+
+    @property
+    def nearest(self) -> SingularConfiguration:
+        """The singular configuration nearest this one (which one it is, when singular)."""
+        return nearest_singular(self.q2, self.q3)
+
+    @property
+    def word(self) -> str:
+        """``'singular'``, ``'regular'`` or (not :attr:`decided`) ``'undecided'``."""
+        if not self.decided:
+            return "undecided"
+        return "singular" if self.singular else "regular"
+
+    @property
+    def reason(self) -> str:
+        """The verdict and why, e.g. ``'singular: (q2, q3) = (0°, 0°): stretched, ...; s2 = s3 =
+        s23 = 0: ...'`` or ``'regular: J has rank 2, so the tip can move in every direction'``."""
+        if not self.decided:
+            return ("undecided: H is below the smallest float at every configuration of this arm, "
+                    "whose links' ratios exceed what floats hold")
+        if self.singular:
+            return f"singular: {self.nearest.reason}; {SINGULAR_REASON}"
+        return "regular: J has rank 2, so the tip can move in every direction"
+
+    @property
+    def ellipse(self) -> str:
+        """What the velocity ellipse ``{J q̇ : |q̇| ≤ 1}`` is here."""
+        if not self.decided:
+            return "too thin for floats to tell its shape"
+        if self.singular:
+            return ("collapsed to a segment across the line through the base and the tip: "
+                    "the configuration is singular")
+        return "a true ellipse: the configuration is regular"
+
+
+def configuration_verdict(l1: float, l2: float, l3: float, q2: float, q3: float,
+                          H_max: float | None = None) -> ConfigurationVerdict:
+    """Whether the configuration ``(q2, q3)`` (rad) of the arm ``l1, l2, l3`` (m) is singular;
+    ``H_max``, the arm's ``H*`` (m²), computed when not given. The verdict is decided at size 1
+    (:func:`planar3r.core.kinematics.arm_scale`), so an arm of any size gets it.
+
+    >>> configuration_verdict(1, 0.5, 0.25, 0.0, math.pi).reason.split(";")[0]
+    'singular: (q2, q3) = (0°, 180°): link 3 folded back onto link 2'
+    >>> configuration_verdict(1, 0.5, 0.25, math.pi / 2, 0.0).word
+    'regular'
+    >>> configuration_verdict(1e-300, 1e-300, 1e-300, math.pi / 2, 0.0).word
+    'regular'
+    """
+    l1, l2, l3 = link_lengths(l1, l2, l3)
+    scale = kinematics.arm_scale(l1, l2, l3)
+    unit = (l1 / scale, l2 / scale, l3 / scale)
+    unit_max = manipulability.max_manipulability(*unit).value
+    H_unit = float(manipulability.manipulability(*unit, q2, q3))
+    fraction = H_unit / unit_max if unit_max > 0 else math.nan
+    if H_max is None:
+        H_max = unit_max * scale * scale
+    H = float(manipulability.manipulability(l1, l2, l3, q2, q3))
+    return ConfigurationVerdict(float(q2), float(q3), H, float(H_max), fraction)

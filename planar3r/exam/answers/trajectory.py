@@ -11,7 +11,7 @@ from ...core.formats import angle, time
 from ...core.planning import RestToRestPlan
 from ...core.tolerances import HALF_TURN_RTOL, TIME_RTOL
 from ...core.trajectory import JointProfile, Motion, case_b_displacement
-from .common import joints_text, same_time
+from .common import capital_first, joints_text, same_time
 
 
 def free_q1(ends: str) -> str:
@@ -26,6 +26,10 @@ def free_q1(ends: str) -> str:
     named = " and ".join(f"the {end}'s" for end in ends.split(" and "))
     verb = "are" if " and " in ends else "is"
     return f"{named} q1 {verb} free (the wrist is on the base: every q1 reaches the pose)"
+
+
+#: What there is to say of a task with a pose out of reach.
+NO_MOTION = "no motion to plan: a pose is out of reach"
 
 
 # -- Exercise 2: profile cases, motions, candidates ------------------------------------------
@@ -276,6 +280,26 @@ class Choice:
         return f"T = min{{{names}}} = {time(self.T)}"
 
     @property
+    def minimum(self) -> str:
+        """The minimum time and the motion that takes it, e.g. ``"minimum time T = min{T',
+        T''} = 1.5 s, by A -> B''"`` (:data:`NO_MOTION` without candidates)."""
+        if self.fastest is None:
+            return NO_MOTION
+        return f"minimum time {self.formula}, by {self.fastest.label}"
+
+    @property
+    def free_q1(self) -> str:
+        """'' or the end(s) whose ``q1`` is free ('start', 'goal' or 'start and goal')."""
+        return self.candidates[0].free_q1 if self.candidates else ""
+
+    @property
+    def free_q1_reason(self) -> str:
+        """For a free ``q1`` (empty otherwise): which, and how each candidate takes it."""
+        if not self.free_q1:
+            return ""
+        return f"{free_q1(self.free_q1)}: each candidate uses the value that makes it fastest"
+
+    @property
     def tie_reason(self) -> str:
         """Why candidates tie (empty when none does), e.g. both set by joint 2 moving by 90°."""
         if not self.ties:
@@ -363,7 +387,7 @@ def uniqueness(choice: Choice) -> Uniqueness:
     """
     best = choice.fastest
     if best is None:
-        return Uniqueness(True, "No trajectory: a pose is out of reach.")
+        return Uniqueness(True, f"{capital_first(NO_MOTION)}.")
     if best.T == 0:
         return Uniqueness(True, "Unique: the goal configuration is the start one, no motion is "
                                 "needed.")

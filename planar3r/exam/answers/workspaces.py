@@ -60,6 +60,18 @@ class PrimaryWorkspace:
                 f"|l2 − l3| − l1, |l1 − l3| − l2, 0}} = max{{{terms}, 0}} = {length(self.r1)}")
 
     @property
+    def hole(self) -> str:
+        """``'made by link 1'`` (the longest link, longer than the other two together) or
+        ``'none'``."""
+        return f"made by link {self.longest}" if self.has_hole else "none"
+
+    @property
+    def summary(self) -> str:
+        """The workspace's shape and its bounds on ``ρ``, e.g. ``'primary workspace: annulus,
+        0.25 ≤ ρ ≤ 1.75 m'``."""
+        return f"primary workspace: {self.region.describe()}, {region_text(self.region)}"
+
+    @property
     def reason(self) -> str:
         """Why there is a hole (or none), with the numbers."""
         k = self.longest
@@ -119,6 +131,11 @@ class SecondaryPiece:
         """``(lo, hi)`` in m."""
         return (self.lo, self.hi)
 
+    @property
+    def status(self) -> str:
+        """The interval and whether it holds points, e.g. ``'[0.75, 1.25] m: holds points'``."""
+        return f"{interval(self.lo, self.hi)}: " + ("empty" if self.empty else "holds points")
+
 
 @dataclass(frozen=True)
 class SecondaryWorkspace:
@@ -160,6 +177,41 @@ class SecondaryWorkspace:
                 f"{length(l3)} about the end-effector, so that whole circle must lie in the "
                 f"sub-arm's annulus [|l1 − l2|, l1 + l2] = {interval(self.ra, self.Ra)}; "
                 f"at distance ρ from the base the circle spans [|ρ − l3|, ρ + l3]")
+
+    @property
+    def union(self) -> str:
+        """The region as a union of intervals of ``ρ``, e.g. ``'[0, 0.5] ∪ [0.75, 1.25] m'``
+        (``'none'`` when empty)."""
+        return " ∪ ".join(interval(a, b) for a, b in self.region.annuli) or "none"
+
+    @property
+    def exam_radii(self) -> tuple[float, float]:
+        """The exam's radii ``r2 = l1 - l2 + l3``, ``R2 = l1 + l2 - l3`` (m), its answer for its
+        own arm."""
+        l1, l2, l3 = self.lengths
+        return (l1 - l2 + l3, l1 + l2 - l3)
+
+    @property
+    def exam_agrees(self) -> bool:
+        """Whether the region is the one annulus of the exam's radii (to round-off of the
+        arm's size, :data:`~planar3r.core.tolerances.RADIUS_RTOL`)."""
+        annuli, scale = self.region.annuli, sum(self.lengths)
+        return len(annuli) == 1 and all(compare_lengths(a, b, scale) == "="
+                                        for a, b in zip(annuli[0], self.exam_radii, strict=True))
+
+    @property
+    def exam_formula(self) -> str:
+        """The exam's formula for these lengths and whether it gives this workspace, e.g.
+        ``"[l1 − l2 + l3, l1 + l2 − l3] = [0.75, 1.25] m: agrees"``."""
+        return (f"[l1 − l2 + l3, l1 + l2 − l3] = {interval(*self.exam_radii)}: "
+                + ("agrees" if self.exam_agrees else "does not agree"))
+
+    @property
+    def summary(self) -> str:
+        """The workspace's shape, its bounds on ``ρ`` and why, e.g. ``'secondary workspace:
+        annulus: 0.75 ≤ ρ ≤ 1.25 m (only the annulus piece holds points)'``."""
+        return (f"secondary workspace: {self.shape}: {region_text(self.region)} "
+                f"({self.reason})")
 
     @property
     def reason(self) -> str:

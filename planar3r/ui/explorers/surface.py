@@ -6,10 +6,19 @@ level curves of ``H`` on the exam's grid (step 0.02 rad, 315 x 315 points), 30 l
 spaced between 0 and ``H*``, coloured by ``H / H*``, the singular pairs crossed. Right panel: the
 arm at ``q1 = 0`` in the current configuration, over the optimal one (dashed).
 
+The bonus exercise's two questions, each with its own toggle: question 1, ``H`` plotted in 3D
+(the surface, the level curves and where ``H`` vanishes,
+:func:`planar3r.exam.answers.manipulability_surface`), and question 2, the global maximum,
+read from that plot and refined (:func:`planar3r.exam.answers.max_manipulability`), which builds
+on question 1.
+
 A link-length slider recomputes ``H`` on both grids from their 1-D axes
 (:func:`planar3r.core.manipulability.manipulability_grid`), re-runs
 :func:`planar3r.core.manipulability.max_manipulability` and updates the level curves and the surface
 in place (:func:`planar3r.plotting.set_level_curves`, :func:`planar3r.plotting.set_surface`).
+An arm far from size 1 is drawn as the package computes it: at size 1
+(:func:`planar3r.core.kinematics.arm_scale`), the surface's ``H`` axis in units of the scale
+squared (``H [2^1030 m²]`` for an arm of 1e155 m).
 
 Drawing is done in the layers of :class:`planar3r.ui.live.Explorer`, so that a change redraws only
 what it changed:
@@ -19,7 +28,7 @@ what it changed:
    are fractions of ``H*``, and the limits of the ``H`` axis and of the arm's plane are round
    values kept while they are filled enough (:func:`planar3r.plotting.snap_limit`). When one
    does change, only that panel's axes are drawn again, over blanks of what they covered and
-   will cover (:meth:`~planar3r.ui.live.Explorer.redraw_axes`, 3D axes too);
+   will cover (:meth:`~planar3r.ui.layers.LayeredCanvas.redraw_axes`, 3D axes too);
 1. what the lengths change (surface, level curves, maxima, optimal arm, ``H*`` in the title):
    drawn over a copy of layer 0 after a length change;
 2. what the pose changes (markers, arm, ``H`` in the title): drawn over a copy of layer 1 after
@@ -47,17 +56,22 @@ from ...core import formats, tolerances
 from ...core.arm import Planar3R
 from ...core.formats import length, listed, percentage, vector
 from ...core.manipulability import (
+    checked_grid_step,
     manipulability,
     manipulability_grid,
-    max_manipulability,
     singular_points_deg,
 )
 from ...exam import answers
-from .. import live
+from ..live import LIVE_DPI, Explorer
+from ..sliders import angle_slider, length_sliders, refuse_renamed, triple, whole_keyword
+from ..views import Question, Solution
 
 #: Nodes per axis of the 3D surface: 41 covers [-180, 180] deg every 9 deg, with 0 and +-180
 #: among the nodes, so the surface touches 0 at every singular pair. 40 x 40 = 1600 polygons.
 SURFACE_POINTS = 41
+
+#: The most nodes per axis of the surface: 1000 x 1000 polygons, drawn in seconds.
+MAX_SURFACE_POINTS = 1001
 
 #: Step of the grid of the level curves, in rad: the exam's 0.02 (315 x 315 points).
 STEP = exam.GRID_STEP
@@ -65,16 +79,15 @@ STEP = exam.GRID_STEP
 #: Number of level curves, as in the exam's contour plot.
 LEVELS = 30
 
+#: The most level curves: more than a figure's pixels could tell apart.
+MAX_LEVELS = 1000
+
 #: Below this fraction of ``H*`` a configuration is reported as singular (at the sliders'
 #: 1-degree steps a regular configuration has ``H / H*`` above 1e-3).
 SINGULAR_FRACTION = tolerances.SINGULAR_FRACTION
 
 
-def _equal(lengths) -> bool:
-    return max(lengths) - min(lengths) <= 1e-9 * max(lengths)
-
-
-class SurfaceExplorer(live.Explorer):
+class SurfaceExplorer(Explorer):
     """Sliders ``q2, q3`` (deg) and ``l1, l2, l3`` (m): ``H`` at the current configuration, the
     surface, its level curves and its maximum, live.
 
@@ -83,13 +96,16 @@ class SurfaceExplorer(live.Explorer):
     q_deg : (float, float)
         Initial ``(q2, q3)`` in deg (the sliders' unit), wrapped to (-180, 180].
     lengths : (float, float, float)
-        Initial link lengths in m; the exam's by default (a slider's range widens to hold it).
+        Initial link lengths in m, positive and finite (any size); the exam's by default (a
+        slider's range widens to hold it).
     surface_points : int
-        Nodes per axis of the 3D surface (odd, so that 0 is a node).
+        Nodes per axis of the 3D surface, from 2 to :data:`MAX_SURFACE_POINTS` (odd, so that 0
+        is a node).
     step : float
-        Step of the level curves' grid in rad.
+        Step of the level curves' grid in rad, from
+        :data:`planar3r.core.manipulability.MIN_GRID_STEP` to pi.
     levels : int
-        Number of level curves.
+        Number of level curves, from 1 to :data:`MAX_LEVELS`.
     show_answers : bool, optional
         Whether the answers are shown at first (default: not in app mode). The first
         releases' ``answers=`` (and ``q=``, ``V=``, ``A=``) raise a TypeError naming the new
@@ -107,8 +123,6 @@ class SurfaceExplorer(live.Explorer):
     #: A pose slider moves the markers and the arm (layer 2), a length slider layer 1 too.
     layers = {"q2": 2, "q3": 2, "l1": 1, "l2": 1, "l3": 1}
 
-    questions = ("Bonus question — the maximum of H",)
-
     figure_name = ("Figure: the surface H(q2, q3) (left), its level curves (middle) and the arm "
                    "(right), described in words below it")
 
@@ -116,24 +130,25 @@ class SurfaceExplorer(live.Explorer):
                  surface_points: int = SURFACE_POINTS, step: float = STEP,
                  levels: int = LEVELS, show_answers: bool | None = None,
                  **renamed) -> None:
-        live.refuse_renamed(type(self).__name__, renamed)
+        refuse_renamed(type(self).__name__, renamed)
         try:
             q2, q3 = (float(v) for v in q_deg)
         except (TypeError, ValueError):
             raise ValueError(f"q_deg must be 2 numbers (q2, q3) in deg, got {q_deg!r}") from None
-        lengths = Planar3R(*live.triple("lengths", lengths, "m")).lengths
-        self.surface_axis = np.linspace(-np.pi, np.pi, int(surface_points))
-        self.step = float(step)
-        self.levels = int(levels)
+        lengths = Planar3R(*triple("lengths", lengths, "m")).lengths
+        points = whole_keyword("surface_points", surface_points, 2, MAX_SURFACE_POINTS,
+                               "nodes per axis of the surface")
+        self.surface_axis = np.linspace(-np.pi, np.pi, points)
+        self.step = checked_grid_step(step)
+        self.levels = whole_keyword("levels", levels, 1, MAX_LEVELS, "level curves")
         self.timings: dict[str, float] = {}
         self._lengths = None
         self._limits = None
-        controls = {"q2": live.angle_slider("q2", q2), "q3": live.angle_slider("q3", q3)}
-        controls |= live.length_sliders(lengths)
-        super().__init__(controls, width=9.6, height=3.4, dpi=live.LIVE_DPI,
+        self._z_label = None
+        controls = {"q2": angle_slider("q2", q2), "q3": angle_slider("q3", q3)}
+        controls |= length_sliders(lengths)
+        super().__init__(controls, width=9.6, height=3.4, dpi=LIVE_DPI,
                          show_answers=show_answers)
-        # The first draw (in super().__init__) ran the constrained layout; keep its positions.
-        self.fig.set_layout_engine("none")
 
     # -- figure ------------------------------------------------------------------------------
     def build(self) -> None:
@@ -192,31 +207,51 @@ class SurfaceExplorer(live.Explorer):
                                           label="arm at $(0, q_2, q_3)$")
         plotting.square_axes(ax, 1.0)
         self.h_text = ax.set_title("arm at q1 = 0\nH", fontsize="small", y=1.0)
-        # One legend for the three panels, under them, where no moving artist goes.
-        self.legend = fig.legend(loc="outside lower center", ncols=5, fontsize="small",
-                                 frameon=False, columnspacing=1.5)
+        # One legend for the three panels, under them, where no moving artist goes, listing
+        # what is drawn.
+        self.legend = self.key(lambda shown: fig.legend(
+            handles=shown, loc="outside lower center", ncols=5, fontsize="small",
+            frameon=False, columnspacing=1.5),
+            [self.map_singular, self.map_optima[0], self.map_marker, self.optimal_arm,
+             self.arm_line])
+        self.title(self.surface_title, "H(q2, q3)",
+                   {1: lambda: f", H* = {formats.manipulability(self.best.value)}"})
+        self.title(self.h_text, lambda: f"arm at q1 = 0\nH = {self._H_text(self.H)}",
+                   {1: lambda: f" = {percentage(self.verdict.fraction)} of H*"})
 
         # In drawing order (the surface under its markers): layer 1, then layer 2.
-        self.animate(self.surface, *self.surface_optima, self.surface_title, self.curves,
-                     self.map_singular, *self.map_optima, self.optimal_arm, layer=1)
-        self.animate(self.surface_marker, self.map_marker, self.arm_line, self.h_text, layer=2)
-        # What answers the bonus question: the maxima, the optimal arm (and the zeros).
-        self.answer_artists(*self.surface_optima, *self.map_optima, self.optimal_arm,
-                            self.map_singular, surface_singular, self.legend)
+        self.drawing.animate(self.surface, *self.surface_optima, self.surface_title,
+                             self.curves, self.map_singular, *self.map_optima,
+                             self.optimal_arm, layer=1)
+        self.drawing.animate(self.surface_marker, self.map_marker, self.arm_line, self.h_text,
+                             layer=2)
+        # Question 1: H plotted, and where it vanishes; question 2: the maxima, the optimal arm.
+        self.reveal.answer_artists(self.surface, self.curves, colorbar.ax, self.map_singular,
+                                   surface_singular, self.surface_marker, question=0)
+        self.reveal.answer_artists(*self.surface_optima, *self.map_optima, self.optimal_arm,
+                                   question=1)
 
     def _set_lengths(self, lengths: tuple[float, float, float]) -> None:
         """Work done only when a link length changed: both grids of H, the maximum, the level
         curves, the surface, the optimal arm and, if they must change, the limits."""
         self._lengths = lengths
         self.arm = Planar3R(*lengths)
+        # H and H* are those of the arm at size 1 times the scale squared (kinematics.arm_scale):
+        # drawn so, in units of the scale squared, where nothing overflows or underflows.
+        unit, scale, area = plotting.area_unit(lengths)
         t0 = time.perf_counter()
-        q_map, H = manipulability_grid(*lengths, self.step)
+        q_map, H = manipulability_grid(*unit, self.step)
         qs = self.surface_axis
-        H_surface = manipulability(*lengths, qs[:, None], qs[None, :])
+        H_surface = manipulability(*unit, qs[:, None], qs[None, :])
         t1 = time.perf_counter()
-        self.best = best = max_manipulability(*lengths, step=self.step)
+        self.answer = answers.max_manipulability(*lengths, step=self.step)
+        self.best = self.answer.maximum
+        self.surface_answer = answers.manipulability_surface(*lengths, step=self.step)
+        h_star = answers.max_manipulability(*unit, step=self.step).value if scale != 1 \
+            else self.best.value
+        # links in ratios beyond floats (1e300 : 1): H is 0 everywhere, drawn on a unit scale
+        h_star = h_star if h_star > 0 else 1.0
         t2 = time.perf_counter()
-        h_star = best.value
         d = np.degrees
         plotting.set_level_curves(self.curves, d(q_map), d(q_map), H.T / h_star,
                                   plotting.manipulability_levels(1.0, self.levels))
@@ -225,116 +260,118 @@ class SurfaceExplorer(live.Explorer):
         limits = (plotting.snap_limit(1.05 * h_star, old[0]),
                   plotting.snap_limit(1.1 * sum(lengths), old[1]))
         self._limits = limits
+        z_label = f"$H$ [{area}]"
         # The decorations of a panel whose limit changes are drawn again (layer 0), alone.
         changed = [ax for ax, new, was in zip((self.ax_surface, self.ax_arm), limits, old,
                                               strict=True) if new != was]
-        before = self.axes_extents(changed)
+        if z_label != self._z_label and self.ax_surface not in changed:
+            changed.append(self.ax_surface)
+        before = self.drawing.axes_extents(changed)
         if limits[0] != old[0]:
             self.ax_surface.set_zlim(0.0, limits[0])
         if limits[1] != old[1]:
             self.ax_arm.set_xlim(-limits[1], limits[1])
             self.ax_arm.set_ylim(-limits[1], limits[1])
+        if z_label != self._z_label:
+            self.ax_surface.set_zlabel(z_label)
+            self._z_label = z_label
         if changed:
-            self.redraw_axes(changed, before)
+            self.drawing.redraw_axes(changed, before)
         plotting.set_surface(self.surface, d(qs), d(qs), H_surface.T)
         self.surface.set_array(self.surface.get_array() / h_star)  # colour: H / H*
         t4 = time.perf_counter()
         self.timings = {"grid": 1e3 * (t1 - t0), "maximum": 1e3 * (t2 - t1),
                         "level_curves": 1e3 * (t3 - t2), "surface": 1e3 * (t4 - t3)}
-        for k, (q2, q3) in enumerate(d(best.configurations)):
+        for k, (q2, q3) in enumerate(d(self.best.configurations)):
             self.surface_optima[k].set_data_3d([q2], [q3], [h_star])
             self.map_optima[k].set_data([q2], [q3])
-        plotting.set_arm(self.optimal_arm, self.arm, [0.0, *best.configurations[0]])
-        self._h_star_title = f"H(q2, q3), H* = {formats.manipulability(h_star)}"
+        plotting.set_arm(self.optimal_arm, self.arm, [0.0, *self.best.configurations[0]])
+        self._unit, self._scale = unit, scale
 
-    def update(self, q2, q3, l1, l2, l3) -> str:
+    def update(self, q2, q3, l1, l2, l3) -> None:
         lengths = (float(l1), float(l2), float(l3))
         if lengths != self._lengths:
             self._set_lengths(lengths)
         q = np.radians([0.0, q2, q3])
-        H = float(self.arm.manipulability(q[1], q[2]))
+        self.verdict = answers.configuration_verdict(*lengths, q[1], q[2], self.best.value)
+        H = self.verdict.H
         plotting.set_arm(self.arm_line, self.arm, q)
         self.map_marker.set_data([float(q2)], [float(q3)])
-        self.surface_marker.set_data_3d([float(q2)], [float(q3)], [H])
-        fraction = H / self.best.value
+        H_unit = float(manipulability(*self._unit, q[1], q[2]))
+        self.surface_marker.set_data_3d([float(q2)], [float(q3)], [H_unit])
         self.q, self.H = q, H
-        if not self.revealed(0):
-            self.surface_title.set_text("H(q2, q3): where is it largest?")
-            self.h_text.set_text(f"arm at q1 = 0\nH = {self._H_text(H)}")
-            return self._question(q, H)
-        self.surface_title.set_text(self._h_star_title)
-        self.h_text.set_text(f"arm at q1 = 0\nH = {self._H_text(H)} = {percentage(fraction)} of "
-                             "H*")
-        return self._readout(q, H, fraction)
 
     def _H_text(self, H: float) -> str:
         """``H`` in m², its round-off (of ``H*``, at a singular configuration) printed 0."""
         return formats.manipulability(H, scale=self.best.value)
 
-    def _question(self, q, H: float) -> str:
-        rows = [("(q2, q3)", vector(q[1:])),
-                ("H = √det(J Jᵀ)", self._H_text(H)),
+    def givens(self):
+        return [("(q2, q3)", vector(self.q[1:])), ("H = √det(J Jᵀ)", self._H_text(self.H)),
                 ("ℓ", vector(self._lengths, length))]
-        return live.html_table(rows) + live.question_html(
-            "which configuration (q2*, q3*) makes H largest, and what is its value H*? How many "
-            "such configurations are there?")
 
-    def _readout(self, q, H: float, fraction: float) -> str:
-        best, lengths = answers.MaxManipulability(self.best, self.step), self._lengths
-        rows = [
-            ("(q2, q3)", vector(q[1:])),
-            ("H = √det(J Jᵀ)", self._H_text(H)),
-            ("H / H*", percentage(fraction)),
-            ("H* (refined)", formats.manipulability(best.value)),
-            ("", f"± {best.accuracy_bound}"),
-            ("maximisers (q2*, q3*)", vector(best.configurations[0])),
-            ("", vector(best.configurations[1])),
-            (f"grid max ({formats.radians(self.step)})",
-             f"{formats.manipulability(best.grid_value)} at {vector(best.grid_configuration)}"),
-            ("ℓ", vector(lengths, length)),
-        ]
-        per_square = formats.manipulability(best.value / lengths[0] ** 2, unit=False)  # H* / ℓ²
-        if _equal(lengths):
-            rows.append(("equal links: H*/ℓ²", per_square))
-        table = live.html_table(rows)
-        if fraction < SINGULAR_FRACTION:
-            singular = answers.nearest_singular(q[1], q[2])
-            note = (f"<p><b style='color:#c00'>singular</b>: H = 0, "
-                    f"{live.text(singular.reason)}.<br>"
-                    f"Here {answers.SINGULAR_REASON}.</p>")
-        elif fraction >= 0.999:
-            note = "<p><b>at the maximum</b>, to the sliders' 1° resolution.</p>"
-        else:
-            note = ("<p>regular: J has rank 2. Colours and level curves show H / H*; "
-                    "H is the same for every q1.</p>")
-        if _equal(lengths):
-            note += ("<p>Equal links: the maximisers do not depend on ℓ and H* = "
-                     f"{per_square} ℓ².</p>")
-        return table + note
+    def scene(self):
+        return [f"Link lengths {listed(self._lengths)}. Right: the arm at q1 = 0 in the current "
+                f"(q2, q3) = {vector(self.q[1:])}, where H = {self._H_text(self.H)}."]
 
-    def describe(self) -> list[str]:
-        """The three panels in words: the current configuration and its H, and, with the
-        answers shown, the maximum H* and its two maximisers."""
-        q, H = self.q, self.H
-        lines = [f"Link lengths {listed(self._lengths)}. Left: the surface H(q2, q3) over −180° "
-                 f"to 180°; middle: its level curves; right: the arm at q1 = 0. The current "
-                 f"(q2, q3) = {vector(q[1:])}, where H = {self._H_text(H)}, is marked on both "
-                 "maps."]
-        if self.revealed(0):
-            best = self.best
-            first, second = (vector(c) for c in best.configurations)
-            lines.append(f"Marked too: the two maxima, H* = {formats.manipulability(best.value)} "
-                         f"at (q2*, q3*) = {first} and {second}; here H is "
-                         f"{percentage(H / best.value)} of H*; the optimal arm is drawn dashed "
-                         "and the singular pairs (H = 0) crossed.")
-        else:
-            lines.append("Asked: where is H largest, and how large? (answers hidden)")
-        return lines
+    # -- question 1: H in 3D ------------------------------------------------------------------
+    def _surface_fields(self):
+        return [("grid of H", self.surface_answer.size),
+                ("H = 0 at (q2, q3)", self.surface_answer.pairs)]
 
-    # -- the worked solution -------------------------------------------------------------------
-    def solution_html(self, k: int) -> str:
-        best = answers.MaxManipulability(self.best, self.step)
-        fig = plotting.plot_manipulability(self.arm)
-        steps = best.steps
-        items = "".join(f"<li>{live.text(step)}</li>" for step in steps)
-        return f"<ol>{items}</ol>{live.figure_html(fig, '720px')}"
+    def _surface_sentences(self):
+        return [f"{self.verdict.reason}."]  # "singular: ...", "regular: ...": the verdict first
+
+    def _surface_words(self):
+        n = len(self.surface_axis)
+        return [f"Left: the surface H(q2, q3) over −180° to 180° ({n} × {n} nodes); middle: its "
+                f"{self.levels} level curves on the exam's grid ({self.surface_answer.size}), "
+                f"coloured by H / H*; the current (q2, q3) marked on both. "
+                f"{answers.sentence(self.surface_answer.zeros)}"]
+
+    def _surface_solution(self):
+        fig = plotting.plot_manipulability(self.arm, self.step, self.levels, saddles=False,
+                                           ridges=False, maxima=False)
+        return Solution(self.surface_answer.steps, fig)
+
+    # -- question 2: the global maximum -------------------------------------------------------
+    def _maximum_fields(self):
+        best = self.answer
+        rows = [("H / H*", percentage(self.verdict.fraction)),
+                ("H* (refined)", formats.manipulability(best.value)),
+                ("", f"± {best.accuracy_bound}"),
+                ("maximisers (q2*, q3*)", vector(best.configurations[0])),
+                ("", vector(best.configurations[1])),
+                (f"grid max ({formats.radians(self.step)})",
+                 f"{formats.manipulability(best.grid_value)} at "
+                 f"{vector(best.grid_configuration)}")]
+        if best.equal_links:
+            rows.append(("equal links: H*/ℓ²",
+                         formats.manipulability(best.per_square, unit=False)))
+        return rows
+
+    def _maximum_sentences(self):
+        scaling = self.answer.scaling
+        return [answers.sentence(scaling)] if scaling else []
+
+    def _maximum_words(self):
+        best = self.answer
+        first, second = (vector(c) for c in best.configurations)
+        return [f"Marked too: the two maxima, H* = {formats.manipulability(best.value)} at "
+                f"(q2*, q3*) = {first} and {second}; here H is "
+                f"{percentage(self.verdict.fraction)} of H*; the optimal arm is drawn dashed."]
+
+    def _maximum_solution(self):
+        return Solution(self.answer.steps, plotting.plot_manipulability(self.arm))
+
+    views = (
+        Question("Question 1 — H in 3D",
+                 prompt="what does H(q2, q3) look like over the whole square of (q2, q3)? "
+                        "Where is it zero?",
+                 fields=_surface_fields, sentences=_surface_sentences, words=_surface_words,
+                 solution=_surface_solution),
+        Question("Question 2 — the global maximum",
+                 prompt="which configuration (q2*, q3*) makes H largest, and what is its value "
+                        "H*? How many such configurations are there?",
+                 fields=_maximum_fields, sentences=_maximum_sentences, words=_maximum_words,
+                 solution=_maximum_solution, presupposes=(0,)),
+    )

@@ -6,17 +6,18 @@ inverse-kinematics candidate again, and :func:`planar3r.exam.answers.choose` nam
 fastest and finds ties. The figure shows the arm at the start and at the goal, the end-effector's
 path and where a goal with orientation ``phi_B`` can be reached (left), and the velocity and
 acceleration of each joint of the fastest candidate (or of a chosen one) with their bounds
-(right). The readout formats the answer objects: the candidates with their times and cases, each
-joint's case decided by ``Delta`` against ``V^2/A``, ties and why, joints that finish early, a
-free ``q1``, and a goal (or start) out of reach -- none of them raises. With the answers hidden,
-the figure shows the task and the bounds, and the readout the data and the question.
+(right). Each question's view formats the answer objects: question 1 the candidates with their
+times, the fastest, ties and a free ``q1``, and a goal (or start) out of reach -- none of them
+raises; question 2 each joint's profile, its case decided by ``Delta`` against ``V^2/A``;
+question 3 whether the motion is unique, and why. Questions 2 and 3 build on question 1 (the
+profiles, and the uniqueness, are those of its fastest motion): revealing either shows it too.
 
 Scales: each profile's axis holds its bound (1.15 times it, a round value kept while the bound
 fills 60 % of it, :func:`planar3r.plotting.snap_limit`), and the time axis the slowest
-candidate's time, whichever candidate is shown (with the answers hidden, the time of the
-slowest joint turning half a turn, which answers nothing). When a scale must change, only the
-axes that changed are drawn again (:meth:`planar3r.ui.live.Explorer.redraw_axes`), never the
-whole figure.
+candidate's time, whichever candidate is shown (with question 1's answers hidden, the time of
+the slowest joint turning half a turn, which answers nothing). When a scale must change, only the
+axes that changed are drawn again (:meth:`planar3r.ui.layers.LayeredCanvas.redraw_axes`), never
+the whole figure.
 
 >>> from planar3r.ui.explorers.trajectory import TrajectoryExplorer
 >>> ex = TrajectoryExplorer(show_answers=True)
@@ -42,19 +43,14 @@ from ...core.planning import RestToRestPlan, plan_rest_to_rest
 from ...core.trajectory import Motion, coordinated_motion, min_time_profile
 from ...exam import answers
 from .. import a11y
-from ..live import (
-    LIVE_DPI,
-    Explorer,
-    angle_slider,
-    bound_slider,
-    figure_html,
-    question_html,
-    refuse_renamed,
-    text,
-    triple,
-)
+from ..live import LIVE_DPI, Explorer
+from ..sliders import angle_slider, bound_slider, refuse_renamed, triple, whole_keyword
+from ..views import Question, Solution, Table
 
 _RED = "#c0392b"
+
+#: The most sample times per profile: far more than a figure's pixels across.
+MAX_SAMPLES = 100_000
 
 
 def _coordinate_slider(name: str, value: float, reach: float) -> widgets.FloatSlider:
@@ -85,13 +81,14 @@ class TrajectoryExplorer(Explorer):
     show : int, optional
         Whose profiles are drawn: 0 the fastest candidate (default), ``k`` candidate ``k``.
     samples : int, optional
-        Sample times per profile.
+        Sample times per profile, from 2 to :data:`MAX_SAMPLES`.
     show_answers : bool, optional
         Whether the answers are shown at first (default: not in app mode). The first
         releases' ``answers=`` (and ``q=``, ``V=``, ``A=``) raise a TypeError naming the new
         keyword (:func:`planar3r.ui.sliders.refuse_renamed`).
     width, height, dpi
-        Size of the live figure (in, in, dots per inch).
+        Size of the live figure (in, in, dots per inch): positive, and at most
+        :data:`planar3r.ui.canvas.MAX_PIXELS` pixels.
 
     Examples
     --------
@@ -105,18 +102,8 @@ class TrajectoryExplorer(Explorer):
     layers = dict.fromkeys(["V1", "V2", "V3", "A1", "A2", "A3",
                             "x_B", "y_B", "phi_B", "show"], 1)
 
-    questions = ("Question 1 — the minimum-time trajectory and T",
-                 "Question 2 — the velocity and acceleration profiles",
-                 "Question 3 — is it unique?")
-
     figure_name = ("Figure: the task in the plane (left) and each joint's velocity and "
                    "acceleration over time (right), described in words below it")
-
-    #: Each question as the readout asks it while its answers are hidden.
-    ASKED = ("which goal configuration gives the fastest rest-to-rest motion under these "
-             "bounds, and in what minimum time T?",
-             "what do the joints' velocity and acceleration profiles look like?",
-             "is the minimum-time trajectory unique?")
 
     def __init__(self, V_deg_s=exam.V_DEG_S, A_deg_s2=exam.A_DEG_S2, goal=exam.GOAL,
                  start=exam.START, lengths=exam.LENGTHS, show: int = 0, samples: int = 241,
@@ -130,7 +117,8 @@ class TrajectoryExplorer(Explorer):
         if show not in range(5):
             raise ValueError(f"show must be 0 (the fastest) or a candidate 1 to 4, got {show!r}")
         self.r_start = np.array([start[0], start[1], radians_of_degrees(start[2])], dtype=float)
-        self.samples = int(samples)
+        self.samples = whole_keyword("samples", samples, 2, MAX_SAMPLES,
+                                     "sample times per profile")
         reach = sum(self.arm.lengths)
         controls: dict[str, widgets.ValueWidget] = {}
         for i, v in enumerate(V_deg_s):
@@ -152,9 +140,6 @@ class TrajectoryExplorer(Explorer):
         self._span: float | None = None  # the time axis' limit, s
         super().__init__(controls, width=width, height=height, dpi=dpi,
                          show_answers=show_answers)
-        # The layout is computed once, at the first draw: later tick labels have the same
-        # widths, and skipping the layout engine halves the cost of every redraw.
-        self.fig.set_layout_engine("none")
 
     # -- figure ------------------------------------------------------------------------------
     def build(self) -> None:
@@ -187,22 +172,20 @@ class TrajectoryExplorer(Explorer):
         # which a snapped marker (and a level heading) would not show every other step.
         self.goal_marker.set_snap(False)
         self.goal_heading.set_snap(False)
-        self.unreachable_text = ax.text(0.5, 0.96, "unreachable goal", transform=ax.transAxes,
-                                        ha="center", va="top", color=_RED, fontweight="bold",
-                                        visible=False)
+        self.unreachable_text = ax.text(0.5, 0.96, "", transform=ax.transAxes,
+                                        ha="center", va="top", color=_RED, fontweight="bold")
         self.time_text = ax.text(0.5, 0.96, "", transform=ax.transAxes, ha="center", va="top")
         plotting.square_axes(ax, reach, "Task in the plane")
         ax.set_axisbelow(True)  # grid under the shaded region, as in the blitted background
         view = max(1.1 * reach, self.controls["x_B"].max, self.controls["y_B"].max) + 0.1
         ax.set_xlim(-view, view)
         ax.set_ylim(-view, view)
-        legend_style = {"loc": "center", "ncols": 2, "fontsize": "small", "handlelength": 1.5,
-                        "columnspacing": 0.8, "frameon": False}
-        legend = key.legend(*ax.get_legend_handles_labels(), **legend_style)
-        # While the answers are hidden: the same key without the answers' entries.
-        shown = [self.reachable_patch, self.start_line, self.goal_marker]
-        question_legend = key.legend(shown, [h.get_label() for h in shown], **legend_style)
-        key.add_artist(legend)
+        # The key lists what is drawn: the task, and question 1's answers once shown.
+        self.legend = self.key(
+            lambda shown: key.legend(handles=shown, loc="center", ncols=2, fontsize="small",
+                                     handlelength=1.5, columnspacing=0.8, frameon=False),
+            [self.reachable_patch, self.start_line, self.goal_line, self.other_line,
+             self.path_line, self.goal_marker])
         ax.xaxis.set_major_locator(MaxNLocator(nbins=4, symmetric=True))
         ax.yaxis.set_major_locator(MaxNLocator(nbins=4, symmetric=True))
         self.axes = plotting.profile_grid(fig, grid[0, 1])
@@ -219,49 +202,56 @@ class TrajectoryExplorer(Explorer):
         self.end_lines = [axis.axvline(0.0, color="0.4", linestyle=":", linewidth=0.8)
                           for axis in self.axes.flat]
         self.titles = [self.axes[0, i].set_title("", fontsize="small") for i in range(3)]
-        fig.suptitle("Velocity (top) and acceleration (bottom) of each joint: bounds dashed, "
-                     "T dotted", fontsize="medium")
+        suptitle = fig.suptitle("", fontsize="medium")
+        self.title(suptitle, "Velocity (top) and acceleration (bottom) of each joint: bounds "
+                             "dashed", {0: lambda: ", T dotted"})
+        # Two lines either way: the layout (frozen at the first draw) is the same.
+        for i, title in enumerate(self.titles):
+            self.title(title, f"joint {i + 1}", {1: lambda i=i: self._joint_title(i)}, "\n ")
+        # The time axis: the slowest candidate once question 1 is answered, before a time that
+        # answers nothing (the slowest joint turning half a turn).
+        self.time_span = self.drawn_as(0, self._slowest_candidate, self._half_turn)
         # Everything a slider moves is animated (one layer, see `layers`): drawn over a cached
-        # background that holds the axes, their ticks and the legend.
-        self.animate(self.reachable_patch, self.other_line, self.start_line, self.path_line,
-                     self.goal_line, self.goal_heading, self.goal_marker, self.time_text,
-                     self.unreachable_text)
+        # background that holds the axes, their ticks and the key.
+        self.drawing.animate(self.reachable_patch, self.other_line, self.start_line,
+                             self.path_line, self.goal_line, self.goal_heading,
+                             self.goal_marker, self.time_text, self.unreachable_text)
         for (row, i), _ in np.ndenumerate(self.axes):
-            self.animate(*self.bound_lines[row, i], self.end_lines[3 * row + i],
-                         self.profile_lines[row, i])
-        self.animate(*self.titles)
-        # The answers: which goal solution is fastest, its path, its profiles and times.
-        self.answer_artists(self.goal_line, self.other_line, self.path_line, self.time_text,
-                            *self.end_lines, question=0)
-        self.answer_artists(*self.profile_lines.flat, question=1)
-        self.answer_artists(legend)
-        self.question_artists(question_legend)
+            self.drawing.animate(*self.bound_lines[row, i], self.end_lines[3 * row + i],
+                                 self.profile_lines[row, i])
+        self.drawing.animate(*self.titles)
+        # The answers: which goal solution is fastest, its path and times; its profiles.
+        self.reveal.answer_artists(self.goal_line, self.other_line, self.path_line,
+                                   self.time_text, *self.end_lines, question=0)
+        self.reveal.answer_artists(*self.profile_lines.flat, question=1)
 
-    def update(self, V1, V2, V3, A1, A2, A3, x_B, y_B, phi_B, show) -> str:
-        V = np.radians([V1, V2, V3])
-        A = np.radians([A1, A2, A3])
+    def update(self, V1, V2, V3, A1, A2, A3, x_B, y_B, phi_B, show) -> None:
+        self.V = V = np.radians([V1, V2, V3])
+        self.A = A = np.radians([A1, A2, A3])
         r_goal = np.array([x_B, y_B, np.radians(phi_B)])
         plan = self.plan = plan_rest_to_rest(self.arm, self.r_start, r_goal, V, A)
+        # Each pose's reachability, once: the readout, the text and the solution format it.
+        self.reaches = {which: answers.reachability(*self.arm.lengths, *r)
+                        for which, r in (("start", plan.r_start), ("goal", plan.r_goal))}
         choice = self.choice = answers.choose(plan)
-        shown, note = self._choose(choice, int(show))
-        self.shown = shown.motion if shown is not None else None
+        self.requested = int(show)
+        self.candidate = self._chosen(choice, self.requested)
+        self.shown = self.candidate.motion if self.candidate is not None else None
         self._draw_task(plan, self.shown)
-        self._scale(choice, V, A)
-        self._draw_profiles(shown)
-        if not self.revealed():
-            return self._question(plan)
-        return self._readout(plan, choice, shown, note)
+        self._scale(V, A)
+        self._draw_profiles(self.candidate)
 
-    def _choose(self, choice: answers.Choice, show: int) -> tuple[answers.Candidate | None, str]:
+    def _chosen(self, choice: answers.Choice, show: int) -> answers.Candidate | None:
         if choice.fastest is None:
-            return None, ""
-        if show == 0:
-            return choice.fastest, ""
-        if show <= len(choice.candidates):
-            return choice.candidates[show - 1], ""
-        n = len(choice.candidates)
-        return choice.fastest, (f"There is no candidate {show} here (only {n}): "
-                                "the fastest is shown.")
+            return None
+        if 0 < show <= len(choice.candidates):
+            return choice.candidates[show - 1]
+        return choice.fastest
+
+    @property
+    def unreachable(self) -> str:
+        """'' or the pose out of reach, 'start' or 'goal'."""
+        return next((which for which, reach in self.reaches.items() if not reach.reachable), "")
 
     def _draw_task(self, plan: RestToRestPlan, shown: Motion | None) -> None:
         arm = self.arm
@@ -277,9 +267,8 @@ class TrajectoryExplorer(Explorer):
         tick = 0.12 * sum(arm.lengths)
         self.goal_heading.set_data([x, x + tick * np.cos(phi)], [y, y + tick * np.sin(phi)])
         self.goal_heading.set_color(color)
-        self.unreachable_text.set_visible(not ok)
-        self.unreachable_text.set_text("unreachable start" if not len(plan.q_start_solutions)
-                                       else "unreachable goal")
+        self.unreachable_text.set_text(f"unreachable {self.unreachable}" if self.unreachable
+                                       else "")
         if len(plan.q_start_solutions):
             q_start = shown.q_start if shown is not None else plan.q_start_solutions[0]
             plotting.set_arm(self.start_line, arm, q_start)
@@ -299,210 +288,194 @@ class TrajectoryExplorer(Explorer):
         self.path_line.set_data(tip[:, 0], tip[:, 1])
 
     # -- scales ------------------------------------------------------------------------------
-    def _scale(self, choice: answers.Choice, V, A) -> None:
-        """Each profile axis holds its bound, the time axis the slowest candidate; an axis whose
+    def _slowest_candidate(self) -> float:
+        """The slowest candidate's time, s: any candidate is shown on the same scale."""
+        return max((c.T for c in self.choice.candidates), default=0.0)
+
+    def _half_turn(self) -> float:
+        """The slowest joint's time to turn half a turn, s: a time that answers nothing."""
+        return max(min_time_profile(np.pi, v, a).T for v, a in zip(self.V, self.A, strict=True))
+
+    def _scale(self, V, A) -> None:
+        """Each profile axis holds its bound, the time axis :attr:`time_span`; an axis whose
         limits must change is drawn again, alone (with any axes its redraw would cover)."""
         plotting.set_bounds(self.bound_lines, V, A)  # also sets y-limits: restored below
         bounds = np.degrees(np.concatenate([V, A]))
         tops = [plotting.snap_limit(1.15 * b, old) for b, old in zip(bounds, self._tops,
                                                                         strict=True)]
-        if self.revealed():  # the slowest candidate: any is shown on the same scale
-            slowest = max((c.T for c in choice.candidates), default=0.0)
-        else:  # no time that answers: the slowest joint turning half a turn
-            slowest = max(min_time_profile(np.pi, v, a).T for v, a in zip(V, A, strict=True))
+        slowest = self.time_span()
         span = (plotting.snap_limit(1.05 * slowest, self._span) if slowest > 0
                 else self._span or 1.0)
         changed = [axis for axis, top, old in zip(self.axes.flat, tops, self._tops, strict=True)
                    if top != old]
         if span != self._span:
             changed = list(self.axes.flat)
-        before = self.axes_extents(changed)
+        before = self.drawing.axes_extents(changed)
         for axis, top in zip(self.axes.flat, tops, strict=True):
             axis.set_ylim(-top, top)
         self.axes[0, 0].set_xlim(0, span)
         self._tops, self._span = tops, span
         self.t = np.linspace(0, span, self.samples)
         if changed:
-            self.redraw_axes(changed, before)
+            self.drawing.redraw_axes(changed, before)
 
     def _draw_profiles(self, shown: answers.Candidate | None) -> None:
         motion = shown.motion if shown is not None else None
         plotting.set_profiles(self.profile_lines, motion, self.t)
-        T = motion.T if motion is not None else 0.0
+        T = motion.T if motion is not None else np.nan  # no motion: no dotted T
         for line in self.end_lines:
             line.set_xdata([T, T])
-            line.set_visible(motion is not None and self.revealed(0))
-        for i, title in enumerate(self.titles):
-            if motion is None or not self.revealed(1):
-                # two lines, as with the answers: the layout (frozen at the first draw) is the same
-                title.set_text(f"joint {i + 1}\n" + (" " if motion is not None else "no motion"))
-            else:
-                j = shown.times.joints[i]
-                title.set_text(f"joint {i + 1}: case {j.case}\n$T_{i + 1}$ = {time(j.profile.T)}")
-        self.time_text.set_text(f"T = {time(T)}")
+        self.time_text.set_text(f"T = {time(T)}" if motion is not None else "")
 
-    # -- readout -----------------------------------------------------------------------------
-    def _goal_line(self, plan: RestToRestPlan, count: bool = True) -> str:
-        x, y, phi = plan.r_goal
-        # The number of IK solutions answers notebook 04's first Predict: only with the answers.
-        solutions = f": {len(plan.q_goal_solutions)} IK solution(s)" if count else ""
-        return (f"<b>Goal</b> r<sub>B</sub> = ({length(x)}, {length(y)}, {angle(phi)})"
-                f"{solutions}<br>")
+    def _joint_title(self, i: int) -> str:
+        if self.candidate is None:
+            return "\nno motion"
+        j = self.candidate.times.joints[i]
+        return f": case {j.case}\n$T_{i + 1}$ = {time(j.profile.T)}"
 
+    # -- what is always shown ----------------------------------------------------------------
     def _bounds(self, sep: str = ", ") -> str:
         """The sliders' bounds, ``'V = (90, 120, 60) deg/s, A = (150, 160, 240) deg/s²'``."""
-        V = np.radians([self.controls[f"V{i}"].value for i in (1, 2, 3)])
-        A = np.radians([self.controls[f"A{i}"].value for i in (1, 2, 3)])
-        return f"V = {vector(V, velocity)}{sep}A = {vector(A, acceleration)}"
+        return f"V = {vector(self.V, velocity)}{sep}A = {vector(self.A, acceleration)}"
 
-    def _question(self, plan: RestToRestPlan) -> str:
-        head = self._goal_line(plan, count=False)
-        head += f"Bounds {self._bounds()}<br>"
-        for which, r in (("start", plan.r_start), ("goal", plan.r_goal)):
-            reach = answers.reachability(*self.arm.lengths, *r)
-            if not reach.reachable:  # what the figure says; why is the room's question
-                return head + (f"<b style='color:{_RED}'>unreachable {which}</b><br>"
-                               + question_html(f"why can the arm not reach this {which} pose?"))
-        return head + question_html(
-            "which goal configuration gives the fastest rest-to-rest motion under these bounds, "
-            "and in what minimum time T? What do the joints' velocity and acceleration profiles "
-            "look like? Is the trajectory unique?")
+    def givens(self):
+        x, y, phi = self.plan.r_goal
+        goal = f"({length(x)}, {length(y)}, {angle(phi)})"
+        rows = [("goal r_B", goal), ("bounds V", vector(self.V, velocity)),
+                ("bounds A", vector(self.A, acceleration))]
+        if self.unreachable:  # what the figure says; why is question 1's answer
+            rows.append((f"{self.unreachable} pose", "unreachable"))
+        return rows
 
-    def _readout(self, plan: RestToRestPlan, choice: answers.Choice,
-                 shown: answers.Candidate | None, note: str) -> str:
-        head = self._goal_line(plan)
-        for which, r in (("start", plan.r_start), ("goal", plan.r_goal)):
-            reach = answers.reachability(*self.arm.lengths, *r)
-            if not reach.reachable:
-                action = (": move the goal into the shaded region or change φ<sub>B</sub>."
-                          if which == "goal" else ".")
-                return head + (f"<b style='color:{_RED}'>unreachable {which}</b>: "
-                               f"{text(reach.reason)}. No motion to plan{action}")
-        lines = [head]
-        if self.revealed(0):
-            lines.append(self._candidates(plan, choice))
-        else:
-            lines.append(question_html(self.ASKED[0]))
-        if note:
-            lines.append(f"<i>{note}</i><br>")
-        if self.revealed(1):
-            lines.append(self._joints(shown, choice.candidates.index(shown) + 1))
-        else:
-            lines.append(question_html(self.ASKED[1]))
-        if self.revealed(2):
-            lines.append(f"<p style='margin:0'><b>Unique?</b> "
-                         f"{text(answers.uniqueness(choice).reason.rstrip('.'))}.</p>")
-        else:
-            lines.append(question_html(self.ASKED[2]))
-        return "".join(lines)
-
-    def _candidates(self, plan: RestToRestPlan, choice: answers.Choice) -> str:
-        """Question 1's answers: every candidate with its times and cases, the fastest, ties
-        and free q1s."""
-        rows = []
-        for k, c in enumerate(choice.candidates, start=1):
-            best = k - 1 == choice.best
-            mark = " ★" if best else ""
-            style = ' style="font-weight:bold"' if best else ""
-            times = " / ".join(f"{time(j.profile.T, unit=False)}{j.case}"
-                               for j in c.times.joints)
-            rows.append(f"<tr{style}><td>{k}{mark}</td><td>{vector(c.motion.q_goal)}</td>"
-                        f"<td>{times}</td><td>{time(c.T, unit=False)}</td></tr>")
-        table = ("<table><tr><th>#</th><th>q<sub>B</sub></th>"
-                 "<th>T<sub>i</sub> [s] and case</th><th>T [s]</th></tr>"
-                 + "".join(rows) + "</table>")
-        lines = [table,
-                 f"<b>Minimum time {choice.formula}</b> (candidate {choice.best + 1})<br>"]
-        if choice.tie_reason:
-            lines.append(f"{text(choice.tie_reason)}.<br>")
-        for pose, end in ((plan.start_free_q1, "start"), (plan.goal_free_q1, "goal")):
-            if pose:
-                lines.append(f"{answers.capital_first(answers.free_q1(end))}: each candidate "
-                             "uses the value that makes it fastest.<br>")
-        return "".join(lines)
-
-    def _joints(self, c: answers.Candidate, k: int) -> str:
-        """Per joint of the shown candidate: its case, decided by Delta against V^2/A, and its
-        time; then the joints that set T and those that finish early."""
-        items = "".join(f"<li>{text(j.reason)}</li>" for j in c.times.joints)
-        return (f"<b>Profiles shown: candidate {k}</b>"
-                f"<ul style='margin:0;padding-left:1.2em'>{items}</ul>"
-                f"<p style='margin:0'>{text(c.times.explain(c.time_name))}.</p>")
-
-    def describe(self) -> list[str]:
-        """The two panels in words: the task (start, goal, where a goal of this orientation is
-        reachable, the bounds), then the fastest motion and its time (question 1), the profiles
-        (question 2) and whether it is unique (question 3), each if its answers are shown."""
-        plan, choice = self.plan, self.choice
-        x, y, phi = plan.r_goal
+    def scene(self):
+        x, y, phi = self.plan.r_goal
         # The start pose is not a slider: its numbers are left out (an answer could match one).
-        lines = [f"Left panel, the task: the arm at its start pose, grey; the goal p_B = "
-                 f"{vector((x, y), length)} with heading φ_B = {angle(phi)}, "
-                 + ("inside" if plan.reachable else "outside: unreachable,")
-                 + " the shaded region where a goal with this orientation is reachable. "
-                 f"Right panel: each joint's bounds, {self._bounds(' and ')}, "
-                 "dashed."]
-        if choice is None or choice.fastest is None or not plan.reachable:
-            lines.append("No motion to plan: a pose is out of reach.")
-            return lines
-        shown = choice.fastest if self.shown is None else next(
-            (k for k in choice.candidates if k.motion is self.shown), choice.fastest)
-        if self.revealed(0):
-            times = "; ".join(f"candidate {k} in {time(cand.T)}"
-                              for k, cand in enumerate(choice.candidates, start=1))
-            lines.append(f"Drawn: the arm at the goal for the profiles shown, the other goal "
-                         f"solution dashed and the end-effector's path; {times}; the fastest, "
-                         f"candidate {choice.best + 1}, takes T = {time(choice.T)} (dotted "
-                         "on the profiles).")
-        else:
-            lines.append("Asked: the fastest goal configuration and its time T (answers "
-                         "hidden).")
-        if self.revealed(1):
-            joints = "; ".join(f"joint {i}: case {j.case}, T{i} = {time(j.profile.T)}"
-                               for i, j in enumerate(shown.times.joints, start=1))
-            lines.append(f"Profiles drawn (velocity top, acceleration bottom): {joints}.")
-        else:
-            lines.append("Asked: the joints' velocity and acceleration profiles (answers "
-                         "hidden).")
-        if self.revealed(2):
-            lines.append(f"Unique? {answers.uniqueness(choice).reason.rstrip('.')}.")
-        return lines
+        return [f"Left panel, the task: the arm at its start pose, grey; the goal p_B = "
+                f"{vector((x, y), length)} with heading φ_B = {angle(phi)}, "
+                + ("inside" if self.plan.reachable else "outside: unreachable,")
+                + " the shaded region where a goal with this orientation is reachable. "
+                f"Right panel: each joint's bounds, {self._bounds(' and ')}, dashed."]
 
-    # -- the worked solution -----------------------------------------------------------------
-    def solution_html(self, k: int) -> str:
+    # -- question 1: the minimum-time trajectory and T ----------------------------------------
+    def _trajectory_prompt(self) -> str:
+        if self.unreachable:
+            return f"why can the arm not reach this {self.unreachable} pose?"
+        return ("which goal configuration gives the fastest rest-to-rest motion under these "
+                "bounds, and in what minimum time T?")
+
+    def _trajectory_fields(self):
+        choice = self.choice
+        if self.unreachable:
+            return []
+        rows = tuple((str(k), vector(c.motion.q_goal),
+                      " / ".join(time(j.profile.T, unit=False) for j in c.times.joints),
+                      time(c.T, unit=False))
+                     for k, c in enumerate(choice.candidates, start=1))
+        return [("IK solutions at the goal", self.reaches["goal"].count),
+                Table(("#", "q_B", "T_i [s]", "T [s]"), rows, marked=choice.best)]
+
+    def _trajectory_sentences(self):
+        if self.unreachable:
+            return [answers.sentence(self.reaches[self.unreachable].reason)]
+        choice = self.choice
+        return [answers.sentence(s) for s in (choice.minimum, choice.tie_reason,
+                                              choice.free_q1_reason) if s]
+
+    def _trajectory_words(self):
+        choice = self.choice
+        if self.unreachable:
+            return [answers.sentence(self.reaches[self.unreachable].reason)]
+        times = "; ".join(f"candidate {k} in {time(c.T)}"
+                          for k, c in enumerate(choice.candidates, start=1))
+        return [f"Drawn: the arm at the goal for the profiles shown, the other goal solution "
+                f"dashed and the end-effector's path; {times}; the fastest, candidate "
+                f"{choice.best + 1}, takes T = {time(choice.T)} (dotted on the profiles)."]
+
+    def _trajectory_solution(self):
         choice, plan = self.choice, self.plan
-        if choice is None or choice.fastest is None:
-            return "<p>A pose is out of reach: no motion to plan.</p>"
+        if choice.fastest is None:
+            return Solution((answers.sentence(answers.NO_MOTION),))
         best = choice.fastest
-        V = np.radians([self.controls[f"V{i}"].value for i in (1, 2, 3)])
-        A = np.radians([self.controls[f"A{i}"].value for i in (1, 2, 3)])
-        if k == 0:
-            steps = []
-            for name, r in (("r_A", plan.r_start), ("r_B", plan.r_goal)):
-                reach = answers.reachability(*self.arm.lengths, *r)
-                solutions = "; ".join(vector(q) for q in reach.solutions)
-                steps.append(f"{name}: {reach.reason}: {solutions}.")
-            for c in choice.candidates:
-                cases = "; ".join(j.reason for j in c.times.joints)
-                steps.append(f"{c.label}: {cases}; {c.times.explain(c.time_name)}.")
-            steps.append(f"{choice.formula}, going to {vector(best.motion.q_goal)}."
-                         + (f" {choice.tie_reason}." if choice.tie_reason else ""))
-            fig = plotting.plot_configurations(
-                self.arm, [best.motion.q_start, *plan.q_goal_solutions],
-                ["start", *(f"goal {c.goal_name}" for c in choice.candidates[:len(
-                    plan.q_goal_solutions)])],
-                title="Start and goal configurations")
-        elif k == 1:
-            steps = [f"{j.reason}." for j in best.times.joints]
-            fig = plotting.plot_profiles(best.motion, V, A)
-        else:
-            steps = [answers.uniqueness(choice).reason]
-            coordinated = coordinated_motion(best.motion.q_start, best.motion.q_goal, V, A)
-            fig = plotting.plot_profiles_compared(
-                [best.motion, coordinated],
-                ["each joint as fast as it can", "all joints ending together at T"], V, A)
-        items = "".join(f"<li>{text(step)}</li>" for step in steps)
-        return f"<ol>{items}</ol>{figure_html(fig, '720px')}"
+        steps = []
+        for name, which in (("r_A", "start"), ("r_B", "goal")):
+            reach = self.reaches[which]
+            solutions = "; ".join(vector(q) for q in reach.solutions)
+            steps.append(f"{name}: {reach.reason}: {solutions}.")
+        for c in choice.candidates:
+            cases = "; ".join(j.reason for j in c.times.joints)
+            steps.append(f"{c.label}: {cases}; {c.times.explain(c.time_name)}.")
+        steps.append(f"{choice.formula}, going to {vector(best.motion.q_goal)}."
+                     + (f" {choice.tie_reason}." if choice.tie_reason else ""))
+        fig = plotting.plot_configurations(
+            self.arm, [best.motion.q_start, *plan.q_goal_solutions],
+            ["start", *(f"goal {c.goal_name}" for c in choice.candidates[:len(
+                plan.q_goal_solutions)])],
+            title="Start and goal configurations")
+        return Solution(tuple(steps), fig)
+
+    # -- question 2: the profiles -------------------------------------------------------------
+    def _profiles_fields(self):
+        c = self.candidate
+        if c is None:
+            return []
+        k = self.choice.candidates.index(c) + 1
+        rows = [("profiles shown", f"candidate {k}, {c.label}")]
+        if self.requested > len(self.choice.candidates):
+            rows.append(("", f"no candidate {self.requested}: the fastest"))
+        return rows
+
+    def _profiles_sentences(self):
+        c = self.candidate
+        if c is None:
+            return [answers.sentence(answers.NO_MOTION)]
+        return [answers.sentence(j.reason) for j in c.times.joints]
+
+    def _profiles_words(self):
+        c = self.candidate
+        if c is None:
+            return [answers.sentence(answers.NO_MOTION)]
+        joints = "; ".join(f"joint {i}: case {j.case}, T{i} = {time(j.profile.T)}"
+                           for i, j in enumerate(c.times.joints, start=1))
+        return [f"Profiles drawn (velocity top, acceleration bottom): {joints}."]
+
+    def _profiles_solution(self):
+        best = self.choice.fastest
+        if best is None:
+            return Solution((answers.sentence(answers.NO_MOTION),))
+        return Solution(tuple(answers.sentence(j.reason) for j in best.times.joints),
+                        plotting.plot_profiles(best.motion, self.V, self.A))
+
+    # -- question 3: is it unique? ------------------------------------------------------------
+    def _uniqueness_fields(self):
+        if self.unreachable:
+            return []
+        return [("unique?", "yes" if answers.uniqueness(self.choice).unique else "no")]
+
+    def _uniqueness_sentences(self):
+        return [answers.uniqueness(self.choice).reason]
+
+    def _uniqueness_solution(self):
+        best = self.choice.fastest
+        if best is None:
+            return Solution((answers.sentence(answers.NO_MOTION),))
+        coordinated = coordinated_motion(best.motion.q_start, best.motion.q_goal, self.V, self.A)
+        fig = plotting.plot_profiles_compared(
+            [best.motion, coordinated],
+            ["each joint as fast as it can", "all joints ending together at T"], self.V, self.A)
+        return Solution((answers.uniqueness(self.choice).reason,), fig)
+
+    views = (
+        Question("Question 1 — the minimum-time trajectory and T", prompt=_trajectory_prompt,
+                 fields=_trajectory_fields, sentences=_trajectory_sentences,
+                 words=_trajectory_words, solution=_trajectory_solution),
+        Question("Question 2 — the velocity and acceleration profiles",
+                 prompt="what do the joints' velocity and acceleration profiles look like?",
+                 fields=_profiles_fields, sentences=_profiles_sentences, words=_profiles_words,
+                 solution=_profiles_solution, presupposes=(0,)),
+        Question("Question 3 — is it unique?", prompt="is the minimum-time trajectory unique?",
+                 fields=_uniqueness_fields, sentences=_uniqueness_sentences,
+                 words=_uniqueness_sentences, solution=_uniqueness_solution, presupposes=(0,)),
+    )
 
     # -- layout ------------------------------------------------------------------------------
     def controls_box(self) -> widgets.Widget:
