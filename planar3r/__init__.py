@@ -9,8 +9,8 @@ The package is in layers, each importing only those below it: :mod:`planar3r.cor
 mathematics), then :mod:`planar3r.exam` and :mod:`planar3r.plotting`, then :mod:`planar3r.ui`
 (the notebooks' live side) and :mod:`planar3r.practice`, then the command line
 (:mod:`planar3r.cli`) and the README's pictures (:mod:`planar3r.figures`). The modules' names
-from before the layers (``planar3r.live``, ``planar3r.kinematics``, ...) still work
-(:mod:`planar3r._moved`).
+from before the layers (``planar3r.live``, ``planar3r.kinematics``, ...) still work until
+planar3r 0.2.0, each with a ``DeprecationWarning`` naming its new name (:mod:`planar3r._moved`).
 
 >>> import planar3r
 >>> arm = planar3r.Planar3R(1, 0.5, 0.25)

@@ -1,21 +1,30 @@
-"""The modules' names from before the package was laid out in layers, kept working.
+"""The modules' names from before the package was laid out in layers, kept working until
+planar3r 0.2.0 (:data:`planar3r.core.deprecation.REMOVED_IN`), each with a warning.
 
-The notebooks, instructors' scripts and old pickles name the modules where they were
-(``planar3r.live``, ``planar3r.kinematics``, ``planar3r.explorers.surface``...); the package's
-own code names them where they are now (:mod:`planar3r.ui.live`, :mod:`planar3r.core.kinematics`,
-:mod:`planar3r.ui.explorers.surface`...). :func:`install`, called by ``planar3r/__init__.py``,
-puts first on :data:`sys.meta_path` a finder that answers for the old names only, with the module
-itself -- the same object, so ``unittest.mock.patch("planar3r.live.X")`` patches what the package
-uses -- and :func:`old_attribute` gives ``planar3r.live`` read as an attribute
-(``from planar3r import answers``).
+Instructors' scripts and old pickles may name the modules where they were (``planar3r.live``,
+``planar3r.kinematics``, ``planar3r.explorers.surface``...); the package's own code, its tests,
+tools and notebooks name them where they are now (:mod:`planar3r.ui.live`,
+:mod:`planar3r.core.kinematics`, :mod:`planar3r.ui.explorers.surface`...). :func:`install`,
+called by ``planar3r/__init__.py``, puts first on :data:`sys.meta_path` a finder that answers
+for the old names only, with the module itself -- the same object, so
+``unittest.mock.patch("planar3r.live.X")`` patches what the package uses -- and
+:func:`old_attribute` gives ``planar3r.live`` read as an attribute (``from planar3r import
+answers``). The first import of an old name in a process warns
+(:class:`~planar3r.core.deprecation.Planar3RDeprecationWarning`, a ``DeprecationWarning``) with
+its new name and the release that removes it.
 
 ``planar3r.notebook`` was split in two, :mod:`planar3r.ui.cells` (setup, tables, the animation)
 and :mod:`planar3r.ui.environment` (app mode, display scale): its old name is a module that reads,
 sets and deletes each of its names in the module that holds it now.
 
->>> import planar3r.live, planar3r.ui.live
+>>> import warnings
+>>> with warnings.catch_warnings(record=True) as caught:
+...     warnings.simplefilter("always")
+...     import planar3r.live, planar3r.ui.live
 >>> planar3r.live is planar3r.ui.live
 True
+>>> print(caught[0].message)
+the module planar3r.live is deprecated and goes in planar3r 0.2.0: use planar3r.ui.live
 >>> new_name("planar3r.explorers.surface"), new_name("planar3r.plotting")
 ('planar3r.ui.explorers.surface', None)
 """
@@ -29,10 +38,13 @@ import importlib.util
 import sys
 import types
 
+from .core.deprecation import warn_renamed
+
 #: Each module or package that moved, by its old name: its new name (a package's modules follow
 #: it: ``planar3r.explorers.surface`` is ``planar3r.ui.explorers.surface``).
 MOVED = {
-    "planar3r._checks": "planar3r.core._checks",
+    "planar3r._checks": "planar3r.core.validation",
+    "planar3r.core._checks": "planar3r.core.validation",
     "planar3r.angles": "planar3r.core.angles",
     "planar3r.arm": "planar3r.core.arm",
     "planar3r.kinematics": "planar3r.core.kinematics",
@@ -149,6 +161,8 @@ class OldNameFinder(importlib.abc.MetaPathFinder, importlib.abc.Loader):
 
     def exec_module(self, module: types.ModuleType) -> None:
         old = module.__name__
+        new = " or ".join(SPLIT[old]) if old in SPLIT else new_name(old)
+        warn_renamed(old, str(new), what="module", skip=_HERE)
         if old in SPLIT:
             split = SplitModule(old, SPLIT[old])
             for attribute in ("__spec__", "__loader__", "__package__"):
@@ -156,6 +170,11 @@ class OldNameFinder(importlib.abc.MetaPathFinder, importlib.abc.Loader):
             sys.modules[old] = split
         else:
             sys.modules[old] = importlib.import_module(new_name(old))
+
+
+#: The files between an old name's user and the finder: ``from planar3r import live`` goes
+#: through the package's ``__getattr__`` and :func:`old_attribute`.
+_HERE = (f"{__package__}/_moved.py", f"{__package__}/__init__.py")
 
 
 def install() -> None:

@@ -6,6 +6,6 @@ nothing else of the package.
 :mod:`~planar3r.core.workspace`, :mod:`~planar3r.core.trajectory` (minimum-time joint
 profiles), :mod:`~planar3r.core.planning` (the Cartesian rest-to-rest task),
 :mod:`~planar3r.core.angles`, :mod:`~planar3r.core.tolerances` (every tolerance a question is
-decided with) and :mod:`~planar3r.core._checks` (the argument checks). Units are SI and angles
+decided with) and :mod:`~planar3r.core.validation` (the argument checks). Units are SI and angles
 radians throughout; the package's own face, :mod:`planar3r`, hands on the main names.
 """

@@ -8,8 +8,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from . import kinematics, manipulability, workspace
-from ._checks import finite_array, positive_length
 from .manipulability import GRID_STEP
+from .validation import finite_array, positive_length
 
 
 @dataclass(frozen=True)

@@ -14,9 +14,9 @@ import math
 
 import numpy as np
 
-from ._checks import finite_scalar, link_lengths
 from .angles import wrap
 from .tolerances import RIM_RTOL
+from .validation import finite_scalar, link_lengths
 
 
 def fk(l1: float, l2: float, l3: float, q) -> np.ndarray:

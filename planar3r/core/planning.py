@@ -17,11 +17,11 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ._checks import finite_array, positive_bounds
 from .angles import wrap
 from .arm import Planar3R
 from .kinematics import wrist_on_base
 from .trajectory import Motion, min_time_motion, min_time_profile
+from .validation import finite_array, positive_bounds
 
 
 @dataclass(frozen=True)

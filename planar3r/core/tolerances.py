@@ -107,6 +107,41 @@ MAXIMISER_GTOL = 1e-14
 #: explorers' 1-degree steps a regular configuration has ``H / H*`` above 1e-3.
 SINGULAR_FRACTION = 1e-9
 
+#: Whether ``H`` at a configuration is the maximum ``H*`` as far as a person moving the sliders
+#: can tell, as a fraction of ``H*`` (``H / H* >= 1 - AT_MAXIMUM_RTOL``): ``H`` is flat at its
+#: maximum, so a configuration within the sliders' 1-degree resolution of a maximiser has
+#: ``H / H*`` within about 1e-4 of 1, while one a few steps away is off by more than 1e-3.
+AT_MAXIMUM_RTOL = 1e-3
+
+#: Whether the three link lengths are equal (then the maximisers of ``H`` have a closed form, and
+#: ``H* / l^2`` is the arm's number), relative to the largest: lengths set by sliders or typed are
+#: equal exactly or differ by far more than round-off.
+EQUAL_LENGTHS_RTOL = 1e-9
+
+# -- kinematics in the plane ---------------------------------------------------------------------
+#: Whether the tip is on the base (then the line through the base and the tip has no direction,
+#: and the first link's is used), relative to ``l1 + l2 + l3``: the tip of a folded arm is
+#: round-off of the lengths, a few ulps of their sum.
+TIP_ON_BASE_RTOL = 1e-12
+
+# -- drawing --------------------------------------------------------------------------------------
+#: Whether two drawn links lie on one line and share a piece of it (then the later one is drawn
+#: beside the earlier, dashed), relative to the drawing's extent: a folded arm's links overlap
+#: exactly, up to the round-off of forward kinematics (a few ulps of the reach).
+LINK_OVERLAP_RTOL = 1e-9
+
+#: Whether a drawn length is zero -- a link of no length, a figure of no extent --, relative to
+#: the drawing's extent; and the floor, in m, of an extent or a direction's length divided by.
+DRAWN_ZERO_RTOL = 1e-12
+
+#: Whether a value is an axis' round limit (``1.25``, ``2.5``...) that it lies just below,
+#: relative to it: an extent computed from the lengths carries a few ulps.
+ROUND_LIMIT_RTOL = 1e-12
+
+#: The shortest duration a time axis spans, in s: a motion that does not move (``T = 0``) still
+#: gets an axis to draw its rest on.
+MIN_DRAWN_DURATION_S = 1e-9
+
 # -- printing --------------------------------------------------------------------------------------
 #: Whether a printed value is round-off, printed 0, as a fraction of its quantity's scale
 #: (:mod:`planar3r.core.formats`: half a turn for an angle, a whole for a fraction, and in the

@@ -20,15 +20,15 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
-from ._checks import (
+from .angles import wrap
+from .tolerances import BOUNDS_RTOL, CASE_B_RTOL, MIN_TIME_RTOL, NO_MOTION_RAD
+from .validation import (
     configuration,
     finite_array,
     finite_scalar,
     positive_bounds,
     positive_scalar,
 )
-from .angles import wrap
-from .tolerances import BOUNDS_RTOL, CASE_B_RTOL, MIN_TIME_RTOL, NO_MOTION_RAD
 
 # CASE_B_RTOL (``Delta = V^2 / A`` is the bang-bang case ``'b'``) and NO_MOTION_RAD (joint
 # displacements below it, rad, count as no motion in the arm's motions, case ``'d'``;

@@ -27,9 +27,9 @@ from typing import NamedTuple
 import numpy as np
 
 from . import kinematics
-from ._checks import link_lengths
 from .angles import wrap
 from .tolerances import CONTAINS_RTOL, FOLDED_TIP_RTOL, RADIUS_RTOL
+from .validation import link_lengths
 
 
 @dataclass(frozen=True)

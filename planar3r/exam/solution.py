@@ -20,15 +20,21 @@ from typing import Any
 
 import numpy as np
 
-# Names the module had from others before its sentences moved to the answer objects, handed on
-# for the old module path planar3r.solution (tests/test_old_imports.py), not its own.
-from ..core.angles import wrap as wrap
+from ..core import angles, formats, manipulability
+from ..core.deprecation import module_getattr
 from ..core.formats import acceleration, angle, interval, length, time, vector, velocity
-from ..core.manipulability import ManipulabilityMaximum as ManipulabilityMaximum
 from ..core.workspace import Region
 from . import answers
-from .answers import fmt as fmt
 from .data import GRID_STEP, DataError, ExamData
+
+#: Names the module had from others before its sentences moved to the answer objects, kept for
+#: the old module path ``planar3r.solution`` until planar3r 0.2.0 (each warns).
+__getattr__ = module_getattr(__name__, {
+    "wrap": ("planar3r.core.angles.wrap", angles.wrap),
+    "ManipulabilityMaximum": ("planar3r.core.manipulability.ManipulabilityMaximum",
+                              manipulability.ManipulabilityMaximum),
+    "fmt": ("planar3r.core.formats.number", formats.number),
+})
 
 
 @dataclass(frozen=True)

@@ -16,6 +16,7 @@ from matplotlib.lines import Line2D
 from ..core.arm import Planar3R
 from ..core.formats import length, vector
 from ..core.manipulability import velocity_ellipse
+from ..core.tolerances import DRAWN_ZERO_RTOL, LINK_OVERLAP_RTOL, ROUND_LIMIT_RTOL
 
 #: The Okabe-Ito palette (Okabe and Ito, 2008): colours that readers with any common colour-vision
 #: deficiency tell apart; the figures use these (and line styles, markers and labels besides).
@@ -69,7 +70,13 @@ def finish(fig: Figure) -> Figure:
     return fig
 
 
-def _circle(radius: float, n: int = 181, reverse: bool = False) -> np.ndarray:
+def circle_points(radius: float, n: int = 181, reverse: bool = False) -> np.ndarray:
+    """``n`` points of the circle of ``radius`` (m) about the origin, shape ``(n, 2)``, the
+    first and last the same (counter-clockwise; clockwise if ``reverse``: a hole in a path).
+
+    >>> circle_points(2.0, 5).round(12).tolist()
+    [[2.0, 0.0], [0.0, 2.0], [-2.0, 0.0], [-0.0, -2.0], [2.0, -0.0]]
+    """
     t = np.linspace(0, 2 * np.pi, n)
     if reverse:
         t = t[::-1]
@@ -77,7 +84,7 @@ def _circle(radius: float, n: int = 181, reverse: bool = False) -> np.ndarray:
 
 def circle_xy(radius: float, center=(0.0, 0.0), n: int = 181) -> tuple[np.ndarray, np.ndarray]:
     """Points of a circle, for ``ax.plot(*circle_xy(r))``."""
-    ring = _circle(radius, n) + np.asarray(center, dtype=float)
+    ring = circle_points(radius, n) + np.asarray(center, dtype=float)
     return ring[:, 0], ring[:, 1]
 
 def draw_arm(ax: Axes, arm: Planar3R, q, **style) -> Line2D:
@@ -98,7 +105,7 @@ def _lanes(points: np.ndarray) -> list[int]:
     which it overlaps no earlier link lying in that lane: links folded back onto one another get
     different lanes, so that they can be drawn side by side."""
     lanes: list[int] = []
-    scale = max(float(np.abs(points).max()), 1e-12)
+    scale = max(float(np.abs(points).max()), DRAWN_ZERO_RTOL)
     for k in range(len(points) - 1):
         a, b = points[k], points[k + 1]
         taken = set()
@@ -106,14 +113,14 @@ def _lanes(points: np.ndarray) -> list[int]:
             c, d = points[j], points[j + 1]
             u = b - a
             length = float(np.hypot(*u))
-            if length < 1e-12 * scale:
+            if length < DRAWN_ZERO_RTOL * scale:
                 continue
             u = u / length
             cross = [abs(u[0] * (p[1] - a[1]) - u[1] * (p[0] - a[0])) for p in (c, d)]
-            if max(cross) > 1e-9 * scale:
+            if max(cross) > LINK_OVERLAP_RTOL * scale:
                 continue  # not on the same line
             s0, s1 = sorted(float(u @ (p - a)) for p in (c, d))
-            if min(s1, length) - max(s0, 0.0) > 1e-9 * scale:  # a common piece, not a point
+            if min(s1, length) - max(s0, 0.0) > LINK_OVERLAP_RTOL * scale:  # a piece, not a point
                 taken.add(lanes[j])
         lanes.append(next(n for n in range(len(points)) if n not in taken))
     return lanes
@@ -134,7 +141,8 @@ def draw_links(ax: Axes, arm: Planar3R, q, lane_width: float | None = None,
     lane_width = 0.04 * sum(arm.lengths) if lane_width is None else lane_width
     lanes = _lanes(points)
     direction = points[1] - points[0]
-    normal = np.array([-direction[1], direction[0]]) / max(float(np.hypot(*direction)), 1e-12)
+    span = max(float(np.hypot(*direction)), DRAWN_ZERO_RTOL)
+    normal = np.array([-direction[1], direction[0]]) / span
     lines = []
     for k in range(3):
         shift = lanes[k] * lane_width * normal
@@ -287,7 +295,7 @@ def round_up(x: float) -> float:
     """
     exponent = int(np.floor(np.log10(x)))
     power = 10.0**exponent
-    step = next(v for v in ROUND_LIMITS if v * power >= x * (1 - 1e-12))
+    step = next(v for v in ROUND_LIMITS if v * power >= x * (1 - ROUND_LIMIT_RTOL))
     return round(step * power, 12 - exponent)
 
 

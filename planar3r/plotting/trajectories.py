@@ -10,6 +10,7 @@ from matplotlib.figure import Figure
 
 from ..core.arm import Planar3R
 from ..core.formats import acceleration, angle, time, velocity
+from ..core.tolerances import MIN_DRAWN_DURATION_S
 from ..core.trajectory import Motion, min_time_profile
 from .basics import draw_arm, figure, finish, legend_below, set_arm, square_axes
 
@@ -32,7 +33,7 @@ def profile_grid(fig: Figure, subplot_spec=None) -> np.ndarray:
 
 def profile_times(motion: Motion, n: int = 601) -> np.ndarray:
     """``n`` sample times (s) over ``[0, 1.05 T]``: the motion and a little rest after it."""
-    return np.linspace(0, max(motion.T, 1e-9) * 1.05, n)
+    return np.linspace(0, max(motion.T, MIN_DRAWN_DURATION_S) * 1.05, n)
 
 def draw_profiles(axes: np.ndarray, motion: Motion, t, **style) -> np.ndarray:
     """Add each joint's velocity and acceleration (deg/s, deg/s^2) at the times ``t`` (s) to a
@@ -95,7 +96,7 @@ def plot_profile_cases(deltas_deg, V: float, A: float) -> Figure:
     profiles = [min_time_profile(np.radians(d), V, A) for d in deltas_deg]
     fig = figure(9.6, 3.6)
     axes = np.atleast_1d(fig.subplots(1, len(profiles), sharey=True))
-    t = np.linspace(0, 1.1 * max(max(p.T for p in profiles), 1e-9), 721)
+    t = np.linspace(0, 1.1 * max(max(p.T for p in profiles), MIN_DRAWN_DURATION_S), 721)
     for ax, delta, p in zip(axes, deltas_deg, profiles, strict=True):
         _, qd, _ = p.sample(t)
         ax.plot(t, np.degrees(qd), label="velocity $\\dot q(t)$")

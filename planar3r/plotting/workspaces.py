@@ -16,7 +16,7 @@ from ..core.workspace import Region, orientations_reached
 from .basics import (
     SECONDARY_COLOR,
     WORKSPACE_COLOR,
-    _circle,
+    circle_points,
     circle_xy,
     draw_arm,
     draw_links,
@@ -38,7 +38,7 @@ def region_path(region: Region) -> Path:
         for radius, reverse in ((outer, False), (inner, True)):
             if radius <= 0:
                 continue
-            ring = _circle(radius, reverse=reverse)
+            ring = circle_points(radius, reverse=reverse)
             vertices.append(ring)
             codes.append([Path.MOVETO] + [Path.LINETO] * (len(ring) - 2) + [Path.CLOSEPOLY])
     if not vertices:

@@ -124,8 +124,6 @@ def test_a_scale_prints_round_off_as_zero_and_nothing_else():
 def test_one_number_rule():
     assert formats.number(1.19029) == "1.1903" and formats.number(180, 0) == "180"
     assert formats.number(0.123456, 6) == "0.123456" and formats.number(math.nan) == "nan"
-    assert answers.fmt(0.75) == formats.number(0.75)  # the old name
-    assert answers.fmt_deg(DELTA1) == formats.angle(DELTA1)
 
 
 # -- one value, one way, everywhere ------------------------------------------------------------

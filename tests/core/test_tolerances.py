@@ -5,6 +5,7 @@ shape changes."""
 from __future__ import annotations
 
 import ast
+import sys
 from fractions import Fraction
 from pathlib import Path
 
@@ -18,68 +19,45 @@ from planar3r.core import kinematics, tolerances, trajectory, workspace
 from planar3r.exam import answers
 
 PACKAGE = Path(planar3r.__file__).parent
-
-#: Files of the live UI (owned by the accessibility work of issue 19 at the time this test was
-#: written) that still hold an inline tolerance; each entry must still have one (so the list
-#: shrinks as they move to planar3r/core/tolerances.py), and no other file may.
-KNOWN_INLINE = {
-    "plotting/basics.py",          # polyline overlap and rounding of axis limits (drawing only)
-    "ui/explorers/singularities.py",  # the direction of the tip when it is on the base
-    "ui/explorers/surface.py",        # equal link lengths (which maximisers to draw)
-    "ui/explorers/workspaces.py",     # the exam's annulus in the readout (np.allclose atol)
-}
+ROOT = PACKAGE.parent
+sys.path.insert(0, str(ROOT / "tools"))
+import lint_rules  # noqa: E402 -- tools/lint_rules.py, what make lint runs
 
 
-def _is_small_float(node: ast.AST) -> bool:
-    return (isinstance(node, ast.Constant) and isinstance(node.value, float)
-            and 0 < abs(node.value) < 1e-5)
+def inline_tolerances(source: str) -> list[str]:
+    """What ``make lint`` finds as inline tolerances in ``source``: ``'line: value'``."""
+    found = lint_rules.inline_tolerances(ast.parse(source), "x.py")
+    return [f"{o.line}: {o.detail.split(' ')[0]}" for o in found]
 
 
-def _has_small_float(node: ast.AST) -> bool:
-    return any(_is_small_float(n) for n in ast.walk(node))
+def test_the_scan_finds_every_kind_of_inline_tolerance():
+    assert inline_tolerances("ok = abs(a - b) <= 1e-9 * scale\n") == ["1: 1e-09"]
+    assert inline_tolerances("np.allclose(a, b, atol=1e-12)\n") == ["1: 1e-12"]
+    assert inline_tolerances("np.allclose(a, b, rtol=0.5, atol=0)\n") == ["1: 0.5"]
+    assert inline_tolerances("def f(x, rtol=1e-9):\n    pass\n") == ["1: 1e-09"]
+    assert inline_tolerances("def f(x, *, tol=2):\n    pass\n") == ["1: 2"]
+    assert inline_tolerances("minimize(f, options={'gtol': 1e-14})\n") == ["1: 1e-14"]
+    assert inline_tolerances("scale = max(np.abs(p).max(), 1e-12)\n") == ["1: 1e-12"]
+    assert inline_tolerances("t = np.clip(x, 1e-9, None)\n") == ["1: 1e-09"]
+    assert inline_tolerances("at_max = fraction >= 0.999\n") == ["1: 0.999"]
+    assert inline_tolerances("ok = v * p >= x * (1 - 1e-12)\n") == ["1: 1e-12"]
 
 
-def inline_tolerances(source: str) -> list[int]:
-    """Lines where a float literal below 1e-5 decides something: in a comparison, or given as a
-    tolerance (a keyword, default or dict key ending in 'tol')."""
-    lines = []
-    for node in ast.walk(ast.parse(source)):
-        if isinstance(node, ast.Compare) and _has_small_float(node):
-            lines.append(node.lineno)
-        elif isinstance(node, ast.keyword) and (node.arg or "").endswith("tol") \
-                and _has_small_float(node.value):
-            lines.append(node.value.lineno)
-        elif isinstance(node, ast.Dict):
-            lines += [v.lineno for k, v in zip(node.keys, node.values, strict=True)
-                      if isinstance(k, ast.Constant) and str(k.value).endswith("tol")
-                      and _has_small_float(v)]
-        elif isinstance(node, ast.arguments):
-            named = [*node.posonlyargs, *node.args]
-            pairs = [*zip(named[len(named) - len(node.defaults):], node.defaults, strict=True),
-                     *((a, d) for a, d in zip(node.kwonlyargs, node.kw_defaults, strict=True)
-                       if d is not None)]
-            lines += [d.lineno for a, d in pairs if a.arg.endswith("tol") and _has_small_float(d)]
-    return sorted(lines)
-
-
-def test_the_scan_finds_an_inline_tolerance():
-    assert inline_tolerances("ok = abs(a - b) <= 1e-9 * scale\n") == [1]
-    assert inline_tolerances("np.allclose(a, b, atol=1e-12)\n") == [1]
-    assert inline_tolerances("def f(x, rtol=1e-9):\n    pass\n") == [1]
-    assert inline_tolerances("minimize(f, options={'gtol': 1e-14})\n") == [1]
+def test_the_scan_leaves_what_is_not_a_tolerance():
     assert inline_tolerances("ok = abs(a - b) <= RTOL * scale\nx = 1e-9\n") == []
+    assert inline_tolerances("DATA_RANGE = (1e-6, 1e6)\nmm = x / 1e-3\n") == []
+    assert inline_tolerances("def f(x, tol=0.0):\n    return x > 0.5 and x < 1\n") == []
+    assert inline_tolerances("ok = fraction >= 1 - AT_MAXIMUM_RTOL\n") == []
 
 
 def test_no_module_but_tolerances_has_an_inline_tolerance():
-    found = {}
-    for path in sorted(PACKAGE.rglob("*.py")):
-        name = path.relative_to(PACKAGE).as_posix()
-        if name != "core/tolerances.py":
-            lines = inline_tolerances(path.read_text())
-            if lines:
-                found[name] = lines
-    assert set(found) - KNOWN_INLINE == set(), found
-    assert KNOWN_INLINE - set(found) == set(), "fixed: take it off KNOWN_INLINE"
+    """Every module of the package (``make lint`` checks it too), but those on the lint's
+    allowlist of known offenders (tools/lint_allowlist.txt), which only shrinks."""
+    allowed = lint_rules.read_allowlist()
+    found = [str(o) for path in sorted(PACKAGE.rglob("*.py"))
+             for o in lint_rules.check_file(path)
+             if o.rule == "inline-tolerance" and o.key() not in allowed]
+    assert found == []
 
 
 def test_every_tolerance_says_what_it_decides():
@@ -93,20 +71,18 @@ def test_every_tolerance_says_what_it_decides():
             names.append(node.targets[0].id)
             assert lines[node.lineno - 2].startswith("#:"), node.targets[0].id
             value = getattr(tolerances, node.targets[0].id)
-            assert isinstance(value, float) and 0 < value < 1e-5, node.targets[0].id
+            # round-off (below 1e-5), but for AT_MAXIMUM_RTOL: what a person moving a slider sees
+            assert isinstance(value, float) and 0 < value <= 1e-3, node.targets[0].id
     assert len(names) == len(set(names)) >= 15
 
 
 def test_the_old_names_are_the_same_tolerances():
-    from planar3r.ui.explorers import singularities, surface
-
     assert answers.TIME_RTOL is tolerances.TIME_RTOL == 1e-9
     assert trajectory.CASE_B_RTOL is tolerances.CASE_B_RTOL == 1e-9
     assert trajectory.NO_MOTION_RAD is tolerances.NO_MOTION_RAD == 1e-12
     assert workspace.RADIUS_RTOL is tolerances.RADIUS_RTOL == 8 * np.finfo(float).eps
     assert kinematics.RIM_RTOL is tolerances.RIM_RTOL == 32 * np.finfo(float).eps
-    assert singularities.SINGULAR_FRACTION is surface.SINGULAR_FRACTION \
-        is tolerances.SINGULAR_FRACTION == 1e-9
+    assert tolerances.SINGULAR_FRACTION == 1e-9
 
 
 # -- the shape of the secondary workspace and its sentences ------------------------------------

@@ -8,7 +8,6 @@ from typing import NamedTuple
 
 import numpy as np
 
-from .._checks import link_lengths, positive_scalar
 from ..angles import wrap
 from ..kinematics import arm_scale
 from ..tolerances import (
@@ -16,6 +15,7 @@ from ..tolerances import (
     CRITICAL_RTOL,
     CRITICAL_ZERO_RAD,
 )
+from ..validation import link_lengths, positive_scalar
 from .derivatives import derivatives_of_squared
 from .singular import singular_configurations
 

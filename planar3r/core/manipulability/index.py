@@ -11,11 +11,11 @@ from __future__ import annotations
 
 import numpy as np
 
-from .._checks import finite_array, link_lengths, positive_scalar
 from ..kinematics import arm_scale
 from ..tolerances import (
     GRID_END_RAD,
 )
+from ..validation import finite_array, link_lengths, positive_scalar
 
 #: The exam's grid step for the bonus exercise, rad (its Matlab program's ``delta``).
 GRID_STEP = 0.02

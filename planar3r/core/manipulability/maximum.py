@@ -8,12 +8,12 @@ from typing import NamedTuple
 
 import numpy as np
 
-from .._checks import finite_array, link_lengths
 from ..angles import wrap
 from ..kinematics import arm_scale
 from ..tolerances import (
     MAXIMISER_GTOL,
 )
+from ..validation import finite_array, link_lengths
 from .derivatives import derivatives_of_squared
 from .index import GRID_STEP, checked_grid_step, manipulability_grid, manipulability_squared
 

@@ -44,13 +44,15 @@ Disk piece [0, min(l3 − |l1 − l2|, l1 + l2 − l3)] = [0, 0.5] m: the wrist 
 sub-arm's hole, since |l1 − l2| = 0 m ≤ l3 = 1.5 m ≤ l1 + l2 = 2 m.
 """
 
+import math
+
+from ...core import formats
+from ...core.deprecation import module_getattr
 from ...core.tolerances import TIME_RTOL
 from .common import (
     WEAK_RELATION,
     capital_first,
     compare_lengths,
-    fmt,
-    fmt_deg,
     joints_text,
     same_time,
 )
@@ -123,8 +125,6 @@ __all__ = [
     "capital_first",
     "choose",
     "compare_lengths",
-    "fmt",
-    "fmt_deg",
     "free_q1",
     "joint_case",
     "joints_text",
@@ -141,3 +141,17 @@ __all__ = [
     "singularities",
     "uniqueness",
 ]
+
+
+def _fmt_deg(angle: float, digits: int = formats.ANGLE_DECIMALS) -> str:
+    """The first releases' ``answers.fmt_deg``: :func:`planar3r.core.formats.angle`, to
+    ``digits`` decimals (round-off below 1e-12 of half a turn printed 0, as there)."""
+    return formats.number(math.degrees(angle), digits, scale=180.0) + "°"
+
+
+#: The formatters of the first releases, until planar3r 0.2.0: every number is written by its
+#: quantity's formatter in :mod:`planar3r.core.formats`.
+__getattr__ = module_getattr(__name__, {
+    "fmt": ("planar3r.core.formats.number", formats.number),
+    "fmt_deg": ("planar3r.core.formats.angle", _fmt_deg),
+})

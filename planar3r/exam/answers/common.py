@@ -1,12 +1,10 @@
 """What every answer's sentences share: one tolerance for equal times, lists of joints, comparisons
-of lengths to round-off, a sentence's capital; and the old names of two formatters."""
+of lengths to round-off, a sentence's capital."""
 
 from __future__ import annotations
 
-import math
 from collections.abc import Sequence
 
-from ...core import formats
 from ...core.tolerances import RADIUS_RTOL, TIME_RTOL
 
 # TIME_RTOL (:mod:`planar3r.core.tolerances`): two times within this fraction of the larger one are
@@ -20,27 +18,6 @@ def same_time(a: float, b: float) -> bool:
     (True, False)
     """
     return abs(a - b) <= TIME_RTOL * max(abs(a), abs(b))
-
-
-# -- numbers in sentences: planar3r.core.formats ------------------------------------------------
-def fmt(x: float, digits: int = 4) -> str:
-    """The old name of :func:`planar3r.core.formats.number` (the one rule for a number in a
-    sentence); the package writes each quantity with its own formatter of that module.
-
-    >>> fmt(0.75), fmt(1.0), fmt(-0.0), fmt(1.19029), fmt(180, 0), fmt(1e200), fmt(math.inf)
-    ('0.75', '1', '0', '1.1903', '180', '1e+200', '∞')
-    """
-    return formats.number(x, digits)
-
-
-def fmt_deg(angle: float, digits: int = formats.ANGLE_DECIMALS) -> str:
-    """The old name of :func:`planar3r.core.formats.angle`: an angle in rad as degrees, e.g.
-    ``'53.13°'`` (to ``digits`` decimals).
-
-    >>> fmt_deg(math.pi / 2), fmt_deg(2 * math.atan(0.5))
-    ('90°', '53.13°')
-    """
-    return formats.number(math.degrees(angle), digits) + "°"
 
 
 def joints_text(joints: Sequence[int]) -> str:

@@ -10,8 +10,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from ...core import formats, kinematics
-from ...core._checks import finite_scalar, link_lengths
 from ...core.formats import interval, length
+from ...core.validation import finite_scalar, link_lengths
 
 
 # -- Exercise 2: reachability of a pose ------------------------------------------------------

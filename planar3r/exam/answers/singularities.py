@@ -6,8 +6,8 @@ import math
 from dataclasses import dataclass
 
 from ...core import formats
-from ...core._checks import link_lengths
 from ...core.formats import angle, length, vector
+from ...core.validation import link_lengths
 from .common import capital_first
 
 

@@ -8,8 +8,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from ...core import formats, workspace
-from ...core._checks import link_lengths
 from ...core.formats import interval, length
+from ...core.validation import link_lengths
 from ...core.workspace import Region
 from .common import WEAK_RELATION, compare_lengths
 
