@@ -66,7 +66,7 @@ from matplotlib.artist import Artist
 
 # Handed on: names that live.py imported before it was split (``planar3r.live.live_figure``,
 # which tests patch), not its own.
-from ..core._checks import positive_scalar as positive_scalar
+from ..core.validation import positive_scalar as positive_scalar
 from . import a11y
 from .canvas import live_figure
 from .environment import app_mode, display_scale
@@ -85,6 +85,7 @@ from .sliders import (
     RENAMED,
     RenamedKeywordError,
     SliderRangeError,
+    accepts_renamed,
     angle_slider,
     bound_slider,
     length_slider,
@@ -131,8 +132,8 @@ class Explorer:
         The live figure's size (in, in, dots per inch).
     show_answers : bool, optional
         Whether the answers are shown at first; by default not in app mode (Voila), and so
-        elsewhere. (The first releases called it ``answers``: that keyword now raises a
-        :class:`RenamedKeywordError`, see :func:`refuse_renamed`.)
+        elsewhere. (The first releases called it ``answers``: that keyword works until
+        planar3r 0.2.0, with a ``DeprecationWarning``, see :func:`accepts_renamed`.)
 
     Attributes
     ----------
@@ -187,6 +188,14 @@ class Explorer:
     #: What the figure is, its accessible name (the text alternative says what it shows).
     figure_name: str = "figure (described in words below it)"
 
+    def __init_subclass__(cls, **kwargs) -> None:
+        """Each explorer's ``__init__`` takes the first releases' keywords too, with a warning
+        (:func:`accepts_renamed`)."""
+        super().__init_subclass__(**kwargs)
+        if "__init__" in vars(cls):
+            cls.__init__ = accepts_renamed(vars(cls)["__init__"])  # type: ignore[method-assign]
+
+    @accepts_renamed
     def __init__(self, controls: dict[str, widgets.ValueWidget], width: float = 8.0,
                  height: float = 4.0, dpi: float = LIVE_DPI,
                  show_answers: bool | None = None, **renamed) -> None:

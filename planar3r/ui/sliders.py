@@ -10,8 +10,10 @@ refused with a ``ValueError`` naming it. A value set later outside a slider's ra
 ipywidgets would; widen the slider first (``controls["l1"].max = 5``). An explorer makes its
 sliders refuse so (:func:`refuse_outside_range`) when it is built.
 
-An explorer's initial lengths, bounds or angles are three numbers (:func:`triple`), and a keyword
-of the first releases is refused with the one that replaced it (:func:`refuse_renamed`).
+An explorer's initial lengths, bounds or angles are three numbers (:func:`triple`); a keyword
+of the first releases (:data:`RENAMED`) still works until planar3r 0.2.0, as the one that
+replaced it, with a ``DeprecationWarning`` naming it (:func:`accepts_renamed`), and any other
+keyword is refused (:func:`refuse_renamed`).
 
 Every name here is importable from :mod:`planar3r.ui.live` too, where it was first.
 
@@ -26,13 +28,17 @@ l1 must be within its slider's range [0.05, 2], got 5.0
 
 from __future__ import annotations
 
-from collections.abc import Mapping
+import functools
+import inspect
+from collections.abc import Callable, Mapping
+from typing import Any, TypeVar
 
 import ipywidgets as widgets
 from traitlets import TraitError
 
 from ..core import angles
-from ..core._checks import positive_scalar
+from ..core.deprecation import warn_renamed
+from ..core.validation import positive_scalar
 from . import a11y
 
 _STYLE = {"description_width": "initial"}
@@ -160,24 +166,64 @@ RENAMED = {"answers": ("show_answers", "whether the answers are shown at first")
 
 
 class RenamedKeywordError(TypeError):
-    """An explorer was given a keyword of the first releases (:data:`RENAMED`)."""
+    """An explorer was given a keyword of the first releases (:data:`RENAMED`) together with the
+    one that replaced it."""
+
+
+_Init = TypeVar("_Init", bound=Callable[..., None])
+
+
+def accepts_renamed(init: _Init) -> _Init:
+    """``init`` (an explorer's ``__init__``) taking the keywords of the first releases too, each
+    as the one that replaced it (:data:`RENAMED`) if ``init`` has that one, with a
+    ``DeprecationWarning`` that names it; both at once are a :class:`RenamedKeywordError`.
+    :class:`planar3r.ui.live.Explorer` wraps its own and every subclass's ``__init__`` so.
+
+    >>> import warnings
+    >>> class Motion:
+    ...     @accepts_renamed
+    ...     def __init__(self, V_deg_s=(90, 120, 60)):
+    ...         self.V_deg_s = V_deg_s
+    >>> with warnings.catch_warnings(record=True) as caught:
+    ...     warnings.simplefilter("always")
+    ...     Motion(V=(10, 20, 30)).V_deg_s
+    (10, 20, 30)
+    >>> print(caught[0].message)  # doctest: +NORMALIZE_WHITESPACE
+    the keyword Motion(V=) is deprecated and goes in planar3r 0.2.0: use Motion(V_deg_s=)
+    (the velocity bounds, deg/s)
+    """
+    parameters = inspect.signature(init).parameters
+
+    @functools.wraps(init)
+    def taking_renamed(self: Any, *args: Any, **kwargs: Any) -> None:
+        owner = type(self).__name__
+        for old in [name for name in kwargs if name in RENAMED]:
+            new, what = RENAMED[old]
+            if new not in parameters:
+                continue  # not a keyword of this explorer: refused as any other
+            if new in kwargs:
+                raise RenamedKeywordError(f"{owner}: {old}= is the old name of {new}= ({what}): "
+                                          f"give {new}= alone")
+            warn_renamed(f"{owner}({old}=)", f"{owner}({new}=) ({what})", what="keyword",
+                         skip=(__file__,))
+            kwargs[new] = kwargs.pop(old)
+        init(self, *args, **kwargs)
+
+    return taking_renamed  # type: ignore[return-value]
 
 
 def refuse_renamed(owner: str, given: Mapping[str, object]) -> None:
-    """Refuse keywords beyond ``owner``'s own: for a keyword of the first releases, a
-    :class:`RenamedKeywordError` naming the one that replaced it; for any other, Python's usual
-    ``TypeError``. Nothing happens when ``given`` is empty.
+    """Refuse keywords beyond ``owner``'s own with Python's usual ``TypeError`` (those of the
+    first releases have become their new names already, :func:`accepts_renamed`). Nothing
+    happens when ``given`` is empty.
 
     >>> try:
-    ...     refuse_renamed("TrajectoryExplorer", {"V": (90, 120, 60)})
-    ... except RenamedKeywordError as error:
+    ...     refuse_renamed("TrajectoryExplorer", {"speed": (90, 120, 60)})
+    ... except TypeError as error:
     ...     print(error)
-    TrajectoryExplorer: V= is now V_deg_s= (the velocity bounds, deg/s)
+    TrajectoryExplorer() got an unexpected keyword argument 'speed'
     """
     for name in given:
-        if name in RENAMED:
-            new, what = RENAMED[name]
-            raise RenamedKeywordError(f"{owner}: {name}= is now {new}= ({what})")
         raise TypeError(f"{owner}() got an unexpected keyword argument {name!r}")
 
 

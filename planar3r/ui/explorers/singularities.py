@@ -31,10 +31,6 @@ from ...core.manipulability import manipulability_grid, singular_points_deg, vel
 from ...exam import answers
 from .. import live
 
-#: Below this fraction of H* a configuration is reported as singular (at the sliders' 1-degree
-#: steps a regular configuration has H / H* above 1e-3).
-SINGULAR_FRACTION = tolerances.SINGULAR_FRACTION
-
 #: Default drawing scale of the ellipse, in m of plot per m/s of tip speed (i.e. the tip's
 #: displacement in 0.3 s): the stretched exam arm's 1.92 m/s long axis becomes 0.58 m.
 ELLIPSE_SCALE = 0.3
@@ -67,8 +63,8 @@ class SingularityExplorer(live.Explorer):
         Drawing scale of the ellipse, m of plot per m/s of tip speed.
     show_answers : bool, optional
         Whether the answers are shown at first (default: not in app mode). The first
-        releases' ``answers=`` (and ``q=``, ``V=``, ``A=``) raise a TypeError naming the new
-        keyword (:func:`planar3r.ui.sliders.refuse_renamed`).
+        releases' ``answers=`` (and ``q=``, ``V=``, ``A=``) work until planar3r 0.2.0, with a
+        DeprecationWarning naming the new keyword (:func:`planar3r.ui.sliders.accepts_renamed`).
     """
 
     #: A pose slider moves the pose artists (layer 2); a length slider the map too (layer 1).
@@ -161,8 +157,8 @@ class SingularityExplorer(live.Explorer):
         tip = points[-1]
         self.arm_line.set_data(points[:, 0], points[:, 1])
         distance = float(np.hypot(*tip))
-        direction = tip / distance if distance > 1e-12 * sum(lengths) else np.array(
-            [np.cos(q[0]), np.sin(q[0])])
+        on_base = distance <= tolerances.TIP_ON_BASE_RTOL * sum(lengths)
+        direction = np.array([np.cos(q[0]), np.sin(q[0])]) if on_base else tip / distance
         end = 1.1 * sum(lengths) * direction
         self.radial_line.set_data([-end[0], end[0]], [-end[1], end[1]])
         self.semi_axes, _ = velocity_ellipse(arm.jacobian(q))
@@ -194,7 +190,7 @@ class SingularityExplorer(live.Explorer):
 
     def singular_here(self) -> bool:
         """Whether the sliders' configuration is singular (H below a tiny fraction of H*)."""
-        return self.H < SINGULAR_FRACTION * self.H_max
+        return self.H < tolerances.SINGULAR_FRACTION * self.H_max
 
     def _readout(self, q, tip, H: float, semi_axes) -> str:
         """The configuration, then question 4's answers (H, independent of q1) and question

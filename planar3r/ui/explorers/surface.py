@@ -59,19 +59,11 @@ from .. import live
 #: among the nodes, so the surface touches 0 at every singular pair. 40 x 40 = 1600 polygons.
 SURFACE_POINTS = 41
 
-#: Step of the grid of the level curves, in rad: the exam's 0.02 (315 x 315 points).
-STEP = exam.GRID_STEP
-
 #: Number of level curves, as in the exam's contour plot.
 LEVELS = 30
 
-#: Below this fraction of ``H*`` a configuration is reported as singular (at the sliders'
-#: 1-degree steps a regular configuration has ``H / H*`` above 1e-3).
-SINGULAR_FRACTION = tolerances.SINGULAR_FRACTION
-
-
 def _equal(lengths) -> bool:
-    return max(lengths) - min(lengths) <= 1e-9 * max(lengths)
+    return max(lengths) - min(lengths) <= tolerances.EQUAL_LENGTHS_RTOL * max(lengths)
 
 
 class SurfaceExplorer(live.Explorer):
@@ -92,8 +84,8 @@ class SurfaceExplorer(live.Explorer):
         Number of level curves.
     show_answers : bool, optional
         Whether the answers are shown at first (default: not in app mode). The first
-        releases' ``answers=`` (and ``q=``, ``V=``, ``A=``) raise a TypeError naming the new
-        keyword (:func:`planar3r.ui.sliders.refuse_renamed`).
+        releases' ``answers=`` (and ``q=``, ``V=``, ``A=``) work until planar3r 0.2.0, with a
+        DeprecationWarning naming the new keyword (:func:`planar3r.ui.sliders.accepts_renamed`).
 
     Attributes
     ----------
@@ -113,7 +105,7 @@ class SurfaceExplorer(live.Explorer):
                    "(right), described in words below it")
 
     def __init__(self, q_deg=(60.0, 45.0), lengths=exam.LENGTHS,
-                 surface_points: int = SURFACE_POINTS, step: float = STEP,
+                 surface_points: int = SURFACE_POINTS, step: float = exam.GRID_STEP,
                  levels: int = LEVELS, show_answers: bool | None = None,
                  **renamed) -> None:
         live.refuse_renamed(type(self).__name__, renamed)
@@ -297,12 +289,12 @@ class SurfaceExplorer(live.Explorer):
         if _equal(lengths):
             rows.append(("equal links: H*/ℓ²", per_square))
         table = live.html_table(rows)
-        if fraction < SINGULAR_FRACTION:
+        if fraction < tolerances.SINGULAR_FRACTION:
             singular = answers.nearest_singular(q[1], q[2])
             note = (f"<p><b style='color:#c00'>singular</b>: H = 0, "
                     f"{live.text(singular.reason)}.<br>"
                     f"Here {answers.SINGULAR_REASON}.</p>")
-        elif fraction >= 0.999:
+        elif fraction >= 1 - tolerances.AT_MAXIMUM_RTOL:
             note = "<p><b>at the maximum</b>, to the sliders' 1° resolution.</p>"
         else:
             note = ("<p>regular: J has rank 2. Colours and level curves show H / H*; "

@@ -88,8 +88,8 @@ class TrajectoryExplorer(Explorer):
         Sample times per profile.
     show_answers : bool, optional
         Whether the answers are shown at first (default: not in app mode). The first
-        releases' ``answers=`` (and ``q=``, ``V=``, ``A=``) raise a TypeError naming the new
-        keyword (:func:`planar3r.ui.sliders.refuse_renamed`).
+        releases' ``answers=`` (and ``q=``, ``V=``, ``A=``) work until planar3r 0.2.0, with a
+        DeprecationWarning naming the new keyword (:func:`planar3r.ui.sliders.accepts_renamed`).
     width, height, dpi
         Size of the live figure (in, in, dots per inch).
 

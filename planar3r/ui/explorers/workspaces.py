@@ -25,7 +25,7 @@ from __future__ import annotations
 import numpy as np
 
 from ... import exam, plotting
-from ...core import formats
+from ...core import formats, tolerances
 from ...core.arm import Planar3R
 from ...core.formats import interval, length, listed
 from ...core.workspace import Region
@@ -90,8 +90,8 @@ class WorkspaceExplorer(Explorer):
         Slider step and smallest length, m, positive.
     show_answers : bool, optional
         Whether the answers are shown at first (default: not in app mode). The first
-        releases' ``answers=`` (and ``q=``, ``V=``, ``A=``) raise a TypeError naming the new
-        keyword (:func:`planar3r.ui.sliders.refuse_renamed`).
+        releases' ``answers=`` (and ``q=``, ``V=``, ``A=``) work until planar3r 0.2.0, with a
+        DeprecationWarning naming the new keyword (:func:`planar3r.ui.sliders.accepts_renamed`).
     width, height, dpi
         Size of the live figure (inches, dots per inch).
 
@@ -259,8 +259,8 @@ class WorkspaceExplorer(Explorer):
         annulus, disk = secondary.pieces
         exam_r2, exam_R2 = l1 - l2 + l3, l1 + l2 - l3
         annuli = secondary.region.annuli
-        exam_agrees = len(annuli) == 1 and np.allclose(annuli[0], (exam_r2, exam_R2),
-                                                       atol=1e-12)
+        exam_agrees = len(annuli) == 1 and np.allclose(
+            annuli[0], (exam_r2, exam_R2), rtol=0, atol=tolerances.RADIUS_RTOL * (l1 + l2 + l3))
 
         def piece(p: answers.SecondaryPiece) -> str:
             return f"{interval(p.lo, p.hi)}: " + ("empty" if p.empty else "holds points")
