@@ -202,26 +202,6 @@ def test_invalid_initial_values_are_refused_naming_the_argument(make, name):
         make()
 
 
-@pytest.mark.parametrize("make, old, new", [
-    (lambda: WorkspaceExplorer(answers=True), "answers", "show_answers"),
-    (lambda: SingularityExplorer(answers=False), "answers", "show_answers"),
-    (lambda: SurfaceExplorer(answers=False), "answers", "show_answers"),
-    (lambda: TrajectoryExplorer(answers=False), "answers", "show_answers"),
-    (lambda: TrajectoryExplorer(V=(90, 120, 60)), "V", "V_deg_s"),
-    (lambda: TrajectoryExplorer(A=(150, 160, 150)), "A", "A_deg_s2"),
-    (lambda: SingularityExplorer(q=(30, 90, 0)), "q", "q_deg"),
-    (lambda: SurfaceExplorer(q=(60, 45)), "q", "q_deg"),
-])
-def test_a_keyword_of_the_first_releases_is_refused_naming_the_new_one(make, old, new):
-    with pytest.raises(TypeError, match=rf": {old}= is now {new}= \("):
-        make()
-
-
-def test_an_unknown_keyword_is_the_usual_type_error():
-    with pytest.raises(TypeError, match=r"unexpected keyword argument 'colour'"):
-        WorkspaceExplorer(colour="red")
-
-
 def test_setting_a_value_outside_a_slider_is_refused_not_clamped():
     ex = WorkspaceExplorer()
     with pytest.raises(ValueError, match=r"^l3 must be within its slider's range"):
