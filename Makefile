@@ -1,5 +1,8 @@
 # One entry point for students, instructors and CI. Every target creates the project's virtual
-# environment first if it is missing (or out of date with the requirements).
+# environment first if it is missing (or out of date with the requirements): the students' set
+# (requirements.txt: the notebooks, their widgets, Voila) for lab, practice, present and figures;
+# the developers' (requirements-dev.txt: the test tools, linters and type checker too) for the
+# rest. Both live in .venv, each with its stamp; the developers' set includes the students'.
 PYTHON ?= python3
 VENV   ?= .venv
 BIN    := $(VENV)/bin
@@ -30,21 +33,34 @@ PRACTICE_NB   = $(PRACTICE_DIR)/practice-$(shell echo '$(SEED)' | sed 's/^0*\([0
 help:  ## list the targets
 	@grep -E '^[a-z]+:.*## ' $(MAKEFILE_LIST) | sed 's/:.*## /\t/'
 
-$(BIN)/.installed: requirements.txt requirements-dev.txt pyproject.toml
+# The developers' set: everything (pyproject.toml's `dev` extra, editable).
+$(BIN)/.installed: requirements-dev.txt pyproject.toml
 	test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
 	$(BIN)/python -m pip install --quiet --upgrade pip
 	$(BIN)/python -m pip install --quiet -r requirements-dev.txt
 	touch $@
 
-venv: $(BIN)/.installed  ## create the virtual environment .venv with everything installed
+# The students' set: requirements.txt's extras (`notebooks,present`), editable so that the
+# notebooks see this clone's package; no pytest, ruff or Playwright.
+STUDENT_EXTRAS = notebooks,present
+$(BIN)/.installed-lab: requirements.txt pyproject.toml
+	test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
+	$(BIN)/python -m pip install --quiet --upgrade pip
+	$(BIN)/python -m pip install --quiet -e ".[$(STUDENT_EXTRAS)]"
+	touch $@
+
+# What the students' targets need: the developers' set where it is installed, else the students'.
+STUDENT_SET := $(if $(wildcard $(BIN)/.installed),$(BIN)/.installed,$(BIN)/.installed-lab)
+
+venv: $(BIN)/.installed  ## create the virtual environment .venv with the developers' set (tests, linters)
 
 # JupyterLab refuses to run as root (containers, CI machines) unless told to.
 LAB_ARGS ?= $(if $(filter 0,$(shell id -u)),--allow-root)
 
-lab: venv  ## open the notebook collection in JupyterLab
+lab: $(STUDENT_SET)  ## open the notebook collection in JupyterLab (installs the students' set only)
 	$(BIN)/jupyter lab --ServerApp.root_dir=$(CURDIR) --LabApp.default_url=/lab/tree/notebooks $(LAB_ARGS)
 
-practice: venv  ## your own exam, answers checked as you go: make practice SEED=N (any whole number)
+practice: $(STUDENT_SET)  ## your own exam, answers checked as you go: make practice SEED=N (any whole number)
 	@case "$(SEED)" in ''|*[!0-9]*) echo "make practice SEED=N: N is your own number, a non-negative integer (e.g. make practice SEED=2027); the same N always gives the same exam"; exit 2;; esac
 	test -f $(PRACTICE_NB) || $(BIN)/planar3r practice --seed $(SEED) --out $(PRACTICE_DIR)
 	$(BIN)/jupyter lab --ServerApp.root_dir=$(CURDIR) --LabApp.default_url=/lab/tree/$(PRACTICE_NB) $(LAB_ARGS)
@@ -57,14 +73,16 @@ JOBS ?= auto
 test: venv  ## run the whole test suite: unit tests, doctests, notebooks (nbval), browser tests
 	$(BIN)/python -m pytest -n $(JOBS) --dist loadgroup --no-loadscope-reorder
 
-lint: venv  ## ruff over the package, the tests and the notebooks; the package's layers (lint-imports)
+lint: venv  ## ruff; the package's layers (lint-imports); its rules (tools/lint_rules.py); its types (mypy)
 	$(BIN)/ruff check .
 	$(BIN)/lint-imports
+	$(BIN)/python tools/lint_rules.py
+	$(BIN)/mypy
 
 bench: venv  ## print the benchmark table (slider costs, H on large grids, nbval wall time, time to interactive)
 	$(BIN)/python -m benchmarks
 
-present: venv  ## notebook NB as a classroom app under Voila, e.g. make present NB=03 (IP=0.0.0.0 for the room)
+present: $(STUDENT_SET)  ## notebook NB as a classroom app under Voila, e.g. make present NB=03 (IP=0.0.0.0 for the room)
 	@test -n "$(PRESENTED)" || { echo "no notebook notebooks/$(NB)_*.ipynb (NB=01..04)"; exit 1; }
 	cd notebooks && $(abspath $(BIN))/python $(CURDIR)/tools/present.py $(notdir $(PRESENTED)) \
 	    --ip=$(IP) --port=$(PORT) --token='$(TOKEN)' --scale=$(SCALE) --pool=$(POOL) \
@@ -73,11 +91,11 @@ present: venv  ## notebook NB as a classroom app under Voila, e.g. make present 
 screenshots: venv  ## the README's pictures of an app before and after Show answers (needs Chromium)
 	$(BIN)/python tools/app_screenshots.py $(NB)
 
-figures: venv  ## regenerate the README's pictures in docs/
+figures: $(STUDENT_SET)  ## regenerate the README's pictures in docs/
 	$(BIN)/python -m planar3r.figures docs
 
 clean:  ## remove the virtual environment and caches
-	rm -rf $(VENV) .pytest_cache .hypothesis .ruff_cache .import_linter_cache artifacts
+	rm -rf $(VENV) .pytest_cache .hypothesis .ruff_cache .import_linter_cache .mypy_cache artifacts
 
 notebooks: venv  ## re-execute every notebook in place (refresh the committed outputs)
 	$(BIN)/python tools/execute_notebooks.py

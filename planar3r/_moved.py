@@ -169,7 +169,7 @@ class OldNameFinder(importlib.abc.MetaPathFinder, importlib.abc.Loader):
                 setattr(split, attribute, getattr(module, attribute))
             sys.modules[old] = split
         else:
-            sys.modules[old] = importlib.import_module(new_name(old))
+            sys.modules[old] = importlib.import_module(str(new))
 
 
 #: The files between an old name's user and the finder: ``from planar3r import live`` goes

@@ -216,6 +216,8 @@ def write_figures(data: ExamData, directory: Path) -> list[Path]:
     directory.mkdir(parents=True, exist_ok=True)
     arm = data.arm
     best = data.plan().best
+    if best is None:
+        raise ValueError("write_figures needs a variant whose poses are reachable")
     figures = {
         "workspaces.png": lambda: plotting.plot_workspaces(arm),
         "manipulability.png": lambda: plotting.plot_manipulability(arm),

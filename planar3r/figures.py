@@ -22,12 +22,13 @@ def write_all(folder: Path) -> list[Path]:
     """Write the README's PNGs into ``folder``; return their paths."""
     folder.mkdir(parents=True, exist_ok=True)
     arm = exam.ARM
-    plan = plan_rest_to_rest(arm, exam.R_A, exam.R_B, exam.V, exam.A)
+    best = plan_rest_to_rest(arm, exam.R_A, exam.R_B, exam.V, exam.A).best
+    assert best is not None  # the exam's poses are reachable
     pictures = {  # by notebook (planar3r.ui.collection names each picture's file)
         "01": lambda: plotting.plot_workspaces(arm),
         "02": lambda: plotting.plot_ellipses(arm, ELLIPSE_POSES),
         "03": lambda: plotting.plot_manipulability(arm),
-        "04": lambda: plotting.plot_profiles(plan.best, exam.V, exam.A),
+        "04": lambda: plotting.plot_profiles(best, exam.V, exam.A),
     }
     missing = [n.number for n in NOTEBOOKS if n.number not in pictures]
     if missing:

@@ -8,7 +8,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from . import kinematics, manipulability, workspace
-from .manipulability import GRID_STEP
+from .manipulability import GRID_STEP, CriticalPoints, ManipulabilityMaximum
 from .validation import finite_array, positive_length
 
 
@@ -84,12 +84,12 @@ class Planar3R:
 
     def max_manipulability(
         self, step: float = GRID_STEP
-    ) -> manipulability.ManipulabilityMaximum:
+    ) -> ManipulabilityMaximum:
         """Global maximum ``H*`` and its two maximisers, refined from a grid.
         See :func:`planar3r.core.manipulability.max_manipulability`."""
         return manipulability.max_manipulability(*self.lengths, step=step)
 
-    def manipulability_critical_points(self) -> manipulability.CriticalPoints:
+    def manipulability_critical_points(self) -> CriticalPoints:
         """Every critical point of ``H(q2, q3)``: maxima, saddles, minima (the singular zeros).
         See :func:`planar3r.core.manipulability.critical_points`."""
         return manipulability.critical_points(*self.lengths)

@@ -40,7 +40,7 @@ def message(old: str, new: str, what: str = "name") -> str:
 def _caller(skip: tuple[str, ...]) -> FrameType | None:
     """The innermost frame outside this module, the import machinery and the files ``skip``
     (path endings): the code that used the old name."""
-    frame = sys._getframe(1)
+    frame: FrameType | None = sys._getframe(1)
     while frame is not None:
         name = frame.f_code.co_filename
         if not (name == __file__ or "importlib" in name or name.endswith(skip)):

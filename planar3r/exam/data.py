@@ -168,9 +168,10 @@ class ExamData:
     def from_dict(cls, data: dict) -> ExamData:
         """The inverse of :meth:`as_dict` (the ``data`` of ``planar3r variant --json``); the
         poses from ``start`` / ``goal`` or from their unit-named keys."""
-        poses = [data[end] if end in data else [*data[f"{end}_xy_m"], data[f"{end}_phi_deg"]]
-                 for end in ("start", "goal")]
-        return cls(data["lengths_m"], *poses, data["vmax_deg_s"], data["amax_deg_s2"])
+        start, goal = (tuple(data[end]) if end in data
+                       else (*data[f"{end}_xy_m"], data[f"{end}_phi_deg"])
+                       for end in ("start", "goal"))
+        return cls(data["lengths_m"], start, goal, data["vmax_deg_s"], data["amax_deg_s2"])
 
     def as_dict(self) -> dict[str, Any]:
         """The data as JSON-ready lists, keyed with their units: ``lengths_m``, the poses as

@@ -55,19 +55,20 @@ def _round(x: float, step: float) -> float:
 def _draw(rng: np.random.Generator) -> ExamData:
     """One candidate variant: every number drawn, nothing checked yet."""
     l1, l2, l3 = (0.05 * int(rng.integers(lo, hi + 1)) for lo, hi in ((10, 30), (5, 20), (2, 12)))
-    lengths = tuple(_round(v, 0.05) for v in (l1, l2, l3))
+    lengths = (_round(l1, 0.05), _round(l2, 0.05), _round(l3, 0.05))
     q_start = np.radians([90.0 * rng.integers(-1, 3), 180.0 * rng.integers(0, 2),
                           90.0 * rng.integers(-1, 3)])
     q_goal = np.radians(rng.uniform(-180.0, 180.0, size=3))
-    V = tuple(10.0 * int(v) for v in rng.integers(4, 16, size=3))
-    A = tuple(10.0 * int(a) for a in rng.integers(6, 31, size=3))
+    V1, V2, V3 = (10.0 * int(v) for v in rng.integers(4, 16, size=3))
+    A1, A2, A3 = (10.0 * int(a) for a in rng.integers(6, 31, size=3))
 
     def pose(q: np.ndarray, step_m: float, step_deg: float) -> tuple[float, float, float]:
         x, y, phi = fk(*lengths, q)
         phi = _round(np.degrees(wrap(phi)), step_deg)
         return (_round(x, step_m), _round(y, step_m), 180.0 if phi == -180.0 else phi)
 
-    return ExamData(lengths, pose(q_start, 0.05, 90.0), pose(q_goal, 0.05, 5.0), V, A)
+    return ExamData(lengths, pose(q_start, 0.05, 90.0), pose(q_goal, 0.05, 5.0), (V1, V2, V3),
+                    (A1, A2, A3))
 
 
 def good_exam_problems(data: ExamData) -> list[str]:
@@ -123,8 +124,10 @@ def good_exam_problems(data: ExamData) -> list[str]:
     times = sorted(m.T for m in plan.candidates)
     if times[1] - times[0] < MIN_TIME_GAP_S:
         problems.append(f"the candidate times {times} differ by less than {MIN_TIME_GAP_S} s")
-    if len(set(plan.best.cases)) < 2:
-        problems.append(f"the fastest candidate has a single case {plan.best.cases[0]!r}")
+    best = plan.best
+    assert best is not None  # one start and two goal solutions: two candidates
+    if len(set(best.cases)) < 2:
+        problems.append(f"the fastest candidate has a single case {best.cases[0]!r}")
     threshold = np.array([case_b_displacement(v, a) for v, a in zip(data.V, data.A,
                                                                       strict=True)])
     for m in plan.candidates:

@@ -8,9 +8,11 @@ wide at :data:`DPI` dots per inch (960 px), every text at least 10 pt.
 
 from __future__ import annotations
 
+from typing import Any
+
 import numpy as np
 from matplotlib.axes import Axes
-from matplotlib.figure import Figure
+from matplotlib.figure import Figure, FigureBase
 from matplotlib.lines import Line2D
 
 from ..core.arm import Planar3R
@@ -87,10 +89,12 @@ def circle_xy(radius: float, center=(0.0, 0.0), n: int = 181) -> tuple[np.ndarra
     ring = circle_points(radius, n) + np.asarray(center, dtype=float)
     return ring[:, 0], ring[:, 1]
 
-def draw_arm(ax: Axes, arm: Planar3R, q, **style) -> Line2D:
+def draw_arm(ax: Axes, arm: Planar3R, q, **style: Any) -> Line2D:
     """Add the arm at configuration ``q`` (rad) as a line through base, joints and tip."""
-    style = {"color": ARM_COLOR, "marker": "o", "linewidth": 3, "markersize": 6,
-             "markerfacecolor": "white", "solid_capstyle": "round"} | style
+    defaults: dict[str, Any] = {"color": ARM_COLOR, "marker": "o", "linewidth": 3,
+                                "markersize": 6, "markerfacecolor": "white",
+                                "solid_capstyle": "round"}
+    style = defaults | style
     points = arm.joint_positions(q)
     (line,) = ax.plot(points[:, 0], points[:, 1], **style)
     return line
@@ -147,7 +151,7 @@ def draw_links(ax: Axes, arm: Planar3R, q, lane_width: float | None = None,
     for k in range(3):
         shift = lanes[k] * lane_width * normal
         a, b = points[k] + shift, points[k + 1] + shift
-        style = {"linestyle": (0, (4, 1.5))} if lanes[k] else {}
+        style: dict[str, Any] = {"linestyle": (0, (4, 1.5))} if lanes[k] else {}
         (line,) = ax.plot([a[0], b[0]], [a[1], b[1]], color=LINK_COLORS[k], linewidth=3.5,
                           solid_capstyle="round", zorder=3 + k,
                           label=f"link {k + 1}" if labels else None, **style)
@@ -160,7 +164,7 @@ def draw_links(ax: Axes, arm: Planar3R, q, lane_width: float | None = None,
     for k in range(3):
         if k + 1 in marked:
             at = points[k] + lanes[k] * lane_width * normal
-            ax.text(*at, str(k + 1), ha="center", va="center", fontsize=10, zorder=10,
+            ax.text(at[0], at[1], str(k + 1), ha="center", va="center", fontsize=10, zorder=10,
                     bbox={"boxstyle": "circle,pad=0.18", "facecolor": "white",
                           "edgecolor": LINK_COLORS[k], "linewidth": 1.5})
     ax.plot(*points[3], "o", color="k", markersize=5, zorder=10,
@@ -190,11 +194,11 @@ def square_axes(ax: Axes, reach: float, title: str = "") -> None:
     if title:
         ax.set_title(title)
 
-def legend_below(fig: Figure, axes=None, ncols: int = 2, **options):
+def legend_below(fig: FigureBase, axes=None, ncols: int = 2, **options: Any):
     """One legend for the labelled artists of ``axes`` (default: all of the figure's), under
     the figure's axes, outside them so that it hides nothing; 10 pt, duplicates merged."""
     axes = fig.axes if axes is None else np.atleast_1d(axes).ravel()
-    entries: dict[str, object] = {}
+    entries: dict[str, Any] = {}
     for ax in axes:
         for handle, label in zip(*ax.get_legend_handles_labels(), strict=True):
             entries.setdefault(label, handle)
@@ -227,7 +231,7 @@ def _angle_arc(ax: Axes, center, radius: float, start: float, end: float, label:
     middle = (start + end) / 2
     at = np.asarray(center) + (label_radius or 1.45 * radius) * np.array(
         [np.cos(middle), np.sin(middle)])
-    ax.text(*at, label, color=color, fontsize=13, ha="center", va="center")
+    ax.text(at[0], at[1], label, color=color, fontsize=13, ha="center", va="center")
 
 
 def plot_dh_frames(arm: Planar3R, q, axis_length: float | None = None) -> Figure:
@@ -251,7 +255,8 @@ def plot_dh_frames(arm: Planar3R, q, axis_length: float | None = None) -> Figure
             ax.annotate("", xy=origin + axis_length * unit, xytext=origin, zorder=12,
                         arrowprops={"arrowstyle": "-|>", "color": color, "linewidth": 1.6,
                                     "mutation_scale": 14, "shrinkA": 0, "shrinkB": 0})
-            ax.text(*(origin + 1.3 * axis_length * unit), f"${name}_{i}$", color=color,
+            at = origin + 1.3 * axis_length * unit
+            ax.text(at[0], at[1], f"${name}_{i}$", color=color,
                     fontsize=12, ha="center", va="center", zorder=12)
     for i in range(3):  # q_{i+1} turns x_i (prolonged, dotted) into x_{i+1}, at joint i + 1
         origin, theta = points[i], heading[i]

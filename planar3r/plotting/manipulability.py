@@ -5,6 +5,8 @@ configurations link by link, H along q1, the optimum for other proportions)."""
 
 from __future__ import annotations
 
+from typing import Any, cast
+
 import contourpy
 import numpy as np
 from matplotlib.axes import Axes
@@ -12,6 +14,7 @@ from matplotlib.cm import ScalarMappable
 from matplotlib.collections import LineCollection
 from matplotlib.colors import Normalize
 from matplotlib.figure import Figure
+from matplotlib.layout_engine import ConstrainedLayoutEngine
 from matplotlib.ticker import MaxNLocator
 from mpl_toolkits.mplot3d.art3d import Poly3DCollection
 
@@ -42,8 +45,8 @@ MANIPULABILITY_CMAP = "viridis"
 OPTIMUM_COLORS = ("#D55E00", "#0072B2")
 
 #: How the saddles of H (the passes between its peaks) are marked.
-SADDLE_STYLE = {"marker": "^", "color": "white", "markeredgecolor": "k", "markersize": 8,
-                "markeredgewidth": 1.5, "linestyle": "none"}
+SADDLE_STYLE: dict[str, Any] = {"marker": "^", "color": "white", "markeredgecolor": "k",
+                                "markersize": 8, "markeredgewidth": 1.5, "linestyle": "none"}
 
 #: The colour of the velocity ellipse.
 ELLIPSE_COLOR = "#D55E00"
@@ -85,19 +88,22 @@ def level_curves(x, y, Z, levels) -> tuple[list[np.ndarray], np.ndarray]:
     levels = np.asarray(levels, dtype=float)
     segments: list[np.ndarray] = []
     values: list[float] = []
-    for level, curves in zip(levels, generator.multi_lines(levels), strict=True):
+    # LineType.Separate: for each level, a list of (n, 2) arrays
+    lines = cast("list[list[np.ndarray]]", generator.multi_lines(levels))
+    for level, curves in zip(levels, lines, strict=True):
         segments.extend(curves)
         values.extend([float(level)] * len(curves))
     return segments, np.array(values)
 
-def draw_level_curves(ax: Axes, x, y, Z, levels, **style) -> LineCollection:
+def draw_level_curves(ax: Axes, x, y, Z, levels, **style: Any) -> LineCollection:
     """Add the level curves of ``Z`` as one :class:`LineCollection` coloured by level.
 
     ``style`` goes to the collection (``cmap``, ``norm``, ``linewidths``...). Unlike
     ``ax.contour`` the result can be updated in place by :func:`set_level_curves`, which a live
     figure needs. Grid layout as in :func:`level_curves`.
     """
-    style = {"cmap": MANIPULABILITY_CMAP, "linewidths": 0.8} | style
+    defaults: dict[str, Any] = {"cmap": MANIPULABILITY_CMAP, "linewidths": 0.8}
+    style = defaults | style
     lines = LineCollection([], **style)
     set_level_curves(lines, x, y, Z, levels)
     ax.add_collection(lines, autolim=False)
@@ -203,7 +209,9 @@ def plot_manipulability(arm: Planar3R, step: float = GRID_STEP, levels: int = 30
     sing = singular_points_deg()
     optima = d(best.configurations)
     fig = figure(9.6, 5.3)
-    fig.get_layout_engine().set(wspace=0.1)
+    layout = fig.get_layout_engine()
+    assert isinstance(layout, ConstrainedLayoutEngine)  # plotting.figure's
+    layout.set(wspace=0.1)
     grid = fig.add_gridspec(1, 2, width_ratios=(1.05, 1))
 
     # Drawn in zorder, not by depth: the crosses under the surface (seen only where nothing
@@ -215,7 +223,7 @@ def plot_manipulability(arm: Planar3R, step: float = GRID_STEP, levels: int = 30
     for (q2, q3), color in zip(optima, OPTIMUM_COLORS, strict=True):
         ax3.plot([q2], [q3], [best.value], "o", color=color, markeredgecolor="white",
                  markersize=8, zorder=3)
-    if saddles:
+    if saddles and critical is not None:
         for p in critical.saddles:
             ax3.plot(*d(p.q)[:, None], [p.value], zorder=3, **SADDLE_STYLE)
     surface_axes(ax3, best.value, "Manipulability $H(q_2, q_3)$")
@@ -232,14 +240,14 @@ def plot_manipulability(arm: Planar3R, step: float = GRID_STEP, levels: int = 30
                       norm=norm)
     fig.colorbar(ScalarMappable(norm, MANIPULABILITY_CMAP), ax=ax, label="$H$ [m$^2$]",
                  shrink=0.85)
-    if ridges:
+    if ridges and critical is not None:
         for k, ridge in enumerate(critical.ridges()):
             for path in ridge.paths:
                 ax.plot(*wrapped_path_deg(path), "--", color="0.25", linewidth=1.1,
                         label="ridges: steepest ascent from a saddle" if k == 0 else None)
     ax.plot(sing[:, 0], sing[:, 1], "kx", markersize=8, markeredgewidth=2, clip_on=False,
             label="singular: $H = 0$", zorder=5)
-    if saddles:
+    if saddles and critical is not None:
         points = d(np.array([p.q for p in critical.saddles]))
         ax.plot(points[:, 0], points[:, 1], zorder=5, label="saddles", **SADDLE_STYLE)
     for (q2, q3), color in zip(optima, OPTIMUM_COLORS, strict=True):
@@ -324,7 +332,7 @@ def plot_singular_configurations(arm: Planar3R, q1: float = 0.0,
     fig = figure(9.0, 5.6)
     axes = fig.subplots(2, 2, sharex=True, sharey=True).ravel()
     c1, s1 = np.cos(q1), np.sin(q1)
-    extent = []
+    shown: list[np.ndarray] = []
     for ax, (q2, q3) in zip(axes, arm.singular_configurations(), strict=True):
         q = np.array([q1, q2, q3])
         ax.plot([-1.2 * reach * c1, 1.2 * reach * c1], [-1.2 * reach * s1, 1.2 * reach * s1],
@@ -338,8 +346,8 @@ def plot_singular_configurations(arm: Planar3R, q1: float = 0.0,
         ax.set_title(f"$(q_2, q_3)$ = {pair_label(q2, q3)}: H = {H_text}")
         ax.set_aspect("equal")
         ax.grid(True, linewidth=0.3)
-        extent.append(np.vstack([arm.joint_positions(q), outline]))
-    extent = np.vstack(extent)
+        shown.append(np.vstack([arm.joint_positions(q), outline]))
+    extent = np.vstack(shown)
     low, high = extent.min(axis=0) - 0.08 * reach, extent.max(axis=0) + 0.08 * reach
     axes[0].set_xlim(low[0], high[0])
     axes[0].set_ylim(low[1], high[1])

@@ -3,6 +3,8 @@ positions, the end-effector's path, and the arm animated."""
 
 from __future__ import annotations
 
+from typing import Any
+
 import matplotlib
 import numpy as np
 from matplotlib.axes import Axes
@@ -132,7 +134,8 @@ def plot_profiles_compared(motions, labels, V, A, n: int = 601, title: str = "")
     fig = figure(9.6, 6.0)
     axes = profile_grid(fig)
     t = profile_times(max(motions, key=lambda m: m.T), n)
-    styles = [{"linewidth": 2.2}, {"linestyle": "--", "linewidth": 1.6}, {"linestyle": ":"}]
+    styles: list[dict[str, Any]] = [{"linewidth": 2.2}, {"linestyle": "--", "linewidth": 1.6},
+                                    {"linestyle": ":"}]
     for k, (motion, label) in enumerate(zip(motions, labels, strict=True)):
         lines = draw_profiles(axes, motion, t, color=f"C{k}", **styles[min(k, 2)])
         lines[0, 0].set_label(label)

@@ -4,6 +4,8 @@ wrist positions, the share of orientations reached along a ray)."""
 
 from __future__ import annotations
 
+from typing import Any
+
 import numpy as np
 from matplotlib.axes import Axes
 from matplotlib.figure import Figure
@@ -46,10 +48,12 @@ def region_path(region: Region) -> Path:
     return Path(np.concatenate(vertices), np.concatenate(codes))
 
 
-def draw_region(ax: Axes, region: Region, **style) -> PathPatch:
+def draw_region(ax: Axes, region: Region, **style: Any) -> PathPatch:
     """Add a region as one filled patch; ``style`` goes to :class:`PathPatch`."""
     style = {"facecolor": WORKSPACE_COLOR, "edgecolor": "0.3", "linewidth": 0.8} | style
-    return ax.add_patch(PathPatch(region_path(region), **style))
+    patch = PathPatch(region_path(region), **style)
+    ax.add_patch(patch)
+    return patch
 
 
 def _radius_label(region: Region) -> str:
@@ -211,7 +215,8 @@ def plot_secondary_shapes(shapes: dict) -> Figure:
     return finish(fig)
 
 
-def plot_orientation_coverage(shapes: dict, phis, n: int = 121) -> Figure:
+def plot_orientation_coverage(shapes: dict[str, tuple[float, float, float]], phis,
+                              n: int = 121) -> Figure:
     """Along a ray, the share of the orientations ``phis`` (rad) that have an inverse-kinematics
     solution, for each arm of ``shapes`` (name -> lengths in m), over its secondary workspace
     shaded: 100 % exactly on the shaded pieces."""

@@ -188,8 +188,8 @@ def motion_times(motion: Motion) -> MotionTimes:
     >>> print(motion_times(m).reason)
     T = max{0, 1.5, 1.75} = 1.75 s, set by joint 3; joints 1 and 2 finish early
     """
-    joints = tuple(joint_case(i + 1, p) for i, p in enumerate(motion.profiles))
-    return MotionTimes(motion, joints)  # type: ignore[arg-type]
+    j1, j2, j3 = (joint_case(i + 1, p) for i, p in enumerate(motion.profiles))
+    return MotionTimes(motion, (j1, j2, j3))
 
 
 @dataclass(frozen=True)
@@ -278,9 +278,9 @@ class Choice:
     @property
     def tie_reason(self) -> str:
         """Why candidates tie (empty when none does), e.g. both set by joint 2 moving by 90°."""
-        if not self.ties:
-            return ""
         best = self.fastest
+        if not self.ties or best is None:
+            return ""
         others = [self.candidates[k] for k in self.ties]
         names = " and ".join([best.label] + [c.label for c in others])
         shared = [j for j in best.times.deciding

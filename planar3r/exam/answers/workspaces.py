@@ -84,10 +84,11 @@ def primary_workspace(l1: float, l2: float, l3: float) -> PrimaryWorkspace:
     """
     l1, l2, l3 = link_lengths(l1, l2, l3)
     scale = l1 + l2 + l3
-    terms = tuple(workspace.snap(t, scale) for t in
+    t1, t2, t3 = (workspace.snap(t, scale) for t in
                   (abs(l1 - l2) - l3, abs(l2 - l3) - l1, abs(l1 - l3) - l2))
     longest = int(np.argmax([l1, l2, l3])) + 1
-    return PrimaryWorkspace((l1, l2, l3), workspace.primary_workspace(l1, l2, l3), terms, longest)
+    return PrimaryWorkspace((l1, l2, l3), workspace.primary_workspace(l1, l2, l3), (t1, t2, t3),
+                            longest)
 
 
 @dataclass(frozen=True)
