@@ -101,6 +101,7 @@ def _instrument(canvas) -> _Transfer:
 
 def connect_as_browser(canvas) -> None:
     """Send the canvas the message a browser sends once it shows the figure."""
+    # ipympl's private handler (its canary: tests/test_library_internals.py)
     canvas._handle_message(canvas, {"type": "initialized"}, [])
 
 

@@ -139,7 +139,7 @@ def test_a_pool_kernel_still_being_set_up_counts_as_running_its_notebook(present
     with pytest.raises(TraitError):
         fresh.last_activity  # noqa: B018 -- the trait as a kernel being set up has it
     manager = present.room_kernel_manager()()
-    manager._kernels["being-set-up"] = fresh
+    manager._kernels["being-set-up"] = fresh  # jupyter_client's (tests/test_library_internals.py)
     assert manager._running_its_notebook("being-set-up")
     manager._ever_connected.add("being-set-up")  # a page's kernel is never waited for
     assert not manager._running_its_notebook("being-set-up")

@@ -110,7 +110,8 @@ def test_length_sliders_recompute_the_maximum_surface_and_level_curves(explorer,
         assert explorer.map_optima[k].get_data() == ([q2], [q3])
         assert explorer.surface_optima[k].get_data_3d()[2][0] == best.value
     # The surface: every vertex on eq. (1), coloured by H / H*.
-    verts = explorer.surface._faces.reshape(-1, 3)  # the 3D vertices the collection holds
+    # the 3D vertices the collection holds (private: tests/test_library_internals.py)
+    verts = explorer.surface._faces.reshape(-1, 3)
     assert len(verts) == 4 * 40 * 40
     assert np.allclose(verts[:, 2], exam_H(*lengths, np.radians(verts[:, 0]),
                                            np.radians(verts[:, 1])), atol=1e-12)
