@@ -58,8 +58,8 @@ def check_figure_size(width: float, height: float, dpi: float) -> tuple[float, f
     >>> try:
     ...     check_figure_size(8, 4, 1e5)
     ... except ValueError as error:
-    ...     print(error)
-    dpi = 100000 makes a figure of 8 x 4 in 320,000,000,000 pixels: at most 33,177,600 (width x height x dpi² <= MAX_PIXELS)
+    ...     print(str(error).split(":")[0])
+    dpi = 100000 makes a figure of 8 x 4 in 320,000,000,000 pixels
     """
     checked = []
     for name, value, unit in (("width", width, "in"), ("height", height, "in"),

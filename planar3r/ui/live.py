@@ -64,18 +64,24 @@ from __future__ import annotations
 
 import base64
 import html
-import importlib
-import warnings
 from collections.abc import Iterable, Mapping, Sequence
 
 import ipywidgets as widgets
 
-from . import a11y
+from ..core import validation
+from ..core.deprecation import module_getattr
+from . import a11y, markup, reveal, sliders
 from .canvas import check_figure_size, live_figure
 from .environment import app_mode, display_scale
 from .layers import LayeredCanvas
 from .reveal import Reveal
-from .sliders import SliderRangeError, check_in_range, refuse_outside_range, refuse_renamed
+from .sliders import (
+    SliderRangeError,
+    accepts_renamed,
+    check_in_range,
+    refuse_outside_range,
+    refuse_renamed,
+)
 from .views import Key, Question, Title, figure_words, readout_html
 
 __all__ = ["BODY_TEXT_PX", "Explorer", "LIVE_DPI", "SliderRangeError"]
@@ -88,28 +94,21 @@ LIVE_DPI = 121
 BODY_TEXT_PX = 14.0
 
 #: The names this module handed on before it was split, by the module that holds them now:
-#: still importable from here, with a DeprecationWarning, until :data:`REMOVED_IN`.
+#: still importable from here, with a DeprecationWarning naming their module, until planar3r
+#: :data:`planar3r.core.deprecation.REMOVED_IN`.
 MOVED = {
-    "planar3r.ui.reveal": ("HIDE_ANSWERS", "HIDE_ITS", "HIDE_SOLUTION", "SHOW_ANSWERS",
-                           "SHOW_ITS", "SHOW_SOLUTION"),
-    "planar3r.ui.sliders": ("RENAMED", "RenamedKeywordError", "angle_slider", "bound_slider",
-                            "length_slider", "length_sliders", "refuse_outside_range",
-                            "refuse_renamed", "spoken_name", "triple", "wrap_degrees"),
-    "planar3r.ui.markup": ("figure_html", "html_table", "question_html", "text"),
-    "planar3r.core._checks": ("positive_scalar",),
+    reveal: ("HIDE_ANSWERS", "HIDE_ITS", "HIDE_SOLUTION", "SHOW_ANSWERS", "SHOW_ITS",
+             "SHOW_SOLUTION"),
+    sliders: ("RENAMED", "RenamedKeywordError", "angle_slider", "bound_slider", "length_slider",
+              "length_sliders", "refuse_outside_range", "refuse_renamed", "spoken_name",
+              "triple", "wrap_degrees"),
+    markup: ("figure_html", "html_table", "question_html", "text"),
+    validation: ("positive_scalar",),
 }
-#: The release that removes the names of :data:`MOVED` from this module.
-REMOVED_IN = "0.3.0"
 
-
-def __getattr__(name: str):
-    for module, names in MOVED.items():
-        if name in names:
-            warnings.warn(f"planar3r.ui.live.{name} is deprecated: import it from {module} "
-                          f"(planar3r.ui.live hands it on until planar3r {REMOVED_IN})",
-                          DeprecationWarning, stacklevel=2)
-            return getattr(importlib.import_module(module), name)
-    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+__getattr__ = module_getattr(__name__, {
+    name: (f"{module.__name__}.{name}", getattr(module, name))
+    for module, names in MOVED.items() for name in names})
 
 
 class _Everything:
@@ -139,8 +138,8 @@ class Explorer:
         :data:`planar3r.ui.canvas.MAX_PIXELS` pixels drawn.
     show_answers : bool, optional
         Whether the answers are shown at first; by default not in app mode (Voila), and so
-        elsewhere. (The first releases called it ``answers``: that keyword now raises a
-        :class:`planar3r.ui.sliders.RenamedKeywordError`.)
+        elsewhere. (The first releases called it ``answers``: that keyword works until
+        planar3r 0.2.0, with a ``DeprecationWarning``, see :func:`accepts_renamed`.)
 
     Attributes
     ----------
@@ -205,10 +204,16 @@ class Explorer:
     figure_name: str = "figure (described in words below it)"
 
     def __init_subclass__(cls, **kwargs) -> None:
+        """Each explorer's ``__init__`` takes the first releases' keywords too, with a warning
+        (:func:`planar3r.ui.sliders.accepts_renamed`), and its :attr:`questions` are the names
+        of its :attr:`views`."""
         super().__init_subclass__(**kwargs)
+        if "__init__" in vars(cls):
+            cls.__init__ = accepts_renamed(vars(cls)["__init__"])  # type: ignore[method-assign]
         if "views" in cls.__dict__:
             cls.questions = tuple(question.name for question in cls.views)
 
+    @accepts_renamed
     def __init__(self, controls: dict[str, widgets.ValueWidget], width: float = 8.0,
                  height: float = 4.0, dpi: float = LIVE_DPI,
                  show_answers: bool | None = None, **renamed) -> None:

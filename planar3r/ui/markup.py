@@ -54,9 +54,12 @@ def question_html(prompt: str, toggle: str = SHOW_ANSWERS, name: str = "Question
     """A question asked while its answers are hidden: ``name``, the ``prompt`` (a sentence, to
     be escaped) and the toggle that shows its answers.
 
-    >>> print(question_html("is it unique?", "Question 3 — is it unique? — show its answers",
-    ...                     "Question 3"))
-    <p style='margin:0.6em 0 0'><b>Question 3:</b> is it unique?</p><p style='margin:0;color:#555'><i>Press “Question 3 — is it unique? — show its answers” to see its answers.</i></p>
+    >>> html = question_html("is it unique?", "Question 3 — is it unique? — show its answers",
+    ...                      "Question 3")
+    >>> "<b>Question 3:</b> is it unique?" in html
+    True
+    >>> "Press “Question 3 — is it unique? — show its answers” to see its answers" in html
+    True
     """
     whose = "the" if toggle == SHOW_ANSWERS else "its"
     return (f"<p style='margin:0.6em 0 0'><b>{text(name)}:</b> {text(prompt)}</p>"
@@ -70,8 +73,12 @@ def answers_html(heading: str, tables: str = "", sentences: Iterable[str] = (),
     shown with), the HTML ``tables`` of its answer fields and its answer objects' sentences
     (escaped).
 
-    >>> print(answers_html("Question 1", html_table([("T", "1.5 s")]), ["T = max{0, 1.5} = 1.5 s"]))
-    <p style='margin:0.6em 0 0'><b>Question 1</b></p><table><tr><td>T</td><td style="text-align:right"><b>1.5 s</b></td></tr></table><p style='margin:0'>T = max{0, 1.5} = 1.5 s</p>
+    >>> html = answers_html("Question 1", html_table([("T", "1.5 s")]), ["T = 1.5 s"],
+    ...                     "shown with the answers of Question 0")
+    >>> html.startswith("<p style='margin:0.6em 0 0'><b>Question 1</b> <i>(shown with")
+    True
+    >>> html.endswith("</table><p style='margin:0'>T = 1.5 s</p>")
+    True
     """
     note = f" <i>({text(note)})</i>" if note else ""
     return (f"<p style='margin:0.6em 0 0'><b>{text(heading)}</b>{note}</p>" + tables

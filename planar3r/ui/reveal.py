@@ -24,7 +24,8 @@ after a change.
 
 The labels are contracts (the notebooks' texts and the browser tests name them):
 :data:`SHOW_ANSWERS`, :data:`HIDE_ANSWERS`, :data:`SHOW_SOLUTION`, :data:`HIDE_SOLUTION`,
-:data:`SHOW_ITS`, :data:`HIDE_ITS`. 
+:data:`SHOW_ITS`, :data:`HIDE_ITS`.
+
 >>> reveal = Reveal(("Question 1", "Question 2"), shown=False, presupposes=((), (0,)))
 >>> reveal.answers_button.value = True
 >>> [button.description for button in reveal.reveal_buttons]

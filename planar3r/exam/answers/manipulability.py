@@ -10,9 +10,8 @@ import numpy as np
 from ...core import formats, kinematics, manipulability
 from ...core.angles import wrap
 from ...core.formats import angle, vector
-from ...core.manipulability import GRID_STEP, ManipulabilityMaximum
-from ...core._checks import link_lengths
-from ...core.manipulability import grid_axis
+from ...core.manipulability import GRID_STEP, ManipulabilityMaximum, grid_axis
+from ...core.validation import link_lengths
 from .common import capital_first, compare_lengths
 from .singularities import singularities
 

@@ -6,9 +6,9 @@ import math
 from dataclasses import dataclass
 
 from ...core import formats, kinematics, manipulability
-from ...core._checks import link_lengths
 from ...core.formats import angle, length, vector
 from ...core.tolerances import SINGULAR_FRACTION
+from ...core.validation import link_lengths
 from .common import capital_first
 
 

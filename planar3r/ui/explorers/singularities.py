@@ -26,7 +26,7 @@ import numpy as np
 from matplotlib import colormaps
 
 from ... import exam, plotting
-from ...core import formats, tolerances
+from ...core import formats
 from ...core.arm import Planar3R
 from ...core.formats import length, listed, manipulability, percentage, speed, vector
 from ...core.manipulability import manipulability_grid, singular_points_deg, velocity_ellipse
@@ -34,10 +34,6 @@ from ...exam import answers
 from ..live import LIVE_DPI, Explorer
 from ..sliders import angle_slider, length_sliders, positive_keyword, refuse_renamed, triple
 from ..views import Question, Solution, stand_in
-
-#: Below this fraction of H* a configuration is reported as singular (at the sliders' 1-degree
-#: steps a regular configuration has H / H* above 1e-3).
-SINGULAR_FRACTION = tolerances.SINGULAR_FRACTION
 
 #: Default drawing scale of the ellipse, in m of plot per m/s of tip speed (i.e. the tip's
 #: displacement in 0.3 s): the stretched exam arm's 1.92 m/s long axis becomes 0.58 m.
@@ -73,8 +69,8 @@ class SingularityExplorer(Explorer):
         Drawing scale of the ellipse, m of plot per m/s of tip speed: positive and finite.
     show_answers : bool, optional
         Whether the answers are shown at first (default: not in app mode). The first
-        releases' ``answers=`` (and ``q=``, ``V=``, ``A=``) raise a TypeError naming the new
-        keyword (:func:`planar3r.ui.sliders.refuse_renamed`).
+        releases' ``answers=`` (and ``q=``, ``V=``, ``A=``) work until planar3r 0.2.0, with a
+        DeprecationWarning naming the new keyword (:func:`planar3r.ui.sliders.accepts_renamed`).
     """
 
     #: A pose slider moves the pose artists (layer 2); a length slider the map too (layer 1).

@@ -52,7 +52,7 @@ from matplotlib.cm import ScalarMappable
 from matplotlib.colors import Normalize
 
 from ... import exam, plotting
-from ...core import formats, tolerances
+from ...core import formats
 from ...core.arm import Planar3R
 from ...core.formats import length, listed, percentage, vector
 from ...core.manipulability import (
@@ -73,18 +73,11 @@ SURFACE_POINTS = 41
 #: The most nodes per axis of the surface: 1000 x 1000 polygons, drawn in seconds.
 MAX_SURFACE_POINTS = 1001
 
-#: Step of the grid of the level curves, in rad: the exam's 0.02 (315 x 315 points).
-STEP = exam.GRID_STEP
-
 #: Number of level curves, as in the exam's contour plot.
 LEVELS = 30
 
 #: The most level curves: more than a figure's pixels could tell apart.
 MAX_LEVELS = 1000
-
-#: Below this fraction of ``H*`` a configuration is reported as singular (at the sliders'
-#: 1-degree steps a regular configuration has ``H / H*`` above 1e-3).
-SINGULAR_FRACTION = tolerances.SINGULAR_FRACTION
 
 
 class SurfaceExplorer(Explorer):
@@ -108,8 +101,8 @@ class SurfaceExplorer(Explorer):
         Number of level curves, from 1 to :data:`MAX_LEVELS`.
     show_answers : bool, optional
         Whether the answers are shown at first (default: not in app mode). The first
-        releases' ``answers=`` (and ``q=``, ``V=``, ``A=``) raise a TypeError naming the new
-        keyword (:func:`planar3r.ui.sliders.refuse_renamed`).
+        releases' ``answers=`` (and ``q=``, ``V=``, ``A=``) work until planar3r 0.2.0, with a
+        DeprecationWarning naming the new keyword (:func:`planar3r.ui.sliders.accepts_renamed`).
 
     Attributes
     ----------
@@ -127,7 +120,7 @@ class SurfaceExplorer(Explorer):
                    "(right), described in words below it")
 
     def __init__(self, q_deg=(60.0, 45.0), lengths=exam.LENGTHS,
-                 surface_points: int = SURFACE_POINTS, step: float = STEP,
+                 surface_points: int = SURFACE_POINTS, step: float = exam.GRID_STEP,
                  levels: int = LEVELS, show_answers: bool | None = None,
                  **renamed) -> None:
         refuse_renamed(type(self).__name__, renamed)

@@ -84,8 +84,8 @@ class TrajectoryExplorer(Explorer):
         Sample times per profile, from 2 to :data:`MAX_SAMPLES`.
     show_answers : bool, optional
         Whether the answers are shown at first (default: not in app mode). The first
-        releases' ``answers=`` (and ``q=``, ``V=``, ``A=``) raise a TypeError naming the new
-        keyword (:func:`planar3r.ui.sliders.refuse_renamed`).
+        releases' ``answers=`` (and ``q=``, ``V=``, ``A=``) work until planar3r 0.2.0, with a
+        DeprecationWarning naming the new keyword (:func:`planar3r.ui.sliders.accepts_renamed`).
     width, height, dpi
         Size of the live figure (in, in, dots per inch): positive, and at most
         :data:`planar3r.ui.canvas.MAX_PIXELS` pixels.
