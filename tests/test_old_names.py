@@ -261,9 +261,9 @@ def test_the_solution_modules_handed_on_names_warn():
 # -- the explorers' keywords of the first releases ---------------------------------------------
 @pytest.mark.parametrize("make, old, new, check", [
     (lambda: WorkspaceExplorer(answers=True), "answers", "show_answers",
-     lambda e: e.answers_shown is True),
+     lambda e: e.reveal.answers_shown is True),
     (lambda: SingularityExplorer(answers=False), "answers", "show_answers",
-     lambda e: e.answers_shown is False),
+     lambda e: e.reveal.answers_shown is False),
     (lambda: TrajectoryExplorer(V=(90, 100, 60)), "V", "V_deg_s",
      lambda e: [e.controls[f"V{k}"].value for k in (1, 2, 3)] == [90, 100, 60]),
     (lambda: TrajectoryExplorer(A=(150, 170, 150)), "A", "A_deg_s2",
@@ -271,7 +271,7 @@ def test_the_solution_modules_handed_on_names_warn():
     (lambda: SingularityExplorer(q=(30, 90, 0)), "q", "q_deg",
      lambda e: [e.controls[f"q{k}"].value for k in (1, 2, 3)] == [30, 90, 0]),
     (lambda: SurfaceExplorer(q=(60, 45), answers=True), "q", "q_deg",
-     lambda e: [e.controls[f"q{k}"].value for k in (2, 3)] == [60, 45] and e.answers_shown),
+     lambda e: [e.controls[f"q{k}"].value for k in (2, 3)] == [60, 45] and e.reveal.answers_shown),
 ])
 def test_a_keyword_of_the_first_releases_works_and_warns_naming_the_new_one(make, old, new,
                                                                              check):
@@ -288,7 +288,7 @@ def test_a_keyword_of_the_first_releases_works_and_warns_naming_the_new_one(make
 
 
 def test_an_old_keyword_with_its_new_one_or_one_the_explorer_never_had_is_refused():
-    from planar3r.ui.live import RenamedKeywordError
+    from planar3r.ui.sliders import RenamedKeywordError
 
     with warnings.catch_warnings():
         warnings.simplefilter("error")

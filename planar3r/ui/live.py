@@ -100,8 +100,7 @@ MOVED = {
     reveal: ("HIDE_ANSWERS", "HIDE_ITS", "HIDE_SOLUTION", "SHOW_ANSWERS", "SHOW_ITS",
              "SHOW_SOLUTION"),
     sliders: ("RENAMED", "RenamedKeywordError", "angle_slider", "bound_slider", "length_slider",
-              "length_sliders", "refuse_outside_range", "refuse_renamed", "spoken_name",
-              "triple", "wrap_degrees"),
+              "length_sliders", "spoken_name", "triple", "wrap_degrees"),
     markup: ("figure_html", "html_table", "question_html", "text"),
     validation: ("positive_scalar",),
 }

@@ -45,7 +45,8 @@ def _nothing(explorer: Any) -> tuple:
 @dataclass(frozen=True)
 class Table:
     """A table of several columns in a question's readout: its header and rows (formatted
-    fields), ``marked`` the index of the row shown bold (the answer among candidates)."""
+    fields), ``marked`` the index of the row that is the answer among candidates, shown bold
+    and starred (not by its weight alone)."""
 
     header: tuple[str, ...]
     rows: tuple[tuple[str, ...], ...]
@@ -56,7 +57,8 @@ class Table:
         head = "".join(f"<th>{markup.text(h)}</th>" for h in self.header)
         body = "".join(
             f"<tr{bold if k == self.marked else ''}>"
-            + "".join(f"<td>{markup.text(cell)}</td>" for cell in row) + "</tr>"
+            + "".join(f"<td>{markup.text(cell)}{' ★' if k == self.marked and not j else ''}"
+                      "</td>" for j, cell in enumerate(row)) + "</tr>"
             for k, row in enumerate(self.rows))
         return f"<table><tr>{head}</tr>{body}</table>"
 

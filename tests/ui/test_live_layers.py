@@ -33,8 +33,8 @@ class Layered(Explorer):
         (self.curve,) = self.ax.plot([0, 1], [0, 1], linewidth=4)
         (self.dot,) = self.ax.plot([0.5], [0.5], "ro", markersize=12)
         self.static_line = self.ax.axhline(1.0, color="green", linewidth=3, zorder=1)
-        self.animate(self.curve, layer=1)
-        self.animate(self.dot, layer=2)
+        self.drawing.animate(self.curve, layer=1)
+        self.drawing.animate(self.dot, layer=2)
         self.ax.set_xlim(0, 5)
         self.ax.set_ylim(0, 5)
 
@@ -44,14 +44,14 @@ class Layered(Explorer):
         self.ax.set_ylim(0, 5 * zoom)
         if span > 4:
             self.ax.set_xlim(0, span + 1)
-            self.request_full_redraw()
+            self.drawing.request_full_redraw()
         elif span != self.static_line.get_ydata()[0]:
             # Only the axes change: blank the whole figure, draw them again (a real explorer
             # blanks one panel's region and draws that axes only).
             self.static_line.set_ydata([span, span])
             blank = Rectangle((0, 0), 1, 1, transform=self.fig.transFigure, facecolor="white")
             blank.set_figure(self.fig)
-            self.redraw_background(blank, self.ax)
+            self.drawing.redraw_background(blank, self.ax)
             self.patched += 1
         return f"x = {x:.1f}"
 
@@ -114,4 +114,4 @@ def test_png_shows_every_layer_in_place():
 def test_layer_zero_cannot_be_animated():
     explorer = Layered()
     with pytest.raises(ValueError, match="layer must be 1 or more"):
-        explorer.animate(explorer.static_line, layer=0)
+        explorer.drawing.animate(explorer.static_line, layer=0)

@@ -344,7 +344,7 @@ class TrajectoryExplorer(Explorer):
         rows = [("goal r_B", goal), ("bounds V", vector(self.V, velocity)),
                 ("bounds A", vector(self.A, acceleration))]
         if self.unreachable:  # what the figure says; why is question 1's answer
-            rows.append((f"{self.unreachable} pose", "unreachable"))
+            rows.append(("pose", f"unreachable {self.unreachable}"))
         return rows
 
     def scene(self):

@@ -21,7 +21,7 @@ from planar3r.ui.explorers.singularities import SingularityExplorer
 from planar3r.ui.explorers.surface import SurfaceExplorer
 from planar3r.ui.explorers.trajectory import TrajectoryExplorer
 from planar3r.ui.explorers.workspaces import WorkspaceExplorer
-from planar3r.ui.live import HIDE_ANSWERS, SHOW_ANSWERS
+from planar3r.ui.reveal import HIDE_ANSWERS, SHOW_ANSWERS
 
 
 def numbers(text: str) -> list[float]:
@@ -85,18 +85,18 @@ def test_the_workspace_explorer_hides_radii_and_shapes_until_asked():
 def test_the_singularity_explorer_gives_no_verdict_and_no_h_star_until_asked():
     ex = SingularityExplorer(q_deg=(30, 0, 0), show_answers=False)  # a singular pose
     text = ex.readout.value
-    assert "singular" not in text and "regular" not in text
+    assert "singular:" not in text and "regular:" not in text  # the verdict
     H_star = exam.ARM.max_manipulability().value
     assert not printed(H_star, text, 4) and "H*" not in text
     assert not ex.image.get_visible() and not ex.singular.get_visible()
     ex.set(q2=90)
-    assert "regular" not in ex.readout.value
+    assert "regular:" not in ex.readout.value
     hidden = pixels(ex)
     ex.answers_button.value = True
-    assert "regular" in ex.readout.value and printed(H_star, ex.readout.value, 4)
+    assert "regular:" in ex.readout.value and printed(H_star, ex.readout.value, 4)
     assert not np.array_equal(pixels(ex), hidden)
     ex.set(q2=0)
-    assert "singular" in ex.readout.value and "stretched" in ex.readout.value
+    assert "singular:" in ex.readout.value and "stretched" in ex.readout.value
 
 
 @pytest.mark.parametrize("lengths", [exam.LENGTHS, (1.0, 1.0, 0.5)])

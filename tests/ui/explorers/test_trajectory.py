@@ -6,7 +6,9 @@ bang-coast-bang formulas written out again here, not from the code under test.
 
 from __future__ import annotations
 
+import html
 import math
+import re
 
 import numpy as np
 import pytest
@@ -52,10 +54,20 @@ def explorer():
     return TrajectoryExplorer()
 
 
+def plain(ex) -> str:
+    """The readout as a page shows it: tags removed, entities read."""
+    return html.unescape(re.sub(r"<[^>]+>", " ", ex.readout.value))
+
+
+#: The exam's names of the two candidates (q_B' and q_B'').
+LABELS = {1: "A -> B'", 2: "A -> B''"}
+
+
 def test_starts_with_the_exams_numbers(explorer):
     text = explorer.readout.value
-    assert "Minimum time T = min{T', T''} = 1.5 s</b> (candidate 2)" in text
-    for needle in ("<td>1.75</td>", "1.1903c", "1.5b", "0.8645a", "0d"):
+    assert "Minimum time T = min{T', T''} = 1.5 s, by A -> B''." in plain(explorer)
+    for needle in ("<td>1.75</td>", "<td>0 / 1.5 / 1.75</td>", "<td>1.1903 / 1.5 / 0.8645</td>",
+                   "<td>2 ★</td>"):
         assert needle in text
     assert np.allclose(np.degrees(explorer.shown.q_goal), Q_B2_DEG)
 
@@ -69,7 +81,7 @@ def test_bound_slider_replans_and_readout_shows_closed_form_times(V1):
     A = exam_A = (150.0, 160.0, 240.0)
     T1, T2 = candidate_times(V, A)
     best, T = (1, T1) if T1 < T2 - 1e-9 else (2, T2)
-    assert f"= {formats.time(T)}</b> (candidate {best})" in ex.readout.value
+    assert f"= {formats.time(T)}, by {LABELS[best]}." in plain(ex)
     assert f"<td>{formats.time(T1, unit=False)}</td>" in ex.readout.value
     assert f"<td>{formats.time(T2, unit=False)}</td>" in ex.readout.value
     # The same figure, updated in place: no new axes, no new lines.
@@ -133,7 +145,8 @@ def test_acceleration_slider_moves_bounds_and_acceleration_lines():
     _, acc = ex.profile_lines[1, 2].get_data()
     assert np.abs(acc).max() == pytest.approx(100.0)
     T3 = closed_form_time(Q_B2_DEG[2], 60.0, 100.0)
-    assert f"{formats.time(T3, unit=False)}a" in ex.readout.value
+    assert (f"case a: accelerate at A, coast at V, decelerate at A; T3 = Δ3/V3 + V3/A3 = "
+            f"{formats.time(T3)}") in plain(ex)
 
 
 def test_goal_arm_and_path_end_at_the_goal(explorer):
@@ -153,7 +166,7 @@ def test_slow_joint_1_makes_the_other_elbow_win_with_a_flat_case_d_line():
     ex = TrajectoryExplorer(V_deg_s=(30, 120, 60))
     assert ex.controls["V1"].value == 30
     assert ex.shown.cases == ("d", "b", "a")
-    assert "joint 1: Δ1 = 0, case d: no motion, the joint stays still" in ex.readout.value
+    assert "Joint 1: Δ1 = 0, case d: no motion, the joint stays still" in plain(ex)
     for row in range(2):
         _, values = ex.profile_lines[row, 0].get_data()
         assert np.all(values == 0)
@@ -163,7 +176,7 @@ def test_choosing_a_candidate_shows_its_profiles():
     ex = TrajectoryExplorer()
     ex.set(show=1)
     assert np.allclose(np.degrees(ex.shown.q_goal), Q_B1_DEG)
-    assert "Profiles shown: candidate 1" in ex.readout.value
+    assert "profiles shown   candidate 1, A -> B'" in plain(ex)
     _, v1 = ex.profile_lines[0, 0].get_data()
     assert np.all(v1 == 0)
     ex.set(show=4)  # there are only two candidates: the fastest is shown, and the readout says so
@@ -176,19 +189,20 @@ def test_unreachable_goal_is_shown_not_raised(goal):
     ex = TrajectoryExplorer()
     ex.set(**goal)
     assert "unreachable goal" in ex.readout.value
-    assert ex.unreachable_text.get_visible()
+    assert ex.unreachable_text.get_visible() and ex.unreachable_text.get_text() == \
+        "unreachable goal"
     assert ex.shown is None
     for line in ex.profile_lines.flat:
         assert len(line.get_xdata()) == 0
     assert ex.goal_marker.get_marker() == "X"
     ex.set(x_B=1.25, y_B=0.5, phi_B=0.0)  # and back: the motion comes back too
-    assert not ex.unreachable_text.get_visible() and ex.shown.T == pytest.approx(1.5)
+    assert ex.unreachable_text.get_text() == "" and ex.shown.T == pytest.approx(1.5)
 
 
 def test_goal_equal_to_start_has_every_joint_in_case_d():
     ex = TrajectoryExplorer(goal=(1.75, 0.0, 0.0))
     assert ex.shown.cases == ("d", "d", "d") and ex.shown.T == 0.0
-    assert "no joint moves" in ex.readout.value
+    assert "Unique: the goal configuration is the start one, no motion is needed." in plain(ex)
     assert ex.axes[0, 0].get_xlim() == (0.0, 1.0)
 
 

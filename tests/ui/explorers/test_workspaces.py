@@ -83,10 +83,12 @@ def test_secondary_workspace_drawn_and_printed_matches_brute_force(explorer, len
     if explorer.secondary.region.is_empty:
         assert not truth.any()
         assert "empty" in text and "no point is reached with every orientation" in text
+        # on the panel too: the answer object's reason
         assert explorer.empty_note.get_visible()
+        assert explorer.empty_note.get_text().replace("\n", " ") == explorer.secondary.reason
         assert len(explorer.secondary_patch.get_path().vertices) <= 1
         return
-    assert not explorer.empty_note.get_visible()
+    assert explorer.empty_note.get_text() == ""
     for inner, outer in explorer.secondary.region.annuli:
         assert formats.interval(inner, outer) in text
     if truth.any():  # (a piece may be a mere circle, thinner than the grid)
