@@ -68,7 +68,7 @@ class _Transfer:
     cpu_ms: float = 0.0
     draws: int = 0  # full Agg renders of the figure (canvas.draw)
     blits: int = 0  # blitted frames (canvas.blit)
-    patches: int = 0  # blits that drew some axes again (Explorer.redraw_background)
+    patches: int = 0  # blits that drew some axes again (LayeredCanvas.redraw_background)
 
 
 def _instrument(canvas) -> _Transfer:
@@ -131,13 +131,14 @@ def measure(explorer, names: list[str], rounds: int,
     step; return the wall and CPU times (ms), the median PNG encode + send time per step (wall
     and CPU, ms), how the steps drew, and the control with the slowest step."""
     transfer = _instrument(explorer.fig.canvas)
-    patch = explorer.redraw_background
+    drawing = explorer.drawing
+    patch = drawing.redraw_background
 
     def counted_patch(*artists):
         transfer.patches += 1
         return patch(*artists)
 
-    explorer.redraw_background = counted_patch
+    drawing.redraw_background = counted_patch
     plan = [(name, value) for _ in range(rounds) for name in names
             for value in _values(explorer.controls[name])]
     samples, cpu, png_ms, png_cpu = [], [], [], []
@@ -164,7 +165,7 @@ def measure(explorer, names: list[str], rounds: int,
             patched += transfer.blits and transfer.patches > 0
             if elapsed > worst:
                 worst, worst_name = elapsed, name
-    del explorer.redraw_background
+    del drawing.redraw_background
     png = (float(np.median(png_ms)), float(np.median(png_cpu)))
     steps = max(len(samples), 1)
     parts = [f"{100 * (blits - patched) / steps:.0f}% blits"]
