@@ -52,3 +52,25 @@ def test_ipympls_canvas_still_has_the_data_url_switch():
     assert "syncing_data_url" in inspect.getsource(Canvas)
     fig = canvas.live_figure(2, 1, dpi=20)
     assert fig.canvas.syncing_data_url is False
+
+
+def test_the_toolbar_is_ipympls_built_without_a_warning_and_ipympls_manager_still_builds_so():
+    """live_figure builds ipympl's toolbar itself (canvas.manager_class): a figure warns of
+    nothing, with every warning an error, and has ipympl's toolbar, whose buttons work; the
+    manager it replaces must still build its toolbar the way manager_class does."""
+    import warnings
+
+    from ipympl.backend_nbagg import FigureManager, Toolbar
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        fig = canvas.live_figure(2, 1, dpi=20)
+    toolbar = fig.canvas.toolbar
+    assert isinstance(toolbar, Toolbar) and toolbar is fig.canvas.manager.toolbar
+    assert toolbar.canvas is fig.canvas
+    assert [item[0] for item in toolbar.toolitems][:2] == ["Home", "Back"]
+    toolbar.pan()  # a button the page sends: the matplotlib toolbar's state changes
+    assert toolbar.mode.name == "PAN"
+    source = inspect.getsource(FigureManager.__init__)
+    assert "self.toolbar = Toolbar(self.canvas)" in source
+    assert "self.web_sockets = [self.canvas]" in source

@@ -120,3 +120,44 @@ def test_a_solution_opens_closes_and_follows_the_parameters(reveal, changes):
     button.value = False
     assert button.description == "Question 2 — show the solution" and panel.value == ""
     assert changes == []  # a solution panel redraws no figure
+
+
+def test_a_question_shows_those_it_presupposes_and_their_artists_but_not_the_reverse():
+    reveal = Reveal(QUESTIONS, shown=False, presupposes=((), (0,), (1,)))
+    of = [Line2D([], []) for _ in QUESTIONS]
+    asked = [Line2D([], []) for _ in QUESTIONS]
+    for k in range(3):
+        reveal.answer_artists(of[k], question=k)
+        reveal.question_artists(asked[k], question=k)
+    reveal.show_artists()
+    reveal.reveal_buttons[2].value = True  # builds on 1, which builds on 0: all three shown
+    assert [reveal.revealed(k) for k in range(3)] == [False, False, True]
+    assert [reveal.shown(k) for k in range(3)] == [True, True, True]
+    assert reveal.pulled_in(2) == (0, 1) and reveal.pulled_in(0) == ()
+    assert [a.get_visible() for a in of] == [True, True, True]
+    assert [a.get_visible() for a in asked] == [False, False, False]
+    assert labels(reveal) == ["Question 1 — show its answers", "Question 2 — show its answers",
+                              "Question 3 — hide its answers"]  # the toggles say their own
+    reveal.reveal_buttons[2].value = False
+    reveal.reveal_buttons[0].value = True  # an earlier question shows nothing later
+    assert [reveal.shown(k) for k in range(3)] == [True, False, False]
+    assert [a.get_visible() for a in of] == [True, False, False]
+    reveal.reveal_buttons[1].value = True
+    assert reveal.pulled_in(1) == ()  # question 1 is revealed by its own toggle
+
+
+@pytest.mark.parametrize("presupposes", [((0,), (), ()), ((), (2,), ()), ((), ())])
+def test_a_question_may_presuppose_earlier_questions_only(presupposes):
+    with pytest.raises(ValueError, match="presuppose"):
+        Reveal(QUESTIONS, shown=False, presupposes=presupposes)
+
+
+def test_show_artists_can_show_everything_for_a_layout_without_touching_the_toggles(reveal):
+    answer, question = Line2D([], []), Line2D([], [])
+    reveal.answer_artists(answer, question=1)
+    reveal.question_artists(question, question=1)
+    reveal.show_artists(everything=True)
+    assert answer.get_visible() and not question.get_visible()
+    assert not reveal.revealed()
+    reveal.show_artists()
+    assert not answer.get_visible() and question.get_visible()

@@ -70,8 +70,13 @@ from ..views import Question, Solution
 #: among the nodes, so the surface touches 0 at every singular pair. 40 x 40 = 1600 polygons.
 SURFACE_POINTS = 41
 
-#: The most nodes per axis of the surface: 1000 x 1000 polygons, drawn in seconds.
-MAX_SURFACE_POINTS = 1001
+#: The most nodes per axis of the surface: 200 x 200 polygons, drawn in about a second (a live
+#: figure redraws them on every length step).
+MAX_SURFACE_POINTS = 201
+
+#: The finest step of the level curves' grid, rad: 2001 x 2001 points (32 MB of H), the most a
+#: length step recomputes in about a second.
+MIN_STEP = 2 * np.pi / 2000
 
 #: Number of level curves, as in the exam's contour plot.
 LEVELS = 30
@@ -95,8 +100,7 @@ class SurfaceExplorer(Explorer):
         Nodes per axis of the 3D surface, from 2 to :data:`MAX_SURFACE_POINTS` (odd, so that 0
         is a node).
     step : float
-        Step of the level curves' grid in rad, from
-        :data:`planar3r.core.manipulability.MIN_GRID_STEP` to pi.
+        Step of the level curves' grid in rad, from :data:`MIN_STEP` to pi.
     levels : int
         Number of level curves, from 1 to :data:`MAX_LEVELS`.
     show_answers : bool, optional
@@ -133,6 +137,9 @@ class SurfaceExplorer(Explorer):
                                "nodes per axis of the surface")
         self.surface_axis = np.linspace(-np.pi, np.pi, points)
         self.step = checked_grid_step(step)
+        if self.step < MIN_STEP:
+            raise ValueError(f"step must be in [{MIN_STEP:.6g}, pi] rad for a live figure (a grid "
+                             f"of at most 2001 x 2001 points), got {step!r}")
         self.levels = whole_keyword("levels", levels, 1, MAX_LEVELS, "level curves")
         self.timings: dict[str, float] = {}
         self._lengths = None
