@@ -67,9 +67,10 @@ def area_unit(lengths) -> tuple[tuple[float, float, float], float, str]:
     """
     scale = arm_scale(*lengths)
     if scale == 1:
-        return tuple(lengths), 1.0, "m$^2$"
-    unit = tuple(float(v) / scale for v in lengths)
-    return unit, scale, f"$2^{{{2 * (math.frexp(scale)[1] - 1)}}}$ m$^2$"
+        l1, l2, l3 = lengths
+        return (l1, l2, l3), 1.0, "m$^2$"
+    l1, l2, l3 = (float(v) / scale for v in lengths)
+    return (l1, l2, l3), scale, f"$2^{{{2 * (math.frexp(scale)[1] - 1)}}}$ m$^2$"
 
 
 def h_limit(h_max: float) -> float:

@@ -37,7 +37,7 @@ def profile_times(motion: Motion, n: int = 601) -> np.ndarray:
     """``n`` sample times (s) over ``[0, 1.05 T]``: the motion and a little rest after it."""
     return np.linspace(0, max(motion.T, MIN_DRAWN_DURATION_S) * 1.05, n)
 
-def draw_profiles(axes: np.ndarray, motion: Motion, t, **style) -> np.ndarray:
+def draw_profiles(axes: np.ndarray, motion: Motion | None, t, **style) -> np.ndarray:
     """Add each joint's velocity and acceleration (deg/s, deg/s^2) at the times ``t`` (s) to a
     :func:`profile_grid`; return the lines, shape (2, 3), for :func:`set_profiles`."""
     style = {"color": "#0072B2"} | style

@@ -64,7 +64,8 @@ from __future__ import annotations
 
 import base64
 import html
-from collections.abc import Iterable, Mapping, Sequence
+from collections.abc import Callable, Iterable, Mapping, Sequence
+from typing import Any
 
 import ipywidgets as widgets
 
@@ -265,7 +266,7 @@ class Explorer:
         """Create the axes and artists once (subclasses)."""
         raise NotImplementedError
 
-    def update(self, **values) -> str | None:
+    def update(self, *args: Any, **values: Any) -> str | None:
         """Move the artists to the slider ``values`` and compute the answer objects the views
         format (subclasses). An explorer without :attr:`views` returns its readout's HTML."""
         raise NotImplementedError
@@ -310,8 +311,8 @@ class Explorer:
         self._keys.append(key)
         return key
 
-    def title(self, artist, base: str, parts: Mapping[int, object] | None = None,
-              hidden: str = "") -> Title:
+    def title(self, artist, base: str | Callable[[], str],
+              parts: Mapping[int, Callable[[], str]] | None = None, hidden: str = "") -> Title:
         """A text made of ``base`` and a part per question, shown with its answers
         (:class:`planar3r.ui.views.Title`)."""
         title = Title(artist, base, parts or {}, hidden)
@@ -405,8 +406,9 @@ class Explorer:
         """Sliders above, the answers toggle, the figure and the readout side by side (the
         readout below the figure where the page is too narrow: it never covers the figure nor
         is cut off), and the step-by-step solution below."""
-        self.fig.canvas.layout.flex = "0 0 auto"  # the figure keeps its size
-        body = widgets.HBox([self.fig.canvas, self.readout],
+        canvas: Any = self.fig.canvas  # ipympl's canvas: a widget
+        canvas.layout.flex = "0 0 auto"  # the figure keeps its size
+        body = widgets.HBox([canvas, self.readout],
                             layout=widgets.Layout(flex_flow="row wrap"))
         parts = [self.controls_box()]
         if len(self.reveal_buttons) > 1:  # one question: "Show answers" is its toggle

@@ -162,7 +162,8 @@ def readout_html(questions: Sequence[Question], reveal: Reveal, explorer: Any,
             parts.append(markup.question_html(question.asked(explorer),
                                               toggle_of(questions, k), question.short))
             continue
-        tables, rows = [], []
+        tables: list[str] = []
+        rows: list[tuple[str, str]] = []
         for item in question.fields(explorer):
             if isinstance(item, Table):
                 tables += [markup.html_table(rows), item.html()]

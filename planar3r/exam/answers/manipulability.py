@@ -112,8 +112,8 @@ class MaxManipulability:
         scale = kinematics.arm_scale(*self.lengths)
         if scale == 1:
             return self.value / self.lengths[0] ** 2
-        unit = [length / scale for length in self.lengths]  # H* / l1² does not depend on size
-        return manipulability.max_manipulability(*unit, step=self.step).value / unit[0] ** 2
+        l1, l2, l3 = (length / scale for length in self.lengths)  # H*/l1² is the same at size 1
+        return manipulability.max_manipulability(l1, l2, l3, step=self.step).value / l1**2
 
     @property
     def scaling(self) -> str:

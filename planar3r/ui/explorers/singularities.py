@@ -86,8 +86,8 @@ class SingularityExplorer(Explorer):
         q_deg = triple("q_deg", q_deg, "deg")
         lengths = Planar3R(*triple("lengths", lengths, "m")).lengths
         self.ellipse_scale = positive_keyword("ellipse_scale", ellipse_scale, "m per m/s")
-        self._lengths = None
-        self._view = None
+        self._lengths: tuple[float, float, float] | None = None
+        self._view: float | None = None
         controls = {f"q{i + 1}": angle_slider(f"q{i + 1}", v) for i, v in enumerate(q_deg)}
         controls |= length_sliders(lengths)
         super().__init__(controls, width=8.0, height=4.0, dpi=LIVE_DPI,
@@ -177,24 +177,24 @@ class SingularityExplorer(Explorer):
 
     def _tip(self) -> str:
         """The tip ``(x, y)`` in m, its round-off (of the arm's reach) printed 0."""
-        return vector(self.tip[:2], length, scale=sum(self._lengths))
+        return vector(self.tip[:2], length, scale=sum(self.arm.lengths))
 
     def singular_here(self) -> bool:
         """Whether the sliders' configuration is singular (H below a tiny fraction of H*)."""
         return self.verdict.singular
 
     def givens(self):
-        return [("q", vector(self.q)), ("l1, l2, l3", listed(self._lengths)),
+        return [("q", vector(self.q)), ("l1, l2, l3", listed(self.arm.lengths)),
                 ("tip (x, y)", self._tip())]
 
     def scene(self):
-        return [f"Left panel: the arm at q = {vector(self.q)}, links {listed(self._lengths)}, "
+        return [f"Left panel: the arm at q = {vector(self.q)}, links {listed(self.arm.lengths)}, "
                 f"its tip at {self._tip()}."]
 
     # -- question 3: the singular configurations ----------------------------------------------
     def _semi_axes(self, sep: str = ", ") -> str:
         return listed(tuple(float(s) for s in self.semi_axes), speed, sep,
-                      scale=sum(self._lengths))
+                      scale=sum(self.arm.lengths))
 
     def _singular_fields(self):
         s1, s2 = (float(s) for s in self.semi_axes)

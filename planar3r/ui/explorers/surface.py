@@ -46,10 +46,12 @@ True
 from __future__ import annotations
 
 import time
+from typing import Any, cast
 
 import numpy as np
 from matplotlib.cm import ScalarMappable
 from matplotlib.colors import Normalize
+from matplotlib.layout_engine import ConstrainedLayoutEngine
 
 from ... import exam, plotting
 from ...core import formats
@@ -142,9 +144,9 @@ class SurfaceExplorer(Explorer):
                              f"of at most 2001 x 2001 points), got {step!r}")
         self.levels = whole_keyword("levels", levels, 1, MAX_LEVELS, "level curves")
         self.timings: dict[str, float] = {}
-        self._lengths = None
-        self._limits = None
-        self._z_label = None
+        self._lengths: tuple[float, float, float] | None = None
+        self._limits: tuple[float, float] | None = None
+        self._z_label: str | None = None
         controls = {"q2": angle_slider("q2", q2), "q3": angle_slider("q3", q3)}
         controls |= length_sliders(lengths)
         super().__init__(controls, width=9.6, height=3.4, dpi=LIVE_DPI,
@@ -153,7 +155,8 @@ class SurfaceExplorer(Explorer):
     # -- figure ------------------------------------------------------------------------------
     def build(self) -> None:
         fig = self.fig
-        fig.get_layout_engine().set(wspace=0.12)  # room for the 3D axes' labels
+        # room for the 3D axes' labels
+        cast(ConstrainedLayoutEngine, fig.get_layout_engine()).set(wspace=0.12)
         grid = fig.add_gridspec(1, 3, width_ratios=[1.25, 1.1, 0.85])
         self.ax_surface = fig.add_subplot(grid[0], projection="3d", computed_zorder=False)
         self.ax_map = fig.add_subplot(grid[1])
@@ -162,8 +165,8 @@ class SurfaceExplorer(Explorer):
         d = np.degrees
         sing = singular_points_deg()  # the same pairs for every set of lengths
         qs = d(self.surface_axis)
-        optimum = {"marker": "o", "markeredgecolor": "white", "linestyle": "none"}
-        current = {"marker": "D", "color": "black", "markerfacecolor": "white",
+        optimum: dict[str, Any] = {"marker": "o", "markeredgecolor": "white", "linestyle": "none"}
+        current: dict[str, Any] = {"marker": "D", "color": "black", "markerfacecolor": "white",
                    "markeredgewidth": 2, "markersize": 7, "linestyle": "none"}
 
         # Changing texts are plain Unicode (mathtext would be parsed anew at every change) and
@@ -187,7 +190,7 @@ class SurfaceExplorer(Explorer):
         self.curves = plotting.draw_level_curves(ax, [0, 1], [0, 1], np.zeros((2, 2)), [],
                                                  norm=self.norm, zorder=2.6)  # over the frame
         colorbar = fig.colorbar(ScalarMappable(self.norm, plotting.MANIPULABILITY_CMAP),
-                                cax=ax.inset_axes([1.04, 0.0, 0.05, 1.0]), label="$H / H^*$")
+                                cax=ax.inset_axes((1.04, 0.0, 0.05, 1.0)), label="$H / H^*$")
         colorbar.set_ticks([0, 0.25, 0.5, 0.75, 1])
         (self.map_singular,) = ax.plot(sing[:, 0], sing[:, 1], "kx", markersize=7,
                                        markeredgewidth=2, clip_on=False, zorder=3,

@@ -30,8 +30,11 @@ True
 
 from __future__ import annotations
 
+from typing import cast
+
 import ipywidgets as widgets
 import numpy as np
+from matplotlib.layout_engine import ConstrainedLayoutEngine
 from matplotlib.path import Path
 from matplotlib.ticker import MaxNLocator
 
@@ -136,7 +139,7 @@ class TrajectoryExplorer(Explorer):
         self.plan: RestToRestPlan | None = None
         self.choice: answers.Choice | None = None
         self.shown: Motion | None = None
-        self._tops = [None] * 6  # the profiles' y-limits (deg/s, deg/s^2), by axes
+        self._tops: list[float | None] = [None] * 6  # the profiles' y-limits, by axes
         self._span: float | None = None  # the time axis' limit, s
         super().__init__(controls, width=width, height=height, dpi=dpi,
                          show_answers=show_answers)
@@ -144,7 +147,7 @@ class TrajectoryExplorer(Explorer):
     # -- figure ------------------------------------------------------------------------------
     def build(self) -> None:
         fig, arm = self.fig, self.arm
-        fig.get_layout_engine().set(w_pad=0.06, h_pad=0.04)
+        cast(ConstrainedLayoutEngine, fig.get_layout_engine()).set(w_pad=0.06, h_pad=0.04)
         grid = fig.add_gridspec(1, 2, width_ratios=[1.35, 2.6])
         left = grid[0, 0].subgridspec(2, 1, height_ratios=[3.6, 1.0])
         ax = self.ax_arm = fig.add_subplot(left[0])
@@ -280,8 +283,8 @@ class TrajectoryExplorer(Explorer):
             return
         plotting.set_arm(self.goal_line, arm, shown.q_goal)
         others = [q for q in plan.q_goal_solutions if not np.allclose(q, shown.q_goal)]
-        pts = [np.vstack([arm.joint_positions(q), [np.nan, np.nan]]) for q in others]
-        pts = np.concatenate(pts) if pts else np.empty((0, 2))
+        arms = [np.vstack([arm.joint_positions(q), [np.nan, np.nan]]) for q in others]
+        pts = np.concatenate(arms) if arms else np.empty((0, 2))
         self.other_line.set_data(pts[:, 0], pts[:, 1])
         q, _, _ = shown.sample(np.linspace(0, shown.T, 121))
         tip = arm.fk(q)
@@ -290,6 +293,7 @@ class TrajectoryExplorer(Explorer):
     # -- scales ------------------------------------------------------------------------------
     def _slowest_candidate(self) -> float:
         """The slowest candidate's time, s: any candidate is shown on the same scale."""
+        assert self.choice is not None  # (update chose)
         return max((c.T for c in self.choice.candidates), default=0.0)
 
     def _half_turn(self) -> float:
@@ -314,7 +318,7 @@ class TrajectoryExplorer(Explorer):
         for axis, top in zip(self.axes.flat, tops, strict=True):
             axis.set_ylim(-top, top)
         self.axes[0, 0].set_xlim(0, span)
-        self._tops, self._span = tops, span
+        self._tops, self._span = list(tops), span
         self.t = np.linspace(0, span, self.samples)
         if changed:
             self.drawing.redraw_axes(changed, before)

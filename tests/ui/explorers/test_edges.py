@@ -88,7 +88,8 @@ def test_the_workspaces_of_a_1e155_m_and_a_1e300_m_arm_are_drawn_and_printed():
         exercised(explorer, solutions=False)
 
 
-@pytest.mark.parametrize("lengths", [HUGE, (1e-300, 1, 1), TINY], ids=["1e155", "1e-300:1", "1e-300"])
+@pytest.mark.parametrize("lengths", [HUGE, (1e-300, 1, 1), TINY],
+                         ids=["1e155", "1e-300:1", "1e-300"])
 def test_the_surface_of_an_arm_of_any_size_is_drawn_at_size_1_and_scaled(lengths):
     with warnings.catch_warnings():
         warnings.simplefilter("error")
