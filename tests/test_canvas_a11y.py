@@ -48,3 +48,21 @@ def test_the_page_script_is_installed_once_and_names_sliders_from_their_tooltip(
     assert helper.value.count("onerror=") == 1
     assert "aria-valuetext" in a11y.SCRIPT and "stopPropagation" in a11y.SCRIPT
     assert "'Tab'" in a11y.SCRIPT
+
+
+def test_ipympl_still_snapshots_its_canvas_on_every_frame_so_the_frame_script_is_needed():
+    # ipympl 0.10's handle_binary makes a blob URL of the frame, then a data URL of its whole
+    # offscreen canvas for a model attribute that its sync drops: planar3r.ui.canvas's
+    # FRAME_SCRIPT answers that call (right after an image/png blob URL, on a canvas outside
+    # the document) with an empty URL.
+    from planar3r.ui.canvas import FRAME_SCRIPT
+
+    source = _bundle("jupyter-matplotlib")
+    handler = source[source.index("handle_binary("):][:400]
+    assert 'type:"image/png"' in handler and "createObjectURL" in handler, handler
+    assert 'this.set("_data_url",this.offscreen_canvas.toDataURL())' in handler, handler
+    assert "delete i.attrs._data_url" in source.replace("delete e.attrs._data_url",
+                                                         "delete i.attrs._data_url")
+    assert "isConnected" in FRAME_SCRIPT and "image/png" in FRAME_SCRIPT
+    assert FRAME_SCRIPT in a11y.page_helper().value.replace("&#x27;", "'").replace(
+        "&quot;", '"').replace("&lt;", "<").replace("&gt;", ">").replace("&amp;", "&")

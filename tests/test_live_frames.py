@@ -1,13 +1,16 @@
 """The frames a live figure sends to the browser are PNGs that rebuild exactly what Agg drew:
-a full frame first, then diff frames whose zero pixels mean "unchanged" (ipympl's protocol)."""
+a full frame first, then diff frames whose zero pixels mean "unchanged", drawn at the canvas's
+top left corner (ipympl's protocol), cut to the last changed row and column."""
 
 from __future__ import annotations
 
 import io
 
 import numpy as np
+import pytest
 from PIL import Image
 
+from planar3r.ui import canvas
 from planar3r.ui.canvas import live_figure, png_bytes
 
 
@@ -38,7 +41,66 @@ def test_canvas_frames_composited_as_the_browser_does_equal_the_rendered_figure(
         if k == 0:
             shown = frame.copy()
         else:
+            height, width = frame.shape[:2]
             changed = frame.view(np.uint32)[..., 0] != 0
-            assert 0 < changed.mean() < 0.5, "a diff frame carries only what changed"
-            shown[changed] = frame[changed]
+            assert 0 < changed.sum() < 0.5 * shown.shape[0] * shown.shape[1], \
+                "a diff frame carries only what changed"
+            region = shown[:height, :width]
+            region[changed] = frame[changed]
         np.testing.assert_array_equal(shown, np.asarray(canvas.get_renderer().buffer_rgba()))
+
+
+def composite(shown: np.ndarray, png: bytes) -> np.ndarray:
+    """What a page shows after drawing the diff frame ``png`` over ``shown`` (RGBA uint32), as
+    ipympl draws it: at the top left corner, transparent pixels leaving what was there."""
+    frame = decode(png).view(np.uint32)[..., 0]
+    out = shown.copy()
+    height, width = frame.shape
+    region = out[:height, :width]
+    region[frame != 0] = frame[frame != 0]
+    return out
+
+
+@pytest.mark.parametrize("seed", range(12))
+def test_a_diff_frame_rebuilds_any_change_exactly_and_is_cut_to_it(seed, monkeypatch):
+    # Runs of unchanged pixels of every length, also longer than the deflate blocks kept
+    # (made small here so that a few kilobytes cross them), in rows and across rows.
+    monkeypatch.setattr(canvas, "ZERO_RUN", [64, 512, 4096][seed % 3])
+    monkeypatch.setattr(canvas, "_ZERO_BLOCK", 1000)
+    rng = np.random.default_rng(seed)
+    height, width = rng.integers(1, 90, size=2)
+    old = rng.integers(0, 2**32, size=(height, width), dtype=np.uint32) | 0xFF000000
+    changed = rng.random((height, width)) < [0.002, 0.05, 0.5, 1.0][seed % 4]
+    if seed % 5 == 0:  # a single block of change, the rest untouched
+        changed[:] = False
+        changed[height // 2:, width // 3:] = True
+    new = np.where(changed, rng.integers(0, 2**32, size=(height, width), dtype=np.uint32)
+                   | 0xFF000000, old)
+    changed = new != old
+    png = canvas.diff_png(new, changed)
+    np.testing.assert_array_equal(composite(old, png), new)
+    image = decode(png)
+    if changed.any():
+        rows, columns = np.nonzero(changed)
+        assert image.shape[:2] == (rows.max() + 1, columns.max() + 1), "not cut to the change"
+    else:
+        assert image.shape[:2] == (1, 1) and not image.any()
+
+
+def test_an_unchanged_frame_is_one_transparent_pixel():
+    pixels = np.full((30, 40), 0xFFFFFFFF, dtype=np.uint32)
+    png = canvas.diff_png(pixels, np.zeros_like(pixels, dtype=bool))
+    assert decode(png).shape == (1, 1, 4) and not decode(png).any()
+
+
+def test_frame_costs_are_kept_for_each_frame_sent():
+    fig = live_figure(3, 2, dpi=50)
+    (line,) = fig.add_subplot().plot([0, 1], [0, 1])
+    canvas.FRAMES.clear()
+    for k in range(3):
+        line.set_ydata([0, 1 - 0.3 * k])
+        fig.canvas.draw()
+    costs = list(canvas.FRAMES)
+    assert [c.mode for c in costs] == ["full", "diff", "diff"]
+    assert all(c.encode >= 0 and c.nbytes > 0 and c.sent >= c.start for c in costs)
+    assert costs[0].size == fig.canvas.get_width_height()

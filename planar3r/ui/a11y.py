@@ -134,13 +134,16 @@ SCRIPT = r"""
 
 
 def page_helper() -> widgets.HTML:
-    """An invisible HTML widget that installs :data:`STYLE` and, once per page, :data:`SCRIPT`.
+    """An invisible HTML widget that installs :data:`STYLE` and, once per page, :data:`SCRIPT`
+    (and the live canvas's :data:`planar3r.ui.canvas.FRAME_SCRIPT`).
 
     An HTML widget's ``<script>`` is not run (its content is set as ``innerHTML``); an image
     that fails to load runs its ``onerror`` handler, so the script rides on an empty one (with
     an empty ``alt``: it is not content).
     """
-    script = html.escape(SCRIPT, quote=True)
+    from .canvas import FRAME_SCRIPT
+
+    script = html.escape(FRAME_SCRIPT + SCRIPT, quote=True)
     return widgets.HTML(
         f"<style>{STYLE}</style><img alt='' hidden src='data:,' onerror=\"{script}\">",
         layout=widgets.Layout(display="none"))

@@ -59,6 +59,7 @@ from __future__ import annotations
 
 import base64
 import html
+import time
 from collections.abc import Iterable, Mapping, Sequence
 
 import ipywidgets as widgets
@@ -334,14 +335,19 @@ class Explorer:
         can have changed: the layers from the lowest of theirs up, or the whole figure (always
         with ``full``)."""
         changed = set(self.controls) if changed is None else set(changed)
+        canvas = self.fig.canvas
+        began, counter = time.time(), time.perf_counter()
         self.drawing.begin(full)
         text = self.update(**self.values())
+        # what the frame cost, kept by the canvas as it sends it (planar3r.ui.canvas.FRAMES)
+        canvas.change = (began, time.perf_counter(), 1e3 * (time.perf_counter() - counter))
         try:
             self.drawing.redraw(min((self.layers.get(name, 0) for name in changed),
                                     default=None))
         finally:
             # After the frame (ipympl sends it as the figure is drawn): a page sees the new
             # picture no later than the new numbers.
+            canvas.change = None
             self.readout.value = text
             self._describe()
             self.reveal.refresh_solutions()
