@@ -57,6 +57,36 @@ class Budget:
 
 
 @dataclass(frozen=True)
+class EveryGroup:
+    """Limits from the issue on the median **and** the 90th percentile of every group of a row's
+    samples (a browser row's presses, slider by slider), in the row's unit on the reference
+    machine, judged, like :class:`Budget`, on their multiples of the baseline."""
+
+    median: float
+    p90: float
+    group: str = "slider"
+    at_most: bool = True
+
+    def ratio(self, unit: str) -> float | None:
+        """The p90 limit as a multiple of the baseline (None for a row that is not a time)."""
+        return self.p90 * MS_PER[unit] / REFERENCE_MS if unit in MS_PER else None
+
+    def holds(self, groups, unit: str, baseline_ms: float) -> bool:
+        """Whether every group's median and p90, as times on the reference machine (scaled by
+        its baseline over this run's ``baseline_ms``), are within the limits."""
+        scale = REFERENCE_MS / baseline_ms
+        return all(float(np.median(g)) * scale <= self.median
+                   and float(np.percentile(g, 90)) * scale <= self.p90
+                   for g in groups.values() if len(g))
+
+    def describe(self, unit: str) -> str:
+        median, p90 = (v * MS_PER[unit] / REFERENCE_MS for v in (self.median, self.p90))
+        return (f"every {self.group}: median ≤ {_number(median)} b, p90 ≤ {_number(p90)} b "
+                f"(≤ {_number(self.median)} and {_number(self.p90)} {unit} at b = "
+                f"{REFERENCE_MS} ms)")
+
+
+@dataclass(frozen=True)
 class Row:
     """One measured quantity: its samples (all taken in this run), unit and optional budget.
 
@@ -68,9 +98,11 @@ class Row:
     name: str
     samples: Sequence[float]
     unit: str
-    budget: Budget | None = None
+    budget: Budget | EveryGroup | None = None
     note: str = ""
     cpu: Sequence[float] = ()
+    #: The samples by group (a browser row's presses by slider), for an :class:`EveryGroup`.
+    groups: dict[str, Sequence[float]] | None = None
 
     @property
     def median(self) -> float:
@@ -108,6 +140,9 @@ class Row:
         run's baseline) for a time; ``None`` without a budget."""
         if self.budget is None or not len(self.samples):
             return None
+        if isinstance(self.budget, EveryGroup):
+            return self.budget.holds(self.groups or {"all": self.samples}, self.unit,
+                                     baseline_ms)
         value = self.p90 if self.budget.statistic == "p90" else self.median
         ratio, limit = self.ratio(value, baseline_ms), self.budget.ratio(self.unit)
         if ratio is None or limit is None:

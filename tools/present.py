@@ -22,7 +22,13 @@ so that ``notebooks/voila.json`` applies and the cells tagged ``hide-in-app`` ar
   5.3 MB, nearly all of it Voila's and the widgets' JavaScript, travel as 1.7 MB, for thirty
   laptops on one Wi-Fi.
 - **Scale.** ``PLANAR3R_SCALE`` is set for the kernels: :mod:`planar3r.ui.live` draws the figures
-  and readouts that much larger (:func:`planar3r.ui.environment.display_scale`).
+  and readouts that much larger (:func:`planar3r.ui.environment.display_scale`), the figures no
+  wider than a 1280 px window.
+- **Quiet and offline.** The kernels talk to the server over ipc sockets in a short temporary
+  folder (``--Voila.connection_dir_root`` in ``VOILA_ARGS`` sets another, of at most 42
+  characters), not TCP; the page is Voila's lab template without its links to a CDN
+  (:mod:`presenter.templates`); the log drops only Jupyter Server's "Notebook ... is not
+  trusted" warnings (:class:`presenter.voila_internals.NotTrustedFilter`).
 
 The port is checked before Voila starts, and Voila is told not to move to another one: the
 printed address is the one that works. Ctrl-C (or SIGTERM, or the terminal closing) stops Voila
@@ -40,7 +46,9 @@ from __future__ import annotations
 
 import argparse
 import os
+import shutil
 import sys
+import tempfile
 import time
 from pathlib import Path
 
@@ -67,11 +75,44 @@ from presenter.supervise import (  # noqa: E402, F401
     run,
     wait_until_warm,
 )
+from presenter.templates import page_env  # noqa: E402
 
 from planar3r.ui.environment import SCALE_VARIABLE, parse_scale  # noqa: E402
 
 DEFAULT_POOL = 10
 DEFAULT_CULL_IDLE = 600  # s
+#: How much larger the figures and readouts are drawn unless told (the Makefile's SCALE too).
+DEFAULT_SCALE = "1.5"
+#: The longest folder for the kernels' connection files: their ipc sockets
+#: (``<folder>/voila_XXXXXXXX/kernel-<uuid>-ipc-<n>``, 65 characters more) must fit the 107
+#: bytes of a Unix socket's path.
+CONNECTION_DIR_MAX = 42
+CONNECTION_DIR_OPTION = "--Voila.connection_dir_root"
+
+
+def connection_dir(voila_args: list[str]) -> tuple[str | None, list[str]]:
+    """The kernels' connection files' folder given in Voila's options
+    (``--Voila.connection_dir_root=DIR``, the last one given), and the options without it.
+
+    >>> connection_dir(["--Voila.connection_dir_root=/tmp/k", "--theme=dark"])
+    ('/tmp/k', ['--theme=dark'])
+    """
+    given, rest = None, []
+    for arg in voila_args:
+        if arg.startswith(CONNECTION_DIR_OPTION + "="):
+            given = arg.split("=", 1)[1]
+        else:
+            rest.append(arg)
+    return given, rest
+
+
+def short_temporary_folder() -> str:
+    """A new folder for the kernels' connection files and sockets, with a short path: in the
+    temporary folder if its path is short, else in /tmp."""
+    root = tempfile.gettempdir()
+    if len(root) > CONNECTION_DIR_MAX - len("/present-XXXXXXXX"):
+        root = "/tmp"
+    return tempfile.mkdtemp(prefix="present-", dir=root)
 
 
 def room_kernel_manager() -> type:
@@ -90,7 +131,8 @@ def main(argv: list[str] | None = None) -> int:
                         help="the address to listen on (0.0.0.0: every interface)")
     parser.add_argument("--port", type=int, default=8866)
     parser.add_argument("--token", default="", help="the token (made up when needed if empty)")
-    parser.add_argument("--scale", default="1.5", help="figures and readouts this much larger")
+    parser.add_argument("--scale", default=DEFAULT_SCALE,
+                        help="figures and readouts this much larger")
     parser.add_argument("--pool", type=int, default=DEFAULT_POOL,
                         help="kernels kept preheated (0: none, a kernel started per page)")
     parser.add_argument("--cull-idle", type=int, default=DEFAULT_CULL_IDLE, metavar="SECONDS",
@@ -118,14 +160,24 @@ def main(argv: list[str] | None = None) -> int:
     token = args.token or given
     if not token and not is_loopback(args.ip):
         token = make_token()
+    folder, voila_args = connection_dir(voila_args)
+    if folder is not None and len(os.path.abspath(folder)) > CONNECTION_DIR_MAX:
+        parser.error(f"{CONNECTION_DIR_OPTION} must be a folder of at most {CONNECTION_DIR_MAX} "
+                     f"characters (the kernels' sockets are made in it), got {folder!r}")
     check_port_free(args.ip, args.port)
 
-    env = {**os.environ, SCALE_VARIABLE: f"{scale:g}", "PYTHONUNBUFFERED": "1"}
+    env = page_env({**os.environ, SCALE_VARIABLE: f"{scale:g}", "PYTHONUNBUFFERED": "1"})
+    made = folder is None
+    folder = short_temporary_folder() if made else os.path.abspath(folder)
     command = voila_argv(args.notebook, args.ip, args.port, token, args.pool, args.cull_idle,
-                         voila_args, launched_at=time.time())
+                         voila_args, launched_at=time.time(), connection_dir=folder)
     text = banner(args.notebook, app_urls(args.ip, args.port, token), token, scale, args.pool,
                   args.cull_idle)
-    return run(command, env, local_url(args.ip, args.port), token, text)
+    try:
+        return run(command, env, local_url(args.ip, args.port), token, text)
+    finally:
+        if made:
+            shutil.rmtree(folder, ignore_errors=True)
 
 
 if __name__ == "__main__":

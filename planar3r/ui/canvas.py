@@ -203,6 +203,121 @@ def frames_json(since: float = 0.0) -> str:
     return json.dumps([asdict(f) for f in FRAMES if f.sent > since])
 
 
+#: How many bytes of rendered texts a live figure's renderer keeps (:func:`renderer_class`).
+TEXT_CACHE_BYTES = 4 << 20
+
+
+@functools.cache
+def renderer_class() -> type:
+    """Matplotlib's Agg renderer, keeping the pictures of the texts it drew.
+
+    Agg draws a text glyph by glyph, rasterising each with FreeType every time: most of what a
+    live frame costs (a title of 30 characters, 2 to 6 ms at ``SCALE=1.5``, against well under
+    a millisecond for a line). This renderer draws a text once into a small transparent picture
+    of its own, keeps the picture (up to :data:`TEXT_CACHE_BYTES`, least recently used first
+    out), and composites it over the figure -- every later draw of the same text (the same
+    characters, font, colour, angle and sub-pixel position) is one image blend. (A clipped text,
+    and TeX, are drawn as Agg draws them.) Everything goes
+    through the renderer's public methods (``draw_text`` of a plain Agg renderer, ``draw_image``),
+    and every draw of a text, the first too, is the composite: the same pixels every time.
+
+    >>> from matplotlib.figure import Figure
+    >>> from matplotlib.backends.backend_agg import FigureCanvasAgg
+    >>> fig = Figure(figsize=(2, 1), dpi=50)
+    >>> _ = fig.text(0.1, 0.5, "H = 0.79")
+    >>> renderer = renderer_class()(100, 50, 50)
+    >>> fig.draw(renderer)
+    >>> len(renderer.texts)
+    1
+    """
+    import math
+    from collections import OrderedDict
+
+    from matplotlib.backends.backend_agg import RendererAgg
+
+    class TextPictureRenderer(RendererAgg):
+        def __init__(self, width, height, dpi):
+            super().__init__(width, height, dpi)
+            #: The pictures of the texts drawn: key -> (RGBA array, bottom row first; left, top
+            #: from the anchor's pixel, y downwards) or None.
+            self.texts: OrderedDict = OrderedDict()
+            self._bytes = 0
+
+        def draw_text(self, gc, x, y, s, prop, angle, ismath=False, mtext=None):
+            clipped = gc.get_clip_rectangle() is not None or gc.get_clip_path()[0] is not None
+            if (ismath == "TeX" or clipped  # a clipped text's edge: as Agg clips a text
+                    or not (math.isfinite(x) and math.isfinite(y))):
+                return super().draw_text(gc, x, y, s, prop, angle, ismath=ismath, mtext=mtext)
+            ix, iy = math.floor(x), math.floor(y)  # y downwards, as Agg's draw_text takes it
+            fx, fy = round(64 * (x - ix)) / 64, round(64 * (y - iy)) / 64
+            features = (getattr(mtext, "get_fontfeatures", lambda: None)(),
+                        getattr(mtext, "get_language", lambda: None)())
+            key = (s, ismath, angle, fx, fy, features, tuple(gc.get_rgb()), gc.get_alpha(),
+                   gc.get_antialiased(), prop.get_family()[0] if prop.get_family() else None,
+                   prop.get_style(), prop.get_variant(), prop.get_weight(), prop.get_stretch(),
+                   prop.get_size_in_points(), prop.get_file(), prop.get_math_fontfamily())
+            if key in self.texts:
+                self.texts.move_to_end(key)
+                picture = self.texts[key]
+            else:
+                picture = self._picture(gc, fx, fy, s, prop, angle, ismath, mtext)
+                if picture is False:  # did not fit its own picture: drawn as Agg draws it
+                    return super().draw_text(gc, x, y, s, prop, angle, ismath=ismath,
+                                             mtext=mtext)
+                self._keep(key, picture)
+            if picture is None:
+                return None
+            pixels, left, top = picture
+            image_gc = self.new_gc()
+            image_gc.copy_properties(gc)  # the clip box and path
+            image_gc.set_alpha(1.0)  # the text's alpha is in its picture
+            self.draw_image(image_gc, ix + left, self.height - (iy + top) - pixels.shape[0],
+                            pixels)
+            image_gc.restore()
+            return None
+
+        def _picture(self, gc, fx, fy, s, prop, angle, ismath, mtext):
+            """The text drawn alone by Agg on a transparent picture, cut to its pixels: (RGBA,
+            left, top) from the text's anchor's whole pixel; None if it draws nothing, False
+            if it ran out of its picture."""
+            width, height, descent = self.get_text_width_height_descent(s, prop, ismath)
+            margin = math.ceil(prop.get_size_in_points() * self.dpi / 72) + 2
+            if angle == 0:
+                size = (math.ceil(width) + 2 * margin, math.ceil(height) + 2 * margin)
+                anchor = (margin, margin + math.ceil(height - descent))
+            else:  # any way round its anchor
+                reach = math.ceil(math.hypot(width, height)) + margin
+                size, anchor = (2 * reach, 2 * reach), (reach, reach)
+            picture = RendererAgg(size[0], size[1], self.dpi)
+            text_gc = picture.new_gc()
+            text_gc.copy_properties(gc)
+            text_gc.set_clip_rectangle(None)
+            text_gc.set_clip_path(None)
+            RendererAgg.draw_text(picture, text_gc, anchor[0] + fx, anchor[1] + fy, s, prop,
+                                  angle, ismath=ismath, mtext=mtext)
+            text_gc.restore()
+            alpha = np.asarray(picture.buffer_rgba())[..., 3]
+            rows, columns = np.flatnonzero(alpha.any(axis=1)), np.flatnonzero(alpha.any(axis=0))
+            if not len(rows):
+                return None
+            if (rows[0] == 0 or columns[0] == 0 or rows[-1] == size[1] - 1
+                    or columns[-1] == size[0] - 1):
+                return False
+            # bottom row first, as draw_image takes a picture
+            pixels = np.ascontiguousarray(np.asarray(picture.buffer_rgba())[
+                rows[-1]:(rows[0] - 1 if rows[0] else None):-1, columns[0]:columns[-1] + 1])
+            return pixels, int(columns[0]) - anchor[0], int(rows[0]) - anchor[1]
+
+        def _keep(self, key, picture) -> None:
+            self.texts[key] = picture
+            self._bytes += 0 if picture is None else picture[0].nbytes
+            while self._bytes > TEXT_CACHE_BYTES and len(self.texts) > 1:
+                _, old = self.texts.popitem(last=False)
+                self._bytes -= 0 if old is None else old[0].nbytes
+
+    return TextPictureRenderer
+
+
 @functools.cache
 def canvas_class() -> type:
     """ipympl's canvas widget, sending diff frames cut to what changed (:func:`diff_png`) and
@@ -210,6 +325,15 @@ def canvas_class() -> type:
     from ipympl.backend_nbagg import Canvas
 
     class LiveCanvas(Canvas):
+        def get_renderer(self):
+            # FigureCanvasAgg.get_renderer, with the renderer that keeps its texts' pictures
+            width, height = self.get_width_height(physical=True)
+            key = width, height, self.figure.dpi
+            if self._lastKey != key:
+                self.renderer = renderer_class()(width, height, self.figure.dpi)
+                self._lastKey = key
+            return self.renderer
+
         #: Set by an explorer as a change starts: (its ``time.time()``, perf counter, compute ms).
         change: tuple[float, float, float] | None = None
         _encoded: tuple[float, float, tuple[int, int], int, str] | None = None
@@ -277,14 +401,16 @@ FRAME_SCRIPT = r"""
 (function () {
   if (window.__planar3rFrames) return;
   window.__planar3rFrames = true;
-  var frameArrived = false;
-  var createObjectURL = URL.createObjectURL;
-  URL.createObjectURL = function (blob) {
+  // window.URL: in an inline event handler (where the page helper runs this) a bare URL is
+  // document.URL, the page's address
+  var urls = window.URL, frameArrived = false;
+  var createObjectURL = urls.createObjectURL;
+  urls.createObjectURL = function (blob) {
     if (blob && blob.type === 'image/png') {
       frameArrived = true;
       Promise.resolve().then(function () { frameArrived = false; });
     }
-    return createObjectURL.apply(this, arguments);
+    return createObjectURL.apply(urls, arguments);
   };
   var toDataURL = HTMLCanvasElement.prototype.toDataURL;
   HTMLCanvasElement.prototype.toDataURL = function () {
@@ -298,21 +424,53 @@ FRAME_SCRIPT = r"""
 """
 
 
+#: The widest a live figure is drawn, in px: what a 1280 px window leaves an app's figure (Voila's
+#: page and the explorer's box take 48 px), whatever ``SCALE`` says.
+MAX_WIDTH_PX = 1232
+
+
+def live_size(width: float, height: float, dpi: float) -> tuple[float, float, float]:
+    """A live figure's size (in, in) and resolution (dpi) for a figure designed ``width`` x
+    ``height`` inches at ``dpi``, as :func:`planar3r.ui.environment.display_scale` enlarges it.
+
+    The resolution is multiplied by the scale, so that every text, line and marker is that much
+    larger; the width is kept within :data:`MAX_WIDTH_PX` (larger text, not a wider canvas than
+    the page: the figure then holds fewer inches, and its layout gives the larger text its
+    room), the height as designed.
+
+    >>> live_size(10.0, 4.4, 121)  # in a notebook: as designed, 1210 px wide
+    (10.0, 4.4, 121.0)
+    """
+    scale = display_scale()
+    return min(width, MAX_WIDTH_PX / (dpi * scale)), height, dpi * scale
+
+
+def width_fraction(width: float, dpi: float) -> float:
+    """The fraction of a live figure's designed width (``width`` in at ``dpi``, for ``SCALE=1``)
+    that the page leaves it at this scale (:func:`live_size`): 1 where it fits as designed.
+
+    >>> width_fraction(10.0, 121)  # SCALE=1: 1210 px, within MAX_WIDTH_PX
+    1.0
+    """
+    return min(1.0, MAX_WIDTH_PX / (width * dpi * display_scale()))
+
+
 def live_figure(width: float = 8.0, height: float = 4.0, dpi: float = 80) -> Figure:
     """A matplotlib Figure on an ipympl canvas widget (``fig.canvas``), without pyplot.
 
     Parameters
     ----------
     width, height : float
-        Size in inches.
+        Size in inches, as designed for ``SCALE=1``.
     dpi : float
         Resolution in dots per inch: pixel cost (draw and transfer) grows with ``dpi**2``.
         It is multiplied by :func:`planar3r.ui.environment.display_scale` (``make present`` draws
-        everything larger), so the figure looks the same, only larger on the page.
+        everything larger) and the width kept within :data:`MAX_WIDTH_PX` (:func:`live_size`).
     """
     from ipympl.backend_nbagg import FigureManager
 
-    fig = Figure(figsize=(width, height), dpi=dpi * display_scale(), layout="constrained")
+    width, height, dpi = live_size(width, height, dpi)
+    fig = Figure(figsize=(width, height), dpi=dpi, layout="constrained")
     canvas = canvas_class()(fig)
     # Real PNGs from the start (see the module's docstring): the view asks for a full picture
     # when it appears, and the explorer's own PNG covers static renderings (GitHub).

@@ -69,7 +69,7 @@ from matplotlib.artist import Artist
 # which tests patch), not its own.
 from ..core._checks import positive_scalar as positive_scalar
 from . import a11y
-from .canvas import live_figure
+from .canvas import live_figure, width_fraction
 from .environment import app_mode, display_scale
 from .layers import LayeredCanvas
 from .markup import figure_html, html_table, question_html, text
@@ -99,9 +99,10 @@ from .sliders import (
 
 __all__ = [
     "BODY_TEXT_PX", "Explorer", "HIDE_ANSWERS", "HIDE_ITS", "HIDE_SOLUTION", "LIVE_DPI",
-    "RENAMED", "RenamedKeywordError", "SHOW_ANSWERS", "SHOW_ITS", "SHOW_SOLUTION",
+    "NARROW", "RENAMED", "RenamedKeywordError", "SHOW_ANSWERS", "SHOW_ITS", "SHOW_SOLUTION",
     "SliderRangeError", "angle_slider", "bound_slider", "figure_html", "html_table",
-    "length_slider", "length_sliders", "question_html", "refuse_renamed", "spoken_name", "text",
+    "length_slider", "length_sliders", "narrow_page", "question_html", "refuse_renamed",
+    "spoken_name", "text",
     "triple",
     "wrap_degrees",
 ]
@@ -112,6 +113,21 @@ __all__ = [
 LIVE_DPI = 121
 #: The smallest text of a live figure, px: the notebook's body text.
 BODY_TEXT_PX = 14.0
+#: Below this fraction of its designed width (:func:`planar3r.ui.canvas.width_fraction`: at a
+#: ``SCALE`` that would make it wider than the page) an explorer lays its figure out for a
+#: narrow page (:attr:`Explorer.narrow`): panels on more rows, titles on two lines, legends in
+#: fewer columns -- the text as large as ``SCALE`` says, the canvas no wider than the page.
+NARROW = 0.9
+
+
+def narrow_page(width: float, dpi: float = LIVE_DPI) -> bool:
+    """Whether a live figure designed ``width`` inches wide at ``dpi`` (``SCALE=1``) is laid out
+    for a narrow page at this ``SCALE`` (:data:`NARROW`).
+
+    >>> narrow_page(10.0)  # in a notebook (SCALE=1): as designed
+    False
+    """
+    return width_fraction(width, dpi) < NARROW
 
 
 class Explorer:
@@ -139,6 +155,9 @@ class Explorer:
     ----------
     fig : Figure
         The live figure.
+    narrow : bool
+        Whether the figure is laid out for a narrow page (at a ``SCALE`` that would make it
+        wider than the page: :func:`narrow_page`); subclasses lay it out in :meth:`build`.
     readout : ipywidgets.HTML
         The numbers printed beside the figure.
     answers_button : ipywidgets.ToggleButton
@@ -193,6 +212,9 @@ class Explorer:
                  show_answers: bool | None = None, **renamed) -> None:
         refuse_renamed(type(self).__name__, renamed)
         self.controls = controls
+        #: Whether the figure is laid out for a narrow page (:func:`narrow_page`): ``build``
+        #: reads it.
+        self.narrow = narrow_page(width, dpi)
         self.fig = live_figure(width, height, dpi)
         #: The figure drawn in layers (:class:`planar3r.ui.layers.LayeredCanvas`).
         self.drawing = LayeredCanvas(self.fig)

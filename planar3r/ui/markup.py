@@ -37,18 +37,34 @@ def html_table(rows: Iterable[tuple[str, str]]) -> str:
     return f"<table>{cells}</table>"
 
 
-def figure_html(figure, width: str = "100%", alt: str | None = None) -> str:
+def figure_html(figure, width: str | None = None, alt: str | None = None) -> str:
     """A static matplotlib Figure as an ``<img>`` (an embedded PNG), for a solution panel, with
-    ``alt`` as its text alternative (default :func:`planar3r.ui.a11y.figure_alt`)."""
+    ``alt`` as its text alternative (default :func:`planar3r.ui.a11y.figure_alt`).
+
+    The picture follows ``SCALE`` as the live figures do (:func:`planar3r.ui.canvas.live_size`):
+    drawn at the static figures' resolution (:data:`planar3r.plotting.basics.DPI`, their text at
+    least 10 pt: 14 px) times the scale, its width kept within what the page leaves a figure
+    (:data:`planar3r.ui.canvas.MAX_WIDTH_PX`; the figure laid out again in fewer inches), and
+    shown at its own size in px (``width``, a CSS length, caps it further; never wider than the
+    panel).
+    """
     from io import BytesIO
 
     from ..plotting import save_png
+    from ..plotting.basics import DPI
+    from .canvas import MAX_WIDTH_PX
+    from .environment import display_scale
 
+    dpi = DPI * display_scale()
+    inches_wide, inches_high = figure.get_size_inches()
+    if inches_wide * dpi > MAX_WIDTH_PX:
+        figure.set_size_inches(MAX_WIDTH_PX / dpi, inches_high)
     buffer = BytesIO()
-    save_png(figure, buffer, dpi=80)  # the one writer of static figures, smaller for a panel
+    save_png(figure, buffer, dpi=dpi)  # the one writer of static figures
     data = base64.b64encode(buffer.getvalue()).decode("ascii")
     alt = html.escape(a11y.figure_alt(figure) if alt is None else alt, quote=True)
-    return f'<img src="data:image/png;base64,{data}" alt="{alt}" style="max-width:{width}">'
+    cap = f"min({width}, 100%)" if width else "100%"
+    return f'<img src="data:image/png;base64,{data}" alt="{alt}" style="max-width:{cap}">'
 
 
 def question_html(text: str) -> str:

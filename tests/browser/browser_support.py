@@ -278,16 +278,30 @@ def start_server(name: str, argv: list[str], *, cwd: Path, env: dict[str, str], 
     return server
 
 
+def presenter_templates():
+    """``tools/presenter/templates.py``: the page ``make present`` serves (Voila's lab template
+    without its CDN links)."""
+    import importlib.util
+
+    spec = importlib.util.spec_from_file_location(
+        "presenter_templates", ROOT / "tools" / "presenter" / "templates.py")
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
 def start_voila(root: Path, env: dict[str, str], logdir: Path, *options: str) -> Server:
-    """Voila serving the folder ``root`` (its ``voila.json`` applies: it runs there)."""
+    """Voila serving the folder ``root`` (its ``voila.json`` applies: it runs there), its page
+    the one ``make present`` serves (:func:`presenter_templates`)."""
     port, token = free_port(), secrets.token_hex(16)
     kernels = logdir / "voila-kernels"  # kernels' connection files: all ours, all in one place
     kernels.mkdir(exist_ok=True)
+    templates = presenter_templates()
     argv = [sys.executable, "-m", "voila", str(root), "--no-browser", f"--port={port}",
             "--Voila.ip=127.0.0.1", f"--token={token}",
-            f"--Voila.connection_dir_root={kernels}", *options]
-    return start_server("voila", argv, cwd=root, env=env, logdir=logdir, port=port, token=token,
-                        ready_path="", kernel_marker=str(kernels))
+            f"--Voila.connection_dir_root={kernels}", *templates.voila_options(), *options]
+    return start_server("voila", argv, cwd=root, env=templates.page_env(env), logdir=logdir,
+                        port=port, token=token, ready_path="", kernel_marker=str(kernels))
 
 
 def launch_chromium(playwright, executable: str | None = None):
@@ -298,15 +312,19 @@ def launch_chromium(playwright, executable: str | None = None):
 
 
 @contextlib.contextmanager
-def collection_in_chromium(prefix: str):
+def collection_in_chromium(prefix: str, scale: float | None = None):
     """Voila serving the notebooks (an isolated Jupyter environment in a temporary folder whose
-    name starts with ``prefix``) and a headless Chromium: ``(server, browser)``, both stopped
-    on leaving. For scripts (benchmark, screenshots); the tests use the fixtures."""
+    name starts with ``prefix``; its kernels' ``PLANAR3R_SCALE`` set to ``scale`` if given) and
+    a headless Chromium: ``(server, browser)``, both stopped on leaving. For scripts
+    (benchmark, screenshots); the tests use the fixtures."""
     from playwright.sync_api import sync_playwright
 
     with tempfile.TemporaryDirectory(prefix=prefix) as folder:
         base = Path(folder)
-        server = start_voila(NOTEBOOKS, isolated_env(base), base)
+        env = isolated_env(base)
+        if scale is not None:
+            env["PLANAR3R_SCALE"] = f"{scale:g}"
+        server = start_voila(NOTEBOOKS, env, base)
         try:
             with sync_playwright() as playwright:
                 browser = launch_chromium(playwright)
@@ -382,8 +400,8 @@ class PageWatch:
     """A page that may only talk to 127.0.0.1, with its uncaught JavaScript errors collected and
     its kernels' traffic counted (:data:`KERNEL_TRAFFIC_SCRIPT`).
 
-    Voila's template links Font Awesome from a CDN: blocked here, that is a failed network
-    request (a console message), not a JavaScript error.
+    Every request the page makes is recorded (:attr:`requests`, before it is let through or
+    blocked): :meth:`outside_requests` are those to anywhere but this machine.
     """
 
     def __init__(self, browser, width: int = 1280, height: int = 900):
@@ -392,6 +410,9 @@ class PageWatch:
         self.context.add_init_script(KERNEL_TRAFFIC_SCRIPT)
         self.context.route(re.compile(r"^(?!https?://127\.0\.0\.1[:/]).*"),
                            lambda route: route.abort())
+        #: The address of every request the page made, in order.
+        self.requests: list[str] = []
+        self.context.on("request", lambda request: self.requests.append(request.url))
         self.page = self.context.new_page()
         self.page.set_default_timeout(PAGE_TIMEOUT_MS)
         self.js_errors: list[str] = []
@@ -413,6 +434,17 @@ class PageWatch:
         for match in KERNEL_STDERR.finditer(text):
             if not match.group(1).startswith(BENIGN_STDERR):
                 self.kernel_errors.append(f"stderr: {match.group(1)}")
+
+    def outside_requests(self) -> list[str]:
+        """The requests the page made to anywhere but this machine (a CDN, say)."""
+        import urllib.parse
+
+        def loopback(url: str) -> bool:
+            parts = urllib.parse.urlsplit(url)
+            return parts.scheme in ("data", "blob") or parts.hostname in ("127.0.0.1",
+                                                                         "localhost", "::1")
+
+        return [url for url in self.requests if not loopback(url)]
 
     def close(self) -> None:
         self.context.close()
@@ -484,6 +516,28 @@ def images_differ(a: bytes, b: bytes) -> bool:
 
     pa, pb = png_pixels(a), png_pixels(b)
     return pa.size != pb.size or ImageChops.difference(pa, pb).getbbox() is not None
+
+
+#: In the page, for an explorer's box and its figure: what does not fit the window's width.
+FITS = """(scope, canvas) => {
+    const width = document.documentElement.clientWidth, problems = [];
+    if (document.documentElement.scrollWidth > width + 1)
+        problems.push(`the page scrolls sideways (${document.documentElement.scrollWidth} px)`);
+    const name = el => (el.className || el.tagName).toString().split(' ').slice(-1)[0];
+    const parts = [...scope.querySelectorAll(
+        '.widget-slider, .widget-dropdown, button, .widget-html, .jupyter-matplotlib')];
+    for (const el of [canvas, ...parts]) {
+        const box = el.getBoundingClientRect();
+        if (box.width > 0 && box.right > width + 1)
+            problems.push(`${name(el)} ends at ${Math.round(box.right)} px`);
+    }
+    for (const el of scope.querySelectorAll('.widget-box, .widget-html-content, img')) {
+        if (el.scrollWidth > el.clientWidth + 1 && getComputedStyle(el).overflowX !== 'visible')
+            problems.push(`${name(el)} scrolls or cuts sideways (${el.scrollWidth} px in `
+                          + `${el.clientWidth})`);
+    }
+    return {window: width, problems};
+}"""
 
 
 #: The answers toggle's two descriptions (issue #12: exact button labels).
@@ -596,6 +650,14 @@ class ExplorerView:
         assert apart, f"the readout {readout} covers the figure {canvas}"
         inside = readout["x"] + readout["width"] <= box["x"] + box["width"] + 1
         assert inside, f"the readout {readout} runs out of the explorer's box {box}"
+
+    def assert_fits(self) -> None:
+        """Sliders, buttons, readout, figure and open solution panels fit the window's width:
+        the page does not scroll sideways, no box of the explorer scrolls or cuts anything
+        sideways, nothing ends beyond the window's right edge."""
+        found = self.scope.evaluate(FITS, self.canvas.element_handle())
+        assert not found["problems"], (f"in a {found['window']} px wide window: "
+                                       + "; ".join(found["problems"]))
 
     def slider(self, description: str):
         """The slider whose label reads ``description`` exactly, e.g. ``"l3 [m]"``."""

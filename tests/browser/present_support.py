@@ -16,7 +16,9 @@ from __future__ import annotations
 import functools
 import importlib.util
 import re
+import shutil
 import subprocess
+import tempfile
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -65,6 +67,14 @@ class Present(Server):
 
     def log_text(self) -> str:
         return self.log.read_text(errors="replace")
+
+    def stop(self, timeout: float = 20.0) -> None:
+        """Stop ``make present`` (:meth:`Server.stop`), then remove its kernels' folder."""
+        try:
+            super().stop(timeout)
+        finally:
+            if self.kernel_marker:
+                shutil.rmtree(self.kernel_marker, ignore_errors=True)
 
     def local_url(self) -> str:
         """The printed address for this machine (token included, if any)."""
@@ -125,11 +135,11 @@ class Present(Server):
 def start_present(nb: str, env: dict[str, str], logdir: Path, *make_vars: str,
                   port: int, wait_urls: bool = True) -> Present:
     """``make present NB=nb PORT=port *make_vars`` from the repository's root, in its own process
-    group, its kernels' connection files under ``logdir`` (so that :meth:`Server.stop` finds
-    what is left of them); returns once it printed its addresses (unless ``wait_urls`` is
-    False)."""
-    kernels = logdir / f"present-kernels-{port}"
-    kernels.mkdir(parents=True, exist_ok=True)
+    group, its kernels' connection files in a folder of their own (so that :meth:`Server.stop`
+    finds what is left of them; with a short path, as their ipc sockets are made there);
+    returns once it printed its addresses (unless ``wait_urls`` is False)."""
+    root = tempfile.gettempdir() if len(tempfile.gettempdir()) <= 20 else "/tmp"
+    kernels = Path(tempfile.mkdtemp(prefix="p3r-", dir=root))
     log = logdir / f"present-{nb}-{port}.log"
     extra = [v for v in make_vars if v.startswith("VOILA_ARGS=")]
     voila_args = " ".join([f"--Voila.connection_dir_root={kernels}",

@@ -205,9 +205,11 @@ def app_hidden_cells(case: Case) -> tuple[list[str], list[str]]:
 def test_notebook_works_as_a_voila_app(number, voila, page_watch, screenshots):
     case = case_of(number)
     page = page_watch.page
+    page.set_viewport_size({"width": 1280, "height": 800})  # a projector's window
     page.goto(voila.url(f"voila/render/{case.notebook}"))
     explorer = explorer_of(page, page.locator("body"), case.slider)
     png, elapsed = move_slider_and_check(case, explorer)
+    explorer.assert_fits()  # SCALE=1 (test_room_screen.py: 1.5 and 2)
 
     # app mode: no code, the worked solution left out through its cell tags
     body = page.locator("body")

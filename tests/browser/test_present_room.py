@@ -1,6 +1,7 @@
 """``make present`` for a room (issue #12), driven as an instructor and a class would: the server
 exposed with ``IP=0.0.0.0`` makes a token and refuses requests without it, ten pages opened at
-once all get a live slider, figures and readouts are drawn ``SCALE`` times larger, and the
+once all get a live slider, figures and readouts are drawn ``SCALE`` times larger (within a
+projector's window, the page asking nothing of the internet), and the
 kernels of closed pages are shut down and those of abandoned ones culled, while those of open
 pages and of the pool are kept.
 
@@ -23,6 +24,7 @@ import pace
 import pytest
 
 from .browser_support import (
+    ExplorerView,
     PageWatch,
     assert_no_errors_on_page,
     free_port,
@@ -174,14 +176,20 @@ def test_ten_pages_opened_at_once_on_make_present_all_get_a_live_slider(present,
             close_page(watch)
 
 
-def test_make_present_draws_figures_and_readouts_scale_times_larger(present, voila, browser):
+def test_make_present_draws_larger_text_that_fits_a_projector_asks_nothing_of_the_internet(
+        present, voila, browser):
+    """SCALE=2: the readout's text twice the notebook's, the figure's twice as tall, every part
+    within a 1280 x 800 window (no sideways scrolling); the page makes no request beyond this
+    machine (Voila's template links Font Awesome on a CDN: make present's leaves it out); and
+    make present prints no warning that is not about the app (issue #27)."""
     scale = 2.0
     server = present("02", f"SCALE={scale:g}", "POOL=1")
+    server.wait_ready()
     slider, key = LIVE_SLIDER["02"]
     sizes = {}
     for name, url in [("notebook", voila.url("voila/render/02_singularities.ipynb")),
                       ("make present", server.local_url())]:
-        watch = PageWatch(browser, width=1600, height=1000)
+        watch = PageWatch(browser, width=1280, height=800)
         try:
             probe = time_to_interactive(watch, url, slider, key)
             assert probe.live_s is not None, f"{name}: {probe.state()}"
@@ -190,14 +198,20 @@ def test_make_present_draws_figures_and_readouts_scale_times_larger(present, voi
             readout = scope.locator(".jupyter-matplotlib + .widget-html .widget-html-content")
             font = readout.evaluate("el => parseFloat(getComputedStyle(el).fontSize)")
             sizes[name] = (canvas["width"], canvas["height"], font)
+            ExplorerView(watch.page, scope).assert_fits()
             assert_no_errors_on_page(watch, watch.page.locator("body"))
+            assert not watch.outside_requests(), \
+                f"{name}: requests beyond this machine: {watch.outside_requests()}"
         finally:
             watch.close()
     (w1, h1, f1), (w2, h2, f2) = sizes["notebook"], sizes["make present"]
     print(f"figure {w1:.0f} x {h1:.0f} px, readout {f1:g} px in the notebook; "
           f"{w2:.0f} x {h2:.0f} px, {f2:g} px with SCALE={scale:g}")
-    assert w2 == pytest.approx(scale * w1, abs=2) and h2 == pytest.approx(scale * h1, abs=2)
     assert f2 == pytest.approx(scale * f1, rel=0.02)
+    assert h2 >= scale * h1 - 2, "the figure's text is not drawn larger"
+    log = server.log_text()
+    for noise in ("is not trusted", "without encryption"):
+        assert noise not in log, f"make present printed {noise!r}:\n{log}"
 
 
 def test_make_present_frees_the_kernels_of_closed_and_abandoned_pages_but_not_open_ones(

@@ -9,6 +9,8 @@ import signal
 import sys
 from pathlib import Path
 
+from .templates import voila_options
+
 #: Every how many seconds the culler looks, at most.
 CULL_INTERVAL = 60  # s
 #: The classes Voila is configured with, by import path (this folder is on ``sys.path``).
@@ -19,11 +21,17 @@ SCRIPT = Path(__file__).resolve().parents[1] / "present.py"
 
 
 def voila_argv(notebook: str, ip: str, port: int, token: str | None, pool: int,
-               cull_idle: int, voila_args: list[str],
-               launched_at: float | None = None) -> list[str]:
+               cull_idle: int, voila_args: list[str], launched_at: float | None = None,
+               connection_dir: str | None = None) -> list[str]:
     """Voila's command line: the notebook, where it listens, the token, the pool of preheated
-    kernels and the culling of idle ones; ``voila_args`` last, so that they can override. Voila
-    runs through ``present.py --serve`` (:func:`serve`).
+    kernels and the culling of idle ones, the page's template (:mod:`presenter.templates`), the
+    kernels on ipc sockets in ``connection_dir`` (a short path: a socket's fits 107 bytes) if
+    given; ``voila_args`` last, so that they can override. Voila runs through ``present.py
+    --serve`` (:func:`serve`).
+
+    Kernels talk to the server over local (ipc) sockets, which only this machine's processes
+    with the folder's permissions reach, rather than over TCP on loopback, which any local user
+    reaches, and about which every kernel warns.
 
     The options are Voila 0.5's and Jupyter Server's public configuration: ``--token``
     (``Voila.token``, which Voila hands to its identity provider), ``--preheat_kernel`` and
@@ -32,16 +40,19 @@ def voila_argv(notebook: str, ip: str, port: int, token: str | None, pool: int,
     culling options (``MappingKernelManager``), the identity provider class
     (``Voila.identity_provider_class``). XSRF checks stay on (see :mod:`presenter.identity`).
 
-    >>> argv = voila_argv("01.ipynb", "0.0.0.0", 9000, "abcd", 3, 60, ["--theme=dark"])
-    >>> [a for a in argv if "token" in a or "pool_" in a], argv[-1]
-    (['--token=abcd', '--pool_size=3'], '--theme=dark')
+    >>> argv = voila_argv("01.ipynb", "0.0.0.0", 9000, "abcd", 3, 60, ["--theme=dark"],
+    ...                   connection_dir="/tmp/present-x")
+    >>> [a for a in argv if "token" in a or "pool_" in a or "transport" in a], argv[-1]
+    (['--token=abcd', '--pool_size=3', '--KernelManager.transport=ipc'], '--theme=dark')
     >>> any("xsrf" in a for a in argv)
     False
     """
     argv = [sys.executable, str(SCRIPT), "--serve", notebook, "--no-browser",
             f"--port={port}", "--Voila.port_retries=0", f"--Voila.ip={ip}",
             f"--VoilaConfiguration.multi_kernel_manager_class={KERNEL_MANAGER}",
-            f"--Voila.identity_provider_class={IDENTITY_PROVIDER}"]
+            f"--Voila.identity_provider_class={IDENTITY_PROVIDER}", *voila_options()]
+    if connection_dir is not None:
+        argv += ["--KernelManager.transport=ipc", f"--Voila.connection_dir_root={connection_dir}"]
     if launched_at is not None:
         argv.append(f"--RoomKernelManager.launched_at={launched_at!r}")
     if token:

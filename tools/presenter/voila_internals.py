@@ -12,6 +12,8 @@ constructor, so :class:`RoomVoila` adds the setting to what ``init_settings`` re
 
 from __future__ import annotations
 
+import logging
+
 from voila.app import Voila
 
 #: The versions this module was written for: lowest included, highest excluded.
@@ -19,8 +21,31 @@ VOILA_TESTED = ((0, 5), (0, 6))
 JUPYTER_SERVER_TESTED = ((2, 10), (3,))
 
 
+class NotTrustedFilter(logging.Filter):
+    """Drops Jupyter Server's "Notebook <path> is not trusted" warning (its contents manager's,
+    logged every time a notebook is read: ten times for a pool of ten), and nothing else.
+
+    Trust says whether a notebook server may show a notebook's *stored* outputs (HTML,
+    JavaScript) without running it; Voila never shows them, it runs the notebook and shows
+    what that run gives. The warning tells an instructor nothing about the app.
+
+    >>> NotTrustedFilter().filter(logging.makeLogRecord(
+    ...     {"msg": "Notebook %s is not trusted", "args": ("01.ipynb",)}))
+    False
+    >>> NotTrustedFilter().filter(logging.makeLogRecord({"msg": "Kernel died"}))
+    True
+    """
+
+    MESSAGE = "Notebook %s is not trusted"
+
+    def filter(self, record: logging.LogRecord) -> bool:
+        return record.msg != self.MESSAGE
+
+
 class RoomVoila(Voila):
-    """Voila, its Tornado application built with ``compress_response``."""
+    """Voila, its Tornado application built with ``compress_response``, its log without the
+    "not trusted" warnings (:class:`NotTrustedFilter`)."""
 
     def init_settings(self):  # Voila.start builds its tornado Application from these
+        self.log.addFilter(NotTrustedFilter())  # the contents manager logs through this log
         return {**super().init_settings(), "compress_response": True}

@@ -91,8 +91,9 @@ class SingularityExplorer(live.Explorer):
         self._view = None
         controls = {f"q{i + 1}": live.angle_slider(f"q{i + 1}", v) for i, v in enumerate(q_deg)}
         controls |= live.length_sliders(lengths)
-        super().__init__(controls, width=8.0, height=4.0, dpi=live.LIVE_DPI,
-                         show_answers=show_answers)
+        # On a narrow page (a large SCALE) the legends go below both panels: taller.
+        super().__init__(controls, width=8.0, height=4.6 if live.narrow_page(8.0) else 4.0,
+                         dpi=live.LIVE_DPI, show_answers=show_answers)
         # The first draw laid the panels out; keep that layout, so that a redraw after a change
         # of view does not pay for the constrained-layout solver again.
         self.fig.set_layout_engine("none")
@@ -107,7 +108,8 @@ class SingularityExplorer(live.Explorer):
                                   label=f"velocity ellipse (x{formats.number(self.ellipse_scale)})")
         self.arm_line = plotting.draw_arm(ax, exam.ARM, [0.0, 0.0, 0.0], label="arm",
                                           markersize=5)
-        arm_legend = ax.legend(loc="lower left", fontsize="small", framealpha=0.8)
+        arm_legend = (None if self.narrow  # one legend below the panels (see below)
+                      else ax.legend(loc="lower left", fontsize="small", framealpha=0.8))
         plotting.square_axes(ax, 1.0, "Arm and velocity ellipse")
 
         # Ten flat colour bands, drawn cell by cell: they read as level sets, and a flat-coloured
@@ -116,24 +118,36 @@ class SingularityExplorer(live.Explorer):
         self.image = ax.imshow(np.zeros((2, 2)), origin="lower", extent=(-180, 180, -180, 180),
                                cmap=colormaps["viridis"].resampled(10), interpolation="nearest",
                                vmin=0.0, vmax=1.0)
-        colorbar = self.fig.colorbar(self.image, ax=ax, label="$H / H^*$", shrink=0.9)
+        if self.narrow:  # beside the square map, as tall as it (the row is taller)
+            colorbar = self.fig.colorbar(self.image, cax=ax.inset_axes([1.04, 0.0, 0.05, 1.0]),
+                                         label="$H / H^*$")
+        else:
+            colorbar = self.fig.colorbar(self.image, ax=ax, label="$H / H^*$", shrink=0.9)
         singular = singular_points_deg()  # the same for every set of lengths
         (self.singular,) = ax.plot(*singular.T, "wx", markersize=7, markeredgewidth=2,
                                    clip_on=False, label="singular: $H = 0$")
         (self.marker,) = ax.plot([], [], "o", color="#D55E00", markeredgecolor="white",
                                  markersize=8, clip_on=False, label="current $(q_2, q_3)$")
-        plotting.manipulability_axes(ax, "$H / H^*$ over $(q_2, q_3)$, any $q_1$")
-        legend = ax.legend(loc="center left", bbox_to_anchor=(0.0, 0.75), fontsize="small",
-                           framealpha=0.8)
+        plotting.manipulability_axes(ax, "$H / H^*$ over $(q_2, q_3)$,"
+                                     + ("\n" if self.narrow else " ") + "any $q_1$")
         self.hidden_note = ax.text(0.5, 0.5, "Where is H = 0?\n(answers hidden)",
                                    transform=ax.transAxes, ha="center", va="center",
                                    bbox={"facecolor": "white", "edgecolor": "0.5"})
-        # Layer 1 changes with the lengths only, layer 2 with every slider.
-        self.animate(self.image, self.singular, legend, self.hidden_note, layer=1)
+        if self.narrow:  # both panels' entries under them, outside the axes: static
+            # (grey, so that the white crosses of the singular pairs show, as on the map)
+            legends = [self.fig.legend(loc="outside lower center", ncols=2, fontsize="small",
+                                       facecolor="0.8", edgecolor="0.5", framealpha=1.0)]
+            self.animate(self.image, self.singular, self.hidden_note, layer=1)
+        else:  # over the map, drawn over it (layer 1)
+            legend = ax.legend(loc="center left", bbox_to_anchor=(0.0, 0.75), fontsize="small",
+                               framealpha=0.8)
+            legends = [legend, arm_legend]
+            # Layer 1 changes with the lengths only, layer 2 with every slider.
+            self.animate(self.image, self.singular, legend, self.hidden_note, layer=1)
         self.animate(self.marker, self.radial_line, self.ellipse, self.arm_line, layer=2)
         # The map, its zeros and the collapsing ellipse are the answers of question 3.
-        self.answer_artists(self.image, self.singular, legend, self.marker, self.radial_line,
-                            self.ellipse, arm_legend, colorbar.ax, question=0)
+        self.answer_artists(self.image, self.singular, *legends, self.marker, self.radial_line,
+                            self.ellipse, colorbar.ax, question=0)
         self.question_artists(self.hidden_note, question=0)
 
     def _set_lengths(self, lengths: tuple[float, float, float]) -> None:
@@ -283,4 +297,4 @@ class SingularityExplorer(live.Explorer):
                      f"At the sliders' (q2, q3): H = "
                      f"{manipulability(H_here, scale=self.H_max)}, for any q1."]
         items = "".join(f"<li>{live.text(step)}</li>" for step in steps)
-        return f"<ol>{items}</ol>{live.figure_html(fig, '520px')}"
+        return f"<ol>{items}</ol>{live.figure_html(fig)}"

@@ -130,8 +130,9 @@ class SurfaceExplorer(live.Explorer):
         self._limits = None
         controls = {"q2": live.angle_slider("q2", q2), "q3": live.angle_slider("q3", q3)}
         controls |= live.length_sliders(lengths)
-        super().__init__(controls, width=9.6, height=3.4, dpi=live.LIVE_DPI,
-                         show_answers=show_answers)
+        # On a narrow page (a large SCALE) the panels take two rows: taller.
+        super().__init__(controls, width=9.6, height=4.9 if live.narrow_page(9.6) else 3.4,
+                         dpi=live.LIVE_DPI, show_answers=show_answers)
         # The first draw (in super().__init__) ran the constrained layout; keep its positions.
         self.fig.set_layout_engine("none")
 
@@ -139,10 +140,16 @@ class SurfaceExplorer(live.Explorer):
     def build(self) -> None:
         fig = self.fig
         fig.get_layout_engine().set(wspace=0.12)  # room for the 3D axes' labels
-        grid = fig.add_gridspec(1, 3, width_ratios=[1.25, 1.1, 0.85])
-        self.ax_surface = fig.add_subplot(grid[0], projection="3d", computed_zorder=False)
-        self.ax_map = fig.add_subplot(grid[1])
-        self.ax_arm = fig.add_subplot(grid[2])
+        if self.narrow:  # the surface and the map above, the arm and the legend below
+            grid = fig.add_gridspec(2, 2, height_ratios=[1.25, 1.0])
+            cells, key = (grid[0, 0], grid[0, 1], grid[1, 0]), fig.add_subplot(grid[1, 1])
+            key.set_axis_off()
+        else:
+            grid = fig.add_gridspec(1, 3, width_ratios=[1.25, 1.1, 0.85])
+            cells, key = (grid[0], grid[1], grid[2]), None
+        self.ax_surface = fig.add_subplot(cells[0], projection="3d", computed_zorder=False)
+        self.ax_map = fig.add_subplot(cells[1])
+        self.ax_arm = fig.add_subplot(cells[2])
         self.norm = Normalize(0.0, 1.0)  # colours show H / H*, whatever the lengths
         d = np.degrees
         sing = singular_points_deg()  # the same pairs for every set of lengths
@@ -163,6 +170,9 @@ class SurfaceExplorer(live.Explorer):
                                for c in plotting.OPTIMUM_COLORS]
         (self.surface_marker,) = ax.plot([0.0], [0.0], [0.0], zorder=4, **current)
         plotting.surface_axes(ax, 1.0)
+        if self.narrow:  # larger tick labels: fewer of them
+            ax.set_xticks([-180, 0, 180])
+            ax.set_yticks([-180, 0, 180])
         self.surface_title = ax.set_title("H(q2, q3)", y=1.0)
         ax.tick_params(labelsize="small", pad=0)
         for axis in (ax.xaxis, ax.yaxis, ax.zaxis):
@@ -181,7 +191,7 @@ class SurfaceExplorer(live.Explorer):
                                    label="maxima $\\pm(q_2^*, q_3^*)$" if k == 0 else None)[0]
                            for k, c in enumerate(plotting.OPTIMUM_COLORS)]
         (self.map_marker,) = ax.plot([], [], label="current $(q_2, q_3)$", zorder=4, **current)
-        plotting.manipulability_axes(ax)
+        plotting.manipulability_axes(ax, tick_step=180 if self.narrow else 90)
         ax.set_title(f"Level curves ({self.levels}) of $H$", y=1.0, pad=9)
 
         ax = self.ax_arm
@@ -192,9 +202,19 @@ class SurfaceExplorer(live.Explorer):
                                           label="arm at $(0, q_2, q_3)$")
         plotting.square_axes(ax, 1.0)
         self.h_text = ax.set_title("arm at q1 = 0\nH", fontsize="small", y=1.0)
-        # One legend for the three panels, under them, where no moving artist goes.
-        self.legend = fig.legend(loc="outside lower center", ncols=5, fontsize="small",
-                                 frameon=False, columnspacing=1.5)
+        # One legend for the three panels, under them (on a narrow page, beside the arm), where
+        # no moving artist goes.
+        if key is None:
+            self.legend = fig.legend(loc="outside lower center", ncols=5, fontsize="small",
+                                     frameon=False, columnspacing=1.5)
+        else:
+            handles, labels = [], []
+            for axis in (self.ax_surface, self.ax_map, self.ax_arm):
+                for handle, label in zip(*axis.get_legend_handles_labels(), strict=True):
+                    handles.append(handle)
+                    labels.append(label)
+            self.legend = key.legend(handles, labels, loc="center", fontsize="small",
+                                     frameon=False)
 
         # In drawing order (the surface under its markers): layer 1, then layer 2.
         self.animate(self.surface, *self.surface_optima, self.surface_title, self.curves,
@@ -245,7 +265,8 @@ class SurfaceExplorer(live.Explorer):
             self.surface_optima[k].set_data_3d([q2], [q3], [h_star])
             self.map_optima[k].set_data([q2], [q3])
         plotting.set_arm(self.optimal_arm, self.arm, [0.0, *best.configurations[0]])
-        self._h_star_title = f"H(q2, q3), H* = {formats.manipulability(h_star)}"
+        self._h_star_title = (f"H(q2, q3),{chr(10) if self.narrow else ' '}"
+                              f"H* = {formats.manipulability(h_star)}")
 
     def update(self, q2, q3, l1, l2, l3) -> str:
         lengths = (float(l1), float(l2), float(l3))
@@ -259,7 +280,8 @@ class SurfaceExplorer(live.Explorer):
         fraction = H / self.best.value
         self.q, self.H = q, H
         if not self.revealed(0):
-            self.surface_title.set_text("H(q2, q3): where is it largest?")
+            self.surface_title.set_text("H(q2, q3):" + ("\n" if self.narrow else " ")
+                                        + "where is it largest?")
             self.h_text.set_text(f"arm at q1 = 0\nH = {self._H_text(H)}")
             return self._question(q, H)
         self.surface_title.set_text(self._h_star_title)
@@ -337,4 +359,4 @@ class SurfaceExplorer(live.Explorer):
         fig = plotting.plot_manipulability(self.arm)
         steps = best.steps
         items = "".join(f"<li>{live.text(step)}</li>" for step in steps)
-        return f"<ol>{items}</ol>{live.figure_html(fig, '720px')}"
+        return f"<ol>{items}</ol>{live.figure_html(fig)}"

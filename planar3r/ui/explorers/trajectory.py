@@ -48,6 +48,7 @@ from ..live import (
     angle_slider,
     bound_slider,
     figure_html,
+    narrow_page,
     question_html,
     refuse_renamed,
     text,
@@ -120,8 +121,8 @@ class TrajectoryExplorer(Explorer):
 
     def __init__(self, V_deg_s=exam.V_DEG_S, A_deg_s2=exam.A_DEG_S2, goal=exam.GOAL,
                  start=exam.START, lengths=exam.LENGTHS, show: int = 0, samples: int = 241,
-                 show_answers: bool | None = None, width: float = 10.0, height: float = 4.4,
-                 dpi: float = LIVE_DPI, **renamed) -> None:
+                 show_answers: bool | None = None, width: float = 10.0,
+                 height: float | None = None, dpi: float = LIVE_DPI, **renamed) -> None:
         refuse_renamed(type(self).__name__, renamed)
         V_deg_s = triple("V_deg_s", V_deg_s, "deg/s")
         A_deg_s2 = triple("A_deg_s2", A_deg_s2, "deg/s^2")
@@ -150,6 +151,8 @@ class TrajectoryExplorer(Explorer):
         self.shown: Motion | None = None
         self._tops = [None] * 6  # the profiles' y-limits (deg/s, deg/s^2), by axes
         self._span: float | None = None  # the time axis' limit, s
+        if height is None:  # on a narrow page (a large SCALE) the task goes above: taller
+            height = 7.2 if narrow_page(width, dpi) else 4.4
         super().__init__(controls, width=width, height=height, dpi=dpi,
                          show_answers=show_answers)
         # The layout is computed once, at the first draw: later tick labels have the same
@@ -160,10 +163,16 @@ class TrajectoryExplorer(Explorer):
     def build(self) -> None:
         fig, arm = self.fig, self.arm
         fig.get_layout_engine().set(w_pad=0.06, h_pad=0.04)
-        grid = fig.add_gridspec(1, 2, width_ratios=[1.35, 2.6])
-        left = grid[0, 0].subgridspec(2, 1, height_ratios=[3.6, 1.0])
-        ax = self.ax_arm = fig.add_subplot(left[0])
-        key = fig.add_subplot(left[1])  # holds the arm panel's legend, below it
+        if self.narrow:  # the task and its legend side by side above, the profiles below
+            grid = fig.add_gridspec(2, 1, height_ratios=[1.0, 1.45])
+            top = grid[0, 0].subgridspec(1, 2, width_ratios=[1.0, 1.0])
+            task, keyed, profiles = top[0], top[1], grid[1, 0]
+        else:
+            grid = fig.add_gridspec(1, 2, width_ratios=[1.35, 2.6])
+            left = grid[0, 0].subgridspec(2, 1, height_ratios=[3.6, 1.0])
+            task, keyed, profiles = left[0], left[1], grid[0, 1]
+        ax = self.ax_arm = fig.add_subplot(task)
+        key = fig.add_subplot(keyed)  # holds the arm panel's legend, below it (or beside it)
         key.set_axis_off()
         reach = sum(arm.lengths)
         ax.plot(*plotting.circle_xy(reach), color="0.5", linestyle=":", linewidth=0.8)
@@ -196,8 +205,8 @@ class TrajectoryExplorer(Explorer):
         view = max(1.1 * reach, self.controls["x_B"].max, self.controls["y_B"].max) + 0.1
         ax.set_xlim(-view, view)
         ax.set_ylim(-view, view)
-        legend_style = {"loc": "center", "ncols": 2, "fontsize": "small", "handlelength": 1.5,
-                        "columnspacing": 0.8, "frameon": False}
+        legend_style = {"loc": "center", "ncols": 1 if self.narrow else 2, "fontsize": "small",
+                        "handlelength": 1.5, "columnspacing": 0.8, "frameon": False}
         legend = key.legend(*ax.get_legend_handles_labels(), **legend_style)
         # While the answers are hidden: the same key without the answers' entries.
         shown = [self.reachable_patch, self.start_line, self.goal_marker]
@@ -205,7 +214,7 @@ class TrajectoryExplorer(Explorer):
         key.add_artist(legend)
         ax.xaxis.set_major_locator(MaxNLocator(nbins=4, symmetric=True))
         ax.yaxis.set_major_locator(MaxNLocator(nbins=4, symmetric=True))
-        self.axes = plotting.profile_grid(fig, grid[0, 1])
+        self.axes = plotting.profile_grid(fig, profiles)
         for axis in self.axes.flat:
             # Few ticks: tick labels are most of the cost of a redraw.
             axis.xaxis.set_major_locator(MaxNLocator(nbins=3))
@@ -219,8 +228,9 @@ class TrajectoryExplorer(Explorer):
         self.end_lines = [axis.axvline(0.0, color="0.4", linestyle=":", linewidth=0.8)
                           for axis in self.axes.flat]
         self.titles = [self.axes[0, i].set_title("", fontsize="small") for i in range(3)]
-        fig.suptitle("Velocity (top) and acceleration (bottom) of each joint: bounds dashed, "
-                     "T dotted", fontsize="medium")
+        fig.suptitle("Velocity (top) and acceleration (bottom) of each joint:"
+                     + ("\n" if self.narrow else " ") + "bounds dashed, T dotted",
+                     fontsize="medium")
         # Everything a slider moves is animated (one layer, see `layers`): drawn over a cached
         # background that holds the axes, their ticks and the legend.
         self.animate(self.reachable_patch, self.other_line, self.start_line, self.path_line,
@@ -502,7 +512,7 @@ class TrajectoryExplorer(Explorer):
                 [best.motion, coordinated],
                 ["each joint as fast as it can", "all joints ending together at T"], V, A)
         items = "".join(f"<li>{text(step)}</li>" for step in steps)
-        return f"<ol>{items}</ol>{figure_html(fig, '720px')}"
+        return f"<ol>{items}</ol>{figure_html(fig)}"
 
     # -- layout ------------------------------------------------------------------------------
     def controls_box(self) -> widgets.Widget:

@@ -168,14 +168,19 @@ class WorkspaceExplorer(Explorer):
         # While the answers are hidden: the arm in some configuration, and the question.
         self.samples = [draw_arm(axis, self.arm, _SAMPLE_Q, color="0.35", linewidth=2,
                                  markersize=4) for axis in (self.ax_primary, self.ax_secondary)]
+        # On a narrow page (a large SCALE) the titles and questions take two lines, the legend
+        # two columns: the panels keep their room.
+        self._title_sep = "\n" if self.narrow else " "
         self.question_notes = [
             axis.text(0.5, 0.97, text, transform=axis.transAxes, ha="center", va="top",
                       fontsize="small", bbox={"facecolor": "white", "edgecolor": "0.5"})
             for axis, text in ((self.ax_primary, "Which points can the tip reach?"),
-                               (self.ax_secondary, "Which ones with every orientation φ?"))]
+                               (self.ax_secondary, "Which ones with every"
+                                + ("\n" if self.narrow else " ") + "orientation φ?"))]
         # One legend below both panels, outside the axes: it is part of the cached background
         # and no workspace, however large, can cover it.
-        self.legend = self.fig.legend(loc="outside lower center", ncols=4, fontsize="small")
+        self.legend = self.fig.legend(loc="outside lower center", ncols=2 if self.narrow else 4,
+                                      fontsize="small")
         self.animate(self.primary_patch, self.stretched, self.folded, self.primary_shadow,
                      self.secondary_patch, *self.aux_circles, *self.rim_arms,
                      *self.wrist_circles, self.empty_note, *self.samples, *self.question_notes,
@@ -201,10 +206,10 @@ class WorkspaceExplorer(Explorer):
             self.primary_patch.set_path(primary_path)
             set_arm(self.stretched, arm, [0.0, 0.0, 0.0])
             set_arm(self.folded, arm, arm.innermost_configuration())
-            self.ax_primary.set_title(
-                f"Primary workspace: {interval(self.primary.r1, self.primary.R1)}")
+            self.ax_primary.set_title(f"Primary workspace:{self._title_sep}"
+                                      f"{interval(self.primary.r1, self.primary.R1)}")
         else:
-            self.ax_primary.set_title("Primary workspace: ?")
+            self.ax_primary.set_title(f"Primary workspace:{self._title_sep}?")
         if self.revealed(1):
             self.primary_shadow.set_path(primary_path)
             self.secondary_patch.set_path(region_path(self.secondary.region))
@@ -220,10 +225,11 @@ class WorkspaceExplorer(Explorer):
                 else:
                     line.set_data([], [])
                     circle.set_data([], [])
-            self.ax_secondary.set_title(f"Secondary workspace: {self.secondary.shape}")
+            self.ax_secondary.set_title(
+                f"Secondary workspace:{self._title_sep}{self.secondary.shape}")
             self.empty_note.set_visible(self.secondary.region.is_empty)
         else:
-            self.ax_secondary.set_title("Secondary workspace: ?")
+            self.ax_secondary.set_title(f"Secondary workspace:{self._title_sep}?")
             self.empty_note.set_visible(False)
         return self._readout(l1, l2, l3)
 
@@ -328,7 +334,7 @@ class WorkspaceExplorer(Explorer):
                      f"Secondary workspace: {s.shape}: {answers.region_text(s.region)} "
                      f"({s.reason})."]
         items = "".join(f"<li>{text(step)}</li>" for step in steps)
-        return f"<ol>{items}</ol>{figure_html(fig, '420px')}"
+        return f"<ol>{items}</ol>{figure_html(fig)}"
 
     # -- presets -------------------------------------------------------------------------------
     def use_preset(self, name: str) -> None:
