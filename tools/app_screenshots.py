@@ -139,7 +139,16 @@ def main(argv: list[str]) -> None:
             for state, shown in STATES.items():
                 view.set_answers(shown)
                 view.wait_settled()
+                view.assert_fits()
+                # a window as tall as the explorer for the picture (Chromium paints only what
+                # is in view; Voila's page scrolls in a box of its own), as wide: the same
+                # layout, all of the explorer in view
+                box = scope.bounding_box()
+                height = int(box["y"] + box["height"]) + 40
+                page.set_viewport_size({"width": WINDOW[0], "height": max(WINDOW[1], height)})
+                view.wait_settled()
                 scope.screenshot(path=str(picture_path(entry.number, state)))
+                page.set_viewport_size({"width": WINDOW[0], "height": WINDOW[1]})
             support.assert_no_errors_on_page(watch, scope)
             watch.close()
         finally:

@@ -520,15 +520,26 @@ def images_differ(a: bytes, b: bytes) -> bool:
 
 #: In the page, for an explorer's box and its figure: what does not fit the window's width.
 FITS = """(scope, canvas) => {
-    const width = document.documentElement.clientWidth, problems = [];
-    if (document.documentElement.scrollWidth > width + 1)
-        problems.push(`the page scrolls sideways (${document.documentElement.scrollWidth} px)`);
+    // the window's width, less what any scrolling box around the explorer takes (Voila's page
+    // scrolls in a box of its own, with its scroll bar)
+    let right = document.documentElement.clientWidth;
+    const problems = [];
+    for (let el = scope.parentElement; el; el = el.parentElement) {
+        const style = getComputedStyle(el), box = el.getBoundingClientRect();
+        if (el === document.documentElement || /auto|scroll|hidden/.test(style.overflowX)) {
+            if (el.scrollWidth > el.clientWidth + 1)
+                problems.push(`${el.id || el.tagName} scrolls sideways (${el.scrollWidth} px `
+                              + `in ${el.clientWidth})`);
+            right = Math.min(right, (el === document.documentElement ? 0 : box.left)
+                                    + el.clientLeft + el.clientWidth);
+        }
+    }
     const name = el => (el.className || el.tagName).toString().split(' ').slice(-1)[0];
     const parts = [...scope.querySelectorAll(
         '.widget-slider, .widget-dropdown, button, .widget-html, .jupyter-matplotlib')];
     for (const el of [canvas, ...parts]) {
         const box = el.getBoundingClientRect();
-        if (box.width > 0 && box.right > width + 1)
+        if (box.width > 0 && box.right > right + 1)
             problems.push(`${name(el)} ends at ${Math.round(box.right)} px`);
     }
     for (const el of scope.querySelectorAll('.widget-box, .widget-html-content, img')) {
@@ -536,7 +547,7 @@ FITS = """(scope, canvas) => {
             problems.push(`${name(el)} scrolls or cuts sideways (${el.scrollWidth} px in `
                           + `${el.clientWidth})`);
     }
-    return {window: width, problems};
+    return {window: right, problems};
 }"""
 
 
