@@ -24,7 +24,11 @@ def main(argv: list[str] | None = None) -> int:
                         help="measure only these groups of rows (repeatable)")
     parser.add_argument("--nbval-repeats", type=int, default=1, metavar="N",
                         help="how many times to re-execute the notebooks (default 1)")
+    parser.add_argument("--scales", default="1,1.5", metavar="S,S",
+                        help="the display scales of the slider and browser rows (default 1,1.5: "
+                             "a notebook's and make present's)")
     args = parser.parse_args(argv)
+    scales = tuple(float(s) for s in args.scales.split(","))
     groups = args.only or ["grid", "sliders"] + ([] if args.quick else ["notebooks",
                                                                           "present", "browser"])
 
@@ -47,13 +51,13 @@ def main(argv: list[str] | None = None) -> int:
     if "grid" in groups:
         rows += grid.rows(quick=args.quick)
     if "sliders" in groups:
-        rows += sliders.rows(quick=args.quick)
+        rows += sliders.rows(quick=args.quick, scales=scales)
     if "notebooks" in groups:
         rows += notebooks.rows(repeats=args.nbval_repeats)
     if "present" in groups:
         rows += present.rows(quick=args.quick)
     if "browser" in groups:
-        rows += browser.rows(quick=args.quick)
+        rows += browser.rows(quick=args.quick, scales=scales)
     print(markdown_table(rows, base.ms))
     about = {
         "sliders": "slider rows: the callback a slider change triggers, recomputation, Agg "

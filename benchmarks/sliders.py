@@ -17,7 +17,10 @@ Before timing, each canvas gets the message a browser sends once it shows the fi
 for the widget's saved snapshot (``_data_url``); :func:`planar3r.ui.canvas.live_figure` turns
 that off from the start, so headless and in a browser a step costs the same. The PNG encoder is
 :func:`planar3r.ui.canvas.png_bytes`. Not included: the comm's trip to the browser and the browser
-decoding and painting the PNG.
+decoding and painting the PNG. Each row's note also splits a step as the canvas recorded it
+(:data:`planar3r.ui.canvas.FRAMES`: compute, draw, encode, send) and gives a frame's size.
+
+Every explorer is measured at ``SCALE`` 1 (a notebook's) and 1.5 (``make present``'s default).
 
 Each control is dragged as a student drags it, in steps of one and of three increments in both
 directions (:data:`DRAG`: +1, +3, -1, -3, -1, -3, +1, +3, +1, +3, -1, -3 increments), each
@@ -28,6 +31,7 @@ drawn again (their limits moved), or the whole figure.
 
 from __future__ import annotations
 
+import os
 import re
 import time
 from dataclasses import dataclass
@@ -35,16 +39,19 @@ from dataclasses import dataclass
 import ipywidgets as widgets
 import numpy as np
 
+from planar3r.ui import canvas
 from planar3r.ui.collection import NOTEBOOKS
+from planar3r.ui.environment import SCALE_VARIABLE
 
 from .timing import Budget, Row
 
-#: Budgets in ms, on the 90th percentile of the steps, by kind of slider: pose sliders (the
-#: joint angles, and 04's goal pose) 30 ms, every other slider and choice 100 ms, except
-#: notebook 03's link lengths 150 ms.
-POSE_BUDGET, OTHER_BUDGET = 30.0, 100.0
-EXCEPTIONS = {("03", "link lengths"): 150.0}
+#: Budgets in ms, on the 90th percentile of the steps, by kind of slider (issue #31): every
+#: slider and choice 50 ms, except notebook 03's link lengths 100 ms.
+POSE_BUDGET, OTHER_BUDGET = 50.0, 50.0
+EXCEPTIONS = {("03", "link lengths"): 100.0}
 POSE_KINDS = ("pose", "goal pose")
+#: The display scales measured: a notebook's, and ``make present``'s default.
+SCALES = (1.0, 1.5)
 
 #: Kinds of slider, by the controls' names.
 KINDS = {
@@ -137,6 +144,7 @@ def measure(explorer, names: list[str], rounds: int,
         return patch(*artists)
 
     explorer.redraw_background = counted_patch
+    canvas.FRAMES.clear()
     plan = [(name, value) for _ in range(rounds) for name in names
             for value in _values(explorer.controls[name])]
     samples, cpu, png_ms, png_cpu = [], [], [], []
@@ -171,15 +179,42 @@ def measure(explorer, names: list[str], rounds: int,
         parts.append(f"{100 * patched / steps:.0f}% with axes drawn again")
     if draws:
         parts.append(f"{100 * draws / steps:.0f}% full draws")
-    return samples, cpu, png, f"{', '.join(parts)}; {frames / steps:g} frame/step", worst_name
+    kept = list(canvas.FRAMES)[-len(samples):] if samples else []
+    split = ""
+    if kept:
+        medians = {part: float(np.median([getattr(f, part) for f in kept]))
+                   for part in ("compute", "draw", "encode", "send")}
+        largest = max(medians, key=medians.get)
+        split = "; a step: " + " · ".join(
+            (f"**{k} {v:.1f}**" if k == largest else f"{k} {v:.1f}") for k, v in
+            medians.items()) + (f" ms, a frame of {np.median([f.nbytes for f in kept]) / 1e3:.1f}"
+                                " kB (medians)")
+    return (samples, cpu, png, f"{', '.join(parts)}; {frames / steps:g} frame/step{split}",
+            worst_name)
 
 
-def rows(quick: bool = False) -> list[Row]:
-    """One row per explorer and kind of slider."""
+def rows(quick: bool = False, scales: tuple[float, ...] = SCALES) -> list[Row]:
+    """One row per explorer, kind of slider and display scale (the explorers made with
+    ``PLANAR3R_SCALE`` set as ``make present`` sets it)."""
+    out = []
+    saved = os.environ.get(SCALE_VARIABLE)
+    try:
+        for scale in scales:
+            os.environ[SCALE_VARIABLE] = f"{scale:g}"
+            out += _rows_at(scale, quick)
+    finally:
+        if saved is None:
+            os.environ.pop(SCALE_VARIABLE, None)
+        else:
+            os.environ[SCALE_VARIABLE] = saved
+    return out
+
+
+def _rows_at(scale: float, quick: bool) -> list[Row]:
     rounds, warmup = (1, 1) if quick else (2, 3)
     out = []
     for entry in NOTEBOOKS:
-        label = f"{entry.number} `{entry.explorer.split(':')[1]}`"
+        label = f"{entry.number} `{entry.explorer.split(':')[1]}`, SCALE {scale:g}"
         try:
             explorer_class = entry.explorer_class()
         except (ImportError, AttributeError) as error:

@@ -20,11 +20,17 @@ def test_every_key_press_of_the_benchmark_is_answered_with_new_pixels(browser, v
     assert not [r.note for r in rows if "errors" in r.name], "the page reported errors"
     for entry in NOTEBOOKS:
         for mode in ("hidden", "shown"):
-            name = f"browser key → pixels, answers {mode}"
+            name = f"answers {mode}"
             row = next((r for r in rows if r.name.startswith(entry.number) and
-                        r.name.endswith(name)), None)
+                        "browser key → pixels" in r.name and r.name.endswith(name)), None)
             assert row is not None, f"no row {entry.number} … {name}"
             assert len(row.samples) >= 2, row.note
             assert all(sample > 0 for sample in row.samples), row.samples
             assert "unanswered" not in row.note and "same picture" not in row.note, row.note
             assert len(row.cpu) == len(row.samples), "the kernel's CPU time was not measured"
+            assert row.groups and all(row.groups.values()), "no presses by slider"
+        # every press split into its parts, from the kernel's record of its frame
+        profile = next(r for r in rows if r.name.startswith(entry.number)
+                       and "where a press's time goes" in r.name)
+        assert len(profile.samples) >= 4, profile.note
+        assert "compute" in profile.note and "decode" in profile.note, profile.note
