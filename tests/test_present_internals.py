@@ -165,3 +165,56 @@ def test_the_public_hooks_the_presenter_configures_are_there():
     assert issubclass(RoomKernelManager, AsyncMappingKernelManager)
     assert issubclass(RoomIdentityProvider, IdentityProvider)
     assert "get_user" in vars(IdentityProvider)
+
+
+def test_the_presenters_template_leaves_out_exactly_the_cdn_links_of_voilas_lab_template():
+    """presenter/templates: Voila's lab template without its Font Awesome CDN links (Voila's own
+    bundle serves the icons); fails when Voila's template changes them."""
+    import voila
+    from presenter import templates
+
+    lab = Path(sys.prefix) / "share" / "jupyter" / "voila" / "templates" / "lab"
+    source = (lab / "index.html.j2").read_text()
+    assert "{%- block notebook_css -%}" in source
+    for link in templates.CDN_LINKS:
+        assert link in source, f"Voila {voila.__version__}'s lab template no longer has {link}"
+    assert re.findall(r'href="https?://', source) == ['href="https://'] * len(templates.CDN_LINKS)
+    ours = (templates.DATA / "voila" / "templates" / templates.TEMPLATE / "index.html.j2")
+    assert all(link in ours.read_text() for link in templates.CDN_LINKS)
+    assert "Font Awesome Free 5" in "".join(
+        p.read_text(errors="replace") for p in
+        (Path(sys.prefix) / "share" / "jupyter" / "voila" / "templates" / "base" /
+         "static").glob("*.js")), "Voila's bundle no longer brings Font Awesome"
+
+
+def test_the_log_drops_only_the_not_trusted_warning():
+    """Jupyter Server's contents manager logs it with that format; every other record passes."""
+    import logging
+
+    from jupyter_server.services.contents import manager
+
+    assert voila_internals.NotTrustedFilter.MESSAGE in inspect.getsource(manager)
+    keep = voila_internals.NotTrustedFilter().filter
+    record = logging.makeLogRecord
+    assert not keep(record({"msg": "Notebook %s is not trusted", "args": ("a.ipynb",)}))
+    for msg in ("Kernel died unexpectedly", "Notebook %s is not valid", "Error %s"):
+        assert keep(record({"msg": msg, "args": ("x",), "levelno": logging.ERROR}))
+
+
+def test_a_connection_folder_too_long_for_the_kernels_sockets_is_refused(tmp_path, capsys):
+    sys.path.insert(0, str(TOOLS))
+    import importlib.util
+
+    spec = importlib.util.spec_from_file_location("present_tool", TOOLS / "present.py")
+    present = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(present)
+    notebook = tmp_path / "nb.ipynb"
+    notebook.write_text("{}")
+    long = "/tmp/" + "x" * 60
+    with pytest.raises(SystemExit):
+        present.main([str(notebook), "--", f"--Voila.connection_dir_root={long}"])
+    assert "at most 42 characters" in capsys.readouterr().err
+    # the socket of a kernel in a folder of the longest allowed path fits 107 bytes
+    socket = ("/" + "d" * (present.CONNECTION_DIR_MAX - 1) + "/voila_abcdefgh/kernel-"
+              + "0" * 36 + "-ipc-5")
+    assert len(socket) <= 107

@@ -67,7 +67,7 @@ from presenter.addresses import (  # noqa: E402, F401 -- names used by the tests
     make_token,
     token_option,
 )
-from presenter.launch import CULL_INTERVAL, serve, voila_argv  # noqa: E402, F401
+from presenter.launch import CULL_INTERVAL, cells_to_run, serve, voila_argv  # noqa: E402, F401
 from presenter.supervise import (  # noqa: E402, F401
     banner,
     is_warm,
@@ -170,7 +170,8 @@ def main(argv: list[str] | None = None) -> int:
     made = folder is None
     folder = short_temporary_folder() if made else os.path.abspath(folder)
     command = voila_argv(args.notebook, args.ip, args.port, token, args.pool, args.cull_idle,
-                         voila_args, launched_at=time.time(), connection_dir=folder)
+                         voila_args, launched_at=time.time(), connection_dir=folder,
+                         cells_to_run=cells_to_run(Path(args.notebook).resolve()))
     text = banner(args.notebook, app_urls(args.ip, args.port, token), token, scale, args.pool,
                   args.cull_idle)
     try:

@@ -22,7 +22,7 @@ SCRIPT = Path(__file__).resolve().parents[1] / "present.py"
 
 def voila_argv(notebook: str, ip: str, port: int, token: str | None, pool: int,
                cull_idle: int, voila_args: list[str], launched_at: float | None = None,
-               connection_dir: str | None = None) -> list[str]:
+               connection_dir: str | None = None, cells_to_run: int = 0) -> list[str]:
     """Voila's command line: the notebook, where it listens, the token, the pool of preheated
     kernels and the culling of idle ones, the page's template (:mod:`presenter.templates`), the
     kernels on ipc sockets in ``connection_dir`` (a short path: a socket's fits 107 bytes) if
@@ -43,7 +43,7 @@ def voila_argv(notebook: str, ip: str, port: int, token: str | None, pool: int,
     >>> argv = voila_argv("01.ipynb", "0.0.0.0", 9000, "abcd", 3, 60, ["--theme=dark"],
     ...                   connection_dir="/tmp/present-x")
     >>> [a for a in argv if "token" in a or "pool_" in a or "transport" in a], argv[-1]
-    (['--token=abcd', '--pool_size=3', '--KernelManager.transport=ipc'], '--theme=dark')
+    (['--KernelManager.transport=ipc', '--token=abcd', '--pool_size=3'], '--theme=dark')
     >>> any("xsrf" in a for a in argv)
     False
     """
@@ -60,6 +60,8 @@ def voila_argv(notebook: str, ip: str, port: int, token: str | None, pool: int,
     if pool > 0:
         argv += ["--preheat_kernel=True", f"--pool_size={pool}",
                  f"--RoomKernelManager.ready_pool={pool}"]
+    if cells_to_run > 0:
+        argv.append(f"--RoomKernelManager.cells_to_run={cells_to_run}")
     if cull_idle > 0:
         argv += [f"--MappingKernelManager.cull_idle_timeout={cull_idle}",
                  f"--MappingKernelManager.cull_interval={min(CULL_INTERVAL, cull_idle)}",
@@ -67,11 +69,37 @@ def voila_argv(notebook: str, ip: str, port: int, token: str | None, pool: int,
     return argv + voila_args
 
 
+def cells_to_run(notebook: Path) -> int:
+    """How many code cells Voila runs of ``notebook``: those with code, but for the cells that
+    the ``voila.json`` beside it removes by tag (``TagRemovePreprocessor.remove_cell_tags``).
+
+    >>> cells_to_run(Path(__file__).resolve().parents[2] / "notebooks" / "01_workspaces.ipynb")
+    2
+    """
+    import json
+
+    import nbformat
+
+    config = notebook.parent / "voila.json"
+    removed = set()
+    if config.exists():
+        removed = set(json.loads(config.read_text()).get("TagRemovePreprocessor", {})
+                      .get("remove_cell_tags", []))
+    cells = nbformat.read(notebook, as_version=4).cells
+    return sum(1 for c in cells if c.cell_type == "code" and c.source.strip()
+               and not removed & set(c.metadata.get("tags", [])))
+
+
 def serve(voila_args: list[str]) -> int:
     """Run Voila in this process with ``voila_args`` (:func:`voila_argv` after ``--serve``)."""
-    sys.path.insert(0, str(Path(__file__).resolve().parents[1]))  # presenter, by import path
-    from .voila_internals import RoomVoila
+    import logging
 
+    sys.path.insert(0, str(Path(__file__).resolve().parents[1]))  # presenter, by import path
+    from .voila_internals import NotTrustedFilter, RoomVoila
+
+    # the application's log (traitlets names it after the class), which the contents manager
+    # logs through: without the "not trusted" warnings
+    logging.getLogger(RoomVoila.__name__).addFilter(NotTrustedFilter())
     # A closed terminal: stop as on SIGTERM (Voila's handler shuts the kernels down), not dead
     # at once with the kernels left running.
     signal.signal(signal.SIGHUP, lambda signum, frame: signal.raise_signal(signal.SIGTERM))

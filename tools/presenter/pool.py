@@ -1,9 +1,11 @@
 """The kernel manager of the room's pool of preheated kernels, which Voila's
 ``--VoilaConfiguration.multi_kernel_manager_class`` takes (Voila makes its pool of it, with
 ``preheat_kernel`` and ``pool_size``). It uses Jupyter Server's public kernel-manager API only:
-it overrides the documented methods ``start_kernel``, ``shutdown_all``, ``notify_connect`` and
-``cull_kernel_if_idle``, and reads kernels through ``list_kernel_ids``, ``get_kernel`` and
-``kernel_model``; its settings are traitlets configuration (``--RoomKernelManager.ready_pool``).
+it overrides the documented methods ``start_kernel``, ``shutdown_all``, ``notify_connect``,
+``cull_kernel_if_idle`` and ``start_watching_activity`` / ``stop_watching_activity`` (where it
+also listens to each kernel's IOPub channel, ``connect_iopub``, with the kernel's own session),
+and reads kernels through ``list_kernel_ids``, ``get_kernel`` and ``kernel_model``; its
+settings are traitlets configuration (``--RoomKernelManager.ready_pool``, ``cells_to_run``).
 """
 
 from __future__ import annotations
@@ -14,6 +16,7 @@ import os
 import sys
 import time
 
+from jupyter_client.session import Session
 from jupyter_server.services.kernels.kernelmanager import AsyncMappingKernelManager
 from traitlets import Float, Int, TraitError
 
@@ -35,12 +38,17 @@ class RoomKernelManager(AsyncMappingKernelManager):
     just handed to a page):
 
     - **A few notebook runs at a time in the pool.** A kernel for the pool starts only while
-      fewer than ``runs_at_once`` of those kernels are still running their notebook (not yet
-      idle and silent for a second; it waits a minute at most): half the machine's cores, one
-      on two. Voila would start the whole pool at once: the first page of a cold start then
-      waits for every notebook run instead of one, and a pool refilling while a class opens its
-      pages takes every core. A kernel started for a page (the pool empty, or not filled yet)
-      starts at once; kernels that a page is connected to are never waited for.
+      fewer than ``runs_at_once`` of those kernels are still running their notebook (it waits
+      a minute at most): every core while the pool fills for the first time (nobody is in the
+      room yet), half of them after (one on two), when a pool refilling while a class opens
+      its pages would take every core. Voila would start the whole pool at once: the first
+      page of a cold start would then wait for every notebook run instead of one. A kernel
+      started for a page (the pool empty, or not filled yet) starts at once; kernels that a
+      page is connected to are never waited for.
+    - **When a notebook has run.** With ``cells_to_run`` (the number of code cells Voila runs,
+      which ``present.py`` counts), a kernel has run its notebook once it reported itself idle
+      after that many execute requests (its IOPub status messages, counted as they come):
+      exact, at once. Without it, once it is idle and has been silent for a second.
     - **Culling.** Such a kernel counts as idle from the first time the culler sees it outside
       the pool, not from its last message. Voila hands a preheated kernel to a page when it
       serves the page's HTML, and the page connects a second or two later, once its scripts
@@ -52,10 +60,13 @@ class RoomKernelManager(AsyncMappingKernelManager):
       wait for, and the tests).
     """
 
-    runs_at_once = max(1, (os.cpu_count() or 2) // 2)
+    cores = os.cpu_count() or 2
 
     ready_pool = Int(0, help="Print 'present: ready' once this many pool kernels are warm "
                              "(0: never).").tag(config=True)
+    cells_to_run = Int(0, help="How many code cells Voila runs in a kernel for the notebook "
+                               "(0: unknown; a kernel counts as done once idle and silent "
+                               "for a second).").tag(config=True)
     launched_at = Float(0.0, help="When the presenter started (time.time()), for the ready "
                                   "line; 0: when this manager was made.").tag(config=True)
 
@@ -68,10 +79,58 @@ class RoomKernelManager(AsyncMappingKernelManager):
         self._pool_started: list[str] = []
         self._announcer: asyncio.Task | None = None
         self._launched = self.launched_at or time.time()
+        self._ready = False
+        self._cells_run: dict[str, int] = {}  # execute requests each kernel finished
+        self._counters: dict[str, object] = {}  # their IOPub streams
+
+    @property
+    def runs_at_once(self) -> int:
+        """Notebook runs at once in the pool: every core until it is ready, half after."""
+        return self.cores if not self._ready else max(1, self.cores // 2)
+
+    def ran_its_notebook(self, kernel_id: str) -> bool | None:
+        """Whether the kernel has run every cell of the notebook (``cells_to_run``); None when
+        that is not known (no count, or not watched)."""
+        if not self.cells_to_run or kernel_id not in self._cells_run:
+            return None
+        return self._cells_run[kernel_id] >= self.cells_to_run
+
+    def start_watching_activity(self, kernel_id):
+        super().start_watching_activity(kernel_id)
+        if not self.cells_to_run:
+            return
+        kernel = self.get_kernel(kernel_id)
+        session = Session(config=kernel.session.config, key=kernel.session.key)
+        stream = kernel.connect_iopub()
+        self._cells_run[kernel_id] = 0
+
+        def count(parts) -> None:
+            try:
+                _, parts = session.feed_identities(parts)
+                msg = session.deserialize(parts)
+            except Exception:  # noqa: BLE001 -- not a message of this session: not counted
+                return
+            if (msg["header"]["msg_type"] == "status"
+                    and msg["parent_header"].get("msg_type") == "execute_request"
+                    and msg["content"].get("execution_state") == "idle"):
+                self._cells_run[kernel_id] = self._cells_run.get(kernel_id, 0) + 1
+
+        stream.on_recv(count)
+        self._counters[kernel_id] = stream
+
+    def stop_watching_activity(self, kernel_id):
+        stream = self._counters.pop(kernel_id, None)
+        if stream is not None and not stream.socket.closed:
+            stream.close()
+        self._cells_run.pop(kernel_id, None)
+        return super().stop_watching_activity(kernel_id)
 
     def _running_its_notebook(self, kernel_id: str) -> bool:
         if kernel_id in self._ever_connected or kernel_id not in self:
             return False
+        ran = self.ran_its_notebook(kernel_id)
+        if ran is not None:
+            return not ran
         kernel = self.get_kernel(kernel_id)
         try:  # a kernel still being set up has no last activity yet (a TraitError, which
             last = kernel.last_activity  # getattr's default does not catch): it is busy
@@ -89,7 +148,7 @@ class RoomKernelManager(AsyncMappingKernelManager):
             deadline = time.monotonic() + 60.0
             while (not self._closing and time.monotonic() < deadline
                    and self._runs_under_way() >= self.runs_at_once):
-                await asyncio.sleep(0.2)
+                await asyncio.sleep(0.05)
             kernel_id = await super().start_kernel(*args, **kwargs)
         self._started_for_the_pool(kernel_id)
         return kernel_id
@@ -118,17 +177,24 @@ class RoomKernelManager(AsyncMappingKernelManager):
             while waiting and not self._closing and time.monotonic() < deadline:
                 now = datetime.datetime.now(datetime.timezone.utc)
                 waiting = [k for k in waiting  # one shut down meanwhile: not waited for
-                           if k in self and not is_warm(self.kernel_model(k), now)]
+                           if k in self and not self._warm(k, now)]
                 if waiting:
-                    await asyncio.sleep(0.5)
+                    await asyncio.sleep(0.05)
         except Exception as error:  # noqa: BLE001 -- the server's state: not worth a traceback
             _say(f"present: cannot tell whether the kernels are warm ({error!r})")
             return
+        self._ready = True
         if not waiting:
             n = len(self._pool_started)
             _say(f"present: ready, {plural_kernels(n)} warm (the notebook ran in each, "
                  f"{time.time() - self._launched:.0f} s after the start): a page opened now is "
                  "live at once")
+
+    def _warm(self, kernel_id: str, now: datetime.datetime) -> bool:
+        """Whether a pool kernel is done with its notebook: every cell run (exact), else idle
+        and silent for 2 s (:func:`presenter.supervise.is_warm`)."""
+        ran = self.ran_its_notebook(kernel_id)
+        return ran if ran is not None else is_warm(self.kernel_model(kernel_id), now)
 
     async def shutdown_all(self, *args, **kwargs):
         self._closing = True  # kernels Voila still starts to shut them down: at once

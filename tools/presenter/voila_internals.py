@@ -43,9 +43,9 @@ class NotTrustedFilter(logging.Filter):
 
 
 class RoomVoila(Voila):
-    """Voila, its Tornado application built with ``compress_response``, its log without the
-    "not trusted" warnings (:class:`NotTrustedFilter`)."""
+    """Voila, its Tornado application built with ``compress_response``. (Its log, the logger
+    named after the class, which its contents manager logs through too, drops the "not trusted"
+    warnings: :class:`NotTrustedFilter`, added by :func:`presenter.launch.serve`.)"""
 
     def init_settings(self):  # Voila.start builds its tornado Application from these
-        self.log.addFilter(NotTrustedFilter())  # the contents manager logs through this log
         return {**super().init_settings(), "compress_response": True}
