@@ -7,12 +7,11 @@ browser context (empty cache) per page. A page's time runs from asking for its a
 first frame that a key press on a slider changed (pixels and readout), the key being pressed as
 soon as the slider, a drawn figure and a readout are shown.
 
-- **warm**: the server's pool has run the notebook (``present: ready``) and, between samples,
-  the kernel that replaced the one a page took has too; each page is then closed as a tab is,
-  which shuts its kernel down.
-- **cold start**: from launching ``make present`` to the first page live, the page asked for
-  as soon as the server answers: Voila's start, the kernels' start and the notebook's run
-  (the whole pool's at once), the page.
+- **cold start to ready**: from launching ``make present`` (its pool of 10 kernels) to its
+  ``present: ready`` line: Voila's start, every pool kernel started and its notebook run.
+- **warm**: a page asked for then, as the room opens them: the server's pool has run the
+  notebook (``present: ready``) and, between samples, the kernel that replaced the one a page
+  took has too; each page is then closed as a tab is, which shuts its kernel down.
 - **beyond the pool** (``POOL=0``): a kernel started for the page and the notebook run then, as
   without preheating (or for a page asked for while the pool refills).
 
@@ -31,8 +30,9 @@ from .timing import Budget, Row
 
 ROOT = Path(__file__).resolve().parents[1]
 
-#: Issue #14: a page opened on a warm ``make present`` server is live within 2.5 s.
-WARM_BUDGET_S = 2.5
+#: Issue #31: a cold ``make present`` says ``present: ready`` (a pool of 10) within 10 s, and a
+#: page opened then is live within 2 s.
+READY_BUDGET_S, WARM_BUDGET_S = 10.0, 2.0
 NOTEBOOKS = ("01", "02", "03", "04")
 
 
@@ -64,17 +64,12 @@ def _one_notebook(nb: str, browser, bs, ps, base: Path, warm_samples: int,
     launched = time.monotonic()
     server = ps.start_present(nb, env, base, *make_vars, port=bs.free_port())
     try:
-        watch = bs.PageWatch(browser)
-        page = ps.time_to_interactive(watch, server.local_url(), slider, key)
-        live = time.monotonic()
-        ps.close_page(watch, server)  # as a tab closed: its kernel is shut down
-        if page.live_s is None:
-            rows.append(Row(f"{label}: cold start", [], "s", note=f"not live: {page.state()}"))
-        else:
-            rows.append(Row(f"{label}: cold start", [live - launched], "s",
-                            note=f"from `make present`{smaller} to a live slider; the page "
-                                 f"itself {page.live_s:.1f} s"))
         server.wait_ready(timeout=600)
+        ready = time.monotonic() - launched
+        rows.append(Row(f"{label}: cold start to `present: ready`", [ready], "s",
+                        Budget(READY_BUDGET_S),
+                        note=f"from launching `make present`{smaller} to its ready line: "
+                             "Voila's start, every pool kernel started and its notebook run"))
         server.wait_pool_warm(timeout=600)
         samples, shown, failed = [], [], ""
         for _ in range(warm_samples):

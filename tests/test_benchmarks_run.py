@@ -68,10 +68,13 @@ def test_quick_present_benchmark_times_a_page_of_make_present_warm_and_cold():
     assert result.returncode == 0, result.stderr
     rows = {line.split(" | ")[0].removeprefix("| "): line.split(" | ")
             for line in result.stdout.splitlines() if line.startswith("| time to interactive")}
-    for name in ["`make present NB=01`: cold start", "`make present NB=01`: warm server",
+    for name in ["`make present NB=01`: cold start to `present: ready`",
+                 "`make present NB=01`: warm server",
                  "`make present NB=01 POOL=0`: a kernel per page"]:
         cells = rows.get(f"time to interactive, {name}")
         assert cells, f"no row {name!r}:\n{result.stdout}"
         assert cells[1].endswith(" s") and float(cells[1].removesuffix(" s")) > 0, cells
-    assert "≤ 33.7 b (≤ 2.50 s at b = 74.2 ms)" in \
+    assert "≤ 27.0 b (≤ 2.00 s at b = 74.2 ms)" in \
         rows["time to interactive, `make present NB=01`: warm server"][8]
+    assert "≤ 135 b (≤ 10.0 s at b = 74.2 ms)" in \
+        rows["time to interactive, `make present NB=01`: cold start to `present: ready`"][8]
