@@ -4,7 +4,9 @@ settings take effect behind the hub, not only in ``make present``.
 - A login storm: all the students' servers asked for at once all become ready (the recipe's
   ``http_timeout``/``start_timeout``; JupyterHub's defaults lost one of 20 here).
 - The Voila app of notebook 04 under ``/user/NAME/voila/render/...`` shows none of the cells the
-  notebook tags ``hide-in-app`` (read from the notebook, not listed here) and every other one.
+  notebook tags ``hide-in-app`` (read from the notebook, not listed here) and every other one;
+  a student's own HTML export of it keeps them all (the setting is Voila's exporter's only).
+  (The same file in ``jupyter_server_config.d/`` is not read: there, every one is shown.)
 - Kernels talk to their server over ipc, their sockets in the recipe's short runtime folder.
 - The instructor's token does what the course commands need and nothing more.
 - A student logs in through the hub's form in Chromium, lands where the recipe's nbgitpuller
@@ -17,7 +19,6 @@ from __future__ import annotations
 import json
 import re
 import stat
-import time
 import urllib.parse
 
 import nbformat
@@ -29,7 +30,6 @@ from browser.browser_support import (
     lab_run_all,
     wait_kernel_idle,
 )
-from jupyter_client import BlockingKernelClient
 from support.hub import INSTRUCTOR_SCOPES, NOTEBOOKS, request
 
 pytestmark = [pytest.mark.hub, pytest.mark.slow]
@@ -106,6 +106,16 @@ def test_the_voila_app_behind_the_hub_shows_no_hide_in_app_cell(hub, everyone_re
                    for classes in re.findall(r'class="([^"]*)"', page.body.decode()))
     assert rendered == len(shown), \
         f"the page holds {rendered} cells, the notebook {len(shown)} not tagged {HIDDEN}"
+    print(f"\nthe app's page behind the hub: {len(page.body) / 1e3:.0f} kB, {rendered} cells")
+
+    # Only Voila's exporter leaves them out: a student's own export of the notebook from
+    # JupyterLab (File > Save and Export Notebook As > HTML) keeps the worked solution.
+    export = request("GET", hub.server_url(student, f"nbconvert/html/planar3r/notebooks/{APP}"),
+                     hub.instructor_token, timeout=pace.seconds(180))
+    assert export.status == 200, export.body[-2000:]
+    exported = visible_text(export.body.decode())
+    missing = [sample for sample, cell in samples if sample and sample not in exported]
+    assert not missing, f"the HTML export lost cells: {missing}"
 
 
 def test_kernels_talk_to_their_server_over_ipc_in_a_short_runtime_folder(hub, everyone_ready):
@@ -115,18 +125,9 @@ def test_kernels_talk_to_their_server_over_ipc_in_a_short_runtime_folder(hub, ev
     assert started.status == 201, started.body
     kernel = started.json()["id"]
     try:
-        connection = hub.runtime_dir(student) / f"kernel-{kernel}.json"
-        deadline = time.monotonic() + pace.seconds(60)
-        while not connection.exists() and time.monotonic() < deadline:
-            time.sleep(0.1)
         # a client of our own over the connection file's sockets: the kernel answers there
-        client = BlockingKernelClient(connection_file=str(connection))
-        client.load_connection_file()
-        client.start_channels()
-        try:
-            client.wait_for_ready(timeout=pace.seconds(60))
-        finally:
-            client.stop_channels()
+        hub.kernel_client(student, kernel).stop_channels()
+        connection = hub.runtime_dir(student) / f"kernel-{kernel}.json"
         info = json.loads(connection.read_text())
         assert info["transport"] == "ipc", info
         sockets = [f"{info['ip']}-{info[port]}" for port in

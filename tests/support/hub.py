@@ -351,6 +351,37 @@ class Hub:
                            f"{answer.status}, {events[-3:]}")
         return events
 
+    def kernel_client(self, name: str, kernel: str, timeout: float | None = None):
+        """A client of kernel ``kernel`` of ``name``'s server, over the sockets its connection
+        file (in the recipe's runtime folder) names, once the kernel has answered a
+        ``kernel_info`` request: a ``jupyter_client.BlockingKernelClient``, channels started
+        (``stop_channels()`` when done)."""
+        from jupyter_client import BlockingKernelClient
+
+        timeout = pace.seconds(60) if timeout is None else timeout
+        connection = self.runtime_dir(name) / f"kernel-{kernel}.json"
+        deadline = time.monotonic() + timeout
+        while not connection.exists() and time.monotonic() < deadline:
+            time.sleep(0.1)
+        client = BlockingKernelClient(connection_file=str(connection))
+        client.load_connection_file()
+        client.start_channels()
+        # not client.wait_for_ready(): without a kernel manager it takes a heartbeat not yet
+        # beating (a busy machine) for a dead kernel
+        while True:
+            asked = client.kernel_info()
+            try:
+                while True:
+                    reply = client.get_shell_msg(timeout=min(2.0, max(0.1, deadline -
+                                                                      time.monotonic())))
+                    if reply["parent_header"].get("msg_id") == asked:
+                        return client
+            except Exception:  # queue.Empty: ask again until the deadline
+                if time.monotonic() > deadline:
+                    client.stop_channels()
+                    raise HubError(pace.describe() + f": kernel {kernel} of {name} did not "
+                                   f"answer within {timeout:.0f} s") from None
+
     def home(self, name: str) -> Path:
         return self.base / "h" / name
 
