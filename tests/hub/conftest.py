@@ -13,14 +13,14 @@ What a test gets:
   into ``~/planar3r`` as the recipe's nbgitpuller link does; ``hub.call(method, path, body)``
   any hub API call with the harness's own admin token.
 - ``hub_page``: a fresh Chromium page (only 127.0.0.1 reachable, JavaScript and kernel errors
-  collected: a ``PageWatch``); ``hub.log_in(hub_page.page, name)`` logs a student in through
-  the hub's login form.
+  collected: a ``support.browser.PageWatch``); ``hub.log_in(hub_page.page, name)`` logs a
+  student in through the hub's login form.
 """
 
 from __future__ import annotations
 
 import pytest
-from browser.browser_support import PageWatch, chromium_or_skip, launch_chromium
+from support.browser import PageWatch, chromium_or_skip, launch_chromium
 from support.hub import Hub, proxy_or_skip
 
 #: Students on the group's hub.

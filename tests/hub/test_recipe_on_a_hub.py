@@ -22,9 +22,9 @@ import stat
 import urllib.parse
 
 import nbformat
-import pace
 import pytest
-from browser.browser_support import (
+from support import pace
+from support.browser import (
     ExplorerView,
     assert_no_errors_on_page,
     lab_run_all,

@@ -47,11 +47,7 @@ import urllib.request
 from dataclasses import dataclass, field
 from pathlib import Path
 
-try:  # the tests' helpers in one package (tests/support/), once pace and reaper move there
-    from . import pace, reaper  # type: ignore[attr-defined]
-except ImportError:
-    import pace
-    import reaper
+from . import pace, reaper
 
 ROOT = Path(__file__).resolve().parents[2]
 DEPLOY = ROOT / "deploy"
@@ -476,7 +472,7 @@ def _stopped_with_parent() -> None:
 def _config(*, base: Path, url: str, hub_port: int, api_port: int, proxy: str,
             service_token: str, allowed: list[str], course_repo: str) -> str:
     """The test hub's config: the recipe, then what a test changes."""
-    from browser.browser_support import LAB_SETTINGS  # JupyterLab's settings for a robot
+    from .browser import LAB_SETTINGS  # JupyterLab's settings for a robot
 
     return f'''# written by tests/support/hub.py: the recipe, then what a test must change
 import json, os
