@@ -165,6 +165,7 @@ def test_the_instructor_token_can_run_the_course_commands_and_nothing_more(hub, 
 def test_a_student_logs_in_and_moves_a_live_slider_in_jupyterlab(hub, everyone_ready,
                                                                  hub_page):
     student, page = hub.students[3], hub_page.page
+    page.set_viewport_size({"width": 1280, "height": 1400})  # room for the whole explorer
     hub.log_in(page, student)
     # the recipe's link: nbgitpuller pulls the course, then JupyterLab opens its first notebook
     first = urllib.parse.quote("planar3r/notebooks/01_workspaces.ipynb")
@@ -173,10 +174,13 @@ def test_a_student_logs_in_and_moves_a_live_slider_in_jupyterlab(hub, everyone_r
     panel.wait_for()
     wait_kernel_idle(page)
     lab_run_all(page, panel)
+    slider = "l3 [m]"
+    label = page.locator(".widget-slider .widget-label").filter(has_text=slider)
     explorer = ExplorerView(page, panel.locator(".jp-OutputArea-output").filter(
-        has=page.locator(".jupyter-matplotlib")).last)
+        has=page.locator(".jupyter-matplotlib")).filter(has=label).last)
+    explorer.scope.scroll_into_view_if_needed()  # JupyterLab draws only the cells in view
     explorer.wait_shown()
     before_png, before_text = explorer.canvas_png(), explorer.readout_text()
-    explorer.press("l3 [m]", "ArrowRight", 2)
+    explorer.press(slider, "ArrowRight", 2)
     explorer.wait_for_change(before_png, before_text)
     assert_no_errors_on_page(hub_page, panel)
