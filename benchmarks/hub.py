@@ -148,11 +148,13 @@ def _storm_rows(hub, sizes) -> tuple[list[Row], dict[str, float]]:
                     "proxy": sum(pss_mb(p) for p in kinds["proxy"]),
                     "servers": len(kinds["server"])}
         hub.stop_servers(names)
+        print(f"hub benchmark: {size} at once, the last ready after {max(samples):.0f} s",
+              file=sys.stderr, flush=True)
     return rows, most
 
 
 def _seat_rows(hub, seats: int) -> list[Row]:
-    import pace
+    from support import pace
     from support.hub import request
 
     running = hub.students[:10]
@@ -229,8 +231,9 @@ def rows(quick: bool = False) -> list[Row]:
         return [Row("hub: time to a ready server", [], "s", note=f"not measured: {missing}")]
     hub = support.Hub.start(students=max(sizes), prefix="p3b-")
     try:
-        out, most = _storm_rows(hub, sizes)
         seats = _seat_rows(hub, seats=2 if quick else 3)
+        print("hub benchmark: seats measured", file=sys.stderr, flush=True)
+        out, most = _storm_rows(hub, sizes)
         out += seats
         out += [Row("hub: memory, the hub (JupyterHub)", [most["hub"]], "MiB",
                     note=f"PSS with {most['servers']} servers running"),

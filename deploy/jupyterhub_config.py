@@ -75,8 +75,9 @@ c.Spawner.default_url = "/git-pull?" + urlencode(
 
 
 def runtime_dir(spawner) -> str:
-    """The user's Jupyter runtime folder: ``RUNTIME_ROOT/<16 hex digits>``, 30 bytes or so, so
-    that a kernel's socket ``kernel-<uuid>-ipc-<n>`` in it stays far below 107 bytes."""
+    """The user's Jupyter runtime folder: ``RUNTIME_ROOT/<16 hex digits>`` (29 bytes under
+    /run/jupyter), so that a kernel's socket ``kernel-<uuid>-ipc-<n>`` in it (79 bytes) stays
+    below Linux's 107 whatever the user's name."""
     digest = hashlib.sha256(spawner.user.name.encode()).hexdigest()[:16]
     return os.path.join(RUNTIME_ROOT, digest)
 
