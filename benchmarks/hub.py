@@ -39,8 +39,10 @@ NOTEBOOK = "04_minimum_time_trajectory.ipynb"
 #: The sizing rows: machines of these sizes (GiB), of which this much is the system's (MiB).
 MACHINES_GIB = (8, 16, 32, 64)
 SYSTEM_MIB = 1024
-#: Notebooks in the collection: the memory limit leaves room for every one open at once.
+#: Notebooks in the collection: the memory limit leaves room for every one open at once, and
+#: a quarter more (a kernel grows with what its student runs: only 04's is measured).
 COLLECTION = 4
+HEADROOM = 1.25
 
 
 def _support():
@@ -202,14 +204,15 @@ def sizing_rows(seat: Row, server: Row, kernel: Row, app: Row, hub_mib: float,
     """The README's sizing table, from the memory rows: zero-to-jupyterhub's guarantee and
     limit per student, and how many students one machine holds."""
     guarantee = _round_up(seat.worst, 64)
-    limit = _round_up(server.worst + COLLECTION * kernel.worst + app.worst, 256)
+    limit = _round_up(HEADROOM * (server.worst + COLLECTION * kernel.worst + app.worst), 256)
     rows = [
         Row("hub sizing: memory guarantee per student (z2jh singleuser.memory.guarantee)",
             [guarantee], "MiB", note="a seat (the largest measured), rounded up to 64 MiB"),
         Row("hub sizing: memory limit per student (z2jh singleuser.memory.limit)", [limit],
             "MiB", note=f"a server, {COLLECTION} notebook kernels (every notebook of the "
                         f"collection open, each as {NOTEBOOK[:2]}'s) and an app's kernel, "
-                        "rounded up to 256 MiB"),
+                        f"{HEADROOM:g} times that (what a student runs varies), rounded up to "
+                        "256 MiB"),
     ]
     for gib in MACHINES_GIB:
         free = gib * 1024 - SYSTEM_MIB - hub_mib - proxy_mib

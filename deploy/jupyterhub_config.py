@@ -37,11 +37,11 @@ FIRST_PAGE = "lab/tree/planar3r/notebooks/01_workspaces.ipynb"
 INSTRUCTORS = {"instructor"}
 #: A server with no activity (no kernel busy, no page connected) this long is stopped: a lecture.
 IDLE_TIMEOUT = 5400  # s: 90 minutes
-#: Memory per student: a seat (the server, a notebook's kernel, a Voila app's kernel) measured
-#: by ``make bench`` (README, "A course on JupyterHub": the sizing table) is about 0.33 GB; the
-#: limit leaves room for a second notebook open, the guarantee is what the sizing counts.
+#: Memory per student, from ``make bench``'s hub rows (README, "A course on JupyterHub": the
+#: sizing table): the guarantee is a seat (the server, a notebook's kernel, a Voila app's
+#: kernel: 342 MiB measured) rounded up; the limit leaves room for the whole collection open.
 MEM_LIMIT = "1G"
-MEM_GUARANTEE = "512M"
+MEM_GUARANTEE = "384M"
 #: Kernels talk to their server over Unix sockets (deploy/jupyter_server_config.json): each
 #: user's runtime folder (connection files and sockets) under this root, named by a short hash
 #: of the user's name, so that a socket's path fits Linux's 107 bytes whatever the name's length.
@@ -51,7 +51,8 @@ RUNTIME_ROOT = os.environ.get("PLANAR3R_RUNTIME_ROOT", "/run/jupyter")
 AUTHENTICATION = "lti13"
 
 # -- a login storm: a whole class logs in at the start of a lecture --------------------------------
-# Measured on 2 cores (make bench): one server ready in 7-9 s alone, 40 at once in up to 96 s.
+# Measured on 2 cores (make bench, the hub rows): 40 servers asked for at once, all ready after
+# 140 s on a busy machine.
 # JupyterHub's defaults (30 s for the server to answer, 60 s to start) lose servers then.
 c.Spawner.http_timeout = 300  # s: from the process started to its answering HTTP
 c.Spawner.start_timeout = 300  # s: from asking the spawner to its having started the process

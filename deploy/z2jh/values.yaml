@@ -27,7 +27,7 @@ hub:
       admin_users: []  # instructors need no admin rights: their role below
     KubeSpawner:
       # a login storm: a whole class at the start of a lecture (one machine: 40 servers at
-      # once took up to 96 s on 2 cores); JupyterHub's default of 30 s lost servers
+      # once: all ready after 140 s on 2 cores); JupyterHub's default of 30 s lost servers
       http_timeout: 300
   loadRoles:
     # what the course commands (planar3r practice hand-out/collect/return) need, and no more:
@@ -44,11 +44,11 @@ singleuser:
     # path):  jupyter-repo2docker --no-run --user-name jovyan --image-name IMAGE:TAG .
     name: registry.example.org/course/planar3r  # EDIT: where you pushed the image
     tag: "2026.12"  # EDIT: its tag (never "latest": every node must pull the same one)
-  # a seat measured by make bench (server + a notebook's kernel + a Voila app's kernel, PSS)
-  # is about 0.33 GB: the guarantee is what the nodes are sized by, the limit leaves room for a
-  # second notebook (README, the sizing table)
+  # from make bench's hub rows (README, the sizing table): the guarantee, what the nodes are
+  # sized by, is a seat (server + a notebook's kernel + a Voila app's kernel: 342 MiB measured)
+  # rounded up; the limit leaves room for every notebook of the collection open at once
   memory:
-    guarantee: 512M
+    guarantee: 384M
     limit: 1G
   cpu:
     guarantee: 0.05
