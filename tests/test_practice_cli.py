@@ -95,7 +95,8 @@ def read_key(path: Path) -> list[dict]:
 def test_a_roster_gives_one_notebook_per_id_and_the_key_for_the_instructor(roster):
     path, out, stdout = roster
     assert sorted(p.name for p in out.iterdir()) == sorted([f"{i}.ipynb" for i in IDS] +
-                                                          ["key.csv", "secret.txt"])
+                                                          ["key.csv", "roster.csv",
+                                                           "secret.txt"])
     assert stdout.startswith(f"wrote 4 practice notebooks to {out}, and the key "
                              f"{out / 'key.csv'} (with the class's secret beside it")
     rows = read_key(out / "key.csv")
@@ -116,7 +117,10 @@ def test_a_roster_notebook_holds_no_seed_no_key_command_and_no_secret(roster):
     _, out, _ = roster
     secret = (out / "secret.txt").read_text().strip()
     assert len(secret) >= 32
-    assert (out / "secret.txt").stat().st_mode & 0o077 == 0  # the owner's only
+    for private in ("secret.txt", "key.csv", "roster.csv"):  # the owner's only
+        assert (out / private).stat().st_mode & 0o077 == 0, private
+    for student in IDS:  # a student receives it: readable by all, not only its owner
+        assert (out / f"{student}.ipynb").stat().st_mode & 0o777 == 0o644, student
     for row in read_key(out / "key.csv"):
         text = (out / f"{row['id']}.ipynb").read_text()
         assert row["seed"] not in text and secret not in text

@@ -74,12 +74,16 @@ from .key import (
 from .notebook import answer_source, check_source, practice_notebook, setup_source, write_notebook
 from .roster import (
     KEY_FILE,
+    ROSTER_FILE,
     SECRET_FILE,
     RosterError,
+    Student,
     key_rows,
     new_secret,
     notebook_name,
+    read_class,
     read_roster,
+    read_saved_class,
     read_secret,
     roster_seeds,
     student_seed,
@@ -89,9 +93,10 @@ from .roster import (
 __all__ = [
     "ANGLE_TOL_DEG", "ANSWERS", "ANSWERS_MIME", "ANSWER_TAG", "AREA_TOL_M2", "CHECK_TAG",
     "EXAM_REACH_M", "EXAM_VARIABLE", "GRADE_COLUMNS", "H_MAX_DIGITS", "KEY_FILE", "LENGTH_TOL_M",
-    "NAMES", "QUESTIONS", "SECRET_FILE", "T_TOL_S", "Answer", "GradingError", "PracticeKey",
-    "Question", "RosterError", "Verdict", "answer_key", "answer_source", "area_tol", "check",
-    "check_source", "grade_folder", "key_rows", "length_tol", "new_secret", "notebook_name",
-    "practice_notebook", "read_roster", "read_secret", "roster_seeds", "setup_source",
+    "NAMES", "QUESTIONS", "ROSTER_FILE", "SECRET_FILE", "T_TOL_S", "Answer", "GradingError",
+    "PracticeKey", "Question", "RosterError", "Student", "Verdict", "answer_key",
+    "answer_source", "area_tol", "check", "check_source", "grade_folder", "key_rows",
+    "length_tol", "new_secret", "notebook_name", "practice_notebook", "read_class",
+    "read_roster", "read_saved_class", "read_secret", "roster_seeds", "setup_source",
     "student_seed", "verdicts", "write_grades", "write_notebook", "write_roster",
 ]

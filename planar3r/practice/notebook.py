@@ -10,7 +10,7 @@ from pathlib import Path
 from ..core.formats import number
 from ..exam import ExamData
 from ..exam.variant import statement_markdown
-from ._files import write_atomically
+from ._files import STUDENT_MODE, write_atomically
 from .checking import _count
 from .key import (
     ANGLE_TOL_DEG,
@@ -183,9 +183,18 @@ def practice_notebook(data: ExamData, seed: int | None, student: str | None = No
     return nb
 
 
+def notebook_text(data: ExamData, seed: int | None, student: str | None = None) -> str:
+    """The file's text of :func:`practice_notebook` (the same arguments, the same text)."""
+    import nbformat
+
+    text = nbformat.writes(practice_notebook(data, seed, student))
+    return text + "\n" if not text.endswith("\n") else text
+
+
 def write_notebook(path: Path, data: ExamData, seed: int | None,
                    student: str | None = None) -> Path:
-    """Write :func:`practice_notebook` to ``path`` (its folder must exist), atomically; return
+    """Write :func:`practice_notebook` to ``path`` (its folder must exist), atomically, readable
+    by all (:data:`~planar3r.practice._files.STUDENT_MODE`: a student receives it); return
     ``path``.
 
     Raises
@@ -193,7 +202,4 @@ def write_notebook(path: Path, data: ExamData, seed: int | None,
     OSError
         If the file cannot be written.
     """
-    import nbformat
-
-    text = nbformat.writes(practice_notebook(data, seed, student))
-    return write_atomically(Path(path), text + "\n" if not text.endswith("\n") else text)
+    return write_atomically(Path(path), notebook_text(data, seed, student), mode=STUDENT_MODE)

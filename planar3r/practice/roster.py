@@ -14,13 +14,14 @@ import re
 import secrets
 from collections.abc import Callable, Sequence
 from pathlib import Path
-from typing import Any
+from typing import Any, NamedTuple
 
 from ..exam import ExamData
 from ..exam.variant import draw_variant
-from ._files import write_atomically
+from ._files import PRIVATE_MODE, STUDENT_MODE, keep_aside, write_atomically
+from .csvsafe import csv_text, read_cell, read_dicts
 from .key import NAMES, answer_key
-from .notebook import write_notebook
+from .notebook import notebook_text, write_notebook  # noqa: F401 (handed on)
 
 #: Each roster draws an id's variant twice (to keep exams distinct, then to write it): once.
 _draw = functools.lru_cache(maxsize=1024)(draw_variant)
@@ -56,29 +57,110 @@ class RosterError(ValueError):
     """A roster that cannot make a class's practice exams: says which line and why."""
 
 
-def read_roster(path: Path) -> list[str]:
-    """The student ids of a roster: the first column of a CSV file, a header row allowed.
+#: The file, beside ``key.csv``, that keeps the class's roster: each id, the hub user it is, and
+#: what the LMS calls the student (for ``practice export``). The instructor's only.
+ROSTER_FILE = "roster.csv"
 
-    A first row whose first cell is a column name (:data:`HEADER_NAMES`: ``id``, ``student``,
-    ``login``, ``email``, ...) is skipped. Blank lines at the end are ignored.
+#: The columns of ``roster.csv``: the id, its hub user, then what names the student in an LMS.
+ROSTER_COLUMNS = ("id", "hub_user", "name", "first_name", "last_name", "email", "username",
+                  "id_number", "canvas_id", "sis_user_id", "sis_login_id", "section")
+
+#: The roster's column that names each id's hub user, if there is one (case, spaces, ``_`` and
+#: ``-`` ignored): else the hub user is the id itself.
+HUB_USER_HEADERS = frozenset({"hubuser", "jupyterhubuser", "hubusername"})
+
+#: The columns of an LMS's export, and which field of :data:`ROSTER_COLUMNS` each one fills
+#: (case and spaces ignored): Canvas's gradebook export, Moodle's grade export, a plain list.
+FIELD_HEADERS = {
+    "student": "name", "name": "name", "studentname": "name", "fullname": "name",
+    "firstname": "first_name", "lastname": "last_name", "surname": "last_name",
+    "emailaddress": "email", "email": "email", "mail": "email",
+    "username": "username", "login": "username", "user": "username",
+    "idnumber": "id_number",
+    "id": "canvas_id",
+    "sisuserid": "sis_user_id", "sisloginid": "sis_login_id", "section": "section",
+}
+
+#: The column a roster's id is read from by default when it is an LMS's export: Canvas's SIS
+#: Login ID, Moodle's email address.
+LMS_ID_COLUMNS = {"canvas": "SIS Login ID", "moodle": "Email address"}
+
+
+class Student(NamedTuple):
+    """One student of a roster: the id (names the notebook), the hub user whose server gets it,
+    and what the LMS calls them (:data:`ROSTER_COLUMNS` after the first two; empty when the
+    roster does not say)."""
+
+    id: str
+    hub_user: str
+    fields: dict[str, str]
+
+    def row(self) -> list[str]:
+        """The student's row of ``roster.csv``."""
+        return [self.id, self.hub_user, *(self.fields.get(c, "") for c in ROSTER_COLUMNS[2:])]
+
+
+def _key(header: str) -> str:
+    return re.sub(r"[\s_\-]", "", header.strip().lower())
+
+
+def lms_of(header: Sequence[str]) -> str | None:
+    """Which LMS's export a roster's header row is: ``'canvas'``, ``'moodle'`` or None.
+
+    >>> lms_of(["Student", "ID", "SIS User ID", "SIS Login ID", "Section", "Quiz (12)"])
+    'canvas'
+    >>> lms_of(["First name", "Last name", "ID number", "Email address"]), lms_of(["id"])
+    ('moodle', None)
+    """
+    keys = {_key(h) for h in header}
+    if {"student", "sisloginid", "section"} <= keys:
+        return "canvas"
+    if "emailaddress" in keys and keys & {"firstname", "idnumber", "lastname", "surname"}:
+        return "moodle"
+    return None
+
+
+def _skipped_lms_row(lms: str | None, row: list[str]) -> bool:
+    """A row of an LMS's export that is not a student: Canvas's "Points Possible" row, its
+    rows with an empty first cell ("Manual Posting", "Muted") and its test student."""
+    if lms != "canvas":
+        return False
+    first = row[0].strip() if row else ""
+    return first in ("", "Points Possible") or first == "Student, Test"
+
+
+def read_class(path: Path, id_column: str | None = None) -> list[Student]:
+    """The students of a roster: a CSV file of ids, or an LMS's export.
+
+    A plain roster has the ids in its first column; a first row whose first cell is a column
+    name (:data:`HEADER_NAMES`: ``id``, ``student``, ``login``, ``email``, ...) is its header.
+    A Canvas gradebook export (Student, ID, SIS User ID, SIS Login ID, Section, ...) or a
+    Moodle grade export (First name, Last name, ID number, ..., Email address) is recognised
+    by its header (:func:`lms_of`); its ids are in :data:`LMS_ID_COLUMNS` (Canvas's "SIS Login
+    ID", Moodle's "Email address"), and Canvas's "Points Possible" and posting rows and its
+    test student are skipped. ``id_column`` names the column of the ids instead (the first
+    row is then the header). A column ``hub_user`` names each id's hub user (default: the id).
+    Blank lines are ignored; cells are read back as :mod:`.csvsafe` writes them.
 
     Raises
     ------
     RosterError
-        If an id is empty (a blank line or an empty first cell), is not a file name
-        (:data:`STUDENT_ID`), or appears twice (also when two differ only in case, as their
-        notebooks would be one file on some systems); if there is no id at all.
+        If an id is empty, is not a file name (:data:`STUDENT_ID`), or appears twice (also
+        when two differ only in case, as their notebooks would be one file on some systems);
+        if there is no id at all; if ``id_column`` is not a column of it.
     OSError
         If the file cannot be read.
 
     Examples
     --------
-    >>> import tempfile, os
+    >>> import tempfile
     >>> with tempfile.TemporaryDirectory() as folder:
-    ...     roster = Path(folder) / "class.csv"
-    ...     _ = roster.write_text("student_id,name\\ns001,Ada\\ns002,Alan\\n")
-    ...     read_roster(roster)
-    ['s001', 's002']
+    ...     roster = Path(folder) / "canvas.csv"
+    ...     _ = roster.write_text("Student,ID,SIS User ID,SIS Login ID,Section\\n"
+    ...                           "    Points Possible,,,,\\n"
+    ...                           '"Lovelace, Ada",101,S1,ada,Robotics I\\n')
+    ...     [(s.id, s.hub_user, s.fields["name"]) for s in read_class(roster)]
+    [('ada', 'ada', 'Lovelace, Ada')]
     """
     try:
         text = Path(path).read_text(encoding="utf-8-sig")
@@ -90,17 +172,46 @@ def read_roster(path: Path) -> list[str]:
     try:
         rows = []
         for row in reader:
-            rows.append((reader.line_num, row))
+            rows.append((reader.line_num, [read_cell(c) for c in row]))
     except csv.Error as error:
         raise RosterError(f"{path}, line {reader.line_num}: not CSV ({error})") from None
+    rows = [(line, row) for line, row in rows if any(cell.strip() for cell in row)] \
+        if id_column is not None or (rows and lms_of(rows[0][1])) else rows
     while rows and not any(cell.strip() for cell in rows[-1][1]):
         rows.pop()
-    ids: list[str] = []
+    header: list[str] | None = None
+    lms = lms_of(rows[0][1]) if rows else None
+    column = 0
+    if id_column is not None or lms is not None:
+        header = rows[0][1] if rows else []
+        wanted = id_column if id_column is not None else LMS_ID_COLUMNS[lms]
+        matches = [k for k, h in enumerate(header) if _key(h) == _key(wanted)]
+        if not matches:
+            raise RosterError(f"{path} has no column {wanted!r} (--id-column; its columns: "
+                              f"{', '.join(repr(h) for h in header[:12])})")
+        column = matches[0]
+    elif rows and re.sub(r"[\s_\-]", "", (rows[0][1][0] if rows[0][1] else "").strip(
+            " \t").lower()) in HEADER_NAMES:
+        header = rows[0][1]
+    fields_of: dict[int, str] = {}
+    user_column = None
+    if header is not None:
+        for k, h in enumerate(header):
+            if _key(h) in HUB_USER_HEADERS and user_column is None:
+                user_column = k
+            field = FIELD_HEADERS.get(_key(h))
+            if field == "canvas_id" and lms != "canvas":
+                continue
+            if field is not None and field not in fields_of.values():
+                fields_of[k] = field
+    students: list[Student] = []
     seen: dict[str, tuple[str, int]] = {}
     for index, (line, row) in enumerate(rows):
-        first = row[0].strip(" \t") if row else ""
-        if index == 0 and re.sub(r"[\s_\-]", "", first.lower()) in HEADER_NAMES:
+        if header is not None and index == 0:
             continue
+        if _skipped_lms_row(lms, row):
+            continue
+        first = row[column].strip(" \t") if len(row) > column else ""
         if not first:
             raise RosterError(f"{path}, line {line}: empty student id")
         if not STUDENT_ID.fullmatch(first):
@@ -114,10 +225,45 @@ def read_roster(path: Path) -> list[str]:
             raise RosterError(f"{path}, lines {other_line} and {line}: student id {first!r} "
                               f"{same}")
         seen[folded] = (first, line)
-        ids.append(first)
-    if not ids:
+        user = row[user_column].strip() if user_column is not None and len(row) > user_column \
+            else ""
+        fields = {field: row[k].strip() for k, field in fields_of.items() if len(row) > k}
+        students.append(Student(first, user or first, fields))
+    if not students:
         raise RosterError(f"{path} has no student ids (one per line, in the first column)")
-    return ids
+    return students
+
+
+def read_roster(path: Path, id_column: str | None = None) -> list[str]:
+    """The student ids of a roster (:func:`read_class`): the first column of a CSV file, a
+    header row allowed, or an LMS's export.
+
+    Examples
+    --------
+    >>> import tempfile, os
+    >>> with tempfile.TemporaryDirectory() as folder:
+    ...     roster = Path(folder) / "class.csv"
+    ...     _ = roster.write_text("student_id,name\\ns001,Ada\\ns002,Alan\\n")
+    ...     read_roster(roster)
+    ['s001', 's002']
+    """
+    return [student.id for student in read_class(path, id_column)]
+
+
+def read_saved_class(folder: Path) -> dict[str, Student]:
+    """The students of a class's ``roster.csv`` (:data:`ROSTER_FILE`) by id; for a folder a
+    roster was written to before there was one, each id of ``key.csv`` as its own hub user."""
+    folder = Path(folder)
+    path = folder / ROSTER_FILE
+    if path.exists():
+        _, rows = read_dicts(path.read_text(encoding="utf-8"))
+        return {r["id"]: Student(r["id"], r.get("hub_user") or r["id"],
+                                 {c: r.get(c, "") for c in ROSTER_COLUMNS[2:]}) for r in rows}
+    key = folder / KEY_FILE
+    if key.exists():
+        _, rows = read_dicts(key.read_text(encoding="utf-8"))
+        return {r["id"]: Student(r["id"], r["id"], {}) for r in rows}
+    return {}
 
 
 def new_secret() -> str:
@@ -178,13 +324,16 @@ def student_seed(student_id: str, attempt: int = 0, *, secret: str) -> int:
 
 
 def roster_seeds(ids: Sequence[str], secret: str | None = None,
-                 seed_of: Callable[[str, int], int] | None = None) -> dict[str, int]:
+                 seed_of: Callable[[str, int], int] | None = None,
+                 fixed: dict[str, int] | None = None) -> dict[str, int]:
     """The seed of each id's exam, no two exams the same.
 
     Each id gets ``seed_of(id, 0)`` (default: :func:`student_seed` under ``secret``); should two
     ids come to the same exam (the same seed, or the same drawn data), the one later in sorted
     order takes ``seed_of(id, 1)``, ``2``, ... until its exam is new. So an id's seed depends on
-    the other ids only in that (astronomically rare) case, never on their order.
+    the other ids only in that (astronomically rare) case, never on their order. The ids of
+    ``fixed`` (a class's key, when late enrolees join it) keep their seeds: the others come
+    after them.
 
     Examples
     --------
@@ -203,7 +352,11 @@ def roster_seeds(ids: Sequence[str], secret: str | None = None,
     taken: dict[ExamData, str] = {}
     used: set[int] = set()
     seeds: dict[str, int] = {}
-    for student in sorted(ids):
+    for student, seed in (fixed or {}).items():
+        used.add(seed)
+        taken[_draw(seed)] = student
+        seeds[student] = seed
+    for student in sorted(set(ids) - set(seeds)):
         attempt = 0
         while True:
             seed = seed_of(student, attempt)
@@ -239,15 +392,69 @@ def key_rows(seeds: dict[str, int]) -> list[list[str]]:
     return [key_row(student, seed) for student, seed in seeds.items()]
 
 
-def write_roster(ids: Sequence[str], folder: Path, secret: str | None = None,
-                 progress: Callable[[int, int], None] | None = None) -> tuple[list[Path], Path]:
-    """Write ``folder/<id>.ipynb`` for each id, and the instructor's ``folder/key.csv`` and
-    ``folder/secret.txt``.
+class Written(NamedTuple):
+    """What :func:`write_roster` did: the notebooks it wrote, those it left as they were, those
+    it kept aside (in ``kept/``) before replacing them, and the key."""
+
+    written: list[Path]
+    left: list[Path]
+    kept: list[Path]
+    key: Path
+
+
+def read_key_rows(folder: Path) -> list[list[str]]:
+    """The rows of a class's ``key.csv`` after its header, cells as written (none if there is
+    no key).
+
+    Raises
+    ------
+    RosterError
+        If ``key.csv`` is not a roster's key.
+    """
+    path = Path(folder) / KEY_FILE
+    if not path.exists():
+        return []
+    text = path.read_text(encoding="utf-8")
+    header, rows = read_dicts(text)
+    if header[:2] != ["id", "seed"]:
+        raise RosterError(f"{path} is not a roster's key (its columns are not "
+                          f"{', '.join(KEY_COLUMNS)})")
+    out = []
+    for row in rows:
+        if not row["seed"].isascii() or not row["seed"].isdigit():
+            raise RosterError(f"{path}: the seed of {row['id']!r} is not a seed")
+        out.append([row.get(c, "") for c in KEY_COLUMNS])
+    return out
+
+
+def _save_roster(folder: Path, students: Sequence[Student]) -> None:
+    """``roster.csv``: the students already in it, each updated from ``students``, then the
+    new ones (an id never leaves it)."""
+    saved = read_saved_class(folder) if (Path(folder) / ROSTER_FILE).exists() else {}
+    merged = dict(saved)
+    for student in students:
+        merged[student.id] = student
+    text = csv_text(ROSTER_COLUMNS, [s.row() for s in merged.values()])
+    path = Path(folder) / ROSTER_FILE
+    if not path.exists() or path.read_text(encoding="utf-8") != text:
+        write_atomically(path, text, mode=PRIVATE_MODE)
+
+
+def write_roster(students: Sequence[str | Student], folder: Path, secret: str | None = None,
+                 progress: Callable[[int, int], None] | None = None,
+                 replace: bool = False) -> Written:
+    """Write ``folder/<id>.ipynb`` for each student, and the instructor's ``folder/key.csv``,
+    ``folder/roster.csv`` and ``folder/secret.txt``; run again, add the students not there yet.
+
+    Nothing already written is changed: a notebook that exists is left as it is (it may hold a
+    student's answers), and the rows of ``key.csv`` are kept as they are, the new students'
+    appended, with seeds that give them exams of their own. So a roster with late enrolees
+    added, or the same roster after an interruption at any point, can be written again.
 
     Parameters
     ----------
-    ids : sequence of str
-        Student ids (as :func:`read_roster` gives them).
+    students : sequence of str or Student
+        Student ids (as :func:`read_roster` gives them) or students (:func:`read_class`).
     folder : Path
         An existing folder.
     secret : str, optional
@@ -255,16 +462,21 @@ def write_roster(ids: Sequence[str], folder: Path, secret: str | None = None,
         there is one (so a roster written again gives the same exams), else a new one.
     progress : callable, optional
         Called as ``progress(done, total)`` after each notebook.
+    replace : bool
+        Replace the key by this roster's (the old one kept in ``kept/``), and every notebook of
+        its students by a new one, each that differs from it first kept in ``kept/``. The ids
+        in the old key keep their seeds.
 
     Returns
     -------
-    notebooks : list of Path
-        In the order of ``ids``. No notebook holds its seed or the secret.
-    key : Path
-        ``key.csv``: a header :data:`KEY_COLUMNS`, then one row per id (numbers at full
-        precision; lists of pairs as JSON; units as in :data:`ANSWERS`). Beside it
-        ``secret.txt`` (readable by its owner only). Every file is written atomically
+    Written
+        The notebooks written, left and kept aside, and ``key.csv``: a header
+        :data:`KEY_COLUMNS`, then one row per id (numbers at full precision; lists of pairs as
+        JSON; units as in :data:`ANSWERS`). Notebooks are readable by all (a student receives
+        them: :data:`STUDENT_MODE`), ``key.csv``, ``roster.csv`` and ``secret.txt`` by their
+        owner only. Every file is written atomically
         (:func:`~planar3r.practice._files.write_atomically`), the secret first, the key last.
+        No notebook holds its seed or the secret.
 
     Raises
     ------
@@ -272,27 +484,60 @@ def write_roster(ids: Sequence[str], folder: Path, secret: str | None = None,
         If a file cannot be written.
     ValueError
         If ``secret`` (or the one in ``folder/secret.txt``) is not a secret.
+    RosterError
+        If ``key.csv`` is not a roster's key.
     """
     folder = Path(folder)
+    students = [s if isinstance(s, Student) else Student(s, s, {}) for s in students]
+    ids = [s.id for s in students]
     secret_path = folder / SECRET_FILE
     if secret is None:
         secret = read_secret(secret_path) if secret_path.exists() else new_secret()
     secret = check_secret(secret)
-    seeds = roster_seeds(ids, secret)
-    write_atomically(secret_path, secret + "\n", mode=0o600)
-    notebooks, rows = [], []
-    for k, (student, seed) in enumerate(seeds.items(), start=1):
-        data = _draw(seed)
-        notebooks.append(write_notebook(folder / f"{student}.ipynb", data, None, student))
-        rows.append(key_row(student, seed, data))
+    old_rows = read_key_rows(folder)
+    old = {row[0]: row for row in old_rows}
+    fixed = {row[0]: int(row[1]) for row in old_rows}
+    seeds = roster_seeds(ids, secret, fixed=fixed)
+    texts = {}
+    for student in ids:
+        path = folder / f"{student}.ipynb"
+        if replace or not path.exists() or student not in old:
+            texts[student] = notebook_text(_draw(seeds[student]), None, student)
+        if not replace and student not in old and path.exists() \
+                and path.read_bytes() != texts[student].encode("utf-8"):
+            raise RosterError(f"{path} exists and is not the notebook of {student!r} in this "
+                              f"class (another class's, or changed); --force keeps it in "
+                              f"kept/ and writes this class's")
+    if not secret_path.exists() or read_secret(secret_path) != secret:
+        write_atomically(secret_path, secret + "\n", mode=PRIVATE_MODE)
+    _save_roster(folder, students)
+    written, left, kept = [], [], []
+    rows = [] if replace else list(old_rows)
+    for k, student in enumerate(ids, start=1):
+        path = folder / f"{student}.ipynb"
+        if student not in texts:  # in the key, and there: the student's, left as it is
+            left.append(path)
+        else:
+            text = texts[student].encode("utf-8")
+            if path.exists() and path.read_bytes() != text:
+                kept.append(keep_aside(path))
+            if not path.exists() or path.read_bytes() != text:
+                write_atomically(path, text, mode=STUDENT_MODE)
+                written.append(path)
+            else:
+                left.append(path)
+        if replace or student not in old:
+            rows.append(old[student] if student in old else
+                        key_row(student, seeds[student], _draw(seeds[student])))
         if progress is not None:
-            progress(k, len(seeds))
-    text = io.StringIO()
-    writer = csv.writer(text, lineterminator="\n")
-    writer.writerow(KEY_COLUMNS)
-    writer.writerows(rows)
-    key = write_atomically(folder / KEY_FILE, text.getvalue())
-    return notebooks, key
+            progress(k, len(ids))
+    key = folder / KEY_FILE
+    text = csv_text(KEY_COLUMNS, rows)
+    if not key.exists() or key.read_text(encoding="utf-8") != text:
+        if replace and key.exists():
+            kept.append(keep_aside(key))
+        write_atomically(key, text, mode=PRIVATE_MODE)
+    return Written(written, left, kept, key)
 
 
 def notebook_name(seed: int) -> str:
