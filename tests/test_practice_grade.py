@@ -18,7 +18,8 @@ from practice_truth import NAMES, fill, perturbations
 from planar3r.exam import ExamData
 from planar3r.practice.reading import UnreadableError, answers_in_source, evaluate, read_notebook
 
-COLUMNS = ["id", *NAMES, "score", "of", "problem"]
+COLUMNS = ["id", *NAMES, "score", "of", "problem", "saved", "late",
+           "H_expression", "profiles", "uniqueness", "override"]
 
 
 def run(*args: str) -> subprocess.CompletedProcess:
@@ -182,13 +183,18 @@ def test_a_value_the_grader_cannot_compute_is_taken_from_the_check_cells_record(
 def test_the_summary_is_printed_and_written_beside_grades_csv_with_a_chart(graded):
     folder, result, _, _ = graded
     markdown = (folder / "grades.md").read_text()
-    # r1: s001, s002, s006; q_goal: those and s003 (whose last cell was left alone)
-    assert "| `r1` | 3 of 8 |" in markdown and "| `q_goal` | 4 of 8 |" in markdown
-    assert "| `R1` | 2 of 8 | 1 |" in markdown
+    # over the seven handed in (s008 is not): r1: s001, s002, s006; q_goal: those and s003
+    # (whose last cell was left alone)
+    assert "Graded 7 of 8 notebooks" in markdown and "Not handed in (1): s008." in markdown
+    assert "| `r1` | 3 of 7 |" in markdown and "| `q_goal` | 4 of 7 |" in markdown
+    assert "| `R1` | 2 of 7 | 1 |" in markdown
+    # scores handed in: s001 8, s002 8, s003 3, s004 0, s005 0, s006 6, s007 0
+    assert ("mean 3.6, median 3, lowest 0, highest 8, standard deviation 3.46"
+            in markdown), markdown
     assert "Most common hints" in markdown and "add up the link lengths" in markdown
     assert "![Share of the class right per answer](grades.png)" in markdown
     assert (folder / "grades.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
-    for line in ("| `r1` | 3 of 8 |", "Most common hints", "intruder"):
+    for line in ("| `r1` | 3 of 7 |", "Most common hints", "intruder"):
         assert line in result.stdout
 
 

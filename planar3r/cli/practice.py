@@ -200,15 +200,23 @@ def _grade_parser() -> _Parser:
                     "answer cell when it is a value written with numbers, arithmetic and math "
                     "functions, else from what the check cell recorded), and write "
                     "grades.csv (id, one column per answer: right, wrong, missing or "
-                    "unreadable, score, of, problem), a summary beside it (grades.md) and a "
-                    "bar chart of the share right per answer (grades.png). Exit status 0 when "
-                    "every notebook was read, 1 when some could not be, 2 for bad input.")
+                    "unreadable, score, of, problem, saved, late, then the instructor's own "
+                    "columns, kept from the grades.csv before, which is kept in DIR/kept/), a "
+                    "summary beside it (grades.md), a bar chart of the share right per answer "
+                    "(grades.png) and one feedback file per student (DIR/feedback/<id>.md: "
+                    "their verdicts, hints and score; 'practice return' puts them into their "
+                    "servers). Exit status 0 when every notebook was read, 1 when some could "
+                    "not be, 2 for bad input.")
     parser.add_argument("folder", metavar="DIR",
                         help="the folder the roster was written to, with the notebooks handed "
                              "in copied back into it")
     parser.add_argument("--out", metavar="FILE",
                         help="where to write grades.csv (default: DIR/grades.csv); the summary "
                              "and chart go beside it, as FILE with .md and .png")
+    parser.add_argument("--with-solution", action="store_true",
+                        help="add the worked solution of each student's exam to their "
+                             "feedback file (without it, the feedback gives verdicts and hints "
+                             "only)")
     return parser
 
 
@@ -231,18 +239,27 @@ def _run_grade(argv: Sequence[str]) -> int:
         _fail(prog, f"--out: {out} is a folder, not a file")
     if not out.parent.is_dir():
         _fail(prog, f"--out: the folder {out.parent} does not exist")
+    from ..practice.feedback import FEEDBACK_DIR, write_feedback
+
     try:
-        total = len(grading.read_key(folder))
-        report = grading.grade_folder(folder, progress=_progress_bar("grading", total))
+        key = grading.read_key(folder)
+        report = grading.grade_folder(folder, progress=_progress_bar("grading", len(key)))
     except grading.GradingError as error:
-        _fail(prog, str(error))
+        _fail(prog, escaping.terminal_text(str(error)))
     try:
         written, markdown, chart = grading.write_grades(report, out)
     except OSError as error:
         _fail(prog, f"--out: cannot write {out}: {error.strerror or error}")
+    try:
+        feedback = write_feedback(report, folder, {s: data for s, data, _ in key},
+                                  args.with_solution)
+    except OSError as error:
+        _fail(prog, f"cannot write {folder / FEEDBACK_DIR}: {error.strerror or error}")
     for line in grading.summary_lines(report):
-        sys.stdout.write(line + "\n")
-    sys.stdout.write(f"\nwrote {written}, the summary {markdown} and its chart {chart}\n")
+        sys.stdout.write(escaping.terminal_text(line) + "\n")
+    sys.stdout.write(f"\nwrote {written}, the summary {markdown} and its chart {chart}, and "
+                     f"{len(feedback)} feedback files to {folder / FEEDBACK_DIR}\n")
     for student in report.unknown:
-        sys.stderr.write(f"{prog}: {student}.ipynb: {student!r} is not in the key, not graded\n")
+        shown = escaping.terminal_text(student)
+        sys.stderr.write(f"{prog}: {shown}.ipynb: '{shown}' is not in the key, not graded\n")
     return 1 if report.unread else 0
