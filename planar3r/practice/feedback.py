@@ -71,10 +71,10 @@ def feedback_markdown(row: Row, data: ExamData | None = None,
     lines += ["| answer | what it is | verdict | hint |", "|---|---|---|---|"]
     for name in NAMES:
         mark = row.marks[name]
-        hint = row.hints.get(name, "") if mark == "wrong" else \
-            row.reasons.get(name, "") if mark == "unreadable" else ""
-        lines.append(f"| `{name}` | {ANSWERS[name].what} | {VERDICT_WORDS[mark]} | "
-                     f"{markdown_text(hint)} |")
+        # a hint is the checker's own words; why an answer is unreadable may quote the student
+        hint = row.hints.get(name, "").replace("|", "\\|") if mark == "wrong" else \
+            markdown_text(row.reasons.get(name, "")) if mark == "unreadable" else ""
+        lines.append(f"| `{name}` | {ANSWERS[name].what} | {VERDICT_WORDS[mark]} | {hint} |")
     if row.problem and row.handed_in:
         lines += ["", f"Reading your notebook: {markdown_text(row.problem)}."]
     lines += ["", "The questions that ask for a sketch or an explanation are read by your "

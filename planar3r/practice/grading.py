@@ -298,7 +298,7 @@ def summary_lines(report: Report) -> list[str]:
         lines += ["", "Most common hints of the wrong answers:", ""]
         for name, hints in wrong:
             for hint, count in hints:
-                lines.append(f"- `{name}` ({count}×): {markdown_text(hint)}")
+                lines.append(f"- `{name}` ({count}×): {hint}")  # the checker's own words
     if handed:
         scores = [row.score for row in handed]
         spread = f", standard deviation {number(statistics.pstdev(scores), 2)}" \
