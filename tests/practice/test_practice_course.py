@@ -12,12 +12,10 @@ from __future__ import annotations
 
 import json
 import time
-from pathlib import Path
 
 import nbformat
 import pace
 import pytest
-from .one_server import jupyter_server
 from practice_truth import NAMES, fill
 
 from planar3r.cli import main
@@ -25,6 +23,8 @@ from planar3r.practice.collect import collect, parse_time
 from planar3r.practice.csvsafe import read_dicts
 from planar3r.practice.handout import SERVER_PATH, hand_out
 from planar3r.practice.returning import return_feedback
+
+from .one_server import jupyter_server
 
 pytestmark = pytest.mark.slow
 
