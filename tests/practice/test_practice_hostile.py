@@ -178,6 +178,7 @@ def test_a_roster_interrupted_at_every_write_runs_again_without_force_changing_n
 def test_the_readme_says_what_a_practice_grade_can_and_cannot_certify():
     readme = (ROOT / "README.md").read_text()
     section = readme.split("### Practice exams for a class", 1)[1].split("\n## ", 1)[0]
+    section = " ".join(section.split())
     for words in ("cannot certify", "answer_key(my_exam)", "planar3r solve",
                   "not an exam under supervision"):
         assert words in section, words
