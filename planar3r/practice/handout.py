@@ -58,6 +58,8 @@ def _hand_out_one(student: str, text: bytes, path: str, contents: Contents) -> t
     if model is not None:
         if model.get("type") == "directory":
             return "left as it was", f"{path} is a folder"
+        if not isinstance(model.get("size"), int) or model["size"] > 2 * len(text) + 2**20:
+            return "left as it was", "another file is there"
         found = contents.read_bytes(path)
         raw = found[0] if found else b""
         if raw == text:

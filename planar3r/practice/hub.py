@@ -273,22 +273,49 @@ class Hub:
             time.sleep(0.5)
         raise HubError(f"{name}'s server did not stop within {self.start_timeout:.0f} s")
 
+    def _wait(self, name: str, ready: bool) -> str | None:
+        """Wait until ``name``'s server is ready (``ready``: its URL) or stopped (None)."""
+        deadline = time.monotonic() + self.start_timeout
+        while True:
+            model = self.user(name)
+            if model is None:
+                raise HubError(f"no hub user {name!r}")
+            server = self._server(model)
+            if ready and server and server.get("ready"):
+                return urllib.parse.urljoin(self.url, server.get("url") or f"user/{name}/")
+            if not ready and not server and not model.get("pending"):
+                return None
+            if time.monotonic() > deadline:
+                raise HubError(f"{name}'s server did not {'start' if ready else 'stop'} within "
+                               f"{self.start_timeout:.0f} s")
+            time.sleep(0.5)
+
     @contextlib.contextmanager
     def seat(self, name: str) -> Iterator[Contents]:
         """``name``'s server's contents for the ``with`` block: started through the hub if it
-        is stopped (and stopped again after), used as it is if it runs.
+        is stopped (and stopped again after), used as it is if it runs or is starting (the
+        student's: left running).
 
         Raises
         ------
         HubError
             If there is no such hub user, or their server cannot be started.
         """
-        if self.user(name) is None:
+        model = self.user(name)
+        if model is None:
             raise HubError(f"no hub user {name!r}")
-        url = self.server_url(name)
-        started = url is None
-        if started:
+        server = self._server(model)
+        pending = model.get("pending") or (server or {}).get("pending")
+        started = False
+        if server and server.get("ready") and not pending:
+            url = urllib.parse.urljoin(self.url, server.get("url") or f"user/{name}/")
+        elif pending == "spawn":
+            url = self._wait(name, ready=True)
+        else:
+            if pending == "stop":
+                self._wait(name, ready=False)
             url = self.start(name)
+            started = True
         try:
             yield Contents(url, self.token)
         finally:
