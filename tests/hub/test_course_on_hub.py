@@ -15,14 +15,13 @@ import json
 import os
 import subprocess
 import sys
-from pathlib import Path
 
 import nbformat
 import pace
 import pytest
+from browser.browser_support import PageWatch, assert_no_errors_on_page, wait_kernel_idle
 from practice_truth import NAMES, fill
 
-from browser.browser_support import PageWatch, assert_no_errors_on_page, wait_kernel_idle
 from planar3r.practice.csvsafe import read_dicts
 
 pytestmark = [pytest.mark.hub, pytest.mark.slow]
