@@ -166,7 +166,7 @@ def write_figures(data: ExamData, directory: Path) -> list[Path]:
     list of Path
         The files written: ``workspaces.png``, ``manipulability.png``, ``profiles.png``.
     """
-    from . import plotting
+    from .. import plotting
 
     directory.mkdir(parents=True, exist_ok=True)
     arm = data.arm
