@@ -17,10 +17,10 @@ import subprocess
 import sys
 
 import nbformat
-import pace
 import pytest
-from browser.browser_support import PageWatch, assert_no_errors_on_page, wait_kernel_idle
-from practice_truth import NAMES, fill
+from support import pace
+from support.browser import PageWatch, assert_no_errors_on_page, wait_kernel_idle
+from support.practice_truth import NAMES, fill
 
 from planar3r.practice.csvsafe import read_dicts
 
