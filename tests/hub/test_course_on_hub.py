@@ -20,7 +20,7 @@ import nbformat
 import pytest
 from support import pace
 from support.browser import PageWatch, assert_no_errors_on_page, wait_kernel_idle
-from support.practice_truth import NAMES, fill
+from support.practice_truth import NAMES
 
 from planar3r.practice.csvsafe import read_dicts
 
@@ -41,19 +41,25 @@ def running(hub, name: str) -> bool:
     return hub.server_model(name) is not None
 
 
+#: The students this module's scenario singles out (the recipe's tests use s01..s04): one who
+#: answers in Chromium, one whose server is stopped before collect, one whose notebook holds
+#: code, and those whose servers are stopped before the hand-out.
+STUDENT, STOPPED, HOSTILE, OFF = "s05", "s06", "s07", ("s09", "s10")
+
+
 @pytest.fixture(scope="module")
 def course(hub, tmp_path_factory):
-    """The class handed out: the roster names each id's hub user; a few servers run, the
-    others are stopped (hand-out starts those and stops them again)."""
+    """The class handed out: the roster names each id's hub user; most servers run, two are
+    stopped (hand-out starts those and stops them again)."""
     base = tmp_path_factory.mktemp("course")
     roster = base / "class.csv"
     roster.write_text("id,hub_user\n" + "".join(f"id-{name},{name}\n" for name in hub.students))
     folder = base / "class"
     made = planar3r(hub, "practice", "--roster", str(roster), "--out", str(folder))
     assert made.returncode == 0, made.stderr
-    up = hub.students[:3]
+    up = [name for name in hub.students if name not in OFF]
     hub.start_servers(up)
-    hub.stop_servers(hub.students[3:])
+    hub.stop_servers(list(OFF))
     handed = planar3r(hub, "practice", "hand-out", str(folder), "--hub", hub.url, "--jobs", "5")
     due = datetime.datetime.now(datetime.timezone.utc)
     return folder, handed, up, due
@@ -98,7 +104,7 @@ def answered(hub, course, student_page):
     and question 5 (T right), runs their check cells, saves."""
     hub_page = student_page
     folder, *_ = course
-    student = hub.students[0]
+    student = STUDENT
     key = {r["id"]: r for r in read_dicts((folder / "key.csv").read_text())[1]}[f"id-{student}"]
     answers = {n: json.loads(key[n]) for n in NAMES}
     nb = nbformat.read(folder / f"id-{student}.ipynb", as_version=4)
@@ -134,14 +140,14 @@ def collected(hub, course, answered, tmp_path_factory):
     would leave a trace if it ran; then collect, with the due time set before the first
     student saved."""
     folder, _, _, due = course
-    stopped, hostile = hub.students[1], hub.students[2]
+    stopped, hostile = STOPPED, HOSTILE
     marker = tmp_path_factory.mktemp("trace") / "ran.txt"
     path = hub.home(hostile) / NOTEBOOK
     nb = nbformat.read(path, as_version=4)
-    fill(nb, {"r1": 0.5})
-    for cell in nb.cells:
-        if "answer" in cell.metadata.get("tags", []):
-            cell.source = f"__import__('os').system('touch {marker}')\n" + cell.source
+    answers = [cell for cell in nb.cells if "answer" in cell.metadata.get("tags", [])]
+    answers[0].source = (f"r1 = __import__('os').system('touch {marker}')\n"
+                         f"R1 = open({str(marker)!r}, 'w').write('ran')")
+    answers[1].source = f"import os\nos.system('touch {marker}')\nsecondary = [(0, 1)]"
     nb.cells.insert(0, nbformat.v4.new_code_cell(f"open({str(marker)!r}, 'w').write('ran')"))
     nbformat.write(nb, path)
     hub.stop_servers([stopped])
@@ -182,7 +188,9 @@ def test_grade_then_return_puts_each_feedback_file_into_its_students_server(
     first = grades[f"id-{answered}"]
     assert (first["r1"], first["R1"], first["T"], first["score"]) == \
         ("right", "wrong", "right", "2")
-    assert grades[f"id-{collected[3]}"]["r1"] == "unreadable" and not marker.exists()
+    hostile = grades[f"id-{HOSTILE}"]
+    assert (hostile["r1"], hostile["R1"]) == ("unreadable", "unreadable"), hostile
+    assert "calls" in hostile["problem"] and not marker.exists()
     returned = planar3r(hub, "practice", "return", str(folder), "--hub", hub.url, "--jobs", "5")
     assert returned.returncode == 0, returned.stderr
     for name in hub.students:

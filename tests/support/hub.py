@@ -445,7 +445,7 @@ def _stopped_with_parent() -> None:
 def _config(*, base: Path, url: str, hub_port: int, api_port: int, proxy: str,
             service_token: str, allowed: list[str], course_repo: str) -> str:
     """The test hub's config: the recipe, then what a test changes."""
-    from browser.browser_support import LAB_SETTINGS  # JupyterLab's settings for a robot
+    from .browser import LAB_SETTINGS  # JupyterLab's settings for a robot
 
     return f'''# written by tests/support/hub.py: the recipe, then what a test must change
 import json, os
