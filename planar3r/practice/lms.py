@@ -10,10 +10,10 @@ handed nothing in has 0.
 - **Canvas** (its gradebook export's layout, which its import reads): ``Student``, ``ID``, ``SIS
   User ID``, ``SIS Login ID``, ``Section``, then the assignment's column (the total, which
   Canvas imports: a new assignment of that name, or the existing one ``Name (id)``), then
-  read-only columns -- each answer's points as ``NAME: r1 Current Points``, the percentage as
-  ``NAME Current Score`` -- that Canvas shows and does not import, as it does with its own
-  totals; a second row, ``Points Possible``, gives the assignment's points (``(read only)``
-  under the others).
+  columns to read -- each answer's points as ``NAME: r1 Current Points``, the percentage as
+  ``NAME Current Score`` -- named as Canvas names the totals it computes itself, and marked
+  ``(read only)`` in the second row, ``Points Possible``, as Canvas marks those; that row gives
+  the assignment's points.
 - **Moodle** (its grade import's CSV): one row per student keyed by ``Username``, ``Email
   address`` or ``ID number`` (whichever the roster gave; the import's "Map from"/"Map to"), then
   the total (the grade item to map it to), each answer's points and the percentage (mapped or
