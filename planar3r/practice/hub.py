@@ -296,12 +296,18 @@ class Hub:
         is stopped (and stopped again after), used as it is if it runs or is starting (the
         student's: left running).
 
+        A name the hub does not know is tried in lower case (JupyterHub's authenticators
+        normalise user names so), so that a roster's ids ``S-003`` reach user ``s-003``.
+
         Raises
         ------
         HubError
             If there is no such hub user, or their server cannot be started.
         """
         model = self.user(name)
+        if model is None and name.lower() != name:  # the hub's own names are lowercase
+            name = name.lower()
+            model = self.user(name)
         if model is None:
             raise HubError(f"no hub user {name!r}")
         server = self._server(model)
