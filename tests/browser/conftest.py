@@ -8,6 +8,8 @@ Without Chromium the tests skip, saying how to get it; with PLANAR3R_REQUIRE_BRO
 
 from __future__ import annotations
 
+import shutil
+
 import pytest
 from support.browser import (
     NOTEBOOKS,
@@ -57,9 +59,12 @@ def voila(chromium_path, jupyter_dirs):
 
 @pytest.fixture(scope="session")
 def lab(chromium_path, jupyter_dirs):
-    """JupyterLab serving notebooks/, in a workspace of its own."""
+    """JupyterLab serving a copy of notebooks/, in a workspace of its own (a notebook run there
+    is saved by JupyterLab's autosave: into the copy, never into the repository)."""
     base, env = jupyter_dirs
-    server = start_lab(NOTEBOOKS, env, base)
+    root = base / "lab-notebooks"
+    shutil.copytree(NOTEBOOKS, root, ignore=shutil.ignore_patterns(".ipynb_checkpoints"))
+    server = start_lab(root, env, base)
     yield server
     server.stop()
 
