@@ -4,23 +4,36 @@ student's exam from the id), one notebook each and the instructor's key."""
 
 from __future__ import annotations
 
-import csv
 import functools
 import hashlib
 import hmac
-import io
 import json
 import re
 import secrets
 from collections.abc import Callable, Sequence
 from pathlib import Path
-from typing import Any
+from typing import Any, NamedTuple
 
 from ..exam import ExamData
 from ..exam.variant import draw_variant
-from ._files import write_atomically
+from ._files import PRIVATE_MODE, STUDENT_MODE, keep_aside, write_atomically
+from .csvsafe import csv_text, read_dicts
 from .key import NAMES, answer_key
-from .notebook import write_notebook
+from .notebook import notebook_text, write_notebook  # noqa: F401 (handed on)
+from .students import (  # noqa: F401 (a roster's names, as before)
+    FIELD_HEADERS,
+    HEADER_NAMES,
+    HUB_USER_HEADERS,
+    LMS_ID_COLUMNS,
+    ROSTER_COLUMNS,
+    ROSTER_FILE,
+    STUDENT_ID,
+    RosterError,
+    Student,
+    lms_of,
+    read_class,
+    read_roster,
+)
 
 #: Each roster draws an id's variant twice (to keep exams distinct, then to write it): once.
 _draw = functools.lru_cache(maxsize=1024)(draw_variant)
@@ -34,15 +47,6 @@ KEY_FILE = "key.csv"
 #: A class secret: this many random bytes, written as hex digits.
 SECRET_BYTES = 32
 
-#: A first row whose first cell is one of these (case, spaces, '_' and '-' ignored) is a header.
-HEADER_NAMES = frozenset({"id", "ids", "studentid", "student", "students", "login", "user",
-                          "username", "userid", "email", "mail", "name", "matricola",
-                          "matriculation", "matrikelnummer", "studentnumber", "number"})
-
-#: A student id names the notebook file: letters, digits and ``. _ - @ +``, not starting with ``.``
-#: (ASCII only, matched in full: no line break or other separator inside).
-STUDENT_ID = re.compile(r"[A-Za-z0-9_@+\-][A-Za-z0-9._@+\-]{0,99}", re.ASCII)
-
 #: The column names of ``key.csv``: the id, the seed, then every answer (lists as JSON), then
 #: the exam's data (:meth:`ExamData.as_dict` as JSON: what ``practice grade`` checks against,
 #: whatever version of the package drew it).
@@ -52,72 +56,20 @@ KEY_COLUMNS = ("id", "seed", *NAMES, "exam")
 SEED_MODULUS = 10**12
 
 
-class RosterError(ValueError):
-    """A roster that cannot make a class's practice exams: says which line and why."""
-
-
-def read_roster(path: Path) -> list[str]:
-    """The student ids of a roster: the first column of a CSV file, a header row allowed.
-
-    A first row whose first cell is a column name (:data:`HEADER_NAMES`: ``id``, ``student``,
-    ``login``, ``email``, ...) is skipped. Blank lines at the end are ignored.
-
-    Raises
-    ------
-    RosterError
-        If an id is empty (a blank line or an empty first cell), is not a file name
-        (:data:`STUDENT_ID`), or appears twice (also when two differ only in case, as their
-        notebooks would be one file on some systems); if there is no id at all.
-    OSError
-        If the file cannot be read.
-
-    Examples
-    --------
-    >>> import tempfile, os
-    >>> with tempfile.TemporaryDirectory() as folder:
-    ...     roster = Path(folder) / "class.csv"
-    ...     _ = roster.write_text("student_id,name\\ns001,Ada\\ns002,Alan\\n")
-    ...     read_roster(roster)
-    ['s001', 's002']
-    """
-    try:
-        text = Path(path).read_text(encoding="utf-8-sig")
-    except UnicodeDecodeError:
-        raise RosterError(f"{path} is not UTF-8 text") from None
-    # csv reads quoted cells whole (a line break inside one stays in the cell, and then in the
-    # id, which is refused), and only \r and \n end a row (not U+2028 or other separators).
-    reader = csv.reader(io.StringIO(text, newline=""))
-    try:
-        rows = []
-        for row in reader:
-            rows.append((reader.line_num, row))
-    except csv.Error as error:
-        raise RosterError(f"{path}, line {reader.line_num}: not CSV ({error})") from None
-    while rows and not any(cell.strip() for cell in rows[-1][1]):
-        rows.pop()
-    ids: list[str] = []
-    seen: dict[str, tuple[str, int]] = {}
-    for index, (line, row) in enumerate(rows):
-        first = row[0].strip(" \t") if row else ""
-        if index == 0 and re.sub(r"[\s_\-]", "", first.lower()) in HEADER_NAMES:
-            continue
-        if not first:
-            raise RosterError(f"{path}, line {line}: empty student id")
-        if not STUDENT_ID.fullmatch(first):
-            raise RosterError(f"{path}, line {line}: student id {first!r} must be letters, "
-                              f"digits and . _ - @ + (not starting with '.'), at most 100 of "
-                              f"them: it names the student's notebook file")
-        folded = first.casefold()
-        if folded in seen:
-            other, other_line = seen[folded]
-            same = "appears twice" if other == first else f"and {other!r} differ only in case"
-            raise RosterError(f"{path}, lines {other_line} and {line}: student id {first!r} "
-                              f"{same}")
-        seen[folded] = (first, line)
-        ids.append(first)
-    if not ids:
-        raise RosterError(f"{path} has no student ids (one per line, in the first column)")
-    return ids
+def read_saved_class(folder: Path) -> dict[str, Student]:
+    """The students of a class's ``roster.csv`` (:data:`ROSTER_FILE`) by id; for a folder a
+    roster was written to before there was one, each id of ``key.csv`` as its own hub user."""
+    folder = Path(folder)
+    path = folder / ROSTER_FILE
+    if path.exists():
+        _, rows = read_dicts(path.read_text(encoding="utf-8"))
+        return {r["id"]: Student(r["id"], r.get("hub_user") or r["id"],
+                                 {c: r.get(c, "") for c in ROSTER_COLUMNS[2:]}) for r in rows}
+    key = folder / KEY_FILE
+    if key.exists():
+        _, rows = read_dicts(key.read_text(encoding="utf-8"))
+        return {r["id"]: Student(r["id"], r["id"], {}) for r in rows}
+    return {}
 
 
 def new_secret() -> str:
@@ -178,13 +130,16 @@ def student_seed(student_id: str, attempt: int = 0, *, secret: str) -> int:
 
 
 def roster_seeds(ids: Sequence[str], secret: str | None = None,
-                 seed_of: Callable[[str, int], int] | None = None) -> dict[str, int]:
+                 seed_of: Callable[[str, int], int] | None = None,
+                 fixed: dict[str, int] | None = None) -> dict[str, int]:
     """The seed of each id's exam, no two exams the same.
 
     Each id gets ``seed_of(id, 0)`` (default: :func:`student_seed` under ``secret``); should two
     ids come to the same exam (the same seed, or the same drawn data), the one later in sorted
     order takes ``seed_of(id, 1)``, ``2``, ... until its exam is new. So an id's seed depends on
-    the other ids only in that (astronomically rare) case, never on their order.
+    the other ids only in that (astronomically rare) case, never on their order. The ids of
+    ``fixed`` (a class's key, when late enrolees join it) keep their seeds: the others come
+    after them.
 
     Examples
     --------
@@ -203,7 +158,11 @@ def roster_seeds(ids: Sequence[str], secret: str | None = None,
     taken: dict[ExamData, str] = {}
     used: set[int] = set()
     seeds: dict[str, int] = {}
-    for student in sorted(ids):
+    for student, seed in (fixed or {}).items():
+        used.add(seed)
+        taken[_draw(seed)] = student
+        seeds[student] = seed
+    for student in sorted(set(ids) - set(seeds)):
         attempt = 0
         while True:
             seed = seed_of(student, attempt)
@@ -239,15 +198,69 @@ def key_rows(seeds: dict[str, int]) -> list[list[str]]:
     return [key_row(student, seed) for student, seed in seeds.items()]
 
 
-def write_roster(ids: Sequence[str], folder: Path, secret: str | None = None,
-                 progress: Callable[[int, int], None] | None = None) -> tuple[list[Path], Path]:
-    """Write ``folder/<id>.ipynb`` for each id, and the instructor's ``folder/key.csv`` and
-    ``folder/secret.txt``.
+class Written(NamedTuple):
+    """What :func:`write_roster` did: the notebooks it wrote, those it left as they were, those
+    it kept aside (in ``kept/``) before replacing them, and the key."""
+
+    written: list[Path]
+    left: list[Path]
+    kept: list[Path]
+    key: Path
+
+
+def read_key_rows(folder: Path) -> list[list[str]]:
+    """The rows of a class's ``key.csv`` after its header, cells as written (none if there is
+    no key).
+
+    Raises
+    ------
+    RosterError
+        If ``key.csv`` is not a roster's key.
+    """
+    path = Path(folder) / KEY_FILE
+    if not path.exists():
+        return []
+    text = path.read_text(encoding="utf-8")
+    header, rows = read_dicts(text)
+    if header[:2] != ["id", "seed"]:
+        raise RosterError(f"{path} is not a roster's key (its columns are not "
+                          f"{', '.join(KEY_COLUMNS)})")
+    out = []
+    for row in rows:
+        if not row["seed"].isascii() or not row["seed"].isdigit():
+            raise RosterError(f"{path}: the seed of {row['id']!r} is not a seed")
+        out.append([row.get(c, "") for c in KEY_COLUMNS])
+    return out
+
+
+def _save_roster(folder: Path, students: Sequence[Student]) -> None:
+    """``roster.csv``: the students already in it, each updated from ``students``, then the
+    new ones (an id never leaves it)."""
+    saved = read_saved_class(folder) if (Path(folder) / ROSTER_FILE).exists() else {}
+    merged = dict(saved)
+    for student in students:
+        merged[student.id] = student
+    text = csv_text(ROSTER_COLUMNS, [s.row() for s in merged.values()])
+    path = Path(folder) / ROSTER_FILE
+    if not path.exists() or path.read_text(encoding="utf-8") != text:
+        write_atomically(path, text, mode=PRIVATE_MODE)
+
+
+def write_roster(students: Sequence[str | Student], folder: Path, secret: str | None = None,
+                 progress: Callable[[int, int], None] | None = None,
+                 replace: bool = False) -> Written:
+    """Write ``folder/<id>.ipynb`` for each student, and the instructor's ``folder/key.csv``,
+    ``folder/roster.csv`` and ``folder/secret.txt``; run again, add the students not there yet.
+
+    Nothing already written is changed: a notebook that exists is left as it is (it may hold a
+    student's answers), and the rows of ``key.csv`` are kept as they are, the new students'
+    appended, with seeds that give them exams of their own. So a roster with late enrolees
+    added, or the same roster after an interruption at any point, can be written again.
 
     Parameters
     ----------
-    ids : sequence of str
-        Student ids (as :func:`read_roster` gives them).
+    students : sequence of str or Student
+        Student ids (as :func:`read_roster` gives them) or students (:func:`read_class`).
     folder : Path
         An existing folder.
     secret : str, optional
@@ -255,16 +268,21 @@ def write_roster(ids: Sequence[str], folder: Path, secret: str | None = None,
         there is one (so a roster written again gives the same exams), else a new one.
     progress : callable, optional
         Called as ``progress(done, total)`` after each notebook.
+    replace : bool
+        Replace the key by this roster's (the old one kept in ``kept/``), and every notebook of
+        its students by a new one, each that differs from it first kept in ``kept/``. The ids
+        in the old key keep their seeds.
 
     Returns
     -------
-    notebooks : list of Path
-        In the order of ``ids``. No notebook holds its seed or the secret.
-    key : Path
-        ``key.csv``: a header :data:`KEY_COLUMNS`, then one row per id (numbers at full
-        precision; lists of pairs as JSON; units as in :data:`ANSWERS`). Beside it
-        ``secret.txt`` (readable by its owner only). Every file is written atomically
+    Written
+        The notebooks written, left and kept aside, and ``key.csv``: a header
+        :data:`KEY_COLUMNS`, then one row per id (numbers at full precision; lists of pairs as
+        JSON; units as in :data:`ANSWERS`). Notebooks are readable by all (a student receives
+        them: :data:`STUDENT_MODE`), ``key.csv``, ``roster.csv`` and ``secret.txt`` by their
+        owner only. Every file is written atomically
         (:func:`~planar3r.practice._files.write_atomically`), the secret first, the key last.
+        No notebook holds its seed or the secret.
 
     Raises
     ------
@@ -272,27 +290,60 @@ def write_roster(ids: Sequence[str], folder: Path, secret: str | None = None,
         If a file cannot be written.
     ValueError
         If ``secret`` (or the one in ``folder/secret.txt``) is not a secret.
+    RosterError
+        If ``key.csv`` is not a roster's key.
     """
     folder = Path(folder)
+    students = [s if isinstance(s, Student) else Student(s, s, {}) for s in students]
+    ids = [s.id for s in students]
     secret_path = folder / SECRET_FILE
     if secret is None:
         secret = read_secret(secret_path) if secret_path.exists() else new_secret()
     secret = check_secret(secret)
-    seeds = roster_seeds(ids, secret)
-    write_atomically(secret_path, secret + "\n", mode=0o600)
-    notebooks, rows = [], []
-    for k, (student, seed) in enumerate(seeds.items(), start=1):
-        data = _draw(seed)
-        notebooks.append(write_notebook(folder / f"{student}.ipynb", data, None, student))
-        rows.append(key_row(student, seed, data))
+    old_rows = read_key_rows(folder)
+    old = {row[0]: row for row in old_rows}
+    fixed = {row[0]: int(row[1]) for row in old_rows}
+    seeds = roster_seeds(ids, secret, fixed=fixed)
+    texts = {}
+    for student in ids:
+        path = folder / f"{student}.ipynb"
+        if replace or not path.exists() or student not in old:
+            texts[student] = notebook_text(_draw(seeds[student]), None, student)
+        if not replace and student not in old and path.exists() \
+                and path.read_bytes() != texts[student].encode("utf-8"):
+            raise RosterError(f"{path} exists and is not the notebook of {student!r} in this "
+                              f"class (another class's, or changed); --force keeps it in "
+                              f"kept/ and writes this class's")
+    if not secret_path.exists() or read_secret(secret_path) != secret:
+        write_atomically(secret_path, secret + "\n", mode=PRIVATE_MODE)
+    _save_roster(folder, students)
+    written, left, kept = [], [], []
+    rows = [] if replace else list(old_rows)
+    for k, student in enumerate(ids, start=1):
+        path = folder / f"{student}.ipynb"
+        if student not in texts:  # in the key, and there: the student's, left as it is
+            left.append(path)
+        else:
+            text = texts[student].encode("utf-8")
+            if path.exists() and path.read_bytes() != text:
+                kept.append(keep_aside(path))
+            if not path.exists() or path.read_bytes() != text:
+                write_atomically(path, text, mode=STUDENT_MODE)
+                written.append(path)
+            else:
+                left.append(path)
+        if replace or student not in old:
+            rows.append(old[student] if student in old else
+                        key_row(student, seeds[student], _draw(seeds[student])))
         if progress is not None:
-            progress(k, len(seeds))
-    text = io.StringIO()
-    writer = csv.writer(text, lineterminator="\n")
-    writer.writerow(KEY_COLUMNS)
-    writer.writerows(rows)
-    key = write_atomically(folder / KEY_FILE, text.getvalue())
-    return notebooks, key
+            progress(k, len(ids))
+    key = folder / KEY_FILE
+    text = csv_text(KEY_COLUMNS, rows)
+    if not key.exists() or key.read_text(encoding="utf-8") != text:
+        if replace and key.exists():
+            kept.append(keep_aside(key))
+        write_atomically(key, text, mode=PRIVATE_MODE)
+    return Written(written, left, kept, key)
 
 
 def notebook_name(seed: int) -> str:
