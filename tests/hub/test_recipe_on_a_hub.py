@@ -42,7 +42,9 @@ SOCKET_PATH_MAX = 107
 
 @pytest.fixture(scope="module")
 def everyone_ready(hub):
-    """Every student's server, asked for at once; the seconds each took to be ready."""
+    """Every student's server, asked for at once from none running (the group's other tests
+    may have left some running); the seconds each took to be ready."""
+    hub.stop_servers(hub.students)
     took = hub.start_servers(hub.students)
     print(f"\n{len(took)} servers asked for at once, ready after "
           f"{min(took.values()):.1f}-{max(took.values()):.1f} s ({pace.describe()})")
