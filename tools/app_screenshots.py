@@ -109,9 +109,9 @@ def picture_record(path: Path) -> dict:
 
 
 def main(argv: list[str]) -> None:
-    from browser import browser_support as support
-    from browser import present_support as present
     from playwright.sync_api import sync_playwright
+    from support import browser as support
+    from support import present
 
     from planar3r.ui.collection import notebook
 

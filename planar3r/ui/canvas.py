@@ -27,7 +27,7 @@ when), which the benchmark's profile reads from a running kernel (:func:`frames_
 
 Those names are private to matplotlib and ipympl; :data:`IPYMPL_TESTED` is the range of ipympl
 versions this was written for (pyproject.toml holds the same upper bound), and
-``tests/test_canvas.py`` fails on a version that changes them.
+``tests/ui/test_canvas.py`` fails on a version that changes them.
 """
 
 from __future__ import annotations

@@ -11,17 +11,16 @@ without its pool of kernels."""
 from __future__ import annotations
 
 import pytest
-
-from planar3r.ui.collection import NOTEBOOKS
-
-from .browser_support import NOTEBOOKS as FOLDER
-from .browser_support import (
+from support.browser import NOTEBOOKS as FOLDER
+from support.browser import (
     ExplorerView,
     PageWatch,
     assert_no_errors_on_page,
     isolated_env,
     start_voila,
 )
+
+from planar3r.ui.collection import NOTEBOOKS
 
 pytestmark = [pytest.mark.browser, pytest.mark.slow]
 
