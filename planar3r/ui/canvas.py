@@ -1,16 +1,30 @@
 """The live figure's canvas: ipympl's canvas widget, with every override of its internals here.
 
 An explorer's figure is drawn by ipympl's canvas widget (created directly, not through pyplot,
-so any pyplot backend may be active). Two things of ipympl 0.10 are changed, and only here:
+so any pyplot backend may be active). Three things of ipympl 0.10 are changed, and only here:
 
-- the frames are encoded by :func:`png_bytes` (unfiltered zlib-1 PNGs, half the time of
-  Pillow's encoder for a live frame): :class:`LiveCanvas` re-implements matplotlib's
+- **The frames.** :class:`LiveCanvas` re-implements matplotlib's
   ``FigureCanvasWebAggCore.get_diff_image`` on the private state that method keeps
-  (``_png_is_old``, ``_force_full``, ``_last_buff``);
-- the canvas sends real PNGs from the start (``syncing_data_url = False``): until a browser view
-  says "initialized", ipympl 0.10 sends raw RGBA pixels labelled as PNG and stores a base64
-  string without its ``data:`` prefix, which a page showed as a broken image;
-- the toolbar is built without a warning (:func:`toolbar_class`): ipympl's ``Toolbar`` is a
+  (``_png_is_old``, ``_force_full``, ``_last_buff``). A full frame (the first, after a resize or
+  a page's "refresh", or one with transparency) is every pixel (:func:`png_bytes`); any other
+  is a **diff frame** (:func:`diff_png`): only the pixels that changed, the others transparent
+  (ipympl's protocol: the page draws a diff frame over the picture it holds, at its top left
+  corner), cut at the last changed column and row, its runs of unchanged pixels written as
+  ready-made deflate blocks instead of being compressed again. A step that moves an arm sends
+  a few kilobytes, encoded in a millisecond, where the whole canvas took 7 to 20 ms; the page
+  has that much less to decode and draw.
+- **Real PNGs from the start** (``syncing_data_url = False``): until a browser view says
+  "initialized", ipympl 0.10 sends raw RGBA pixels labelled as PNG and stores a base64 string
+  without its ``data:`` prefix, which a page showed as a broken image.
+- **No snapshot per frame in the page** (:data:`FRAME_SCRIPT`, which the explorer's page helper
+  installs, :func:`planar3r.ui.a11y.page_helper`): ipympl 0.10's page encodes its whole canvas
+  as a PNG data URL (``toDataURL``) on every frame it receives, for a widget state it never
+  sends (its ``sync`` drops it) -- 5 to 30 ms of the page's main thread per frame, before the
+  frame is even decoded. The script answers that one call with an empty URL.
+
+Each frame's cost is kept in :data:`FRAMES` (what the change computed, drew, encoded and sent,
+when), which the benchmark's profile reads from a running kernel (:func:`frames_json`).
+- **The toolbar, built without a warning** (:func:`toolbar_class`): ipympl's ``Toolbar`` is a
   traitlets widget and a matplotlib toolbar at once, and traitlets' ``__init__`` passes on to
   the toolbar's, which needs the canvas: a ``DeprecationWarning`` from traitlets on every
   figure. Its subclass here ends traitlets' chain of ``__init__`` calls before the toolbar's,
@@ -27,9 +41,13 @@ versions this was written for (pyproject.toml holds the same upper bound), and
 
 from __future__ import annotations
 
+import collections
 import functools
+import json
 import struct
+import time
 import zlib
+from dataclasses import asdict, dataclass
 
 import numpy as np
 from matplotlib.figure import Figure
@@ -83,12 +101,33 @@ def check_figure_size(width: float, height: float, dpi: float) -> tuple[float, f
     return width, height, dpi
 
 
+#: A run of unchanged pixels at least this long (bytes of the PNG's rows) is written as
+#: ready-made deflate blocks of zeros (:func:`_zeros`); a shorter one is left to zlib.
+ZERO_RUN = 32768
+#: The largest block of zeros deflated once and kept (bytes); longer runs repeat it.
+_ZERO_BLOCK = 1 << 20
+#: Adler-32's modulus (RFC 1950).
+_ADLER = 65521
+
+
+def _chunk(kind: bytes, data: bytes) -> bytes:
+    return struct.pack(">I", len(data)) + kind + data + struct.pack(">I",
+                                                                    zlib.crc32(kind + data))
+
+
+def _png(width: int, height: int, stream: bytes) -> bytes:
+    """An 8-bit RGBA PNG of ``width`` x ``height`` pixels whose zlib ``stream`` holds its rows."""
+    header = struct.pack(">IIBBBBB", width, height, 8, 6, 0, 0, 0)
+    return (b"\x89PNG\r\n\x1a\n" + _chunk(b"IHDR", header) + _chunk(b"IDAT", stream)
+            + _chunk(b"IEND", b""))
+
+
 def png_bytes(pixels: np.ndarray, level: int = 1) -> bytes:
     """RGBA pixels, shape (height, width, 4) of uint8, as a PNG file's bytes.
 
     Every row is stored unfiltered and compressed by zlib at ``level``. Pillow (which ipympl
     uses) tries a filter per row, which costs three to four times the rest for a live frame and
-    barely shrinks it: a figure is mostly flat colour, and a diff frame mostly zeros.
+    barely shrinks it: a figure is mostly flat colour.
 
     >>> import io
     >>> from PIL import Image
@@ -100,40 +139,304 @@ def png_bytes(pixels: np.ndarray, level: int = 1) -> bytes:
     height, width, _ = pixels.shape
     rows = np.zeros((height, 1 + 4 * width), dtype=np.uint8)  # a 0 byte per row: no filter
     rows[:, 1:] = pixels.reshape(height, 4 * width)
+    return _png(width, height, zlib.compress(rows.tobytes(), level))
 
-    def chunk(kind: bytes, data: bytes) -> bytes:
-        return (struct.pack(">I", len(data)) + kind + data
-                + struct.pack(">I", zlib.crc32(kind + data)))
 
-    header = struct.pack(">IIBBBBB", width, height, 8, 6, 0, 0, 0)  # 8-bit RGBA
-    return (b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", header)
-            + chunk(b"IDAT", zlib.compress(rows.tobytes(), level)) + chunk(b"IEND", b""))
+@functools.lru_cache(maxsize=256)
+def _zero_block(n: int) -> bytes:
+    """``n`` zero bytes as raw deflate blocks ending in a full flush: a point from which the
+    stream goes on without reference to what came before, so that blocks made apart can follow
+    one another in one zlib stream."""
+    compressor = zlib.compressobj(1, zlib.DEFLATED, -15)
+    return compressor.compress(bytes(n)) + compressor.flush(zlib.Z_FULL_FLUSH)
+
+
+def _zeros(n: int) -> list[bytes]:
+    """``n`` zero bytes as deflate blocks (:func:`_zero_block`), from a few kept ones."""
+    whole, rest = divmod(n, _ZERO_BLOCK)
+    return [_zero_block(_ZERO_BLOCK)] * whole + ([_zero_block(rest)] if rest else [])
+
+
+def diff_png(pixels: np.ndarray, changed: np.ndarray) -> bytes:
+    """The diff frame of ipympl's protocol: the pixels of ``pixels`` (shape (height, width), RGBA
+    packed in uint32) where ``changed`` (bool, same shape) is True, every other pixel 0
+    (transparent: unchanged), as a PNG cut at the last changed column and the last changed row
+    (the page draws it at the canvas's top left corner). Nothing changed: one transparent pixel.
+
+    The zlib stream is made of pieces: the runs of unchanged pixels of at least
+    :data:`ZERO_RUN` bytes as deflate blocks of zeros kept from frame to frame, the rest
+    compressed by zlib (level 1), each piece ending in a full flush; the Adler-32 checksum is
+    carried over the zeros in closed form (a zero byte leaves its sum A as it is and adds A to
+    its sum B).
+
+    >>> import io
+    >>> from PIL import Image
+    >>> pixels = np.full((40, 60), 0xFF00FF00, dtype=np.uint32)  # opaque green
+    >>> changed = np.zeros((40, 60), dtype=bool)
+    >>> changed[30, 10:20] = True
+    >>> image = Image.open(io.BytesIO(diff_png(pixels, changed)))
+    >>> image.size, np.asarray(image)[30, 10].tolist(), np.asarray(image)[29, 10].tolist()
+    ((20, 31), [0, 255, 0, 255], [0, 0, 0, 0])
+    """
+    rows = np.flatnonzero(changed.any(axis=1))
+    if not len(rows):
+        return png_bytes(np.zeros((1, 1, 4), dtype=np.uint8))
+    top, height = int(rows[0]), int(rows[-1]) + 1
+    columns = np.flatnonzero(changed[top:height].any(axis=0))
+    left, width = int(columns[0]), int(columns[-1]) + 1
+    line = 1 + 4 * width  # bytes per row: the filter byte (0: none), then RGBA
+    mask = changed[top:height, left:width]
+    # the rows top..height-1 as the PNG holds them, unchanged pixels 0
+    block = np.zeros((height - top, line), dtype=np.uint8)
+    block[:, 1 + 4 * left:] = np.where(mask, pixels[top:height, left:width], 0).view(
+        np.uint8).reshape(height - top, -1)
+    data = memoryview(block.reshape(-1))
+    # the runs of changed pixels, as byte ranges of the image (each row padded with False on
+    # both ends, so that the edges alternate: a run's start, its end)
+    padded = np.zeros((height - top, width - left + 2), dtype=bool)
+    padded[:, 1:-1] = mask
+    edges = np.flatnonzero(padded.reshape(-1)[1:] != padded.reshape(-1)[:-1])
+    row, column = np.divmod(edges + 1, width - left + 2)
+    offsets = (row + top) * line + 1 + 4 * (column - 1 + left)
+    starts, ends = offsets[0::2], offsets[1::2]
+    # runs closer than ZERO_RUN bytes are compressed together
+    split = np.flatnonzero(starts[1:] - ends[:-1] >= ZERO_RUN) + 1
+    begins, finishes = starts[np.r_[0, split]], ends[np.r_[split, len(starts)] - 1]
+    compressor = zlib.compressobj(1, zlib.DEFLATED, -15)
+    pieces, position, a, b = [b"\x78\x01"], 0, 1, 0  # zlib header: deflate, fastest
+    base = top * line
+    for begin, end in zip(begins.tolist(), finishes.tolist(), strict=True):
+        zeros = begin - position
+        pieces += _zeros(zeros)
+        b = (b + zeros * a) % _ADLER
+        piece = data[begin - base:end - base]
+        pieces.append(compressor.compress(piece) + compressor.flush(zlib.Z_FULL_FLUSH))
+        adler = zlib.adler32(piece, (b << 16) | a)
+        a, b = adler & 0xFFFF, adler >> 16
+        position = end
+    zeros = height * line - position
+    pieces += _zeros(zeros)
+    b = (b + zeros * a) % _ADLER
+    pieces.append(compressor.flush())  # the last block, empty
+    pieces.append(struct.pack(">I", (b << 16) | a))
+    return _png(width, height, b"".join(pieces))
+
+
+@dataclass(frozen=True)
+class FrameCost:
+    """What one frame of a live figure cost, from the change that made it to the comm.
+
+    Times are ``time.time()`` (s) for ``start`` (the change began: a slider's callback) and
+    ``sent`` (the frame handed to the widget's comm), ms for the parts: ``compute`` (the
+    explorer's :meth:`~planar3r.ui.live.Explorer.update`), ``draw`` (Agg), ``encode``
+    (:meth:`LiveCanvas.get_diff_image`) and ``send`` (ipympl's ``send_binary``). ``size`` is the
+    PNG's (width, height) in px, ``nbytes`` its length, ``mode`` ``"full"`` or ``"diff"``."""
+
+    start: float
+    compute: float
+    draw: float
+    encode: float
+    send: float
+    sent: float
+    size: tuple[int, int]
+    nbytes: int
+    mode: str
+
+
+#: The cost of the last frames of every live figure of this process, newest last.
+FRAMES: collections.deque[FrameCost] = collections.deque(maxlen=1024)
+
+
+def frames_json(since: float = 0.0) -> str:
+    """:data:`FRAMES` sent after ``since`` (``time.time()``, s) as JSON: what the benchmark asks a
+    running kernel for."""
+    return json.dumps([asdict(f) for f in FRAMES if f.sent > since])
+
+
+#: How many bytes of rendered texts a live figure's renderer keeps (:func:`renderer_class`).
+TEXT_CACHE_BYTES = 4 << 20
+
+
+@functools.cache
+def renderer_class() -> type:
+    """Matplotlib's Agg renderer, keeping the pictures of the texts it drew.
+
+    Agg draws a text glyph by glyph, rasterising each with FreeType every time: most of what a
+    live frame costs (a title of 30 characters, 2 to 6 ms at ``SCALE=1.5``, against well under
+    a millisecond for a line). This renderer draws a text once into a small transparent picture
+    of its own, keeps the picture (up to :data:`TEXT_CACHE_BYTES`, least recently used first
+    out), and composites it over the figure -- every later draw of the same text (the same
+    characters, font, colour, angle and sub-pixel position) is one image blend. (A clipped text,
+    and TeX, are drawn as Agg draws them.) Everything goes
+    through the renderer's public methods (``draw_text`` of a plain Agg renderer, ``draw_image``),
+    and every draw of a text, the first too, is the composite: the same pixels every time.
+
+    >>> from matplotlib.figure import Figure
+    >>> from matplotlib.backends.backend_agg import FigureCanvasAgg
+    >>> fig = Figure(figsize=(2, 1), dpi=50)
+    >>> _ = fig.text(0.1, 0.5, "H = 0.79")
+    >>> renderer = renderer_class()(100, 50, 50)
+    >>> fig.draw(renderer)
+    >>> len(renderer.texts)
+    1
+    """
+    import math
+    from collections import OrderedDict
+
+    from matplotlib.backends.backend_agg import RendererAgg
+
+    class TextPictureRenderer(RendererAgg):
+        def __init__(self, width, height, dpi):
+            super().__init__(width, height, dpi)
+            #: The pictures of the texts drawn: key -> (RGBA array, bottom row first; left, top
+            #: from the anchor's pixel, y downwards) or None.
+            self.texts: OrderedDict = OrderedDict()
+            self._bytes = 0
+
+        def draw_text(self, gc, x, y, s, prop, angle, ismath=False, mtext=None):
+            clipped = gc.get_clip_rectangle() is not None or gc.get_clip_path()[0] is not None
+            if (ismath == "TeX" or clipped  # a clipped text's edge: as Agg clips a text
+                    or not (math.isfinite(x) and math.isfinite(y))):
+                return super().draw_text(gc, x, y, s, prop, angle, ismath=ismath, mtext=mtext)
+            ix, iy = math.floor(x), math.floor(y)  # y downwards, as Agg's draw_text takes it
+            fx, fy = round(64 * (x - ix)) / 64, round(64 * (y - iy)) / 64
+            features = (getattr(mtext, "get_fontfeatures", lambda: None)(),
+                        getattr(mtext, "get_language", lambda: None)())
+            key = (s, ismath, angle, fx, fy, features, tuple(gc.get_rgb()), gc.get_alpha(),
+                   gc.get_antialiased(), prop.get_family()[0] if prop.get_family() else None,
+                   prop.get_style(), prop.get_variant(), prop.get_weight(), prop.get_stretch(),
+                   prop.get_size_in_points(), prop.get_file(), prop.get_math_fontfamily())
+            if key in self.texts:
+                self.texts.move_to_end(key)
+                picture = self.texts[key]
+            else:
+                picture = self._picture(gc, fx, fy, s, prop, angle, ismath, mtext)
+                if picture is False:  # did not fit its own picture: drawn as Agg draws it
+                    return super().draw_text(gc, x, y, s, prop, angle, ismath=ismath,
+                                             mtext=mtext)
+                self._keep(key, picture)
+            if picture is None:
+                return None
+            pixels, left, top = picture
+            image_gc = self.new_gc()
+            image_gc.copy_properties(gc)  # the clip box and path
+            image_gc.set_alpha(1.0)  # the text's alpha is in its picture
+            self.draw_image(image_gc, ix + left, self.height - (iy + top) - pixels.shape[0],
+                            pixels)
+            image_gc.restore()
+            return None
+
+        def _picture(self, gc, fx, fy, s, prop, angle, ismath, mtext):
+            """The text drawn alone by Agg on a transparent picture, cut to its pixels: (RGBA,
+            left, top) from the text's anchor's whole pixel; None if it draws nothing, False
+            if it ran out of its picture."""
+            width, height, descent = self.get_text_width_height_descent(s, prop, ismath)
+            margin = math.ceil(prop.get_size_in_points() * self.dpi / 72) + 2
+            if angle == 0:
+                size = (math.ceil(width) + 2 * margin, math.ceil(height) + 2 * margin)
+                anchor = (margin, margin + math.ceil(height - descent))
+            else:  # any way round its anchor
+                reach = math.ceil(math.hypot(width, height)) + margin
+                size, anchor = (2 * reach, 2 * reach), (reach, reach)
+            picture = RendererAgg(size[0], size[1], self.dpi)
+            text_gc = picture.new_gc()
+            text_gc.copy_properties(gc)
+            text_gc.set_clip_rectangle(None)
+            text_gc.set_clip_path(None)
+            RendererAgg.draw_text(picture, text_gc, anchor[0] + fx, anchor[1] + fy, s, prop,
+                                  angle, ismath=ismath, mtext=mtext)
+            text_gc.restore()
+            alpha = np.asarray(picture.buffer_rgba())[..., 3]
+            rows, columns = np.flatnonzero(alpha.any(axis=1)), np.flatnonzero(alpha.any(axis=0))
+            if not len(rows):
+                return None
+            if (rows[0] == 0 or columns[0] == 0 or rows[-1] == size[1] - 1
+                    or columns[-1] == size[0] - 1):
+                return False
+            # bottom row first, as draw_image takes a picture
+            pixels = np.ascontiguousarray(np.asarray(picture.buffer_rgba())[
+                rows[-1]:(rows[0] - 1 if rows[0] else None):-1, columns[0]:columns[-1] + 1])
+            return pixels, int(columns[0]) - anchor[0], int(rows[0]) - anchor[1]
+
+        def _keep(self, key, picture) -> None:
+            self.texts[key] = picture
+            self._bytes += 0 if picture is None else picture[0].nbytes
+            while self._bytes > TEXT_CACHE_BYTES and len(self.texts) > 1:
+                _, old = self.texts.popitem(last=False)
+                self._bytes -= 0 if old is None else old[0].nbytes
+
+    return TextPictureRenderer
 
 
 @functools.cache
 def canvas_class() -> type:
-    """ipympl's canvas widget, sending its frames encoded by :func:`png_bytes`."""
+    """ipympl's canvas widget, sending diff frames cut to what changed (:func:`diff_png`) and
+    keeping their costs (:data:`FRAMES`)."""
     from ipympl.backend_nbagg import Canvas
 
     class LiveCanvas(Canvas):
+        def get_renderer(self):
+            # FigureCanvasAgg.get_renderer, with the renderer that keeps its texts' pictures
+            width, height = self.get_width_height(physical=True)
+            key = width, height, self.figure.dpi
+            if self._lastKey != key:
+                self.renderer = renderer_class()(width, height, self.figure.dpi)
+                self._lastKey = key
+            return self.renderer
+
+        #: Set by an explorer as a change starts: (its ``time.time()``, perf counter, compute ms).
+        change: tuple[float, float, float] | None = None
+        _encoded: tuple[float, float, tuple[int, int], int, str] | None = None
+
         def get_diff_image(self):
-            # matplotlib's FigureCanvasWebAggCore.get_diff_image, but for the PNG encoder: a
-            # full frame at first, after a resize or with transparency; else only what changed.
+            # matplotlib's FigureCanvasWebAggCore.get_diff_image, for the frames of diff_png: a
+            # full frame at first, after a resize or with transparency; else what changed.
             if not self._png_is_old:
                 return None
+            began = time.perf_counter()
             pixels = np.asarray(self.get_renderer().buffer_rgba())
             buff = pixels.view(np.uint32).squeeze(2)
-            if (self._force_full or buff.shape != self._last_buff.shape
-                    or (pixels[:, :, 3] != 255).any()):
+            full = self._force_full or buff.shape != self._last_buff.shape
+            if not full:
+                changed = buff != self._last_buff
+                # a diff frame draws over the old picture: every changed pixel must be opaque
+                full = bool((pixels[..., 3][changed] != 255).any())
+            if full:
                 self.set_image_mode("full")
-                output = buff
+                png = png_bytes(pixels)
+                self._last_buff = buff.copy()
+                size = buff.shape[::-1]
             else:
                 self.set_image_mode("diff")
-                output = np.where(buff != self._last_buff, buff, 0)
-            self._last_buff = buff.copy()
+                png = diff_png(buff, changed)
+                np.copyto(self._last_buff, buff, where=changed)
+                size = struct.unpack(">II", png[16:24])
             self._force_full = False
             self._png_is_old = False
-            return png_bytes(output.view(np.uint8).reshape(*output.shape, 4))
+            self._encoded = (began, time.perf_counter(), tuple(size), len(png),
+                             "full" if full else "diff")
+            return png
+
+        def send_binary(self, data):
+            began = time.perf_counter()
+            try:
+                return super().send_binary(data)
+            finally:
+                self._keep_cost(began)
+
+        def _keep_cost(self, send_began: float) -> None:
+            now = time.perf_counter()
+            if self._encoded is None:
+                return
+            encode_began, encoded, size, nbytes, mode = self._encoded
+            self._encoded = None
+            if self.change is not None:
+                start, counter, compute = self.change
+                draw = 1e3 * (encode_began - counter)
+            else:  # a frame a page asked for, not a change
+                start, compute, draw = time.time() - (now - encode_began), 0.0, 0.0
+            FRAMES.append(FrameCost(start, compute, draw, 1e3 * (encoded - encode_began),
+                                    1e3 * (now - send_began), time.time(), size, nbytes, mode))
 
     return LiveCanvas
 
@@ -172,20 +475,84 @@ def manager_class() -> type:
     return LiveManager
 
 
+#: Run once in a page by the explorer's page helper (:func:`planar3r.ui.a11y.page_helper`):
+#: answers the ``toDataURL()`` that ipympl 0.10's ``handle_binary`` makes of its offscreen canvas
+#: for every frame it receives (``this.set("_data_url", this.offscreen_canvas.toDataURL())``,
+#: a model attribute its ``sync`` never sends) with an empty data URL. That call comes right
+#: after the frame's blob URL is made (``URL.createObjectURL`` of an ``image/png`` blob), in the
+#: same task, on a canvas outside the document; any other call is the browser's own.
+FRAME_SCRIPT = r"""
+(function () {
+  if (window.__planar3rFrames) return;
+  window.__planar3rFrames = true;
+  // window.URL: in an inline event handler (where the page helper runs this) a bare URL is
+  // document.URL, the page's address
+  var urls = window.URL, frameArrived = false;
+  var createObjectURL = urls.createObjectURL;
+  urls.createObjectURL = function (blob) {
+    if (blob && blob.type === 'image/png') {
+      frameArrived = true;
+      Promise.resolve().then(function () { frameArrived = false; });
+    }
+    return createObjectURL.apply(urls, arguments);
+  };
+  var toDataURL = HTMLCanvasElement.prototype.toDataURL;
+  HTMLCanvasElement.prototype.toDataURL = function () {
+    if (frameArrived && arguments.length === 0 && !this.isConnected) {
+      frameArrived = false;
+      return 'data:,';
+    }
+    return toDataURL.apply(this, arguments);
+  };
+})();
+"""
+
+
+#: The widest a live figure is drawn, in px: what a 1280 px window leaves an app's figure (Voila's
+#: page and the explorer's box take 48 px), whatever ``SCALE`` says.
+MAX_WIDTH_PX = 1232
+
+
+def live_size(width: float, height: float, dpi: float) -> tuple[float, float, float]:
+    """A live figure's size (in, in) and resolution (dpi) for a figure designed ``width`` x
+    ``height`` inches at ``dpi``, as :func:`planar3r.ui.environment.display_scale` enlarges it.
+
+    The resolution is multiplied by the scale, so that every text, line and marker is that much
+    larger; the width is kept within :data:`MAX_WIDTH_PX` (larger text, not a wider canvas than
+    the page: the figure then holds fewer inches, and its layout gives the larger text its
+    room), the height as designed.
+
+    >>> live_size(10.0, 4.4, 121)  # in a notebook: as designed, 1210 px wide
+    (10.0, 4.4, 121.0)
+    """
+    scale = display_scale()
+    return min(width, MAX_WIDTH_PX / (dpi * scale)), height, dpi * scale
+
+
+def width_fraction(width: float, dpi: float) -> float:
+    """The fraction of a live figure's designed width (``width`` in at ``dpi``, for ``SCALE=1``)
+    that the page leaves it at this scale (:func:`live_size`): 1 where it fits as designed.
+
+    >>> width_fraction(10.0, 121)  # SCALE=1: 1210 px, within MAX_WIDTH_PX
+    1.0
+    """
+    return min(1.0, MAX_WIDTH_PX / (width * dpi * display_scale()))
+
+
 def live_figure(width: float = 8.0, height: float = 4.0, dpi: float = 80) -> Figure:
     """A matplotlib Figure on an ipympl canvas widget (``fig.canvas``), without pyplot.
 
     Parameters
     ----------
     width, height : float
-        Size in inches.
+        Size in inches, as designed for ``SCALE=1``.
     dpi : float
         Resolution in dots per inch: pixel cost (draw and transfer) grows with ``dpi**2``.
         It is multiplied by :func:`planar3r.ui.environment.display_scale` (``make present`` draws
-        everything larger), so the figure looks the same, only larger on the page.
+        everything larger) and the width kept within :data:`MAX_WIDTH_PX` (:func:`live_size`).
     """
-    width, height, dpi = check_figure_size(width, height, dpi)
-    fig = Figure(figsize=(width, height), dpi=dpi * display_scale(), layout="constrained")
+    width, height, dpi = live_size(*check_figure_size(width, height, dpi))
+    fig = Figure(figsize=(width, height), dpi=dpi, layout="constrained")
     canvas = canvas_class()(fig)
     # Real PNGs from the start (see the module's docstring): the view asks for a full picture
     # when it appears, and the explorer's own PNG covers static renderings (GitHub).

@@ -64,6 +64,7 @@ from __future__ import annotations
 
 import base64
 import html
+import time
 from collections.abc import Callable, Iterable, Mapping, Sequence
 from typing import Any
 
@@ -72,7 +73,7 @@ import ipywidgets as widgets
 from ..core import validation
 from ..core.deprecation import module_getattr
 from . import a11y, markup, reveal, sliders
-from .canvas import check_figure_size, live_figure
+from .canvas import check_figure_size, live_figure, width_fraction
 from .environment import app_mode, display_scale
 from .layers import LayeredCanvas
 from .reveal import Reveal
@@ -85,7 +86,7 @@ from .sliders import (
 )
 from .views import Key, Question, Title, figure_words, readout_html
 
-__all__ = ["BODY_TEXT_PX", "Explorer", "LIVE_DPI", "SliderRangeError"]
+__all__ = ["BODY_TEXT_PX", "Explorer", "LIVE_DPI", "NARROW", "SliderRangeError", "narrow_page"]
 
 #: The live figures' resolution (dots per inch) at ``SCALE=1``: their smallest text, matplotlib's
 #: "small" (8.33 pt), is then 14 px high, the notebook's body text (JupyterLab's and Voila's
@@ -93,6 +94,21 @@ __all__ = ["BODY_TEXT_PX", "Explorer", "LIVE_DPI", "SliderRangeError"]
 LIVE_DPI = 121
 #: The smallest text of a live figure, px: the notebook's body text.
 BODY_TEXT_PX = 14.0
+#: Below this fraction of its designed width (:func:`planar3r.ui.canvas.width_fraction`: at a
+#: ``SCALE`` that would make it wider than the page) an explorer lays its figure out for a
+#: narrow page (:attr:`Explorer.narrow`): panels on more rows, titles on two lines, legends in
+#: fewer columns -- the text as large as ``SCALE`` says, the canvas no wider than the page.
+NARROW = 0.9
+
+
+def narrow_page(width: float, dpi: float = LIVE_DPI) -> bool:
+    """Whether a live figure designed ``width`` inches wide at ``dpi`` (``SCALE=1``) is laid out
+    for a narrow page at this ``SCALE`` (:data:`NARROW`).
+
+    >>> narrow_page(10.0)  # in a notebook (SCALE=1): as designed
+    False
+    """
+    return width_fraction(width, dpi) < NARROW
 
 #: The names this module handed on before it was split, by the module that holds them now:
 #: still importable from here, with a DeprecationWarning naming their module, until planar3r
@@ -145,6 +161,9 @@ class Explorer:
     ----------
     fig : Figure
         The live figure.
+    narrow : bool
+        Whether the figure is laid out for a narrow page (at a ``SCALE`` that would make it
+        wider than the page: :func:`narrow_page`); subclasses lay it out in :meth:`build`.
     readout : ipywidgets.HTML
         The numbers printed beside the figure.
     answers_button : ipywidgets.ToggleButton
@@ -220,6 +239,9 @@ class Explorer:
         refuse_renamed(type(self).__name__, renamed)
         width, height, dpi = check_figure_size(width, height, dpi)
         self.controls = controls
+        #: Whether the figure is laid out for a narrow page (:func:`narrow_page`): ``build``
+        #: reads it.
+        self.narrow = narrow_page(width, dpi)
         self.fig = live_figure(width, height, dpi)
         #: The figure drawn in layers (:class:`planar3r.ui.layers.LayeredCanvas`).
         self.drawing = LayeredCanvas(self.fig)
@@ -354,16 +376,21 @@ class Explorer:
         can have changed: the layers from the lowest of theirs up, or the whole figure (always
         with ``full``)."""
         changed = set(self.controls) if changed is None else set(changed)
+        canvas: Any = self.fig.canvas  # ipympl's (planar3r.ui.canvas.LiveCanvas)
+        began, counter = time.time(), time.perf_counter()
         self.drawing.begin(full)
         text = self.update(**self.values())
         if self._render_figure(self.reveal):
             self.drawing.request_full_redraw()
+        # what the frame cost, kept by the canvas as it sends it (planar3r.ui.canvas.FRAMES)
+        canvas.change = (began, time.perf_counter(), 1e3 * (time.perf_counter() - counter))
         try:
             self.drawing.redraw(min((self.layers.get(name, 0) for name in changed),
                                     default=None))
         finally:
             # After the frame (ipympl sends it as the figure is drawn): a page sees the new
             # picture no later than the new numbers.
+            canvas.change = None
             self.readout.value = self._readout(text)
             self._describe()
             self.reveal.refresh_solutions()

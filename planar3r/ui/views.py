@@ -66,11 +66,12 @@ class Table:
 @dataclass(frozen=True)
 class Solution:
     """A question's worked solution for the current parameters: its steps (the answer objects'
-    sentences) and its picture (a static Figure, or ``None``), shown ``width`` wide."""
+    sentences) and its picture (a static Figure, or ``None``), at most ``width`` wide (a CSS
+    length; by default as :func:`planar3r.ui.markup.figure_html` draws it)."""
 
     steps: tuple[str, ...]
     figure: Any = None
-    width: str = "720px"
+    width: str | None = None
 
     def html(self) -> str:
         return markup.solution_html(self.steps, self.figure, self.width)

@@ -172,7 +172,8 @@ LECTURES = {
                                                                      np.pi / 2, 0.0)), 4)]]),
     # l3: 0.25 -> 0.30 m: a new H* and new maximisers
     "03": Lecture("03", [H_STAR_EXAM], surface_answers, "l3 [m]", "ArrowRight", 0.30,
-                  solutions=[[H_STAR_EXAM]]),
+                  solutions=[[pair(0, 0), pair(0, 180), pair(180, 0), pair(180, 180)],
+                             [H_STAR_EXAM]]),
     # A2: 160 -> 165 deg/s²: joint 2 coasts (case a), T = 1.477 s
     "04": Lecture("04", [T1_EXAM, T3_EXAM, T_EXAM], trajectory_answers, "A2 [deg/s²]",
                   "ArrowRight", 165.0,

@@ -44,7 +44,7 @@ def test_live_keeps_its_own_names():
         live.no_such_name  # noqa: B018
 
 
-def test_the_explorers_import_nothing_through_live_but_the_explorer():
+def test_the_explorers_import_from_live_only_what_live_defines():
     import ast
     from pathlib import Path
 
@@ -54,7 +54,9 @@ def test_the_explorers_import_nothing_through_live_but_the_explorer():
         tree = ast.parse(path.read_text())
         through = [alias.name for node in ast.walk(tree) if isinstance(node, ast.ImportFrom)
                    and (node.module or "").endswith("live") for alias in node.names]
-        assert set(through) <= {"Explorer", "LIVE_DPI"}, (path.name, through)
+        assert set(through) <= {"Explorer", "LIVE_DPI", "narrow_page"}, (path.name, through)
+        assert all(name not in {n for names in MOVED.values() for n in names}
+                   for name in through), (path.name, through)
 
 
 def test_the_explorer_holds_the_parts_without_forwarding_methods():

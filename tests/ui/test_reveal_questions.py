@@ -21,14 +21,12 @@ import re
 import numpy as np
 import pytest
 from matplotlib.text import Text
+from support.questions import PRESUPPOSES, shown_with
 
 from planar3r import exam, plan_rest_to_rest
 from planar3r.core import formats
 from planar3r.exam import answers
 from planar3r.ui.collection import NOTEBOOKS
-
-#: What each notebook's questions build on (indices into the explorer's questions).
-PRESUPPOSES = {"01": ((), (0,)), "02": ((), ()), "03": ((), (0,)), "04": ((), (0,), (0,))}
 
 
 def lengths(v) -> tuple[float, float, float]:
@@ -129,13 +127,6 @@ def reveal_only(explorer, shown: set[int]) -> None:
         k in shown for k in range(len(explorer.questions))]
 
 
-def closure(number: str, shown: set[int]) -> set[int]:
-    out = set(shown)
-    for k in shown:
-        out |= set(PRESUPPOSES[number][k])
-    return out
-
-
 def states(n: int) -> list[set[int]]:
     """Each question alone, and each with every earlier one."""
     found = []
@@ -185,7 +176,7 @@ def test_a_question_revealed_shows_its_answers_and_what_it_builds_on_and_nothing
     truth = TRUTH[number](explorer.values())
     for revealed in todo:
         reveal_only(explorer, revealed)
-        shown = closure(number, revealed)
+        shown = shown_with(number, revealed)
         said, text = readout_and_words(explorer), everything(explorer)
         when = f"{number}, questions {sorted(k + 1 for k in revealed)} revealed"
         for k in range(n):
@@ -221,7 +212,7 @@ def test_the_answers_follow_a_slider_moved_while_one_question_is_revealed(case):
             -2 * control.step
         explorer.set(**{name: round(control.value + step, 10)})
         truth = TRUTH[number](explorer.values())
-        shown = closure(number, {last})
+        shown = shown_with(number, {last})
         said, text = readout_and_words(explorer), everything(explorer)
         for k in range(last + 1):
             if k in shown:

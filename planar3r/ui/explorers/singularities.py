@@ -31,7 +31,7 @@ from ...core.arm import Planar3R
 from ...core.formats import length, listed, manipulability, percentage, speed, vector
 from ...core.manipulability import manipulability_grid, singular_points_deg, velocity_ellipse
 from ...exam import answers
-from ..live import LIVE_DPI, Explorer
+from ..live import LIVE_DPI, Explorer, narrow_page
 from ..sliders import angle_slider, length_sliders, positive_keyword, refuse_renamed, triple
 from ..views import Question, Solution, stand_in
 
@@ -90,8 +90,9 @@ class SingularityExplorer(Explorer):
         self._view: float | None = None
         controls = {f"q{i + 1}": angle_slider(f"q{i + 1}", v) for i, v in enumerate(q_deg)}
         controls |= length_sliders(lengths)
-        super().__init__(controls, width=8.0, height=4.0, dpi=LIVE_DPI,
-                         show_answers=show_answers)
+        # On a narrow page (a large SCALE) the legends go below both panels: taller.
+        super().__init__(controls, width=8.0, height=4.6 if narrow_page(8.0) else 4.0,
+                         dpi=LIVE_DPI, show_answers=show_answers)
 
     # -- figure ------------------------------------------------------------------------------
     def build(self) -> None:
@@ -103,9 +104,6 @@ class SingularityExplorer(Explorer):
                                   label=f"velocity ellipse (x{formats.number(self.ellipse_scale)})")
         self.arm_line = plotting.draw_arm(ax, exam.ARM, [0.0, 0.0, 0.0], label="arm",
                                           markersize=5)
-        arm_key = self.key(lambda shown, ax=ax: ax.legend(handles=shown, loc="lower left",
-                                                   fontsize="small", framealpha=0.8),
-                           [self.radial_line, self.ellipse, self.arm_line])
         plotting.square_axes(ax, 1.0, "Arm and velocity ellipse")
 
         # Ten flat colour bands, drawn cell by cell: they read as level sets, and a flat-coloured
@@ -114,7 +112,11 @@ class SingularityExplorer(Explorer):
         self.image = ax.imshow(np.zeros((2, 2)), origin="lower", extent=(-180, 180, -180, 180),
                                cmap=colormaps["viridis"].resampled(10), interpolation="nearest",
                                vmin=0.0, vmax=1.0)
-        colorbar = self.fig.colorbar(self.image, ax=ax, label="$H / H^*$", shrink=0.9)
+        if self.narrow:  # beside the square map, as tall as it (the row is taller)
+            colorbar = self.fig.colorbar(self.image, cax=ax.inset_axes((1.04, 0.0, 0.05, 1.0)),
+                                         label="$H / H^*$")
+        else:
+            colorbar = self.fig.colorbar(self.image, ax=ax, label="$H / H^*$", shrink=0.9)
         singular = singular_points_deg()  # the same for every set of lengths
         (self.singular,) = ax.plot(*singular.T, "wx", markersize=7, markeredgewidth=2,
                                    clip_on=False, label="singular: $H = 0$")
@@ -122,11 +124,20 @@ class SingularityExplorer(Explorer):
                                  markersize=8, clip_on=False, label="current $(q_2, q_3)$")
         plotting.manipulability_axes(ax)
         self.title(ax.title, "", {0: lambda: "$H / H^*$ over $(q_2, q_3)$"})
-        self.map_key = self.key(
-            lambda shown, ax=ax: ax.legend(handles=shown, loc="center left",
-                                           bbox_to_anchor=(0.0, 0.75),
-                                    fontsize="small", framealpha=0.8),
-            [self.singular, self.marker], layer=1)
+        # The legends list what is drawn (question 3's entries only with its answers).
+        arm_entries = [self.radial_line, self.ellipse, self.arm_line]
+        map_entries = [self.singular, self.marker]
+        if self.narrow:  # both panels' entries under them, outside the axes: static
+            # (grey, so that the white crosses of the singular pairs show, as on the map)
+            self.key(lambda shown: self.fig.legend(
+                handles=shown, loc="outside lower center", ncols=2, fontsize="small",
+                facecolor="0.8", edgecolor="0.5", framealpha=1.0), arm_entries + map_entries)
+        else:  # the arm's in its panel; the map's over the map, drawn over it (layer 1)
+            self.key(lambda shown, ax=self.ax_arm: ax.legend(
+                handles=shown, loc="lower left", fontsize="small", framealpha=0.8), arm_entries)
+            self.key(lambda shown, ax=ax: ax.legend(
+                handles=shown, loc="center left", bbox_to_anchor=(0.0, 0.75), fontsize="small",
+                framealpha=0.8), map_entries, layer=1)
         self.hidden_note = ax.text(0.5, 0.5, stand_in(self.views[0]), transform=ax.transAxes,
                                    ha="center", va="center",
                                    bbox={"facecolor": "white", "edgecolor": "0.5"})
@@ -137,7 +148,6 @@ class SingularityExplorer(Explorer):
         self.reveal.answer_artists(self.image, self.singular, self.marker, self.radial_line,
                                    self.ellipse, colorbar.ax, question=0)
         self.reveal.question_artists(self.hidden_note, question=0)
-        self.arm_key = arm_key
 
     def _set_lengths(self, lengths: tuple[float, float, float]) -> None:
         """Work done only when a link length changed: the arm, the view and the H map."""
@@ -222,7 +232,7 @@ class SingularityExplorer(Explorer):
         fig = plotting.plot_configurations(
             self.arm, [[q1, s.q2, s.q3] for s in singular], [s.kind for s in singular],
             title=f"The singular configurations at q1 = {formats.angle(q1)}")
-        return Solution(self.derivation.steps, fig, "520px")
+        return Solution(self.derivation.steps, fig)
 
     # -- question 4: H, independent of q1 -----------------------------------------------------
     def _independence_fields(self):
@@ -249,7 +259,7 @@ class SingularityExplorer(Explorer):
         plotting.manipulability_axes(ax, "H over (q2, q3): the same for every q1")
         steps = (*self.derivation.independence,
                  f"At the sliders' (q2, q3): H = {manipulability(self.H, scale=self.H_max)}.")
-        return Solution(steps, fig, "520px")
+        return Solution(steps, fig)
 
     views = (
         Question("Question 3 — the singular configurations",

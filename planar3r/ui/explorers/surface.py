@@ -64,7 +64,7 @@ from ...core.manipulability import (
     singular_points_deg,
 )
 from ...exam import answers
-from ..live import LIVE_DPI, Explorer
+from ..live import LIVE_DPI, Explorer, narrow_page
 from ..sliders import angle_slider, length_sliders, refuse_renamed, triple, whole_keyword
 from ..views import Question, Solution
 
@@ -149,25 +149,32 @@ class SurfaceExplorer(Explorer):
         self._z_label: str | None = None
         controls = {"q2": angle_slider("q2", q2), "q3": angle_slider("q3", q3)}
         controls |= length_sliders(lengths)
-        super().__init__(controls, width=9.6, height=3.4, dpi=LIVE_DPI,
-                         show_answers=show_answers)
+        # On a narrow page (a large SCALE) the panels take two rows: taller.
+        super().__init__(controls, width=9.6, height=4.9 if narrow_page(9.6) else 3.4,
+                         dpi=LIVE_DPI, show_answers=show_answers)
 
     # -- figure ------------------------------------------------------------------------------
     def build(self) -> None:
         fig = self.fig
         # room for the 3D axes' labels
         cast(ConstrainedLayoutEngine, fig.get_layout_engine()).set(wspace=0.12)
-        grid = fig.add_gridspec(1, 3, width_ratios=[1.25, 1.1, 0.85])
-        self.ax_surface = fig.add_subplot(grid[0], projection="3d", computed_zorder=False)
-        self.ax_map = fig.add_subplot(grid[1])
-        self.ax_arm = fig.add_subplot(grid[2])
+        if self.narrow:  # the surface and the map above, the arm and the legend below
+            grid = fig.add_gridspec(2, 2, height_ratios=[1.25, 1.0])
+            cells, key = (grid[0, 0], grid[0, 1], grid[1, 0]), fig.add_subplot(grid[1, 1])
+            key.set_axis_off()
+        else:
+            grid = fig.add_gridspec(1, 3, width_ratios=[1.25, 1.1, 0.85])
+            cells, key = (grid[0], grid[1], grid[2]), None
+        self.ax_surface = fig.add_subplot(cells[0], projection="3d", computed_zorder=False)
+        self.ax_map = fig.add_subplot(cells[1])
+        self.ax_arm = fig.add_subplot(cells[2])
         self.norm = Normalize(0.0, 1.0)  # colours show H / H*, whatever the lengths
         d = np.degrees
         sing = singular_points_deg()  # the same pairs for every set of lengths
         qs = d(self.surface_axis)
         optimum: dict[str, Any] = {"marker": "o", "markeredgecolor": "white", "linestyle": "none"}
         current: dict[str, Any] = {"marker": "D", "color": "black", "markerfacecolor": "white",
-                   "markeredgewidth": 2, "markersize": 7, "linestyle": "none"}
+                                   "markeredgewidth": 2, "markersize": 7, "linestyle": "none"}
 
         # Changing texts are plain Unicode (mathtext would be parsed anew at every change) and
         # titles sit at a fixed height (finding it costs a pass over the axes at every draw).
@@ -181,6 +188,9 @@ class SurfaceExplorer(Explorer):
                                for c in plotting.OPTIMUM_COLORS]
         (self.surface_marker,) = ax.plot([0.0], [0.0], [0.0], zorder=4, **current)
         plotting.surface_axes(ax, 1.0)
+        if self.narrow:  # larger tick labels: fewer of them
+            ax.set_xticks([-180, 0, 180])
+            ax.set_yticks([-180, 0, 180])
         self.surface_title = ax.set_title("H(q2, q3)", y=1.0)
         ax.tick_params(labelsize="small", pad=0)
         for axis in (ax.xaxis, ax.yaxis, ax.zaxis):
@@ -199,7 +209,7 @@ class SurfaceExplorer(Explorer):
                                    label="maxima $\\pm(q_2^*, q_3^*)$" if k == 0 else None)[0]
                            for k, c in enumerate(plotting.OPTIMUM_COLORS)]
         (self.map_marker,) = ax.plot([], [], label="current $(q_2, q_3)$", zorder=4, **current)
-        plotting.manipulability_axes(ax)
+        plotting.manipulability_axes(ax, tick_step=180 if self.narrow else 90)
         ax.set_title(f"Level curves ({self.levels}) of $H$", y=1.0, pad=9)
 
         ax = self.ax_arm
@@ -210,15 +220,20 @@ class SurfaceExplorer(Explorer):
                                           label="arm at $(0, q_2, q_3)$")
         plotting.square_axes(ax, 1.0)
         self.h_text = ax.set_title("arm at q1 = 0\nH", fontsize="small", y=1.0)
-        # One legend for the three panels, under them, where no moving artist goes, listing
-        # what is drawn.
-        self.legend = self.key(lambda shown: fig.legend(
-            handles=shown, loc="outside lower center", ncols=5, fontsize="small",
-            frameon=False, columnspacing=1.5),
-            [self.map_singular, self.map_optima[0], self.map_marker, self.optimal_arm,
-             self.arm_line])
+        # One legend for the three panels, under them (on a narrow page, beside the arm), where
+        # no moving artist goes, listing what is drawn.
+        entries = [self.map_singular, self.map_optima[0], self.map_marker, self.optimal_arm,
+                   self.arm_line]
+        if key is None:
+            self.legend = self.key(lambda shown: fig.legend(
+                handles=shown, loc="outside lower center", ncols=5, fontsize="small",
+                frameon=False, columnspacing=1.5), entries)
+        else:
+            self.legend = self.key(lambda shown, key=key: key.legend(
+                handles=shown, loc="center", fontsize="small", frameon=False), entries)
+        sep = "\n" if self.narrow else " "
         self.title(self.surface_title, "H(q2, q3)",
-                   {1: lambda: f", H* = {formats.manipulability(self.best.value)}"})
+                   {1: lambda: f",{sep}H* = {formats.manipulability(self.best.value)}"})
         self.title(self.h_text, lambda: f"arm at q1 = 0\nH = {self._H_text(self.H)}",
                    {1: lambda: f" = {percentage(self.verdict.fraction)} of H*"})
 

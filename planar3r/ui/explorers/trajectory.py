@@ -46,7 +46,8 @@ from ...core.planning import RestToRestPlan, plan_rest_to_rest
 from ...core.trajectory import Motion, coordinated_motion, min_time_profile
 from ...exam import answers
 from .. import a11y
-from ..live import LIVE_DPI, Explorer
+from ..canvas import check_figure_size
+from ..live import LIVE_DPI, Explorer, narrow_page
 from ..sliders import angle_slider, bound_slider, refuse_renamed, triple, whole_keyword
 from ..views import Question, Solution, Table
 
@@ -110,8 +111,8 @@ class TrajectoryExplorer(Explorer):
 
     def __init__(self, V_deg_s=exam.V_DEG_S, A_deg_s2=exam.A_DEG_S2, goal=exam.GOAL,
                  start=exam.START, lengths=exam.LENGTHS, show: int = 0, samples: int = 241,
-                 show_answers: bool | None = None, width: float = 10.0, height: float = 4.4,
-                 dpi: float = LIVE_DPI, **renamed) -> None:
+                 show_answers: bool | None = None, width: float = 10.0,
+                 height: float | None = None, dpi: float = LIVE_DPI, **renamed) -> None:
         refuse_renamed(type(self).__name__, renamed)
         V_deg_s = triple("V_deg_s", V_deg_s, "deg/s")
         A_deg_s2 = triple("A_deg_s2", A_deg_s2, "deg/s^2")
@@ -141,6 +142,9 @@ class TrajectoryExplorer(Explorer):
         self.shown: Motion | None = None
         self._tops: list[float | None] = [None] * 6  # the profiles' y-limits, by axes
         self._span: float | None = None  # the time axis' limit, s
+        if height is None:  # on a narrow page (a large SCALE) the task goes above: taller
+            width, _, dpi = check_figure_size(width, 4.4, dpi)
+            height = 7.2 if narrow_page(width, dpi) else 4.4
         super().__init__(controls, width=width, height=height, dpi=dpi,
                          show_answers=show_answers)
 
@@ -148,10 +152,16 @@ class TrajectoryExplorer(Explorer):
     def build(self) -> None:
         fig, arm = self.fig, self.arm
         cast(ConstrainedLayoutEngine, fig.get_layout_engine()).set(w_pad=0.06, h_pad=0.04)
-        grid = fig.add_gridspec(1, 2, width_ratios=[1.35, 2.6])
-        left = grid[0, 0].subgridspec(2, 1, height_ratios=[3.6, 1.0])
-        ax = self.ax_arm = fig.add_subplot(left[0])
-        key = fig.add_subplot(left[1])  # holds the arm panel's legend, below it
+        if self.narrow:  # the task and its legend side by side above, the profiles below
+            grid = fig.add_gridspec(2, 1, height_ratios=[1.0, 1.45])
+            top = grid[0, 0].subgridspec(1, 2, width_ratios=[1.0, 1.0])
+            task, keyed, profiles = top[0], top[1], grid[1, 0]
+        else:
+            grid = fig.add_gridspec(1, 2, width_ratios=[1.35, 2.6])
+            left = grid[0, 0].subgridspec(2, 1, height_ratios=[3.6, 1.0])
+            task, keyed, profiles = left[0], left[1], grid[0, 1]
+        ax = self.ax_arm = fig.add_subplot(task)
+        key = fig.add_subplot(keyed)  # holds the arm panel's legend, below it (or beside it)
         key.set_axis_off()
         reach = sum(arm.lengths)
         ax.plot(*plotting.circle_xy(reach), color="0.5", linestyle=":", linewidth=0.8)
@@ -185,13 +195,14 @@ class TrajectoryExplorer(Explorer):
         ax.set_ylim(-view, view)
         # The key lists what is drawn: the task, and question 1's answers once shown.
         self.legend = self.key(
-            lambda shown: key.legend(handles=shown, loc="center", ncols=2, fontsize="small",
-                                     handlelength=1.5, columnspacing=0.8, frameon=False),
+            lambda shown: key.legend(handles=shown, loc="center", ncols=1 if self.narrow else 2,
+                                     fontsize="small", handlelength=1.5, columnspacing=0.8,
+                                     frameon=False),
             [self.reachable_patch, self.start_line, self.goal_line, self.other_line,
              self.path_line, self.goal_marker])
         ax.xaxis.set_major_locator(MaxNLocator(nbins=4, symmetric=True))
         ax.yaxis.set_major_locator(MaxNLocator(nbins=4, symmetric=True))
-        self.axes = plotting.profile_grid(fig, grid[0, 1])
+        self.axes = plotting.profile_grid(fig, profiles)
         for axis in self.axes.flat:
             # Few ticks: tick labels are most of the cost of a redraw.
             axis.xaxis.set_major_locator(MaxNLocator(nbins=3))
@@ -206,8 +217,8 @@ class TrajectoryExplorer(Explorer):
                           for axis in self.axes.flat]
         self.titles = [self.axes[0, i].set_title("", fontsize="small") for i in range(3)]
         suptitle = fig.suptitle("", fontsize="medium")
-        self.title(suptitle, "Velocity (top) and acceleration (bottom) of each joint: bounds "
-                             "dashed", {0: lambda: ", T dotted"})
+        self.title(suptitle, "Velocity (top) and acceleration (bottom) of each joint:"
+                   + ("\n" if self.narrow else " ") + "bounds dashed", {0: lambda: ", T dotted"})
         # Two lines either way: the layout (frozen at the first draw) is the same.
         for i, title in enumerate(self.titles):
             self.title(title, f"joint {i + 1}", {1: lambda i=i: self._joint_title(i)}, "\n ")

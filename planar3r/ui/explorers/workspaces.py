@@ -159,6 +159,9 @@ class WorkspaceExplorer(Explorer):
         # While a question's answers are hidden: the arm in some configuration, and a note.
         self.samples = [draw_arm(axis, self.arm, _SAMPLE_Q, color="0.35", linewidth=2,
                                  markersize=4) for axis in (self.ax_primary, self.ax_secondary)]
+        # On a narrow page (a large SCALE) the titles take two lines, the legend two columns:
+        # the panels keep their room.
+        self._title_sep = "\n" if self.narrow else " "
         self.question_notes = [
             axis.text(0.5, 0.97, stand_in(question), transform=axis.transAxes, ha="center",
                       va="top", fontsize="small", bbox={"facecolor": "white", "edgecolor": "0.5"})
@@ -169,11 +172,13 @@ class WorkspaceExplorer(Explorer):
         handles = [self.primary_patch, self.stretched, self.folded, self.secondary_patch,
                    self.aux_circles[0], self.rim_arms[0], self.wrist_circles[0]]
         self.legend = self.key(lambda shown: self.fig.legend(
-            handles=shown, loc="outside lower center", ncols=4, fontsize="small"), handles)
-        self.title(self.ax_primary.title, "Primary workspace",
-                   {0: lambda: f": {interval(self.primary.r1, self.primary.R1)}"}, ": ?")
-        self.title(self.ax_secondary.title, "Secondary workspace",
-                   {1: lambda: f": {self.secondary.shape}"}, ": ?")
+            handles=shown, loc="outside lower center", ncols=2 if self.narrow else 4,
+            fontsize="small"), handles)
+        sep = self._title_sep
+        self.title(self.ax_primary.title, "Primary workspace:",
+                   {0: lambda: f"{sep}{interval(self.primary.r1, self.primary.R1)}"}, f"{sep}?")
+        self.title(self.ax_secondary.title, "Secondary workspace:",
+                   {1: lambda: f"{sep}{self.secondary.shape}"}, f"{sep}?")
         self.drawing.animate(self.primary_patch, self.stretched, self.folded,
                              self.primary_shadow, self.secondary_patch, *self.aux_circles,
                              *self.rim_arms, *self.wrist_circles, self.empty_note,
@@ -245,7 +250,7 @@ class WorkspaceExplorer(Explorer):
         fig = Figure(figsize=(4.6, 4.6), layout="constrained")
         plotting.plot_primary_workspace(self.arm, fig.subplots())
         return Solution(tuple(answers.sentence(s) for s in (p.formula, p.reason, p.summary)),
-                        fig, "420px")
+                        fig)
 
     # -- question 2: the secondary workspace ----------------------------------------------------
     def _secondary_fields(self):
@@ -279,7 +284,7 @@ class WorkspaceExplorer(Explorer):
         plotting.plot_secondary_workspace(self.arm, fig.subplots(), wrist_circles=True)
         steps = (answers.sentence(s.construction), *(p.reason for p in s.pieces),
                  answers.sentence(s.summary))
-        return Solution(steps, fig, "420px")
+        return Solution(steps, fig)
 
     views = (
         Question("Question 1 — the primary workspace",
