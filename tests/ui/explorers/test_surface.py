@@ -14,6 +14,7 @@ import numpy as np
 import pytest
 from PIL import Image
 from support.arms import exam_H
+from support.library_internals import polygon_vertices
 
 from planar3r.core import formats
 from planar3r.exam import answers
@@ -110,8 +111,7 @@ def test_length_sliders_recompute_the_maximum_surface_and_level_curves(explorer,
         assert explorer.map_optima[k].get_data() == ([q2], [q3])
         assert explorer.surface_optima[k].get_data_3d()[2][0] == best.value
     # The surface: every vertex on eq. (1), coloured by H / H*.
-    # the 3D vertices the collection holds (private: tests/test_library_internals.py)
-    verts = explorer.surface._faces.reshape(-1, 3)
+    verts = polygon_vertices(explorer.surface)  # the 3D vertices the collection holds
     assert len(verts) == 4 * 40 * 40
     assert np.allclose(verts[:, 2], exam_H(*lengths, np.radians(verts[:, 0]),
                                            np.radians(verts[:, 1])), atol=1e-12)
