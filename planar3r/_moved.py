@@ -61,6 +61,7 @@ MOVED = {
     "planar3r.collection": "planar3r.ui.collection",
     "planar3r.explorers": "planar3r.ui.explorers",
     "planar3r.live": "planar3r.ui.live",
+    "planar3r.practice._files": "planar3r.practice.files",
 }
 
 #: Each module that was split, by its old name: the modules that hold its names now, the first

@@ -56,6 +56,7 @@ NOW = {
     "planar3r.explorers.trajectory": "planar3r.ui.explorers.trajectory",
     "planar3r.explorers.workspaces": "planar3r.ui.explorers.workspaces",
     "planar3r.live": "planar3r.ui.live",
+    "planar3r.practice._files": "planar3r.practice.files",
 }
 #: The module that was split: where each of its documented names is now.
 SPLIT = {"planar3r.notebook": {"planar3r.ui.cells": ("animation", "setup", "table"),

@@ -10,8 +10,8 @@ only" (and, for a module, "this package only"). In ``planar3r/``, ``tests/``, ``
   _wrist``, relative imports alike);
 - read a private attribute of a module of the package, or of a name imported from one
   (``kinematics._wrist``, ``planar3r.core._checks``, ``Explorer._solutions``);
-- import a private module (``planar3r/practice/_files.py``) from outside the package that holds
-  it (its package's modules and subpackages may: it is private to that package).
+- import a private module (``planar3r/practice/_helpers.py``) from outside the package that
+  holds it (its package's modules and subpackages may: it is private to that package).
 
 Tests get no exception: a test checks what the package offers, so a function worth testing on
 its own is public (in its module, not necessarily in ``__all__``). Names of other libraries are

@@ -49,20 +49,19 @@ from .common import (  # noqa: F401 (the command line's names, as before)
     EXIT_BAD_INPUT,
     MAX_SEED_DIGITS,
     PROGRESS_MIN,
-    _as_typed,
-    _fail,
-    _Parser,
-    _print_json,
-    _progress_bar,
-    _seed,
-    _shown,
+    Parser,
+    as_typed,
+    fail,
+    parse_seed,
+    print_json,
     progress_bar,
+    shown_text,
 )
 from .course import COURSE_COMMANDS
-from .practice import _add_practice_command, _run_grade, _run_practice
+from .practice import add_practice_command, run_grade, run_practice
 
 #: ``planar3r practice COMMAND ...``: each command's own parser and run.
-PRACTICE_COMMANDS = {"grade": _run_grade, **COURSE_COMMANDS}
+PRACTICE_COMMANDS = {"grade": run_grade, **COURSE_COMMANDS}
 
 
 def _exam_defaults() -> ExamData:
@@ -116,13 +115,13 @@ def _add_output_options(parser: argparse.ArgumentParser, what: str) -> None:
 def build_parser() -> argparse.ArgumentParser:
     """The ``planar3r`` argument parser with its subcommands ``solve``, ``variant`` and
     ``practice``."""
-    parser = _Parser(
+    parser = Parser(
         prog="planar3r",
         description="Solve any variant of the planar 3R exam (Robotics I, January 11, 2012), "
                     "or draw a new one. Lengths in m, angles in deg, times in s.")
     parser.add_argument("--version", action="version", version=f"planar3r {__version__}")
     commands = parser.add_subparsers(dest="command", metavar="COMMAND", required=True,
-                                     parser_class=_Parser)
+                                     parser_class=Parser)
     solve = commands.add_parser(
         "solve", help="print the full solution of the exam for the given numbers",
         description="Print the full solution of the exam for the given numbers, in the exam's "
@@ -140,7 +139,7 @@ def build_parser() -> argparse.ArgumentParser:
     variant.add_argument("--solution", action="store_true",
                          help="print the solution after the statement (as 'planar3r solve' would)")
     _add_output_options(variant, '{"seed", "data", "solution"}')
-    _add_practice_command(commands)
+    add_practice_command(commands)
     return parser
 
 
@@ -198,15 +197,15 @@ def _solve(prog: str, data: ExamData, figures: str | None) -> tuple[Solution, li
     try:
         solution = build_solution(data)
     except DataError as error:
-        _fail(prog, f"--{error.option}: {error.detail}")
+        fail(prog, f"--{error.option}: {error.detail}")
     paths: list[Path] = []
     if figures is not None:
         if not figures.strip():
-            _fail(prog, "--figures: DIR must be a directory path, got an empty string")
+            fail(prog, "--figures: DIR must be a directory path, got an empty string")
         try:
             paths = write_figures(data, Path(figures))
         except OSError as error:
-            _fail(prog, f"--figures: cannot write PNG files to {figures}: {error.strerror}")
+            fail(prog, f"--figures: cannot write PNG files to {figures}: {error.strerror}")
     return solution, paths
 
 
@@ -232,25 +231,25 @@ def main(argv: Sequence[str] | None = None) -> int:
     args = parser.parse_args(argv)
     prog = f"{parser.prog} {args.command}"
     if args.command == "practice":
-        return _run_practice(prog, args)
+        return run_practice(prog, args)
     if args.command == "solve":
         try:
             data = ExamData(args.lengths, args.start, args.goal, args.vmax, args.amax)
         except DataError as error:
-            _fail(prog, f"--{error.option}: {error.detail}")
+            fail(prog, f"--{error.option}: {error.detail}")
         solution, paths = _solve(prog, data, args.figures)
         if args.json:
-            _print_json(solution.as_dict())
+            print_json(solution.as_dict())
         else:
             sys.stdout.write(solution_markdown(solution))
             if paths:
                 sys.stdout.write(_figures_markdown(paths))
         return 0
-    seed = _seed(prog, args.seed)
+    seed = parse_seed(prog, args.seed)
     data = draw_variant(seed)
     solution, paths = _solve(prog, data, args.figures)
     if args.json:
-        _print_json({"seed": seed, "data": data.as_dict(), "solution": solution.as_dict()})
+        print_json({"seed": seed, "data": data.as_dict(), "solution": solution.as_dict()})
         return 0
     sys.stdout.write(statement_markdown(data, seed))
     if args.solution:

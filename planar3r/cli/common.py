@@ -19,7 +19,7 @@ _NEGATIVE_NUMBER = re.compile(r"^-(\d+\.?\d*|\.\d+)([eE][-+]?\d+)?$|^-(inf|infin
 
 
 
-class _Parser(argparse.ArgumentParser):
+class Parser(argparse.ArgumentParser):
     """An argument parser whose errors are one line on stderr and exit status 2."""
 
     def parse_known_args(self, args=None, namespace=None):
@@ -31,28 +31,28 @@ class _Parser(argparse.ArgumentParser):
                  for w in words]
         parsed, rest = super().parse_known_args(words, namespace)
         for name, value in vars(parsed).items():
-            setattr(parsed, name, _as_typed(value))
-        return parsed, [_as_typed(w) for w in rest]
+            setattr(parsed, name, as_typed(value))
+        return parsed, [as_typed(w) for w in rest]
 
     def error(self, message: str) -> NoReturn:
         self.exit(EXIT_BAD_INPUT, f"{self.prog}: error: {message} (see {self.prog} --help)\n")
 
 
-def _as_typed(value: Any) -> Any:
-    """A word (or the words of a list) that :meth:`_Parser.parse_known_args` shielded, as typed.
+def as_typed(value: Any) -> Any:
+    """A word (or the words of a list) that :meth:`Parser.parse_known_args` shielded, as typed.
 
-    >>> _as_typed([" -1e-3", "2", " -x"]), _as_typed(" -inf"), _as_typed(3)
+    >>> as_typed([" -1e-3", "2", " -x"]), as_typed(" -inf"), as_typed(3)
     (['-1e-3', '2', ' -x'], '-inf', 3)
     """
     if isinstance(value, list):
-        return [_as_typed(v) for v in value]
+        return [as_typed(v) for v in value]
     if isinstance(value, str) and value[:1] == " " and _NEGATIVE_NUMBER.match(value[1:]):
         return value[1:]
     return value
 
 
 
-def _fail(prog: str, message: str) -> NoReturn:
+def fail(prog: str, message: str) -> NoReturn:
     sys.stderr.write(f"{prog}: error: {message}\n")
     raise SystemExit(EXIT_BAD_INPUT)
 
@@ -61,7 +61,7 @@ def _fail(prog: str, message: str) -> NoReturn:
 MAX_SEED_DIGITS = 40
 
 
-def _shown(text: str, limit: int = 24) -> str:
+def shown_text(text: str, limit: int = 24) -> str:
     """``text`` for a message: as typed when short and plain, else quoted with escapes and cut
     (a 5000-digit value is not echoed in full)."""
     plain = text.isascii() and text.isprintable() and text.strip() == text and text
@@ -71,16 +71,16 @@ def _shown(text: str, limit: int = 24) -> str:
     return ascii(cut) + (f"... ({len(text)} characters)" if len(text) > limit else "")
 
 
-def _seed(prog: str, text: str) -> int:
+def parse_seed(prog: str, text: str) -> int:
     """``--seed N``: plain ASCII digits only (no sign, space, '_' or other scripts' digits)."""
     if not (text.isascii() and text.isdigit()) or len(text) > MAX_SEED_DIGITS:
         more = (f" of at most {MAX_SEED_DIGITS} digits" if text.isascii() and text.isdigit()
                 else " written with the digits 0-9 only")
-        _fail(prog, f"--seed: N must be a non-negative integer{more}, got {_shown(text)}")
+        fail(prog, f"--seed: N must be a non-negative integer{more}, got {shown_text(text)}")
     return int(text)
 
 
-def _print_json(value: object) -> None:
+def print_json(value: object) -> None:
     sys.stdout.write(json.dumps(value, indent=2, allow_nan=False) + "\n")
 
 
@@ -106,6 +106,3 @@ def progress_bar(what: str, total: int, stream=None, force: bool = False):
         stream.flush()
 
     return draw
-
-
-_progress_bar = progress_bar

@@ -18,14 +18,14 @@ from pathlib import Path
 from ..practice import escaping
 from ..practice.handout import SERVER_PATH
 from ..practice.hub import JOBS, Hub, HubError
-from .common import _fail, _Parser, _progress_bar
+from .common import Parser, fail, progress_bar
 
 #: The environment variable that holds the instructor's token.
 TOKEN_ENV = "JUPYTERHUB_API_TOKEN"
 
 
-def _hub_parser(name: str, description: str) -> _Parser:
-    parser = _Parser(prog=f"planar3r practice {name}", description=description)
+def _hub_parser(name: str, description: str) -> Parser:
+    parser = Parser(prog=f"planar3r practice {name}", description=description)
     parser.add_argument("folder", metavar="CLASS_DIR",
                         help="the class's folder, as 'planar3r practice --roster FILE --out "
                              "CLASS_DIR' wrote it")
@@ -44,12 +44,12 @@ def _folder(prog: str, text: str) -> Path:
     from ..practice import KEY_FILE
 
     if not text.strip():
-        _fail(prog, "CLASS_DIR must be a directory path, got an empty string")
+        fail(prog, "CLASS_DIR must be a directory path, got an empty string")
     folder = Path(text)
     if not folder.is_dir():
-        _fail(prog, f"CLASS_DIR: {folder} is not a folder")
+        fail(prog, f"CLASS_DIR: {folder} is not a folder")
     if not (folder / KEY_FILE).is_file():
-        _fail(prog, f"CLASS_DIR: {folder / KEY_FILE} not found: use the folder a roster was "
+        fail(prog, f"CLASS_DIR: {folder / KEY_FILE} not found: use the folder a roster was "
                     f"written to (planar3r practice --roster FILE.csv --out CLASS_DIR)")
     return folder
 
@@ -57,22 +57,22 @@ def _folder(prog: str, text: str) -> Path:
 def _hub(prog: str, args) -> Hub:
     token = os.environ.get(TOKEN_ENV, "").strip()
     if not token:
-        _fail(prog, f"{TOKEN_ENV} is not set: it must hold the instructor's API token (the "
+        fail(prog, f"{TOKEN_ENV} is not set: it must hold the instructor's API token (the "
                     f"hub's admin page, or 'jupyterhub token NAME')")
     if args.jobs < 1 or args.jobs > 64:
-        _fail(prog, f"--jobs: N must be from 1 to 64, got {args.jobs}")
+        fail(prog, f"--jobs: N must be from 1 to 64, got {args.jobs}")
     path = args.path.strip().strip("/")
     if not path or ".." in path.split("/"):
-        _fail(prog, f"--path: PATH must be a file's path in the student's home, got "
+        fail(prog, f"--path: PATH must be a file's path in the student's home, got "
                     f"{args.path!r}")
     args.path = path
     try:
         hub = Hub(args.hub, token)
         hub.check()
     except ValueError as error:
-        _fail(prog, str(error))
+        fail(prog, str(error))
     except HubError as error:
-        _fail(prog, f"--hub: {escaping.terminal_text(str(error))}")
+        fail(prog, f"--hub: {escaping.terminal_text(str(error))}")
     return hub
 
 
@@ -104,7 +104,7 @@ def run_hand_out(argv: Sequence[str]) -> int:
     prog = parser.prog
     folder = _folder(prog, args.folder)
     hub = _hub(prog, args)
-    rows = hand_out(hub, folder, args.path, args.jobs, _progress_bar("handing out",
+    rows = hand_out(hub, folder, args.path, args.jobs, progress_bar("handing out",
                                                                       _count(folder)))
     code = _report(prog, "hand-out", rows, ("handed out", "there already"))
     sys.stdout.write(f"wrote {folder / HANDED_OUT_FILE}\n")
@@ -132,11 +132,11 @@ def run_collect(argv: Sequence[str]) -> int:
         try:
             due = parse_time(args.due)
         except ValueError:
-            _fail(prog, f"--due: ISO-TIME must be a time such as 2027-01-11T12:00+01:00, got "
+            fail(prog, f"--due: ISO-TIME must be a time such as 2027-01-11T12:00+01:00, got "
                         f"{escaping.terminal_text(args.due[:40])!r}")
     folder = _folder(prog, args.folder)
     hub = _hub(prog, args)
-    rows = collect(hub, folder, args.path, due, args.jobs, _progress_bar("collecting",
+    rows = collect(hub, folder, args.path, due, args.jobs, progress_bar("collecting",
                                                                           _count(folder)))
     code = _report(prog, "collect", rows, ("collected",))
     late = [row.id for row in rows if row.late == "yes"]
@@ -160,7 +160,7 @@ def run_return(argv: Sequence[str]) -> int:
     folder = _folder(prog, args.folder)
     hub = _hub(prog, args)
     rows = return_feedback(hub, folder, args.path, args.jobs,
-                           _progress_bar("returning", _count(folder)))
+                           progress_bar("returning", _count(folder)))
     code = _report(prog, "return", rows, ("returned",))
     sys.stdout.write(f"each into {feedback_path(args.path)} in the student's server\n")
     return code

@@ -8,13 +8,13 @@ from collections.abc import Sequence
 from pathlib import Path
 
 from ..practice import escaping
-from .common import _fail, _Parser
+from .common import Parser, fail
 
 
-def _parser() -> _Parser:
+def _parser() -> Parser:
     from ..practice.lms import DEFAULT_ASSIGNMENT, DEFAULT_POINTS, LMS
 
-    parser = _Parser(
+    parser = Parser(
         prog="planar3r practice export",
         description="Write the class's grades (CLASS_DIR/grades.csv, with the instructor's own "
                     "columns) as a gradebook file the LMS imports as it is: Canvas's gradebook "
@@ -42,7 +42,7 @@ def _parser() -> _Parser:
 
 def run(argv: Sequence[str]) -> int:
     """Parse ``argv`` and write the gradebook file; the exit status."""
-    from ..practice._files import PRIVATE_MODE, keep_aside, write_atomically
+    from ..practice.files import PRIVATE_MODE, keep_aside, write_atomically
     from ..practice.lms import ExportError, canvas_csv, moodle_csv, parse_points, read_grades
     from ..practice.roster import read_saved_class
 
@@ -50,13 +50,13 @@ def run(argv: Sequence[str]) -> int:
     args = parser.parse_args(argv)
     prog = parser.prog
     if not args.folder.strip():
-        _fail(prog, "CLASS_DIR must be a directory path, got an empty string")
+        fail(prog, "CLASS_DIR must be a directory path, got an empty string")
     folder = Path(args.folder)
     if not folder.is_dir():
-        _fail(prog, f"CLASS_DIR: {folder} is not a folder")
+        fail(prog, f"CLASS_DIR: {folder} is not a folder")
     name = args.assignment.strip()
     if not name or not name.isprintable():
-        _fail(prog, f"--assignment: NAME must be printable text, got "
+        fail(prog, f"--assignment: NAME must be printable text, got "
                     f"{escaping.terminal_text(args.assignment[:40])!r}")
     out = Path(args.out) if args.out else folder / f"{args.lms}.csv"
     try:
@@ -70,13 +70,13 @@ def run(argv: Sequence[str]) -> int:
         write = canvas_csv if args.lms == "canvas" else moodle_csv
         text = write(rows, manual, people, points, name)
     except ExportError as error:
-        _fail(prog, escaping.terminal_text(str(error)))
+        fail(prog, escaping.terminal_text(str(error)))
     try:
         if out.exists() and out.read_text(encoding="utf-8") != text:
             keep_aside(out)
         write_atomically(out, text, mode=PRIVATE_MODE)
     except OSError as error:
-        _fail(prog, f"--out: cannot write {out}: {error.strerror or error}")
+        fail(prog, f"--out: cannot write {out}: {error.strerror or error}")
     sys.stdout.write(f"wrote {out}: {len(rows)} students, for {args.lms.capitalize()}'s "
                      f"gradebook import\n")
     return 0

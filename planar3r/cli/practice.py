@@ -12,12 +12,12 @@ from pathlib import Path
 from ..exam.solution import build_solution, solution_markdown
 from ..exam.variant import draw_variant
 from ..practice import escaping
-from ..practice._files import KEPT_DIR, keep_aside
+from ..practice.files import KEPT_DIR, keep_aside
 from ..practice.notebook import notebook_text
-from .common import _fail, _Parser, _print_json, _progress_bar, _seed
+from .common import Parser, fail, parse_seed, print_json, progress_bar
 
 
-def _add_practice_command(commands) -> None:
+def add_practice_command(commands) -> None:
     """The ``practice`` subcommand's parser (see :mod:`planar3r.practice`)."""
     practice = commands.add_parser(
         "practice", help="write a practice notebook whose answers check themselves",
@@ -69,13 +69,13 @@ def _add_practice_command(commands) -> None:
 def _prepare_out(prog: str, folder: Path) -> None:
     """Create ``folder`` (refused, nothing changed, when it cannot be)."""
     if folder.exists() and not folder.is_dir():
-        _fail(prog, f"--out: {folder} is a file, not a folder")
+        fail(prog, f"--out: {folder} is a file, not a folder")
     try:
         folder.mkdir(parents=True, exist_ok=True)
     except OSError as error:
-        _fail(prog, f"--out: cannot create the folder {folder}: {error.strerror or error}")
+        fail(prog, f"--out: cannot create the folder {folder}: {error.strerror or error}")
     if not os.access(folder, os.W_OK):
-        _fail(prog, f"--out: cannot write to {folder}: permission denied")
+        fail(prog, f"--out: cannot write to {folder}: permission denied")
 
 
 def _refuse_another_roster(prog: str, folder: Path, ids: list[str], force: bool) -> None:
@@ -88,37 +88,37 @@ def _refuse_another_roster(prog: str, folder: Path, ids: list[str], force: bool)
     try:
         rows = read_key_rows(folder)
     except (practice.RosterError, OSError, UnicodeDecodeError) as error:
-        _fail(prog, f"--out: {folder / practice.KEY_FILE} cannot be read ({error}); move it "
+        fail(prog, f"--out: {folder / practice.KEY_FILE} cannot be read ({error}); move it "
                     f"away")
     gone = [row[0] for row in rows if row[0] not in set(ids)]
     if gone and not force:
         more = f" (and {len(gone) - 1} more)" if len(gone) > 1 else ""
-        _fail(prog, f"--out: {folder} already holds a roster's key ({practice.KEY_FILE}) with "
+        fail(prog, f"--out: {folder} already holds a roster's key ({practice.KEY_FILE}) with "
                     f"{escaping.terminal_text(gone[0])!r}{more}, not in this roster; a roster "
                     f"with every id of the key adds the new ones; --force replaces the key "
                     f"(the old one, and every notebook that differs, kept in kept/; the secret "
                     f"is kept)")
 
 
-def _run_practice(prog: str, args: argparse.Namespace) -> int:
+def run_practice(prog: str, args: argparse.Namespace) -> int:
     """``planar3r practice``: a notebook for a seed (or its key), or one per id of a roster."""
     from .. import practice
 
     if args.out is not None:
         if not args.out.strip():
-            _fail(prog, "--out: DIR must be a directory path, got an empty string")
+            fail(prog, "--out: DIR must be a directory path, got an empty string")
         args.out = Path(args.out)
     if args.secret is not None and args.roster is None:
-        _fail(prog, "--secret goes with --roster (a class's secret)")
+        fail(prog, "--secret goes with --roster (a class's secret)")
     if args.id_column is not None and args.roster is None:
-        _fail(prog, "--id-column goes with --roster (the roster's column of the ids)")
+        fail(prog, "--id-column goes with --roster (the roster's column of the ids)")
     if args.markdown and not args.key:
-        _fail(prog, "--markdown goes with --key (the worked solution instead of the JSON key)")
+        fail(prog, "--markdown goes with --key (the worked solution instead of the JSON key)")
     if args.roster is not None:
         return _write_class(prog, args)
-    seed = _seed(prog, args.seed)
+    seed = parse_seed(prog, args.seed)
     if args.out is None and not args.key:
-        _fail(prog, "--seed N needs --out DIR (to write the notebook) or --key (to print the "
+        fail(prog, "--seed N needs --out DIR (to write the notebook) or --key (to print the "
                     "answers)")
     data = draw_variant(seed)
     if args.out is not None:
@@ -127,19 +127,19 @@ def _run_practice(prog: str, args: argparse.Namespace) -> int:
         text = notebook_text(data, seed).encode("utf-8")
         if path.exists() and path.read_bytes() != text:
             if not args.force:
-                _fail(prog, f"--out: {path} exists, and the answers in it would be lost; "
+                fail(prog, f"--out: {path} exists, and the answers in it would be lost; "
                             f"--force replaces it (keeping it in {args.out / KEPT_DIR})")
             keep_aside(path)
         try:
             practice.write_notebook(path, data, seed)
         except OSError as error:
-            _fail(prog, f"--out: cannot write {path}: {error.strerror or error}")
+            fail(prog, f"--out: cannot write {path}: {error.strerror or error}")
         if not args.key:
             sys.stdout.write(f"wrote {path}\n")
     if args.key and args.markdown:
         sys.stdout.write(solution_markdown(build_solution(data)))
     elif args.key:
-        _print_json(practice.answer_key(data).as_json())
+        print_json(practice.answer_key(data).as_json())
     return 0
 
 
@@ -148,41 +148,41 @@ def _write_class(prog: str, args: argparse.Namespace) -> int:
     from .. import practice
 
     if args.key:
-        _fail(prog, "--key goes with --seed; a roster's answers are written to DIR/key.csv")
+        fail(prog, "--key goes with --seed; a roster's answers are written to DIR/key.csv")
     if args.out is None:
-        _fail(prog, "--roster needs --out DIR, the folder for the notebooks and key.csv")
+        fail(prog, "--roster needs --out DIR, the folder for the notebooks and key.csv")
     try:
         students = practice.read_class(args.roster, args.id_column)
     except practice.RosterError as error:
-        _fail(prog, f"--roster: {escaping.terminal_text(str(error))}")
+        fail(prog, f"--roster: {escaping.terminal_text(str(error))}")
     except OSError as error:
-        _fail(prog, f"--roster: cannot read {args.roster}: {error.strerror or error}")
+        fail(prog, f"--roster: cannot read {args.roster}: {error.strerror or error}")
     secret = None
     if args.secret is not None:
         try:
             secret = practice.read_secret(args.secret)
         except ValueError as error:
-            _fail(prog, f"--secret: {args.secret}: {error}")
+            fail(prog, f"--secret: {args.secret}: {error}")
         except OSError as error:
-            _fail(prog, f"--secret: cannot read {args.secret}: {error.strerror or error}")
+            fail(prog, f"--secret: cannot read {args.secret}: {error.strerror or error}")
     elif (args.out / practice.SECRET_FILE).exists():
         try:
             practice.read_secret(args.out / practice.SECRET_FILE)
         except (ValueError, OSError) as error:
-            _fail(prog, f"--out: {args.out / practice.SECRET_FILE} holds no secret "
+            fail(prog, f"--out: {args.out / practice.SECRET_FILE} holds no secret "
                         f"({error}); move it away or give --secret FILE")
     if args.out.is_dir():
         _refuse_another_roster(prog, args.out, [s.id for s in students], args.force)
     _prepare_out(prog, args.out)
     try:
         done = practice.write_roster(
-            students, args.out, secret, progress=_progress_bar("writing notebooks",
+            students, args.out, secret, progress=progress_bar("writing notebooks",
                                                                len(students)),
             replace=args.force)
     except practice.RosterError as error:
-        _fail(prog, f"--out: {escaping.terminal_text(str(error))}")
+        fail(prog, f"--out: {escaping.terminal_text(str(error))}")
     except OSError as error:
-        _fail(prog, f"--out: cannot write to {args.out}: {error.strerror or error}")
+        fail(prog, f"--out: cannot write to {args.out}: {error.strerror or error}")
     there = f" ({len(done.left)} already there, left as they were)" if done.left else ""
     kept = (f"; {len(done.kept)} files that differed kept in {args.out / KEPT_DIR}"
             if done.kept else "")
@@ -192,8 +192,8 @@ def _write_class(prog: str, args: argparse.Namespace) -> int:
     return 0
 
 
-def _grade_parser() -> _Parser:
-    parser = _Parser(
+def _grade_parser() -> Parser:
+    parser = Parser(
         prog="planar3r practice grade",
         description="Grade the practice notebooks handed in for a roster: read DIR/key.csv and "
                     "every DIR/<id>.ipynb (never running them: each answer is read from its "
@@ -220,7 +220,7 @@ def _grade_parser() -> _Parser:
     return parser
 
 
-def _run_grade(argv: Sequence[str]) -> int:
+def run_grade(argv: Sequence[str]) -> int:
     """``planar3r practice grade DIR [--out FILE]``."""
     from ..practice import grading
 
@@ -228,33 +228,33 @@ def _run_grade(argv: Sequence[str]) -> int:
     args = parser.parse_args(argv)
     prog = parser.prog
     if not args.folder.strip():
-        _fail(prog, "DIR must be a directory path, got an empty string")
+        fail(prog, "DIR must be a directory path, got an empty string")
     folder = Path(args.folder)
     if not folder.is_dir():
-        _fail(prog, f"DIR: {folder} is not a folder")
+        fail(prog, f"DIR: {folder} is not a folder")
     if args.out is not None and not args.out.strip():
-        _fail(prog, "--out: FILE must be a file path, got an empty string")
+        fail(prog, "--out: FILE must be a file path, got an empty string")
     out = Path(args.out) if args.out is not None else folder / "grades.csv"
     if out.is_dir():
-        _fail(prog, f"--out: {out} is a folder, not a file")
+        fail(prog, f"--out: {out} is a folder, not a file")
     if not out.parent.is_dir():
-        _fail(prog, f"--out: the folder {out.parent} does not exist")
+        fail(prog, f"--out: the folder {out.parent} does not exist")
     from ..practice.feedback import FEEDBACK_DIR, write_feedback
 
     try:
         key = grading.read_key(folder)
-        report = grading.grade_folder(folder, progress=_progress_bar("grading", len(key)))
+        report = grading.grade_folder(folder, progress=progress_bar("grading", len(key)))
     except grading.GradingError as error:
-        _fail(prog, escaping.terminal_text(str(error)))
+        fail(prog, escaping.terminal_text(str(error)))
     try:
         written, markdown, chart = grading.write_grades(report, out)
     except OSError as error:
-        _fail(prog, f"--out: cannot write {out}: {error.strerror or error}")
+        fail(prog, f"--out: cannot write {out}: {error.strerror or error}")
     try:
         feedback = write_feedback(report, folder, {s: data for s, data, _ in key},
                                   args.with_solution)
     except OSError as error:
-        _fail(prog, f"cannot write {folder / FEEDBACK_DIR}: {error.strerror or error}")
+        fail(prog, f"cannot write {folder / FEEDBACK_DIR}: {error.strerror or error}")
     for line in grading.summary_lines(report):
         sys.stdout.write(escaping.terminal_text(line) + "\n")
     sys.stdout.write(f"\nwrote {written}, the summary {markdown} and its chart {chart}, and "

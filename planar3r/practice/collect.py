@@ -14,8 +14,8 @@ import datetime
 from pathlib import Path
 from typing import Any, NamedTuple
 
-from ._files import PRIVATE_MODE, keep_aside, write_atomically
 from .csvsafe import csv_text
+from .files import PRIVATE_MODE, keep_aside, write_atomically
 from .grading import COLLECTED_FILE
 from .handout import SERVER_PATH
 from .hub import JOBS, Contents, HubError, for_each_seat

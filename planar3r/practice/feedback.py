@@ -13,8 +13,8 @@ from pathlib import Path
 
 from ..exam import ExamData
 from ..exam.solution import build_solution, solution_markdown
-from ._files import STUDENT_MODE, write_atomically
 from .escaping import markdown_text
+from .files import STUDENT_MODE, write_atomically
 from .grading import MANUAL_COLUMNS, OVERRIDE, Report, Row
 from .key import ANSWERS, NAMES
 

@@ -16,10 +16,10 @@ from pathlib import Path
 from ..core.formats import number, percentage
 from ..exam import DataError, ExamData
 from ..exam.variant import draw_variant
-from ._files import PRIVATE_MODE, keep_aside, write_atomically
 from .checking import verdicts, verdicts_against
 from .csvsafe import csv_text, read_dicts
 from .escaping import markdown_text
+from .files import PRIVATE_MODE, keep_aside, write_atomically
 from .key import NAMES, truth_from_key, truth_of
 from .reading import MAX_NOTEBOOK_BYTES, NotebookError, read_notebook
 from .roster import KEY_COLUMNS, KEY_FILE

@@ -12,8 +12,8 @@ import datetime
 from pathlib import Path
 from typing import Any, NamedTuple
 
-from ._files import PRIVATE_MODE, write_atomically
 from .csvsafe import csv_text
+from .files import PRIVATE_MODE, write_atomically
 from .grading import read_key
 from .hub import JOBS, Contents, HubError, for_each_seat
 from .notebook import notebook_text

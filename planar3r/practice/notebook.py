@@ -10,7 +10,7 @@ from pathlib import Path
 from ..core.formats import number
 from ..exam import ExamData
 from ..exam.variant import statement_markdown
-from ._files import STUDENT_MODE, write_atomically
+from .files import STUDENT_MODE, write_atomically
 from .key import (
     ANGLE_TOL_DEG,
     ANSWER_TAG,
@@ -194,7 +194,7 @@ def notebook_text(data: ExamData, seed: int | None, student: str | None = None) 
 def write_notebook(path: Path, data: ExamData, seed: int | None,
                    student: str | None = None) -> Path:
     """Write :func:`practice_notebook` to ``path`` (its folder must exist), atomically, readable
-    by all (:data:`~planar3r.practice._files.STUDENT_MODE`: a student receives it); return
+    by all (:data:`~planar3r.practice.files.STUDENT_MODE`: a student receives it); return
     ``path``.
 
     Raises

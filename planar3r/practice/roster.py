@@ -16,8 +16,8 @@ from typing import Any, NamedTuple
 
 from ..exam import ExamData
 from ..exam.variant import draw_variant
-from ._files import PRIVATE_MODE, STUDENT_MODE, keep_aside, write_atomically
 from .csvsafe import csv_text, read_dicts
+from .files import PRIVATE_MODE, STUDENT_MODE, keep_aside, write_atomically
 from .key import NAMES, answer_key
 from .notebook import notebook_text, write_notebook  # noqa: F401 (handed on)
 from .students import (  # noqa: F401 (a roster's names, as before)
@@ -281,7 +281,7 @@ def write_roster(students: Sequence[str | Student], folder: Path, secret: str | 
         JSON; units as in :data:`ANSWERS`). Notebooks are readable by all (a student receives
         them: :data:`STUDENT_MODE`), ``key.csv``, ``roster.csv`` and ``secret.txt`` by their
         owner only. Every file is written atomically
-        (:func:`~planar3r.practice._files.write_atomically`), the secret first, the key last.
+        (:func:`~planar3r.practice.files.write_atomically`), the secret first, the key last.
         No notebook holds its seed or the secret.
 
     Raises

@@ -125,7 +125,7 @@ def test_names_of_hostile_handed_in_files_are_escaped_in_grades_md_and_on_the_te
 
 def interrupted_at(k: int, monkeypatch):
     """Make the ``k``-th atomic replacement of a file (0 first) stop the run, as Ctrl-C would."""
-    import planar3r.practice._files as files
+    import planar3r.practice.files as files
 
     real = files.os.replace
     calls = [0]
