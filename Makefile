@@ -40,9 +40,9 @@ $(BIN)/.installed: requirements-dev.txt pyproject.toml
 	$(BIN)/python -m pip install --quiet -r requirements-dev.txt
 	touch $@
 
-# The students' set: requirements.txt's extras (`notebooks,present`), editable so that the
-# notebooks see this clone's package; no pytest, ruff or Playwright.
-STUDENT_EXTRAS = notebooks,present
+# The students' set: requirements.txt's extras (its one line `.[notebooks,...]`), editable so
+# that the notebooks see this clone's package; no pytest, ruff or Playwright.
+STUDENT_EXTRAS := $(shell sed -n 's/^\.\[\(.*\)\]$$/\1/p' requirements.txt)
 $(BIN)/.installed-lab: requirements.txt pyproject.toml
 	test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
 	$(BIN)/python -m pip install --quiet --upgrade pip

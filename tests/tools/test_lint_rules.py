@@ -43,7 +43,7 @@ def test_a_private_name_from_another_module_is_an_error(source):
 @pytest.mark.parametrize("source, module, is_package", [
     ("from ._files import write_atomically\n", "planar3r.practice.roster", False),
     ("from . import _moved\n_moved.install()\n", "planar3r", True),
-    ("from .. import _files\n", "planar3r.practice.sub.x", False),  # a subpackage's module
+    ("from .. import _moved\n", "planar3r.core.x", False),  # a subpackage's module
     ("from planar3r.core import kinematics\nkinematics.wrist_point(1)\n", "tests.x", False),
     ("import numpy as np\nnp._NoValue\nself._x\nfig.canvas._handle_message\n", "tests.x", False),
     ("from planar3r.ui.live import Explorer\nExplorer.__init__\n", "tests.x", False),

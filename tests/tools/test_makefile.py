@@ -23,17 +23,18 @@ def dry_run(target: str, venv: Path) -> str:
     return done.stdout
 
 
-def test_the_students_extras_are_requirements_txts():
-    extras = re.search(r"^STUDENT_EXTRAS = (\S+)$", (ROOT / "Makefile").read_text(), re.M)
-    requirements = [line for line in (ROOT / "requirements.txt").read_text().splitlines()
-                    if line and not line.startswith("#")]
-    assert extras and requirements == [f".[{extras.group(1)}]"]
+def students_set() -> str:
+    """requirements.txt's one requirement, ``.[notebooks,present,...]``."""
+    (line,) = [line for line in (ROOT / "requirements.txt").read_text().splitlines()
+               if line and not line.startswith("#")]
+    assert line.startswith(".[notebooks,present")
+    return line
 
 
 @pytest.mark.parametrize("target", ["lab", "practice", "present", "figures"])
 def test_a_students_target_installs_the_students_set_only(target, tmp_path):
     commands = dry_run(target, tmp_path / "venv")
-    assert '-e ".[notebooks,present]"' in commands
+    assert f'-e "{students_set()}"' in commands
     assert "requirements-dev.txt" not in commands and "[dev]" not in commands
 
 
@@ -56,4 +57,4 @@ def test_the_developers_set_holds_the_students_and_the_tools():
     dev = re.search(r"^dev = \[(.*)\]", text, re.M).group(1)
     test = re.search(r"^test = \[\n(.*?)^\]", text, re.M | re.S).group(1)
     assert '"planar3r[test]"' in dev and "mypy" in dev and "ruff" in dev
-    assert '"planar3r[present]"' in test and "pytest" in test
+    assert '"planar3r[present' in test and "pytest" in test
