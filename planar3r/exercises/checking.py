@@ -77,7 +77,8 @@ class Exercise:
     edges : str
         The edges among the cases, for the verdict ("equal links and a folded arm among them").
     angles : tuple of bool
-        Which arguments are angles (or lists of them), written in degrees in the call to try.
+        Which arguments are in radians (angles, bounds in rad/s or rad/s^2, or lists of them),
+        written as ``np.radians`` of degrees in the call to try.
     """
 
     name: str
@@ -140,7 +141,7 @@ class Exercise:
         counterexample = Counterexample(case, args, outcome.value, self._expected(case),
                                         outcome.error_text, shrunk.complete)
         if outcome.error is not None:
-            line = f" in {outcome.line}" if outcome.line else ""
+            line = f" ({outcome.line})" if outcome.line else ""
             clause = f"it raised {outcome.error_text}{line}"
         else:
             clause = wrong

@@ -126,7 +126,8 @@ def differing(got: Any, expected: Any, decimals: int = formats.LENGTH_DECIMALS,
 
 def literal(value: Any, angles: bool = False) -> str:
     """A value as Python source a student can paste: floats by their shortest exact ``repr``;
-    a sequence of angles that are all whole or simple degrees as ``np.radians([...])``.
+    with ``angles`` (a value in rad, rad/s or rad/s^2), one that is a simple number of degrees
+    (per second) as ``np.radians(...)``, a sequence of them as ``np.radians([...])``.
 
     >>> literal([0.0, math.radians(90), 0.0], angles=True), literal([1.0, 0.3])
     ('np.radians([0, 90, 0])', '[1.0, 0.3]')
@@ -143,7 +144,7 @@ def literal(value: Any, angles: bool = False) -> str:
     if isinstance(value, str):
         return repr(value)
     x = float(value)
-    if angles:
+    if angles and x != 0:
         d = _simple_degrees(x)
         if d is not None:
             return f"np.radians({d})"
@@ -161,8 +162,9 @@ def _simple_degrees(x: float) -> str | None:
 
 
 def call_text(name: str, args: Sequence[Any], angles: Sequence[bool] = ()) -> str:
-    """The call ``name(args...)`` as Python source; ``angles[i]`` says argument ``i`` is an
-    angle (or a list of angles), written in degrees where that is exact.
+    """The call ``name(args...)`` as Python source; ``angles[i]`` says argument ``i`` is in
+    radians (an angle, a bound in rad/s or rad/s^2, or a list of them), written as
+    ``np.radians`` of degrees where that is exact.
 
     >>> call_text("jacobian", (1.0, 0.5, 0.25, [0.0, math.pi / 2, 0.0]),
     ...           (False, False, False, True))

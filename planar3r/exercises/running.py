@@ -35,8 +35,8 @@ class Outcome(NamedTuple):
     error : BaseException or None
         The exception it raised, if any.
     line : str
-        Where in the student's own code it raised: ``'line 4: c2 = x / y'`` ('' when it did
-        not raise, or raised outside the student's code).
+        Where in the student's own code it raised: ``'line 4 of its cell: `c2 = x / y`'`` (''
+        when it did not raise, or raised outside the student's code).
     """
 
     value: Any
@@ -62,7 +62,7 @@ class Outcome(NamedTuple):
 
 def _student_line(error: BaseException, func: Callable) -> str:
     """The last line of the traceback that is in the file the function was defined in (a
-    notebook cell), as ``'line N: source'``."""
+    notebook cell), as ``'line N of its cell: `source`'``."""
     code = getattr(func, "__code__", None)
     filename = getattr(code, "co_filename", None)
     if filename is None:
@@ -72,7 +72,8 @@ def _student_line(error: BaseException, func: Callable) -> str:
         return ""
     frame = frames[-1]
     source = (frame.line or linecache.getline(frame.filename, frame.lineno or 0)).strip()
-    return f"line {frame.lineno}: {source}" if source else f"line {frame.lineno}"
+    where = f"line {frame.lineno} of its cell"
+    return f"{where}: `{source}`" if source else where
 
 
 def call(func: Callable, *args: Any) -> Outcome:

@@ -51,7 +51,8 @@ def _compare_primary(case, got: Any, expected: tuple[float, float]) -> str:
     return f"(r1, R1) is {mine} m, expected {theirs} m{diagnosis(values, expected)}"
 
 
-#: ``primary_radii(l1, l2, l3) -> (r1, R1)`` against :func:`~planar3r.core.workspace.primary_workspace`.
+#: ``primary_radii(l1, l2, l3) -> (r1, R1)`` against
+#: :func:`~planar3r.core.workspace.primary_workspace`.
 PRIMARY = Exercise(
     name="primary_radii", what="arms", kinds=(LENGTH,) * 3,
     draw=lambda: arms(generator(1), 200), arguments=lambda case: case,
