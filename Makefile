@@ -79,5 +79,5 @@ figures: venv  ## regenerate the README's pictures in docs/
 clean:  ## remove the virtual environment and caches
 	rm -rf $(VENV) .pytest_cache .hypothesis .ruff_cache .import_linter_cache artifacts
 
-notebooks: venv  ## re-execute every notebook in place (refresh the committed outputs)
+notebooks: venv  ## re-execute every notebook in place, the exercises and their solutions too (refresh the committed outputs)
 	$(BIN)/python tools/execute_notebooks.py

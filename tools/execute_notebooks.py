@@ -1,5 +1,10 @@
 """Re-execute notebooks in place, top to bottom in a fresh kernel, so that their committed
-outputs are current:  python tools/execute_notebooks.py [notebooks/NN_*.ipynb ...]
+outputs are current:  python tools/execute_notebooks.py [NOTEBOOK_OR_FOLDER ...]
+
+Without arguments: every notebook of the collection, notebooks/NN_*.ipynb, then the exercises,
+notebooks/exercises/NN_*.ipynb (their stubs unfilled: the checks say "not written yet") and
+their solutions, notebooks/exercises/solutions/NN_*.ipynb (every check ✓). A folder stands for
+the NN_*.ipynb in it and in its subfolders.
 
 nbclient can hang forever after a cell that displays an Output widget (nbclient issue #312); the
 guard below stops it from syncing Output widgets' state, and every cell has a timeout. Widget
@@ -38,9 +43,24 @@ def execute(path: Path, timeout: int = 120) -> None:
     print(f"executed {path.relative_to(ROOT)}")
 
 
+#: The folders of the committed notebooks, in the order they are executed.
+FOLDERS = (ROOT / "notebooks", ROOT / "notebooks" / "exercises",
+           ROOT / "notebooks" / "exercises" / "solutions")
+
+
+def notebooks(argv: list[str]) -> list[Path]:
+    """The notebooks named (a folder: its numbered notebooks, recursively), or all of them."""
+    if not argv:
+        return [path for folder in FOLDERS for path in sorted(folder.glob("[0-9]*.ipynb"))]
+    paths = []
+    for arg in argv:
+        path = Path(arg).resolve()
+        paths += sorted(path.rglob("[0-9]*.ipynb")) if path.is_dir() else [path]
+    return paths
+
+
 def main(argv: list[str]) -> None:
-    paths = [Path(a).resolve() for a in argv] or sorted((ROOT / "notebooks").glob("[0-9]*.ipynb"))
-    for path in paths:
+    for path in notebooks(argv):
         execute(path)
 
 

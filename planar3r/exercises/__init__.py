@@ -26,7 +26,7 @@ One module per notebook -- :mod:`.workspaces` (01), :mod:`.singularities` (02),
 >>> def jacobian(l1, l2, l3, q):
 ...     ...
 >>> check_jacobian(jacobian)
-… jacobian not written yet (it returns None: write its body, and return the result)
+… jacobian not written yet (it returns None: replace the ... by your code, and return the result)
 """
 
 from .checking import RTOL, Exercise

@@ -125,7 +125,7 @@ class Exercise:
         first = call(func, *self.arguments(cases[0]))
         if first.unwritten:
             why = "" if first.error is not None else \
-                " (it returns None: write its body, and return the result)"
+                " (it returns None: replace the ... by your code, and return the result)"
             return Verdict(self.name, "unwritten", f"not written yet{why}")
         failing = [i for i, case in enumerate(cases) if self.failure(func, case)[1]]
         if not failing:
