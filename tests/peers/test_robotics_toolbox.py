@@ -107,24 +107,26 @@ def test_every_inverse_kinematics_solution_puts_the_toolbox_arm_on_the_pose(leng
 @settings(max_examples=30)
 @given(LENGTHS, CONFIGURATIONS, st.integers(0, 2**16))
 def test_the_toolbox_inverse_kinematics_finds_one_of_the_package_solutions(lengths, q, seed):
-    # Away from the singular q2 = 0, pi (there the two solutions merge and a numerical
-    # solver converges slowly): Levenberg-Marquardt on the planar task (x, y, phi), from
-    # random starts, lands on the pose, and on one of the (at most two) exact solutions --
-    # to its own accuracy: the tip is placed to round-off, but an angle is only known to the
-    # tip's error over the lever it moves, down to the shortest link (5 cm here).
+    # Away from the singular q2 = 0, pi (there the two solutions merge): Levenberg-Marquardt
+    # on the planar task (x, y, phi), from random starts, lands on the pose and next to one of
+    # the (at most two) exact solutions -- to its own accuracy: it stops when its residual
+    # E = e^T e / 2 is below tol, so the pose is off by at most |e| = sqrt(2 E) (m and rad),
+    # and the angles by at most |e| over the task Jacobian's smallest singular value.
     assume(abs(np.sin(q[1])) > 0.1)
     robot, arm = dh_robot(*lengths), Planar3R(*lengths)
     pose = arm.fk(q)
-    found = robot.ikine_LM(robot.fkine(q), mask=[1, 1, 0, 0, 0, 1], tol=1e-14, seed=seed,
+    found = robot.ikine_LM(robot.fkine(q), mask=[1, 1, 0, 0, 0, 1], tol=1e-20, seed=seed,
                            joint_limits=False)
     assert found.success, found.reason
+    error = np.sqrt(2 * found.residual) + 1e-12 * sum(lengths)
     reached = arm.fk(found.q)
-    assert np.allclose(reached[:2], pose[:2], atol=1e-9 * sum(lengths))
-    assert abs(wrap(reached[2] - pose[2])) <= 1e-9
-    solutions = arm.ik(*pose)
-    gaps = sorted(np.abs(wrap(np.asarray(found.q) - s)).max() for s in solutions)
-    assert gaps[0] <= 1e-5, (found.q, solutions)
-    assert len(gaps) == 1 or gaps[1] > 0.1    # and the other solution is far from it
+    assert np.linalg.norm(reached[:2] - pose[:2]) <= error
+    assert abs(wrap(reached[2] - pose[2])) <= error
+    task = np.vstack([arm.jacobian(found.q), np.ones(3)])       # rows vx, vy, wz
+    in_joints = 2 * error / np.linalg.svd(task, compute_uv=False).min()
+    gaps = sorted(np.abs(wrap(np.asarray(found.q) - s)).max() for s in arm.ik(*pose))
+    assert gaps[0] <= in_joints, (found.q, arm.ik(*pose))
+    assert len(gaps) == 1 or gaps[1] > 10 * in_joints   # and the other solution is far
 
 
 def test_the_toolbox_gives_the_exam_s_numbers():
