@@ -140,19 +140,19 @@ def _compare_singular(case, got: Any, expected: np.ndarray) -> str:
         if pairs is not None and pairs.size == 0:
             return "it returned no pair at all"
         return f"it returned {describe(got)}, expected a list of (q2, q3) pairs in rad"
-    if np.any(np.abs(pairs) > 2 * np.pi + 1e-9):
-        return ("some of its angles are more than a full turn: they look like degrees, and "
-                "angles are in radians here")
     tol = RTOL * np.pi
+    l1, l2, l3 = case
+    H_scale = np.sqrt(_h2_scale(l1, l2, l3))
+    if np.any(np.abs(pairs) > 2 * np.pi + 1e-9) and np.all(
+            manipulability(l1, l2, l3, *np.radians(pairs).T) <= RTOL * H_scale):
+        return "its pairs are singular pairs in degrees: angles are in radians here"
     wrapped = wrap(pairs)
     for i in range(len(pairs)):
         for j in range(i):
             if np.all(np.abs(wrap(wrapped[i] - wrapped[j])) <= tol):
                 return (f"it lists {_pair_text(pairs[j])} and {_pair_text(pairs[i])}, the same "
                         f"pair modulo a full turn: list each pair once")
-    l1, l2, l3 = case
     H = manipulability(l1, l2, l3, pairs[:, 0], pairs[:, 1])
-    H_scale = np.sqrt(_h2_scale(l1, l2, l3))
     for pair, h in zip(pairs, np.atleast_1d(H), strict=True):
         if h > RTOL * H_scale:
             return (f"{_pair_text(pair)} is not singular: H = {formats.manipulability(h)} "

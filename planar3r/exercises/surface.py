@@ -82,11 +82,11 @@ def _compare_search(lengths, got: Any, grid: Grid, which: str) -> str:
     H, q2, q3 = (float(v) for v in value)
     scale = (lengths[0] * lengths[1] + lengths[0] * lengths[2] + lengths[1] * lengths[2])
     tol = RTOL * scale
-    if max(abs(q2), abs(q3)) > 2 * np.pi + 1e-9:
-        return ("its (q2, q3) are more than a full turn: they look like degrees, and angles "
-                "are in radians here")
     i, j = _index(q2, grid.q2), _index(q3, grid.q3)
     if i is None or j is None:
+        if None not in (_index(np.radians(q2), grid.q2), _index(np.radians(q3), grid.q3)):
+            return (f"its (q2, q3) are a point of {which} in degrees: angles are in radians "
+                    f"here")
         return f"its (q2, q3) = {formats.vector((q2, q3))} is not a point of {which}"
     if not abs(H - grid.best) <= tol:
         mine, theirs = differing(H, grid.best)
