@@ -16,7 +16,8 @@ NOTEBOOKS = sorted((ROOT / "notebooks").glob("*.ipynb"))
 
 
 def test_every_notebook_is_part_of_the_nbval_run():
-    # Collect as the README's test command does (same configuration), without running.
+    # Collect as the README's test command does (same configuration), without running: the
+    # collection's notebooks, and the exercises' (notebooks/exercises/, their solutions/).
     result = subprocess.run(
         [sys.executable, "-m", "pytest", "--collect-only", "-q", "-p", "no:randomly"],
         cwd=ROOT, capture_output=True, text=True, timeout=pace.seconds(300),
@@ -24,7 +25,10 @@ def test_every_notebook_is_part_of_the_nbval_run():
     assert result.returncode == 0, result.stdout + result.stderr
     collected = {line.split("::")[0] for line in result.stdout.splitlines() if "::" in line}
     assert NOTEBOOKS, "no notebooks found in notebooks/"
-    missing = [nb.name for nb in NOTEBOOKS if f"notebooks/{nb.name}" not in collected]
+    everything = sorted((ROOT / "notebooks").rglob("*.ipynb"))
+    assert len(everything) >= 3 * len(NOTEBOOKS), "the exercises and their solutions are missing"
+    missing = [nb.relative_to(ROOT).as_posix() for nb in everything
+               if nb.relative_to(ROOT).as_posix() not in collected]
     assert not missing, f"notebooks not collected by nbval: {missing}"
 
 
