@@ -25,7 +25,7 @@ SEED         ?=
 PRACTICE_DIR ?= practice
 PRACTICE_NB   = $(PRACTICE_DIR)/practice-$(shell echo '$(SEED)' | sed 's/^0*\([0-9]\)/\1/').ipynb
 
-.PHONY: help venv lab practice test lint bench present figures screenshots notebooks clean
+.PHONY: help venv lab exercises practice test lint bench present figures screenshots notebooks clean
 
 help:  ## list the targets
 	@grep -E '^[a-z]+:.*## ' $(MAKEFILE_LIST) | sed 's/:.*## /\t/'
@@ -41,8 +41,13 @@ venv: $(BIN)/.installed  ## create the virtual environment .venv with everything
 # JupyterLab refuses to run as root (containers, CI machines) unless told to.
 LAB_ARGS ?= $(if $(filter 0,$(shell id -u)),--allow-root)
 
-lab: venv  ## open the notebook collection in JupyterLab
+lab: venv  ## open the notebook collection in JupyterLab (the exercises: notebooks/exercises/)
+	@echo "The notebooks are in notebooks/; the exercises, where you write the code and run its checks, in notebooks/exercises/ (make exercises opens them)."
 	$(BIN)/jupyter lab --ServerApp.root_dir=$(CURDIR) --LabApp.default_url=/lab/tree/notebooks $(LAB_ARGS)
+
+exercises: venv  ## open the exercises in JupyterLab: write the functions, run the check under each
+	@echo "Run a notebook's set-up cell, replace each ... by your code, run its cell, then the check cell below it. Solutions: notebooks/exercises/solutions/."
+	$(BIN)/jupyter lab --ServerApp.root_dir=$(CURDIR) --LabApp.default_url=/lab/tree/notebooks/exercises $(LAB_ARGS)
 
 practice: venv  ## your own exam, answers checked as you go: make practice SEED=N (any whole number)
 	@case "$(SEED)" in ''|*[!0-9]*) echo "make practice SEED=N: N is your own number, a non-negative integer (e.g. make practice SEED=2027); the same N always gives the same exam"; exit 2;; esac

@@ -116,3 +116,14 @@ def test_the_min_time_cases_hold_every_case_and_ties_of_case_b_of_either_sign():
     assert len(ties) >= 20 and any(c[0] < 0 for c in ties)
     # and the exam's six joint motions are the first cases
     assert [min_time_profile(*c).case for c in MIN_TIME.cases[:6]] == list("dbacba")
+
+
+def test_the_readme_prints_what_the_check_prints():
+    from pathlib import Path
+
+    from support.wrong_solutions import jacobian_first_row_sign
+
+    readme = (Path(__file__).resolve().parents[2] / "README.md").read_text()
+    after = readme.split("A `jacobian` whose first row has the wrong sign gets:", 1)[1]
+    shown = after.split("```text\n", 1)[1].split("\n```", 1)[0]
+    assert shown == JACOBIAN.verdict(jacobian_first_row_sign).line
