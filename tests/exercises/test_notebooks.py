@@ -7,7 +7,6 @@ student notebook filled with wrong solutions says ✗ with a counterexample at e
 
 from __future__ import annotations
 
-import copy
 import json
 import re
 import sys
@@ -172,17 +171,21 @@ def test_make_notebooks_executes_the_exercises_and_their_solutions_too():
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("name", NAMES)
-def test_a_student_notebook_with_wrong_solutions_says_wrong_in_a_real_kernel(name, tmp_path):
-    nb = nbformat.read(EXERCISE_DIR / name, as_version=4)
-    filled = copy.deepcopy(nb)
-    wrong = SOURCES[name]
-    for cell in filled.cells:
-        defined = DEF.findall(cell.source) if cell.cell_type == "code" else []
-        if defined and "...  # your code" in cell.source:
-            cell.source = wrong[defined[0]]
+def test_student_notebooks_with_wrong_solutions_say_wrong_in_a_real_kernel(tmp_path):
+    # The four exercise notebooks, each stub replaced by a slip (support/wrong_solutions.py),
+    # run one after the other in one kernel, as a student runs them.
+    filled = nbformat.v4.new_notebook(metadata=nbformat.read(EXERCISE_DIR / NAMES[0],
+                                                               as_version=4).metadata)
+    for name in NAMES:
+        for cell in nbformat.read(EXERCISE_DIR / name, as_version=4).cells:
+            defined = DEF.findall(cell.source) if cell.cell_type == "code" else []
+            if defined and "...  # your code" in cell.source:
+                cell.source = SOURCES[name][defined[0]]
+            filled.cells.append(cell)
     NotebookClient(filled, kernel_name="python3", timeout=int(pace.seconds(120)),
                    resources={"metadata": {"path": str(tmp_path)}}).execute()
+    wrong = {f: code for sources in SOURCES.values() for f, code in sources.items()}
+    seen = set()
     for cell in filled.cells:
         if cell.cell_type != "code":
             continue
@@ -192,9 +195,14 @@ def test_a_student_notebook_with_wrong_solutions_says_wrong_in_a_real_kernel(nam
         if not found:
             continue
         function = found.group(1)
+        seen.add(function)
         printed = "".join(o.get("text", "") for o in cell.outputs)
         if "NotImplementedError" in wrong[function]:
             assert printed.strip() == f"… {function} not written yet"
             continue
         assert printed.startswith(f"✗ {function} is not right on "), printed
         assert "The smallest: " in printed and f"\n  Try it: {function}(" in printed
+        if function == "min_time":    # an exception: its line in the student's cell
+            assert "it raised ValueError: math domain error (line 8 of its cell: " \
+                "`return 2 * math.sqrt(delta / A), 'c'`)" in printed, printed
+    assert seen == set(EXERCISES)

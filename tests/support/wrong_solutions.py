@@ -301,6 +301,8 @@ SOURCES = {
     },
     "04_minimum_time_trajectory.ipynb": {
         "min_time": "def min_time(delta, V, A):\n    if delta == 0:\n        return 0.0, 'd'\n"
+                    "    if math.isclose(delta / V, V / A, rel_tol=1e-9):\n"
+                    "        return 2 * V / A, 'b'\n"
                     "    if delta > V * V / A:\n        return delta / V + V / A, 'a'\n"
                     "    return 2 * math.sqrt(delta / A), 'c'",
         "candidate_times": "def candidate_times(q_start, goals, V, A):\n"
