@@ -19,6 +19,11 @@ import numpy as np
 
 from ..core import formats
 
+#: How near a student's numbers must be to the expected ones, transformed by a common slip
+#: (the opposite sign, degrees, the reverse order, a square or a root), relative to the
+#: expected values' size, for the slip to be named: a diagnosis, not a verdict.
+DIAGNOSIS_RTOL = 1e-6
+
 #: The marks of the three verdicts, as the practice checker prints them.
 MARKS = {"right": "✓", "wrong": "✗", "unwritten": "…"}
 
@@ -174,7 +179,7 @@ def call_text(name: str, args: Sequence[Any], angles: Sequence[bool] = ()) -> st
     return f"{name}(" + ", ".join(literal(a, f) for a, f in zip(args, flags, strict=True)) + ")"
 
 
-def diagnosis(got: Any, expected: Any, rtol: float = 1e-6) -> str:
+def diagnosis(got: Any, expected: Any, rtol: float = DIAGNOSIS_RTOL) -> str:
     """A sentence on a common slip, when the numbers ``got`` are the ``expected`` ones (of the
     same shape) with the opposite sign, in degrees where radians are expected, or in reverse
     order; '' otherwise.

@@ -30,6 +30,7 @@ from ..core import formats
 from ..core.angles import wrap
 from ..core.kinematics import jacobian as package_jacobian
 from ..core.manipulability import manipulability, manipulability_squared, singular_configurations
+from ..core.tolerances import RADIANS_SLACK_RAD
 from .cases import (
     ANGLE,
     EDGE_ARMS,
@@ -41,7 +42,7 @@ from .cases import (
     random_configurations,
 )
 from .checking import RTOL, Exercise, compare_numbers
-from .phrasing import describe, diagnosis, differing
+from .phrasing import DIAGNOSIS_RTOL, describe, diagnosis, differing
 
 
 def _arm_text(lengths) -> str:
@@ -109,7 +110,7 @@ def _compare_det(case, got: Any, expected: float) -> str:
         return f"it returned {describe(got)}, expected one number in m⁴"
     mine, theirs = differing(value, expected)
     hint = diagnosis(value, expected)
-    if not hint and value > 0 and abs(value**2 - expected) <= 1e-6 * scale:
+    if not hint and value > 0 and abs(value**2 - expected) <= DIAGNOSIS_RTOL * scale:
         hint = " (it is the square root of the expected value: det(J Jᵀ) is H², not H)"
     return f"it returned {mine} m⁴, expected {theirs} m⁴{hint}"
 
@@ -143,7 +144,7 @@ def _compare_singular(case, got: Any, expected: np.ndarray) -> str:
     tol = RTOL * np.pi
     l1, l2, l3 = case
     H_scale = np.sqrt(_h2_scale(l1, l2, l3))
-    if np.any(np.abs(pairs) > 2 * np.pi + 1e-9) and np.all(
+    if np.any(np.abs(pairs) > 2 * np.pi + RADIANS_SLACK_RAD) and np.all(
             manipulability(l1, l2, l3, *np.radians(pairs).T) <= RTOL * H_scale):
         return "its pairs are singular pairs in degrees: angles are in radians here"
     wrapped = wrap(pairs)

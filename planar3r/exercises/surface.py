@@ -35,7 +35,7 @@ from ..core import formats
 from ..core.manipulability import GRID_STEP, manipulability, manipulability_grid
 from .cases import ANGLE, EDGE_ARMS, LENGTH, STEP, generator, random_arms
 from .checking import RTOL, Exercise
-from .phrasing import describe, differing
+from .phrasing import DIAGNOSIS_RTOL, describe, differing
 
 #: How near a whole number of steps a point must be to be a point of the grid (in steps).
 ON_GRID_STEPS = 1e-6
@@ -91,7 +91,7 @@ def _compare_search(lengths, got: Any, grid: Grid, which: str) -> str:
     if not abs(H - grid.best) <= tol:
         mine, theirs = differing(H, grid.best)
         square = " (it is the square of the expected value: H is the root of det(J Jᵀ))" \
-            if abs(H - grid.best**2) <= 1e-6 * scale**2 else ""
+            if abs(H - grid.best**2) <= DIAGNOSIS_RTOL * scale**2 else ""
         return f"its H is {mine} m², expected {theirs} m², the largest on {which}{square}"
     if not abs(float(grid.H[i, j]) - grid.best) <= tol:
         there = formats.manipulability(float(grid.H[i, j]))

@@ -44,6 +44,10 @@ from .phrasing import describe, diagnosis, differing
 #: motion to the package and 1e-8 s of motion to a student's formula).
 TIME_ATOL_S = 1e-6
 
+#: One joint's time agrees within this many seconds when it is near 0 (no motion, or round-off
+#: of a tiny displacement), where a relative tolerance says nothing.
+JOINT_TIME_ATOL_S = 1e-12
+
 #: Round bounds for the simple cases, deg/s and deg/s^2.
 VELOCITY_DEG = (30, 60, 90, 120, 180)
 ACCELERATION_DEG = (60, 90, 120, 180, 240)
@@ -97,10 +101,10 @@ def _compare_joint(case, got: Any, expected) -> str:
     except (TypeError, ValueError):
         return f"its T is {describe(T)}, expected a number of seconds"
     letter_ok = isinstance(letter, str) and letter.strip().lower() == case_expected
-    if _close(T, T_expected, 1e-12) and letter_ok:
+    if _close(T, T_expected, JOINT_TIME_ATOL_S) and letter_ok:
         return ""
     parts = []
-    if not _close(T, T_expected, 1e-12):
+    if not _close(T, T_expected, JOINT_TIME_ATOL_S):
         mine, theirs = differing(T, T_expected)
         parts.append(f"its T is {mine} s, expected {theirs} s{diagnosis(T, T_expected)}")
     if not letter_ok:
