@@ -127,3 +127,25 @@ def test_the_readme_prints_what_the_check_prints():
     after = readme.split("A `jacobian` whose first row has the wrong sign gets:", 1)[1]
     shown = after.split("```text\n", 1)[1].split("\n```", 1)[0]
     assert shown == JACOBIAN.verdict(jacobian_first_row_sign).line
+
+
+def test_the_grid_cases_hold_the_exam_s_grid_and_steps_that_put_pi_on_the_grid():
+    from planar3r.exercises import GRID_SEARCH, REFINE
+
+    steps = [case[3] for case in GRID_SEARCH.cases]
+    assert GRID_SEARCH.cases[0] == (1.0, 0.5, 0.25, 0.02)
+    assert any(abs(2 * np.pi / s - round(2 * np.pi / s)) < 1e-9 for s in steps)
+    assert any(case[3:5] == (0.0, 0.0) for case in REFINE.cases)    # a singular pair: ties
+
+
+def test_the_candidate_cases_hold_the_shorter_way_round_a_half_turn_a_full_turn_and_no_motion():
+    from planar3r.exercises import CANDIDATES
+
+    displacements = []
+    for case in CANDIDATES.cases:
+        start = np.array(case[0:3])
+        displacements += [np.array(case[3:6]) - start, np.array(case[6:9]) - start]
+    d = np.abs(np.array(displacements))
+    assert np.any((d > np.pi + 0.1) & (d < 2 * np.pi - 0.1))          # the other way is shorter
+    assert np.any(np.isclose(d, np.pi)) and np.any(np.isclose(d, 2 * np.pi))
+    assert np.any(np.all(d == 0, axis=1))                            # a goal that is the start
