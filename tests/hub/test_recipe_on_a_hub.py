@@ -4,7 +4,9 @@ settings take effect behind the hub, not only in ``make present``.
 - A login storm: all the students' servers asked for at once all become ready (the recipe's
   ``http_timeout``/``start_timeout``; JupyterHub's defaults lost one of 20 here).
 - The Voila app of notebook 04 under ``/user/NAME/voila/render/...`` shows none of the cells the
-  notebook tags ``hide-in-app`` (read from the notebook, not listed here) and every other one.
+  notebook tags ``hide-in-app`` (read from the notebook, not listed here) and every other one;
+  a student's own HTML export of it keeps them all (the setting is Voila's exporter's only).
+  (The same file in ``jupyter_server_config.d/`` is not read: there, every one is shown.)
 - Kernels talk to their server over ipc, their sockets in the recipe's short runtime folder.
 - The instructor's token does what the course commands need and nothing more.
 - A student logs in through the hub's form in Chromium, lands where the recipe's nbgitpuller
@@ -17,12 +19,10 @@ from __future__ import annotations
 import json
 import re
 import stat
-import time
 import urllib.parse
 
 import nbformat
 import pytest
-from jupyter_client import BlockingKernelClient
 from support import pace
 from support.browser import (
     ExplorerView,
@@ -42,7 +42,9 @@ SOCKET_PATH_MAX = 107
 
 @pytest.fixture(scope="module")
 def everyone_ready(hub):
-    """Every student's server, asked for at once; the seconds each took to be ready."""
+    """Every student's server, asked for at once from none running (the group's other tests
+    may have left some running); the seconds each took to be ready."""
+    hub.stop_servers(hub.students)
     took = hub.start_servers(hub.students)
     print(f"\n{len(took)} servers asked for at once, ready after "
           f"{min(took.values()):.1f}-{max(took.values()):.1f} s ({pace.describe()})")
@@ -106,6 +108,16 @@ def test_the_voila_app_behind_the_hub_shows_no_hide_in_app_cell(hub, everyone_re
                    for classes in re.findall(r'class="([^"]*)"', page.body.decode()))
     assert rendered == len(shown), \
         f"the page holds {rendered} cells, the notebook {len(shown)} not tagged {HIDDEN}"
+    print(f"\nthe app's page behind the hub: {len(page.body) / 1e3:.0f} kB, {rendered} cells")
+
+    # Only Voila's exporter leaves them out: a student's own export of the notebook from
+    # JupyterLab (File > Save and Export Notebook As > HTML) keeps the worked solution.
+    export = request("GET", hub.server_url(student, f"nbconvert/html/planar3r/notebooks/{APP}"),
+                     hub.instructor_token, timeout=pace.seconds(180))
+    assert export.status == 200, export.body[-2000:]
+    exported = visible_text(export.body.decode())
+    missing = [sample for sample, cell in samples if sample and sample not in exported]
+    assert not missing, f"the HTML export lost cells: {missing}"
 
 
 def test_kernels_talk_to_their_server_over_ipc_in_a_short_runtime_folder(hub, everyone_ready):
@@ -115,18 +127,9 @@ def test_kernels_talk_to_their_server_over_ipc_in_a_short_runtime_folder(hub, ev
     assert started.status == 201, started.body
     kernel = started.json()["id"]
     try:
-        connection = hub.runtime_dir(student) / f"kernel-{kernel}.json"
-        deadline = time.monotonic() + pace.seconds(60)
-        while not connection.exists() and time.monotonic() < deadline:
-            time.sleep(0.1)
         # a client of our own over the connection file's sockets: the kernel answers there
-        client = BlockingKernelClient(connection_file=str(connection))
-        client.load_connection_file()
-        client.start_channels()
-        try:
-            client.wait_for_ready(timeout=pace.seconds(60))
-        finally:
-            client.stop_channels()
+        hub.kernel_client(student, kernel).stop_channels()
+        connection = hub.runtime_dir(student) / f"kernel-{kernel}.json"
         info = json.loads(connection.read_text())
         assert info["transport"] == "ipc", info
         sockets = [f"{info['ip']}-{info[port]}" for port in
@@ -164,6 +167,7 @@ def test_the_instructor_token_can_run_the_course_commands_and_nothing_more(hub, 
 def test_a_student_logs_in_and_moves_a_live_slider_in_jupyterlab(hub, everyone_ready,
                                                                  hub_page):
     student, page = hub.students[3], hub_page.page
+    page.set_viewport_size({"width": 1280, "height": 1400})  # room for the whole explorer
     hub.log_in(page, student)
     # the recipe's link: nbgitpuller pulls the course, then JupyterLab opens its first notebook
     first = urllib.parse.quote("planar3r/notebooks/01_workspaces.ipynb")
@@ -172,10 +176,13 @@ def test_a_student_logs_in_and_moves_a_live_slider_in_jupyterlab(hub, everyone_r
     panel.wait_for()
     wait_kernel_idle(page)
     lab_run_all(page, panel)
+    slider = "l3 [m]"
+    label = page.locator(".widget-slider .widget-label").filter(has_text=slider)
     explorer = ExplorerView(page, panel.locator(".jp-OutputArea-output").filter(
-        has=page.locator(".jupyter-matplotlib")).last)
+        has=page.locator(".jupyter-matplotlib")).filter(has=label).last)
+    explorer.scope.scroll_into_view_if_needed()  # JupyterLab draws only the cells in view
     explorer.wait_shown()
     before_png, before_text = explorer.canvas_png(), explorer.readout_text()
-    explorer.press("l3 [m]", "ArrowRight", 2)
+    explorer.press(slider, "ArrowRight", 2)
     explorer.wait_for_change(before_png, before_text)
     assert_no_errors_on_page(hub_page, panel)

@@ -31,7 +31,7 @@ def students_set() -> str:
     return line
 
 
-@pytest.mark.parametrize("target", ["lab", "practice", "present", "figures"])
+@pytest.mark.parametrize("target", ["lab", "exercises", "practice", "present", "figures"])
 def test_a_students_target_installs_the_students_set_only(target, tmp_path):
     commands = dry_run(target, tmp_path / "venv")
     assert f'-e "{students_set()}"' in commands
