@@ -346,7 +346,8 @@ def _sources() -> list[tuple[Path, ast.AST]]:
              if p != here and p.name != "_moved.py" and "node_modules" not in p.parts]
     trees = [(p, ast.parse(p.read_text())) for p in files]
     return trees + [(p, ast.parse(lint_rules.notebook_source(p)))
-                    for p in sorted((ROOT / "notebooks").glob("*.ipynb"))]
+                    for p in sorted((ROOT / "notebooks").rglob("*.ipynb"))
+                    if ".ipynb_checkpoints" not in p.parts]
 
 
 def test_the_projects_own_code_tests_tools_and_notebooks_use_no_old_name():
