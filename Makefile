@@ -28,7 +28,7 @@ SEED         ?=
 PRACTICE_DIR ?= practice
 PRACTICE_NB   = $(PRACTICE_DIR)/practice-$(shell echo '$(SEED)' | sed 's/^0*\([0-9]\)/\1/').ipynb
 
-.PHONY: help venv lab practice test lint bench present figures screenshots notebooks clean
+.PHONY: help venv lab exercises practice test lint bench present figures screenshots notebooks clean
 
 help:  ## list the targets
 	@grep -E '^[a-z]+:.*## ' $(MAKEFILE_LIST) | sed 's/:.*## /\t/'
@@ -40,9 +40,9 @@ $(BIN)/.installed: requirements-dev.txt pyproject.toml
 	$(BIN)/python -m pip install --quiet -r requirements-dev.txt
 	touch $@
 
-# The students' set: requirements.txt's extras (`notebooks,present`), editable so that the
-# notebooks see this clone's package; no pytest, ruff or Playwright.
-STUDENT_EXTRAS = notebooks,present
+# The students' set: requirements.txt's extras (its one line `.[notebooks,...]`), editable so
+# that the notebooks see this clone's package; no pytest, ruff or Playwright.
+STUDENT_EXTRAS := $(shell sed -n 's/^\.\[\(.*\)\]$$/\1/p' requirements.txt)
 $(BIN)/.installed-lab: requirements.txt pyproject.toml
 	test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
 	$(BIN)/python -m pip install --quiet --upgrade pip
@@ -57,8 +57,13 @@ venv: $(BIN)/.installed  ## create the virtual environment .venv with the develo
 # JupyterLab refuses to run as root (containers, CI machines) unless told to.
 LAB_ARGS ?= $(if $(filter 0,$(shell id -u)),--allow-root)
 
-lab: $(STUDENT_SET)  ## open the notebook collection in JupyterLab (installs the students' set only)
+lab: $(STUDENT_SET)  ## open the notebook collection in JupyterLab (the students' set only; the exercises: notebooks/exercises/)
+	@echo "The notebooks are in notebooks/; the exercises, where you write the code and run its checks, in notebooks/exercises/ (make exercises opens them)."
 	$(BIN)/jupyter lab --ServerApp.root_dir=$(CURDIR) --LabApp.default_url=/lab/tree/notebooks $(LAB_ARGS)
+
+exercises: $(STUDENT_SET)  ## open the exercises in JupyterLab: write the functions, run the check under each
+	@echo "Run a notebook's set-up cell, replace each ... by your code, run its cell, then the check cell below it. Solutions: notebooks/exercises/solutions/."
+	$(BIN)/jupyter lab --ServerApp.root_dir=$(CURDIR) --LabApp.default_url=/lab/tree/notebooks/exercises $(LAB_ARGS)
 
 practice: $(STUDENT_SET)  ## your own exam, answers checked as you go: make practice SEED=N (any whole number)
 	@case "$(SEED)" in ''|*[!0-9]*) echo "make practice SEED=N: N is your own number, a non-negative integer (e.g. make practice SEED=2027); the same N always gives the same exam"; exit 2;; esac
@@ -97,5 +102,5 @@ figures: $(STUDENT_SET)  ## regenerate the README's pictures in docs/
 clean:  ## remove the virtual environment and caches
 	rm -rf $(VENV) .pytest_cache .hypothesis .ruff_cache .import_linter_cache .mypy_cache artifacts
 
-notebooks: venv  ## re-execute every notebook in place (refresh the committed outputs)
+notebooks: venv  ## re-execute every notebook in place, the exercises and their solutions too (refresh the committed outputs)
 	$(BIN)/python tools/execute_notebooks.py

@@ -106,10 +106,10 @@ def _instrument(canvas) -> _Transfer:
     return transfer
 
 
-def connect_as_browser(canvas) -> None:
+def connect_as_browser(figure_canvas) -> None:
     """Send the canvas the message a browser sends once it shows the figure."""
     # ipympl's private handler (its canary: tests/test_library_internals.py)
-    canvas._handle_message(canvas, {"type": "initialized"}, [])
+    figure_canvas._handle_message(figure_canvas, {"type": "initialized"}, [])
 
 
 def _values(control: widgets.ValueWidget) -> list:

@@ -190,7 +190,7 @@ def diff_png(pixels: np.ndarray, changed: np.ndarray) -> bytes:
     block = np.zeros((height - top, line), dtype=np.uint8)
     block[:, 1 + 4 * left:] = np.where(mask, pixels[top:height, left:width], 0).view(
         np.uint8).reshape(height - top, -1)
-    data = memoryview(block.reshape(-1))
+    data = block.reshape(-1).data  # a memoryview of its bytes
     # the runs of changed pixels, as byte ranges of the image (each row padded with False on
     # both ends, so that the edges alternate: a run's start, its end)
     padded = np.zeros((height - top, width - left + 2), dtype=bool)
