@@ -54,11 +54,13 @@ class Table:
 
     def html(self) -> str:
         bold = ' style="font-weight:bold"'
-        head = "".join(f"<th>{markup.text(h)}</th>" for h in self.header)
+        pad = ' style="padding:0 0.8em 0 0"'  # the columns apart
+        head = "".join(f"<th{pad}>{markup.text(h)}</th>" for h in self.header)
         body = "".join(
             f"<tr{bold if k == self.marked else ''}>"
-            + "".join(f"<td>{markup.text(cell)}{' ★' if k == self.marked and not j else ''}"
-                      "</td>" for j, cell in enumerate(row)) + "</tr>"
+            + "".join(f"<td{pad}>{markup.text(cell)}"
+                      f"{' ★' if k == self.marked and not j else ''}</td>"
+                      for j, cell in enumerate(row)) + "</tr>"
             for k, row in enumerate(self.rows))
         return f"<table><tr>{head}</tr>{body}</table>"
 

@@ -66,9 +66,9 @@ LABELS = {1: "A -> B'", 2: "A -> B''"}
 def test_starts_with_the_exams_numbers(explorer):
     text = explorer.readout.value
     assert "Minimum time T = min{T', T''} = 1.5 s, by A -> B''." in plain(explorer)
-    for needle in ("<td>1.75</td>", "<td>0 / 1.5 / 1.75</td>", "<td>1.1903 / 1.5 / 0.8645</td>",
-                   "<td>2 ★</td>"):
-        assert needle in text
+    cells = re.findall(r"<td[^>]*>([^<]*)</td>", text)
+    for needle in ("1.75", "0 / 1.5 / 1.75", "1.1903 / 1.5 / 0.8645", "2 ★"):
+        assert needle in cells
     assert np.allclose(np.degrees(explorer.shown.q_goal), Q_B2_DEG)
 
 
@@ -82,8 +82,8 @@ def test_bound_slider_replans_and_readout_shows_closed_form_times(V1):
     T1, T2 = candidate_times(V, A)
     best, T = (1, T1) if T1 < T2 - 1e-9 else (2, T2)
     assert f"= {formats.time(T)}, by {LABELS[best]}." in plain(ex)
-    assert f"<td>{formats.time(T1, unit=False)}</td>" in ex.readout.value
-    assert f"<td>{formats.time(T2, unit=False)}</td>" in ex.readout.value
+    cells = re.findall(r"<td[^>]*>([^<]*)</td>", ex.readout.value)
+    assert formats.time(T1, unit=False) in cells and formats.time(T2, unit=False) in cells
     # The same figure, updated in place: no new axes, no new lines.
     assert ex.fig is fig and [len(ax.lines) for ax in ex.fig.axes] == n_lines
     # The velocity lines are the closed-form trapezoids of the best candidate.
