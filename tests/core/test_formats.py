@@ -151,10 +151,10 @@ def test_h_star_is_printed_the_same_in_the_sheet_readouts_descriptions_and_solut
     surface = SurfaceExplorer(show_answers=True)
     assert f"<b>{h_star}</b>" in surface.readout.value        # the row H* (refined)
     assert f"H* = {h_star}" in " ".join(surface.describe())
-    assert f"H* = {h_star}" in surface.solution_html(0)
+    assert f"H* = {h_star}" in surface.solution_html(1)  # question 2, the global maximum
     maximiser = formats.vector(build_solution(EXAM).maximum.configurations[0])
     assert maximiser in sheet and maximiser in surface.readout.value
-    assert maximiser in " ".join(surface.describe()) and maximiser in surface.solution_html(0)
+    assert maximiser in " ".join(surface.describe()) and maximiser in surface.solution_html(1)
     grid = formats.vector(build_solution(EXAM).maximum.grid_configuration)
     assert grid.endswith("°)") and grid in sheet and grid in surface.readout.value  # in degrees
     singular = SingularityExplorer(show_answers=True)
@@ -219,6 +219,6 @@ def test_the_sum_of_squares_and_the_symmetry_are_said_once_for_every_text(sheet)
     (hint,) = verdicts(EXAM, singular=[(0, 0)])
     assert answers.VANISHING_RULE in hint.message
     symmetry = build_solution(EXAM).maximum.symmetry
-    assert symmetry in sheet and symmetry in SurfaceExplorer().solution_html(0)
+    assert symmetry in sheet and symmetry in SurfaceExplorer().solution_html(1)
     (hint,) = verdicts(EXAM, q_max=(10, 10))
     assert answers.MAXIMISER_SYMMETRY in hint.message

@@ -382,19 +382,18 @@ class TrajectoryExplorer(Explorer):
         choice = self.choice
         if self.unreachable:
             return []
-        rows = tuple((str(k), vector(c.motion.q_goal),
-                      " / ".join(time(j.profile.T, unit=False) for j in c.times.joints),
-                      time(c.T, unit=False))
+        rows = tuple((str(k), c.label, vector(c.motion.q_goal), time(c.T, unit=False))
                      for k, c in enumerate(choice.candidates, start=1))
         return [("IK solutions at the goal", self.reaches["goal"].count),
-                Table(("#", "q_B", "T_i [s]", "T [s]"), rows, marked=choice.best)]
+                Table(("#", "motion", "q_B", "T [s]"), rows, marked=choice.best)]
 
     def _trajectory_sentences(self):
         if self.unreachable:
             return [answers.sentence(self.reaches[self.unreachable].reason)]
-        choice = self.choice
-        return [answers.sentence(s) for s in (choice.minimum, choice.tie_reason,
-                                              choice.free_q1_reason) if s]
+        choice = self.choice  # each candidate's time (the joints' own, Question 2), the least
+        return [*(f"{c.times.formula(c.time_name)}." for c in choice.candidates),
+                *(answers.sentence(s) for s in (choice.minimum, choice.tie_reason,
+                                                choice.free_q1_reason) if s)]
 
     def _trajectory_words(self):
         choice = self.choice

@@ -67,8 +67,10 @@ def test_starts_with_the_exams_numbers(explorer):
     text = explorer.readout.value
     assert "Minimum time T = min{T', T''} = 1.5 s, by A -> B''." in plain(explorer)
     cells = re.findall(r"<td[^>]*>([^<]*)</td>", text)
-    for needle in ("1.75", "0 / 1.5 / 1.75", "1.1903 / 1.5 / 0.8645", "2 ★"):
+    for needle in ("1.75", "1.5", "2 ★", "A -&gt; B''"):
         assert needle in cells
+    assert "T' = max{0, 1.5, 1.75} = 1.75 s." in plain(explorer)
+    assert "T'' = max{1.1903, 1.5, 0.8645} = 1.5 s." in plain(explorer)
     assert np.allclose(np.degrees(explorer.shown.q_goal), Q_B2_DEG)
 
 
