@@ -7,9 +7,10 @@ readout, formatted with :mod:`planar3r.core.formats`), the answer objects' sente
 what its artists show in words (the text alternative), its worked solution
 (:class:`Solution`), and the earlier questions it presupposes. Its artists -- figure overlays,
 legend entries, parts of titles -- are registered for it when the figure is built
-(:meth:`planar3r.ui.reveal.Reveal.answer_artists`, :class:`Key`, :class:`Title`). The explorer
+(:meth:`planar3r.ui.reveal.Reveal.answer_artists`, :class:`Key`, :class:`Title`, and a scale
+that would give an answer away, :meth:`planar3r.ui.live.Explorer.drawn_as`). The explorer
 renders the readout (:func:`readout_html`), the text alternative (:func:`figure_words`) and the
-solution panels from these declarations: no explorer branches on what is revealed, and none
+solution panels from these declarations: no explorer formats by what is revealed, and none
 writes an answer sentence of its own -- a sentence is a field of an answer object
 (:mod:`planar3r.exam.answers`).
 
