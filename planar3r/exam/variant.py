@@ -40,8 +40,14 @@ GOAL_Q2_RANGE_DEG = (10.0, 170.0)
 MIN_DISPLACEMENT_DEG = 1.0
 
 #: Every piece of the secondary workspace must be at least this fraction of the arm's reach
-#: ``l1 + l2 + l3`` wide (no point, no single circle, no sliver to sketch its radii on).
+#: ``l1 + l2 + l3`` wide (no point, no single circle, no sliver to sketch its radii on), also
+#: measured from its ends as a key writes them (:data:`KEY_DIGITS`).
 MIN_SECONDARY_WIDTH = 0.05
+
+#: A key writes a radius to this many significant digits (``planar3r.practice.key``): a width
+#: measured from two such ends, ``1.0 - 0.9 = 0.09999999999999998``, can fall a few ulps short
+#: of the exact one.
+KEY_DIGITS = 12
 
 #: How many draws :func:`draw_variant` tries before giving up.
 MAX_TRIES = 10_000
@@ -74,7 +80,8 @@ def good_exam_problems(data: ExamData) -> list[str]:
     """What keeps ``data`` from being a good exam; an empty list when it is one.
 
     A good exam has: every piece of the secondary workspace at least
-    :data:`MIN_SECONDARY_WIDTH` of the reach wide (no point, no circle); both poses reachable,
+    :data:`MIN_SECONDARY_WIDTH` of the reach wide (no point, no circle), as computed and as
+    measured from its ends written to :data:`KEY_DIGITS` digits; both poses reachable,
     the start with one inverse-kinematics solution (its
     wrist off the base, where with ``l1 = l2`` every ``q1`` would be one) and the goal with two
     clearly different ones (``|q2|`` within :data:`GOAL_Q2_RANGE_DEG`); the two candidate times
@@ -97,7 +104,8 @@ def good_exam_problems(data: ExamData) -> list[str]:
     reach = sum(data.lengths_m)
     region = data.arm.secondary_workspace()
     for (lo, hi), kind in zip(region.annuli, region.shapes, strict=True):
-        if hi - lo < MIN_SECONDARY_WIDTH * reach:
+        as_written = float(f"{hi:.{KEY_DIGITS}g}") - float(f"{lo:.{KEY_DIGITS}g}")
+        if min(hi - lo, as_written) < MIN_SECONDARY_WIDTH * reach:
             shape = ("a single point" if kind == "point" else "a single circle"
                      if kind == "circle" else "narrower than 5 % of the reach")
             problems.append(f"a piece of the secondary workspace is {shape}")

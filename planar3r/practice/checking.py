@@ -11,9 +11,10 @@ from typing import Any
 import numpy as np
 
 from ..exam import ExamData
+from .cells import NOT_RUN, run_of
 from .checks import CHECKS, Verdict
 from .key import ANSWERS, NAMES, Truth, truth_of
-from .values import WrongKindError, is_complex
+from .values import WrongKindError, as_pieces, is_complex
 
 
 def expected(name: str) -> str:
@@ -55,8 +56,11 @@ def verdicts(data: ExamData, **answers: Any) -> list[Verdict]:
     return verdicts_against(truth_of(data), answers)
 
 
-def verdicts_against(truth: Truth, answers: dict[str, Any]) -> list[Verdict]:
-    """:func:`verdicts` against a truth already at hand."""
+def verdicts_against(truth: Truth, answers: dict[str, Any],
+                     written: dict[str, str] | None = None) -> list[Verdict]:
+    """:func:`verdicts` against a truth already at hand; ``written`` gives, by name, the text a
+    number was written with where it is known (``'0.80'``: the digits of ``H_max``)."""
+    written = written or {}
     out = []
     with warnings.catch_warnings(), np.errstate(all="ignore"):
         warnings.simplefilter("ignore")  # a value of any kind: a verdict, never a warning
@@ -64,8 +68,15 @@ def verdicts_against(truth: Truth, answers: dict[str, Any]) -> list[Verdict]:
             if value is Ellipsis:
                 out.append(Verdict(name, "unanswered", "not answered yet"))
                 continue
+            if value is NOT_RUN:
+                out.append(Verdict(name, "not run", "not checked: its answer cell has not "
+                                                    "been run yet: run it, then this cell."))
+                continue
             try:
-                out.append(CHECKS[name](name, value, truth))
+                if name == "H_max":
+                    out.append(CHECKS[name](name, value, truth, text=written.get(name)))
+                else:
+                    out.append(CHECKS[name](name, value, truth))
             except WrongKindError as error:
                 out.append(Verdict(name, "wrong", f"expected {expected(name)}; got {error}"))
             except (OverflowError, ValueError, ArithmeticError):
@@ -79,8 +90,10 @@ def verdicts_against(truth: Truth, answers: dict[str, Any]) -> list[Verdict]:
 ANSWERS_MIME = "application/vnd.planar3r.answers+json"
 
 
-#: At most this many numbers of one answer are recorded (a longer list is not).
-_RECORD_LIMIT = 200_000
+#: At most this many numbers of one answer are recorded (a longer list is not: no right answer
+#: has more than a dozen, and the grader reads a recorded output of at most
+#: :data:`~planar3r.practice.reading.MAX_OUTPUT_BYTES`).
+RECORD_LIMIT = 1000
 
 
 def _as_data(value: Any, budget: list[int]) -> Any:
@@ -102,9 +115,21 @@ def _as_data(value: Any, budget: list[int]) -> Any:
     return x
 
 
+def _recorded(name: str, value: Any) -> Any:
+    """``value`` as recorded: JSON data with the meaning the checker gave it (the pieces of
+    ``secondary`` as ``[lo, hi]`` pairs, since JSON has no tuples to tell ``(0, 1)``, one
+    interval, from ``[0, 1]``, two pieces)."""
+    if name == "secondary":
+        try:
+            value = as_pieces(value)
+        except (WrongKindError, ValueError, TypeError, OverflowError):
+            pass
+    return _as_data(value, [RECORD_LIMIT])
+
+
 def _record(answers: dict[str, Any]) -> None:
     """In a Jupyter kernel, an output of :data:`ANSWERS_MIME` with the answers that are numbers
-    (an empty text for people: it shows nothing)."""
+    (an empty text for people: it shows nothing); not those whose cell did not run."""
     try:
         from IPython import get_ipython
         from IPython.display import display
@@ -118,7 +143,7 @@ def _record(answers: dict[str, Any]) -> None:
         if value is Ellipsis:
             continue
         try:
-            recorded[name] = _as_data(value, [_RECORD_LIMIT])
+            recorded[name] = _recorded(name, value)
         except (ValueError, TypeError, OverflowError, RecursionError):
             continue
     if recorded:
@@ -130,16 +155,33 @@ def check(data: ExamData, **answers: Any) -> None:
     """Print one line per answer: ``✓ NAME ...``, ``✗ NAME ...`` (a hint), ``… NAME ...``.
 
     The check cell of a practice notebook: ``check(my_exam, T=T, q_goal=q_goal)``. See
-    :func:`verdicts` for the parameters. In a Jupyter kernel it also records the answers that
-    are numbers in an output of :data:`ANSWERS_MIME` (data, shown as nothing), from which a
-    handed-in notebook is graded without running it.
+    :func:`verdicts` for the parameters. In a Jupyter kernel whose set-up cell called
+    :func:`~planar3r.practice.cells.watch_answer_cells`, an answer whose cell did not run
+    through (a syntax error, an error, never run) gets ``… NAME not checked: ...`` instead of
+    a verdict on a value the cell no longer says. It also records the answers that are numbers
+    in an output of :data:`ANSWERS_MIME` (data, shown as nothing), from which a handed-in
+    notebook is graded without running it.
 
     Examples
     --------
     >>> from planar3r.exam import EXAM
     >>> check(EXAM, R1=2, q_goal=...)
-    ✗ R1 is not right: the stretched arm reaches farthest — add up the link lengths.
+    ✗ R1 is not right: how far from the base can the tip get? Picture the configuration that \
+takes it farthest.
     … q_goal not answered yet
     """
-    print("\n".join(verdict.line for verdict in verdicts(data, **answers)))
-    _record(answers)
+    unknown = [name for name in answers if name not in ANSWERS]
+    if unknown:
+        raise TypeError(f"unknown answer name {unknown[0]!r}: the names are {', '.join(NAMES)}")
+    stale, written, judged = {}, {}, {}
+    for name, value in answers.items():
+        why, text = run_of(name, value)
+        if why is not None:
+            stale[name] = Verdict(name, "not run", f"not checked: {why}.")
+        else:
+            judged[name] = value
+            if text is not None:
+                written[name] = text
+    checked = {v.name: v for v in verdicts_against(truth_of(data), judged, written)}
+    print("\n".join((stale.get(name) or checked[name]).line for name in answers))
+    _record(judged)

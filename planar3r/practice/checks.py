@@ -22,10 +22,10 @@ from .values import (
     FULL_TURN_RAD,
     WrongKindError,
     angle_gap,
-    area_text,
     as_number,
     as_numbers,
     as_pairs,
+    as_pieces,
     close,
     count_words,
     describe,
@@ -33,6 +33,9 @@ from .values import (
     length_text,
     ordinal,
     same_angles,
+    same_to_digits,
+    significant_digits,
+    written_decimal,
 )
 
 
@@ -44,7 +47,8 @@ class Verdict(NamedTuple):
     name : str
         The answer's name, e.g. ``'R1'``.
     status : str
-        ``'right'``, ``'wrong'`` or ``'unanswered'``.
+        ``'right'``, ``'wrong'``, ``'unanswered'`` or ``'not run'`` (the cell that gives the
+        answer did not run through: its value is not the one written there).
     message : str
         What follows the name on the printed line: why it is right, or a hint.
     """
@@ -55,8 +59,9 @@ class Verdict(NamedTuple):
 
     @property
     def line(self) -> str:
-        """The printed line: ``✓ NAME ...``, ``✗ NAME ...`` or ``… NAME not answered yet``."""
-        mark = {"right": "✓", "wrong": "✗", "unanswered": "…"}[self.status]
+        """The printed line: ``✓ NAME ...``, ``✗ NAME ...``, ``… NAME not answered yet`` or
+        ``… NAME not checked: ...``."""
+        mark = {"right": "✓", "wrong": "✗", "unanswered": "…", "not run": "…"}[self.status]
         return f"{mark} {self.name} {self.message}"
 
 
@@ -99,20 +104,43 @@ def _check_radius(name: str, value: Any, truth: Truth) -> Verdict:
     unit = _length_slip(x, correct, tol)
     if unit:
         return wrong(name, f"lengths in metres, please (your value looks like {unit}).")
-    if name == "R1":
-        return wrong(name, "the stretched arm reaches farthest — add up the link lengths.")
-    return wrong(name, "how close to the base can the tip come? If one link is longer than the "
-                        "other two together, a hole is left around the base (the longest link "
-                        "minus the other two); otherwise the arm can fold its tip onto the base.")
+    return wrong(name, RADIUS_HINTS[name])
 
 
-_SECONDARY_RULE = ("at distance ρ the wrist circle (radius l3 around the tip) spans "
-                   "[|ρ − l3|, ρ + l3], and every orientation is reached where that stays inside "
-                   "the sub-arm's annulus [|l1 − l2|, l1 + l2].")
+#: The hints of a wrong radius: the question to ask, never the formula that answers it.
+RADIUS_HINTS = {
+    "R1": "how far from the base can the tip get? Picture the configuration that takes it "
+          "farthest.",
+    "r1": "how close to the base can the tip come? It reaches the base when the three links "
+          "can close up into a triangle (the triangle inequality); when one link is too long "
+          "for that, a hole is left around the base — picture the arm folded as far as it goes.",
+}
+
+
+_SECONDARY_RULE = ("every orientation φ is reached at a distance ρ when the wrist can be "
+                   "anywhere on the circle of radius l3 around the tip: find the ρ for which that "
+                   "whole circle lies in the workspace of the first two links.")
+
+#: Said when a list of plain numbers was read as that many pieces of zero width (it may have
+#: been meant as one interval).
+_PLAIN_NUMBERS = (" (A list of plain numbers is read as that many pieces of zero width, a point "
+                  "or a circle each; an interval is written (lo, hi).)")
+
+
+def _plain_numbers(value: Any) -> bool:
+    return (isinstance(value, list) or (isinstance(value, np.ndarray) and value.ndim == 1)) \
+        and len(value) > 1 and not any(is_sequence(v) for v in value)
 
 
 def _check_secondary(name: str, value: Any, truth: Truth) -> Verdict:
-    pieces = as_pairs(value, allow_bare=True, allow_numbers=True)
+    verdict = _secondary(name, value, truth)
+    if verdict.status == "wrong" and _plain_numbers(value):
+        return verdict._replace(message=verdict.message + _PLAIN_NUMBERS)
+    return verdict
+
+
+def _secondary(name: str, value: Any, truth: Truth) -> Verdict:
+    pieces = as_pieces(value)
     tol = truth.length_tol
     if len(pieces):
         backwards = np.flatnonzero(pieces[:, 0] > pieces[:, 1] + tol)
@@ -191,8 +219,9 @@ def _check_singular(name: str, value: Any, truth: Truth) -> Verdict:
                             f"{_HALF_DEGREE})")
     if len(pairs) and verdict_for(np.degrees(pairs)) == ([], 0):
         return wrong(name, "angles in degrees, please (your pairs look like radians).")
-    rule = (f"{answers.VANISHING_RULE}: list every pair (q2, q3) where all three vanish, each "
-            f"once modulo a full turn.")
+    rule = ("H² = det(J Jᵀ) is a sum of squares, one per 2×2 minor of J (eq. (1)), so H "
+            "vanishes only where every one of them does: find each (q2, q3) where they all "
+            "vanish, and list each once modulo a full turn.")
     if extra:
         which = ordinal(extra[0])
         return wrong(name, f"your {which} pair is not singular (H does not vanish there); {rule}")
@@ -201,20 +230,22 @@ def _check_singular(name: str, value: Any, truth: Truth) -> Verdict:
 
 
 _DIGITS = count_words(H_MAX_DIGITS)
+_STEP = f"{number(GRID_STEP)} rad"  # the exam's grid's
 
 
-def _check_H_max(name: str, value: Any, truth: Truth) -> Verdict:
+def _check_H_max(name: str, value: Any, truth: Truth, text: str | None = None) -> Verdict:
     x = as_number(value)
     correct = truth.key.H_max
-    tol = truth.area_tol
     if x < 0:
         return wrong(name, "H = √det(J Jᵀ) is never negative.")
-    if close(x, correct, tol):
-        return right(name, f"(to {_DIGITS} significant digits, within {area_text(tol)})")
-    if close(x, correct, 10 * tol):
-        return wrong(name, f"close, but give H* to {_DIGITS} significant digits (your value "
-                            f"has fewer right).")
-    if close(math.sqrt(x), correct, tol):
+    written = written_decimal(value, text)
+    if same_to_digits(written, correct, H_MAX_DIGITS):
+        return right(name, f"(H* to {_DIGITS} significant digits, rounded or cut)")
+    digits = significant_digits(written)
+    if digits < H_MAX_DIGITS and x > 0 and same_to_digits(written, correct, digits):
+        return wrong(name, f"the digits you give are right, but too few: give H* to {_DIGITS} "
+                            f"significant digits (a zero at the end counts when you write it).")
+    if x > 0 and same_to_digits(written_decimal(math.sqrt(x)), correct, H_MAX_DIGITS):
         return wrong(name, "that looks like det(J Jᵀ) = H²: take its square root.")
     # No "too large" or "too small": a direction would let the answer be found by bisection.
     return wrong(name, "H* is the largest value of H(q2, q3) = √det(J Jᵀ): check your formula "
@@ -223,18 +254,18 @@ def _check_H_max(name: str, value: Any, truth: Truth) -> Verdict:
 
 
 def is_maximiser(q: np.ndarray, truth: Truth) -> bool:
-    """Whether ``q`` (deg) is what the exam's method gives: within one step of the exam's grid
-    (in each angle) of an exact maximiser, or at least as good as the grid's best point, or
-    anywhere H is within the stated precision of H* (:data:`H_MAX_DIGITS`). The grid's best
-    point can be more than half a step from the maximiser where H is flat along a direction
-    (its error follows the curvature of H along each axis), so closeness alone would not do."""
-    step_deg = math.degrees(GRID_STEP)
-    if any(same_angles(q, m, step_deg) for m in truth.maximisers):
+    """Whether ``q`` (deg) is what the exam's method gives: within half a degree
+    (:data:`ANGLE_TOL_DEG`, in each angle) of an exact maximiser or of the exam grid's best
+    point near it, or anywhere ``H`` is within what the best point of a grid of the exam's step
+    can miss ``H*`` by for this arm (:func:`~planar3r.practice.key.grid_miss`, worst over the
+    grid's placements). Closeness alone would not do: where ``H`` is flat along a direction
+    the grid's best point can be more than half a step from the maximiser."""
+    if any(same_angles(q, m, ANGLE_TOL_DEG) for m in (*truth.maximisers, *truth.grid_points)):
         return True
     if same_angles(q, truth.grid_maximiser, ANGLE_TOL_DEG):
         return True
     h = float(truth.data.arm.manipulability(*np.radians(np.mod(q + 180.0, 360.0) - 180.0)))
-    return math.isfinite(h) and h >= truth.key.H_max - truth.area_tol * (1 + CHECK_EDGE_RTOL)
+    return math.isfinite(h) and h >= truth.key.H_max - truth.grid_miss * (1 + CHECK_EDGE_RTOL)
 
 
 def _check_q_max(name: str, value: Any, truth: Truth) -> Verdict:
@@ -246,12 +277,13 @@ def _check_q_max(name: str, value: Any, truth: Truth) -> Verdict:
                                   f"only)") from None
         raise
     if is_maximiser(q, truth):
-        return right(name, f"(a maximiser of H: H there is H* to {_DIGITS} significant "
-                            f"digits)")
+        return right(name, f"(a maximiser of H, to what the best point of a grid of step "
+                           f"{_STEP} can miss for this arm)")
     if np.all(np.abs(q) <= FULL_TURN_RAD) and is_maximiser(np.degrees(q), truth):
         return wrong(name, "angles in degrees, please (your values look like radians).")
-    return wrong(name, "H is lower there than its maximum: look where the map of H(q2, q3) "
-                        f"peaks (there are two maximisers: {answers.MAXIMISER_SYMMETRY}).")
+    return wrong(name, "H there is lower than H* by more than the best point of the exam's "
+                        "grid can miss: look where the map of H(q2, q3) peaks (there are "
+                        f"two maximisers: {answers.MAXIMISER_SYMMETRY}).")
 
 
 def _check_T(name: str, value: Any, truth: Truth) -> Verdict:
@@ -337,7 +369,9 @@ def _check_q_goal(name: str, value: Any, truth: Truth) -> Verdict:
                         f"{_HALF_DEGREE}.")
 
 
-CHECKS: dict[str, Callable[[str, Any, Truth], Verdict]] = {
+#: The check of each answer: ``CHECKS[name](name, value, truth)``; ``H_max``'s also takes the
+#: text its number was written with (``text=``), for its digits.
+CHECKS: dict[str, Callable[..., Verdict]] = {
     "r1": _check_radius, "R1": _check_radius, "secondary": _check_secondary,
     "singular": _check_singular, "H_max": _check_H_max, "q_max": _check_q_max,
     "T": _check_T, "q_goal": _check_q_goal,

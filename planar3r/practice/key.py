@@ -11,7 +11,9 @@ from typing import Any, NamedTuple
 import numpy as np
 
 from ..core.angles import wrap
+from ..core.manipulability import derivatives_of_squared, manipulability_squared
 from ..core.planning import RestToRestPlan
+from ..core.tolerances import GRID_END_RAD
 from ..exam import GRID_STEP, DataError, ExamData, answers
 
 #: The reach ``l1 + l2 + l3`` of the exam's arm, m.
@@ -219,10 +221,139 @@ def area_tol(h_max: float) -> float:
     return float(f"1e{exponent}")
 
 
+def _grid_axis(step: float) -> np.ndarray:
+    """The exam's grid axis ``-pi, -pi + step, ...`` up to ``pi``, rad (as
+    :func:`~planar3r.core.manipulability.manipulability_grid` lays it)."""
+    q = np.arange(-np.pi, np.pi + step / 2, step)
+    return q[q <= np.pi + GRID_END_RAD]
+
+
+def _lattice_around(lengths: tuple[float, float, float], q_star: np.ndarray, h_star: float
+                    ) -> tuple[np.ndarray, np.ndarray, int]:
+    """``K``, the Hessian of ``-H`` at the maximiser ``q_star`` (rad), its eigenvalues, and how
+    many grid steps around ``q_star`` the best point of any grid can lie (in each angle).
+
+    Near ``q*``, ``H ~ H* - d^T K d / 2``: a grid point ``d`` away is better than another when
+    it is nearer in the metric of ``K``. The point of a grid nearest ``q*`` in that metric is no
+    farther (in that metric) than the corner of ``q*``'s cell, so at most
+    ``sqrt(2 k_max / k_min)`` steps away in plain distance."""
+    _, _, hessian = derivatives_of_squared(*lengths, *q_star)
+    K = -hessian / (2 * h_star)  # H = sqrt(H^2) and grad H^2 = 0 there
+    k_min, k_max = np.linalg.eigvalsh(K)
+    reach = math.sqrt(2 * k_max / k_min) if k_min > 0 else 8.0
+    return K, np.array([k_min, k_max]), int(math.ceil(min(reach, 8.0))) + 1
+
+
+#: How :func:`grid_miss` samples the placements of a grid: ``n x n`` over one cell, then this
+#: many rounds, each a 9 x 9 grid around the worst so far, a quarter as wide as the one before;
+#: and by how much it widens what it found (relative), for what the sampling left out.
+MISS_SAMPLES, MISS_ROUNDS, MISS_MARGIN = 16, 4, 0.01
+
+
+@functools.lru_cache(maxsize=1024)
+def _grid_miss(lengths: tuple[float, float, float], q_star: tuple[float, float], h_star: float,
+               step: float) -> float:
+    q = np.array(q_star)
+    K, _, reach = _lattice_around(lengths, q, h_star)
+    n = np.arange(-reach, reach + 1, dtype=float)
+    n2, n3 = (a.ravel() for a in np.meshgrid(n, n, indexing="ij"))
+
+    def miss(u: np.ndarray) -> np.ndarray:
+        # the grid placed u steps (in [0, 1)^2) off q*: its points q* + step (u + n)
+        d2, d3 = step * (u[:, :1] + n2), step * (u[:, 1:] + n3)
+        model = K[0, 0] * d2 * d2 + 2 * K[0, 1] * d2 * d3 + K[1, 1] * d3 * d3
+        near = np.argpartition(model, 5, axis=1)[:, :6]  # the six nearest in K's metric
+        d2, d3 = np.take_along_axis(d2, near, axis=1), np.take_along_axis(d3, near, axis=1)
+        H = np.sqrt(manipulability_squared(*lengths, q[0] + d2, q[1] + d3))
+        return h_star - H.max(axis=1)  # H itself, not the model: its third-order terms too
+
+    def square(centre: np.ndarray, half: float, k: int) -> np.ndarray:
+        s = np.linspace(-half, half, k)
+        return centre + np.stack(np.meshgrid(s, s, indexing="ij"), axis=-1).reshape(-1, 2)
+
+    placements = square(np.array([0.5, 0.5]), 0.5 - 0.5 / MISS_SAMPLES, MISS_SAMPLES)
+    misses = miss(placements)
+    worst, at = float(misses.max()), placements[np.argmax(misses)]
+    half = 1.0 / MISS_SAMPLES
+    for _ in range(MISS_ROUNDS):
+        placements = square(at, half, 9)
+        misses = miss(placements)
+        if misses.max() > worst:
+            worst, at = float(misses.max()), placements[np.argmax(misses)]
+        half /= 4
+    return max(worst, 0.0) * (1 + MISS_MARGIN)
+
+
+def grid_miss(data: ExamData, q_star_deg: tuple[float, float], h_star: float,
+              step: float = GRID_STEP) -> float:
+    """The most by which the best point of a grid of step ``step`` can fall short of ``H*``, for
+    ``data``'s arm, m^2: a ``q_max`` where ``H`` is within this of ``H*`` is what the exam's
+    method (``H`` on ``-pi:0.02:pi``, its best point) can give.
+
+    Where the maximiser falls in a cell of the exam's grid depends on the arm, so the answer
+    is the worst over every placement of the grid: placed ``u`` steps off the maximiser ``q*``
+    (``u`` in [0, 1)^2), the grid's best point near it is the best of ``q* + step (u + n)``
+    over ``n`` in Z^2, and falls short by ``H* - max_n H(q* + step (u + n))``; this is its
+    maximum over ``u``, evaluated with ``H`` itself. Evaluated, not derived from the curvature
+    alone: the curvature of ``H`` at ``q*`` (the Hessian ``K`` of ``-H``) says which grid
+    points can be the best one (the few nearest ``q*`` in ``K``'s metric, at most
+    ``sqrt(2 k_max / k_min)`` steps away) and its quadratic model ``d^T K d / 2`` would give the
+    grid's covering radius in that metric; but the worst placement is a corner where two or
+    three grid points tie, and there the third-order terms the model leaves out move the
+    answer by up to about 1 % for the drawn variants. The placements are sampled (a
+    :data:`MISS_SAMPLES`-square over the cell, then :data:`MISS_ROUNDS` rounds of refinement
+    around the worst) and the worst found widened by :data:`MISS_MARGIN` for what sampling
+    leaves out. About 3e-5 m^2 for the exam's arm: far below a unit of ``H*``'s second digit,
+    so a point a few degrees from the maximiser is wrong.
+
+    Parameters
+    ----------
+    data : ExamData
+        The exam (its link lengths).
+    q_star_deg : (float, float)
+        A maximiser ``(q2*, q3*)`` in deg.
+    h_star : float
+        ``H*`` in m^2.
+    step : float
+        The grid's step in rad (the exam's 0.02).
+
+    Examples
+    --------
+    >>> from planar3r.exam import EXAM
+    >>> round(grid_miss(EXAM, (84.2373076, 14.1721002), 0.79553708376) * 1e5, 1)
+    3.5
+    """
+    q = tuple(float(v) for v in np.radians(q_star_deg))
+    return _grid_miss(tuple(float(v) for v in data.lengths_m), q, float(h_star), float(step))
+
+
+def exam_grid_best(data: ExamData, q_star_deg: tuple[float, float],
+                   step: float = GRID_STEP) -> tuple[float, float]:
+    """The best point (deg) of the exam's own grid ``-pi:step:pi`` near the maximiser
+    ``q_star_deg`` (deg): what the exam's method gives there.
+
+    >>> from planar3r.exam import EXAM
+    >>> [round(v, 4) for v in exam_grid_best(EXAM, (84.2373076, 14.1721002))]
+    [84.7065, 13.6597]
+    """
+    axis = _grid_axis(step)
+    q = np.radians(np.asarray(q_star_deg, dtype=float))
+    h_star = float(np.sqrt(manipulability_squared(*data.lengths_m, *q)))
+    _, _, reach = _lattice_around(tuple(data.lengths_m), q, max(h_star, 1e-300))
+    near = []
+    for angle in q:
+        k = int(np.argmin(np.abs(np.mod(axis - angle + np.pi, 2 * np.pi) - np.pi)))
+        near.append(axis[np.arange(k - reach, k + reach + 1) % len(axis)])
+    H2 = manipulability_squared(*data.lengths_m, near[0][:, None], near[1][None, :])
+    i, j = np.unravel_index(np.argmax(H2), H2.shape)
+    return _deg((near[0][i], near[1][j]))
+
+
 @dataclass(frozen=True)
 class Truth:
-    """What the checker needs: the key, both maximisers (and the exam grid's best point, in
-    deg), the candidate motions, and the tolerances of this arm."""
+    """What the checker needs: the key, both maximisers and the exam grid's best point near
+    each (in deg), what that grid can miss ``H*`` by (:func:`grid_miss`), the candidate
+    motions, and the tolerances of this arm."""
 
     data: ExamData
     key: PracticeKey
@@ -231,6 +362,15 @@ class Truth:
     grid_maximiser: tuple[float, float] = (0.0, 0.0)
     length_tol: float = LENGTH_TOL_M
     area_tol: float = AREA_TOL_M2
+    grid_points: tuple[tuple[float, float], ...] = ()
+    grid_miss: float = 0.0
+
+
+def _with_the_grid(data: ExamData, key: PracticeKey, maximisers, plan: RestToRestPlan,
+                   grid_maximiser: tuple[float, float]) -> Truth:
+    grid_points = tuple(exam_grid_best(data, m) for m in maximisers)
+    return Truth(data, key, maximisers, plan, grid_maximiser, length_tol(data),
+                 area_tol(key.H_max), grid_points, grid_miss(data, maximisers[0], key.H_max))
 
 
 @functools.lru_cache(maxsize=64)
@@ -253,15 +393,14 @@ def truth_of(data: ExamData) -> Truth:
     key = PracticeKey(_clean(r1, size), _clean(R1, size), secondary, singular,
                       _clean(best_h.value, size**2), maximisers[0], _clean(plan.T, plan.T),
                       _deg(plan.best.q_goal))
-    return Truth(data, key, maximisers, plan, _deg(best_h.grid_configuration),
-                  length_tol(data), area_tol(best_h.value))
+    return _with_the_grid(data, key, maximisers, plan, _deg(best_h.grid_configuration))
 
 
 def truth_from_key(data: ExamData, key: dict[str, Any]) -> Truth:
     """What the checker needs for ``data``, its answers taken from ``key`` (a row of a roster's
     ``key.csv``, as :meth:`PracticeKey.as_json` writes it) instead of computed again: grading a
-    class costs the candidate motions only. The exam grid's best point is not in the key; a
-    point as good is right through H (see :func:`~planar3r.practice.checks.is_maximiser`)."""
+    class costs the candidate motions and the grid's miss only (the exam grid's best points are
+    found around the key's maximiser)."""
     plan = data.plan()
     if not plan.reachable:
         raise DataError("goal", "the pose is out of reach")
@@ -271,9 +410,10 @@ def truth_from_key(data: ExamData, key: dict[str, Any]) -> Truth:
                          tuple((float(a), float(b)) for a, b in key["singular"]),
                          float(key["H_max"]), (q2, q3), float(key["T"]),
                          tuple(float(v) for v in key["q_goal"]))
+    if not (math.isfinite(as_key.H_max) and as_key.H_max > 0):
+        raise ValueError("H_max")
     maximisers = ((q2, q3), (_clean(-q2, 180.0), _clean(-q3, 180.0)))
-    return Truth(data, as_key, maximisers, plan, (q2, q3), length_tol(data),
-                  area_tol(as_key.H_max))
+    return _with_the_grid(data, as_key, maximisers, plan, (q2, q3))
 
 
 def answer_key(data: ExamData) -> PracticeKey:

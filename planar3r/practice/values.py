@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import math
 import numbers
+from decimal import ROUND_DOWN, ROUND_HALF_UP, Decimal, InvalidOperation
 from typing import Any
 
 import numpy as np
@@ -181,6 +182,22 @@ def as_pairs(value: Any, allow_bare: bool, allow_numbers: bool = False) -> np.nd
     return np.array(pairs, dtype=float).reshape(-1, 2)
 
 
+def as_pieces(value: Any) -> np.ndarray:
+    """The pieces of a secondary workspace as written, an ``(n, 2)`` array of ``(lo, hi)``.
+
+    The answer is a list of pieces; a piece is ``(lo, hi)`` (in parentheses or brackets) or a
+    single number ``r``, the point or circle ``(r, r)``. So ``[0, 1]`` is two pieces, the point
+    0 and the circle 1, while a bare pair in parentheses, ``(0, 1)``, is the one interval, as is
+    ``[(0, 1)]``; a number alone is one piece.
+
+    >>> as_pieces([0, 1]).tolist(), as_pieces((0, 1)).tolist(), as_pieces([(0, 1), 2]).tolist()
+    ([[0.0, 0.0], [1.0, 1.0]], [[0.0, 1.0]], [[0.0, 1.0], [2.0, 2.0]])
+    """
+    bare = isinstance(value, tuple) and len(value) == 2 and not any(is_sequence(v)
+                                                                    for v in value)
+    return as_pairs(value, allow_bare=bare, allow_numbers=True)
+
+
 #: Angles within a full turn (rad) may be an answer given in radians instead of degrees.
 FULL_TURN_RAD = 2 * math.pi + RADIANS_SLACK_RAD
 
@@ -211,3 +228,74 @@ def length_text(tol: float) -> str:
 def area_text(tol: float) -> str:
     """An area tolerance for a sentence: ``'0.01 m²'``."""
     return area(tol)
+
+
+# --- digits --------------------------------------------------------------------------------------
+
+
+def written_decimal(value: Any, text: str | None = None) -> Decimal:
+    """``value`` (a finite number) as the decimal its writer wrote: ``text`` when it is the
+    literal the value was written as (``'0.80'``: two significant digits, though the float is
+    ``0.8``), a :class:`~decimal.Decimal` as it is, else the shortest decimal that is the float
+    (its ``repr``: ``0.8`` has one).
+
+    >>> written_decimal(0.8), written_decimal(0.8, "0.80"), written_decimal(0.8, "0.7")
+    (Decimal('0.8'), Decimal('0.80'), Decimal('0.8'))
+    >>> written_decimal(1), written_decimal(1.0)
+    (Decimal('1'), Decimal('1.0'))
+    """
+    if isinstance(value, Decimal) and value.is_finite():
+        return value
+    x = as_number(value)
+    if text is not None:
+        try:
+            written = Decimal(text.strip().replace("_", ""))
+        except (InvalidOperation, ValueError):
+            written = None
+        if written is not None and written.is_finite() and float(written) == x:
+            return written
+    if isinstance(value, (int, np.integer)) and abs(int(value)) < 2**53:
+        return Decimal(int(value))  # 1 is one digit (its float's repr, 1.0, two)
+    return Decimal(repr(x))
+
+
+def significant_digits(x: Decimal) -> int:
+    """How many significant digits ``x`` is written with (trailing zeros count).
+
+    >>> [significant_digits(Decimal(t)) for t in ("0.80", "0.8", "0.0795", "1", "1.0e3")]
+    [2, 1, 3, 1, 2]
+    """
+    return len(x.as_tuple().digits) if x else 1
+
+
+def to_digits(x: Decimal, digits: int, cut: bool = False) -> Decimal:
+    """``x`` to ``digits`` significant digits, rounded half up or (``cut``) truncated.
+
+    >>> to_digits(Decimal("0.7955"), 2), to_digits(Decimal("0.7955"), 2, cut=True)
+    (Decimal('0.80'), Decimal('0.79'))
+    """
+    if not x:
+        return x
+    exponent = x.adjusted() - (digits - 1)
+    return x.quantize(Decimal(1).scaleb(exponent), rounding=ROUND_DOWN if cut else ROUND_HALF_UP)
+
+
+def same_to_digits(x: Decimal, truth: float, digits: int) -> bool:
+    """Whether ``x`` is ``truth`` to ``digits`` significant digits, rounded or cut: written
+    with that many digits, ``x`` is one of them; written with more, ``x`` is ``truth`` rounded
+    or cut to its own digits, or rounds to one of them. Written with fewer, it is not.
+
+    >>> [same_to_digits(Decimal(t), 0.7955, 2) for t in ("0.79", "0.80", "0.8", "0.796")]
+    [True, True, False, True]
+    >>> [same_to_digits(Decimal(t), 0.8202, 2) for t in ("0.82", "0.83", "0.8195", "0.829")]
+    [True, False, True, False]
+    """
+    exact = Decimal(repr(float(truth)))
+    right = {to_digits(exact, digits), to_digits(exact, digits, cut=True)}
+    mine = significant_digits(x)
+    if mine < digits:
+        return False
+    if mine == digits:
+        return x in right
+    return (x in {to_digits(exact, mine), to_digits(exact, mine, cut=True)}
+            or to_digits(x, digits) in right)

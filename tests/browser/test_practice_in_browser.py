@@ -108,7 +108,7 @@ def test_make_practice_opens_the_notebook_where_a_typed_answer_is_checked(make_p
     output.filter(has_text="✓ r1").wait_for()
     lines = output.inner_text().strip().splitlines()
     assert lines[0].startswith("✓ r1 is right")
-    assert lines[1].startswith("✗ R1 is not right: the stretched arm reaches farthest")
+    assert lines[1].startswith("✗ R1 is not right: how far from the base can the tip get?")
     # the answers the check cell recorded for grading are data: beside the lines, they show
     # nothing
     assert [t.strip() for t in outputs.all_inner_texts()] == [output.inner_text().strip(), ""]

@@ -219,7 +219,9 @@ def test_the_sum_of_squares_and_the_symmetry_are_said_once_for_every_text(sheet)
     assert answers.VANISHING_RULE in sheet and answers.SUM_OF_SQUARES in sheet
     assert answers.VANISHING_RULE in SingularityExplorer().solution_html(0)
     (hint,) = verdicts(EXAM, singular=[(0, 0)])
-    assert answers.VANISHING_RULE in hint.message
+    # the practice hint names the concept (a sum of squares), never when it vanishes (that
+    # gives the four configurations away): tests/practice/test_hints.py
+    assert "sum of squares" in hint.message and answers.VANISHING_RULE not in hint.message
     symmetry = build_solution(EXAM).maximum.symmetry
     assert symmetry in sheet and symmetry in SurfaceExplorer().solution_html(0)
     (hint,) = verdicts(EXAM, q_max=(10, 10))

@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import json
 import re
+from fractions import Fraction
 
 import numpy as np
 import pytest
@@ -154,3 +155,32 @@ def test_no_sheet_prints_round_off_for_lengths_in_steps_of_5_cm(k):
     text = sheet(tuple(round(0.05 * v, 2) for v in k))
     assert not ROUND_OFF.findall(text), (k, ROUND_OFF.findall(text))
     assert "ρ ≤ 0 m" not in text
+
+
+def secondary_pieces_exactly(lengths) -> list[tuple[Fraction, Fraction]]:
+    """The secondary workspace's intervals of rho, in exact arithmetic from the decimal lengths
+    (every orientation where the wrist circle, radius l3 around the tip, stays in the sub-arm's
+    annulus [|l1 - l2|, l1 + l2]): the disk up to min(l3 - |l1 - l2|, l1 + l2 - l3) when
+    l3 >= |l1 - l2|, the annulus from l3 + |l1 - l2| to l1 + l2 - l3 when that is not empty."""
+    l1, l2, l3 = (Fraction(repr(v)) for v in lengths)
+    d, outer = abs(l1 - l2), l1 + l2 - l3
+    pieces = []
+    if outer >= 0 and l3 >= d:
+        pieces.append((Fraction(0), min(l3 - d, outer)))
+    if l3 + d <= outer:
+        pieces.append((l3 + d, outer))
+    return pieces
+
+
+@pytest.mark.parametrize("seeds", [range(0, 200), range(200, 400)])
+def test_no_drawn_variant_has_a_secondary_piece_thinner_than_5_percent_of_its_reach(seeds):
+    # measured exactly and as a float subtraction of the ends written as numbers (the issue's
+    # seed 139 drew (0.95, 0.55, 0.5): an annulus from 0.9 to 1.0 of a 2 m arm, exactly 5 %,
+    # where 1.0 - 0.9 = 0.09999999999999998 in floats)
+    for seed in [*seeds, 139, 1108]:
+        lengths = draw_variant(seed).lengths_m
+        reach = sum(Fraction(repr(v)) for v in lengths)
+        for lo, hi in secondary_pieces_exactly(lengths):
+            assert hi - lo >= reach / 20, (seed, lengths)
+            assert float(hi) - float(lo) >= 0.05 * sum(lengths), (seed, lengths, lo, hi)
+    assert draw_variant(139).lengths_m != (0.95, 0.55, 0.5)

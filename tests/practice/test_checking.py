@@ -201,7 +201,7 @@ def test_the_other_goal_solution_is_wrong_and_told_it_is_slower():
 
 
 @pytest.mark.parametrize("name, value, words", [
-    ("R1", 1.9, ["stretched arm", "add up"]),
+    ("R1", 1.9, ["farthest"]),
     ("R1", 175.0, ["metres"]),
     ("T", 1.75, ["slower candidate"]),
     ("T", 1.2, ["which joint is the slowest? compare Δ with V²/A"]),

@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import math
 import warnings
+from decimal import ROUND_DOWN, ROUND_HALF_UP, Decimal
 
 import numpy as np
 import pytest
@@ -63,16 +64,42 @@ def test_the_exams_maximiser_in_radians_is_told_to_be_in_degrees():
     assert verdict.status == "wrong" and "degrees, please" in verdict.message
 
 
-def test_h_max_to_fewer_digits_than_asked_gets_a_hint_about_precision_not_the_formula():
-    # H* = 0.79554: two significant digits, rounded (0.80) or truncated (0.79), are right
-    for value in (0.79, 0.8, 0.796, 0.7955):
+def test_h_max_is_right_to_two_digits_rounded_or_cut_and_too_few_digits_get_a_precision_hint():
+    # H* = 0.79554: two significant digits, rounded (0.80) or cut (0.79), are right, and so
+    # is H* to more digits; 0.8 gives right digits, too few; a wrong second digit is wrong
+    for value in (0.79, Decimal("0.80"), 0.796, 0.7955, 0.79554, 0.7955370837652548):
         assert status(EXAM, "H_max", value) == "right", value
-    for value in (0.77, 0.7, 0.88):  # right to one digit, not two
+    for value in (0.8, 0.7):
         verdict = one(EXAM, "H_max", value)
         assert verdict.status == "wrong", value
-        assert "significant digits" in verdict.message and "formula" not in verdict.message
-    verdict = one(EXAM, "H_max", 0.5)
-    assert verdict.status == "wrong" and "formula" in verdict.message
+        assert "too few" in verdict.message and "formula" not in verdict.message, verdict
+    for value in (0.77, 0.78, 0.81, 0.88, 0.7849, 0.5, 0.9):
+        verdict = one(EXAM, "H_max", value)
+        assert verdict.status == "wrong", value
+        assert "too few" not in verdict.message and "formula" in verdict.message, verdict
+
+
+@pytest.mark.parametrize("seed, h_star, right, wrong, too_few", [
+    (7, 0.8202, [0.82, Decimal("0.820"), 0.8195, 0.8202], [0.83, 0.81, 0.829], [0.8]),
+    (47, 1.0011, [Decimal("1.0"), 1.001, 0.9995], [1.1, 0.99], [1]),
+    (1, 1.2373, [1.2, 1.24, 1.237], [1.3, 1.25, 1.1], [1]),
+    (2027, 0.4920, [0.49, Decimal("0.490"), 0.492], [0.41, 0.5002, Decimal("0.50"), 0.48],
+     [0.5, 0.4]),
+])
+def test_the_issues_h_max_reproducers_a_wrong_second_digit_never_passes(seed, h_star, right,
+                                                                        wrong, too_few):
+    data = draw_variant(seed)
+    assert answer_key(data).H_max == pytest.approx(h_star, abs=5e-5)
+    for value in right:
+        assert status(data, "H_max", value) == "right", value
+    for value in wrong:
+        verdict = one(data, "H_max", value)
+        assert verdict.status == "wrong" and "too few" not in verdict.message, (value, verdict)
+    for value in too_few:
+        verdict = one(data, "H_max", value)
+        assert verdict.status == "wrong" and "too few" in verdict.message, (value, verdict)
+    verdict = one(data, "H_max", round(h_star * 1.3857, 4))  # five digits, far off: wrong
+    assert verdict.status == "wrong" and "too few" not in verdict.message
 
 
 def test_the_question_states_the_precision_it_wants():
@@ -93,7 +120,7 @@ def test_the_exams_grid_method_is_right_for_any_variant(seed):
     h, q = exam_grid_best(data.lengths_m)
     assert status(data, "q_max", q) == "right", (q, answer_key(data).q_max)
     assert status(data, "q_max", (-q[0], -q[1])) == "right"
-    assert status(data, "H_max", round(h, 2 - int(math.floor(math.log10(h))) - 1)) == "right"
+    assert status(data, "H_max", Decimal(f"{h:#.2g}")) == "right"  # '0.80': its digits
     assert status(data, "H_max", h) == "right"
 
 
@@ -106,11 +133,11 @@ def test_seed_7_whose_grid_point_is_more_than_half_a_degree_from_the_maximiser()
 
 def written_forms(key: dict) -> dict[str, tuple[str, object]]:
     """Every answer of the key as a careful student may write it."""
-    def cut(x: float, digits: int) -> float:  # truncated, not rounded
-        return math.trunc(x * 10**digits) / 10**digits
+    def two_digits(x: float, rounding: str) -> Decimal:  # as written: '0.80', not 0.8
+        exact = Decimal(repr(x))
+        return exact.quantize(Decimal(1).scaleb(exact.adjusted() - 1), rounding=rounding)
 
     h = key["H_max"]
-    digits = 2 - int(math.floor(math.log10(h))) - 1
     secondary = [tuple(p) for p in key["secondary"]]
     forms = {
         "lengths to the millimetre": [("r1", round(key["r1"], 3)), ("R1", round(key["R1"], 3)),
@@ -119,8 +146,8 @@ def written_forms(key: dict) -> dict[str, tuple[str, object]]:
         "arrays": [("secondary", np.array(key["secondary"]).reshape(-1, 2)),
                    ("singular", np.array(key["singular"])), ("q_max", np.array(key["q_max"])),
                    ("q_goal", np.array(key["q_goal"])), ("R1", np.float32(key["R1"]))],
-        "H to two digits, rounded and truncated": [("H_max", round(h, digits)),
-                                                   ("H_max", cut(h, digits))],
+        "H to two digits, rounded and truncated": [("H_max", two_digits(h, ROUND_HALF_UP)),
+                                                   ("H_max", two_digits(h, ROUND_DOWN))],
         "angles to a tenth of a degree": [("q_max", [round(v, 1) for v in key["q_max"]]),
                                           ("q_goal", [round(v, 1) for v in key["q_goal"]]),
                                           ("singular", [[round(v, 1) for v in p]
@@ -166,10 +193,12 @@ def test_an_interval_typed_from_the_sheets_formulas_with_lo_a_few_ulps_above_hi_
     data = ExamData((1, 0.5, 0.5), (2, 0, 0), (1.2, 0.3, 30), V, A)
     l1, l2, l3 = 1.0, 0.5, 0.5
     typed = [(0, min(l3 - abs(l1 - l2), l1 + l2 - l3)), (l3 + (l1 - l2), l1 + l2 - l3)]
-    for value in (typed, [(0, 0), (1, 1)], [0.0, (1.0,)], [[0], [1]],
-                  [(1.0000000000000002, 1.0), 0], [(0.0, 0.0), (0.9995, 1.0004)]):
+    for value in (typed, [(0, 0), (1, 1)], [0.0, (1.0,)], [[0], [1]], [0, 1], [1, 0],
+                  np.array([0.0, 1.0]), [(1.0000000000000002, 1.0), 0],
+                  [(0.0, 0.0), (0.9995, 1.0004)]):
         assert status(data, "secondary", value) == "right", value
-    for value in ([(0, 1)], [0, 1], [1], [(0, 0)], [(0.9, 1.1), (0, 0)]):  # [0, 1]: (0, 1)
+    # (0, 1) in parentheses, alone or in a list, is the interval from 0 to 1
+    for value in ([(0, 1)], (0, 1), [1], [(0, 0)], [(0.9, 1.1), (0, 0)]):
         assert status(data, "secondary", value) == "wrong", value
 
 

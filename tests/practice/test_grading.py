@@ -185,7 +185,7 @@ def test_the_summary_is_printed_and_written_beside_grades_csv_with_a_chart(grade
     # r1: s001, s002, s006; q_goal: those and s003 (whose last cell was left alone)
     assert "| `r1` | 3 of 8 |" in markdown and "| `q_goal` | 4 of 8 |" in markdown
     assert "| `R1` | 2 of 8 | 1 |" in markdown
-    assert "Most common hints" in markdown and "add up the link lengths" in markdown
+    assert "Most common hints" in markdown and "takes it farthest" in markdown
     assert "![Share of the class right per answer](grades.png)" in markdown
     assert (folder / "grades.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     for line in ("| `r1` | 3 of 8 |", "Most common hints", "intruder"):
