@@ -77,7 +77,9 @@ from .key import (
     Question,
     answer_key,
     area_tol,
+    grid_miss,
     length_tol,
+    worked_solution,
 )
 from .notebook import answer_source, check_source, practice_notebook, setup_source, write_notebook
 from .roster import (
@@ -95,12 +97,12 @@ from .roster import (
 )
 
 __all__ = [
-    "ANGLE_TOL_DEG", "ANSWERS", "ANSWERS_MIME", "ANSWER_TAG", "AREA_TOL_M2", "CHECK_TAG",
-    "EXAM_REACH_M", "EXAM_VARIABLE", "GRADE_COLUMNS", "H_MAX_DIGITS", "KEY_FILE", "LENGTH_TOL_M",
-    "NAMES", "NOT_RUN", "QUESTIONS", "SECRET_FILE", "T_TOL_S", "Answer", "GradingError",
-    "PracticeKey", "Question", "RosterError", "Verdict", "answer_key", "answer_source", "area_tol",
-    "check", "check_source", "grade_folder", "key_rows", "length_tol", "new_secret",
+    "ANGLE_TOL_DEG", "ANSWERS", "ANSWERS_MIME", "ANSWER_TAG", "AREA_TOL_M2", "Answer", "CHECK_TAG",
+    "EXAM_REACH_M", "EXAM_VARIABLE", "GRADE_COLUMNS", "GradingError", "H_MAX_DIGITS", "KEY_FILE",
+    "LENGTH_TOL_M", "NAMES", "NOT_RUN", "PracticeKey", "QUESTIONS", "Question", "RosterError",
+    "SECRET_FILE", "T_TOL_S", "Verdict", "answer_key", "answer_source", "area_tol", "check",
+    "check_source", "grade_folder", "grid_miss", "key_rows", "length_tol", "new_secret",
     "notebook_name", "practice_notebook", "read_roster", "read_secret", "roster_seeds",
-    "setup_source", "student_seed", "verdicts", "watch_answer_cells", "write_grades",
-    "write_notebook", "write_roster",
+    "setup_source", "student_seed", "verdicts", "watch_answer_cells", "worked_solution",
+    "write_grades", "write_notebook", "write_roster",
 ]

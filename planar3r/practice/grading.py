@@ -16,7 +16,7 @@ from ..core.formats import number, percentage
 from ..exam import DataError, ExamData
 from ..exam.variant import draw_variant
 from ._files import write_atomically
-from .checking import verdicts, verdicts_against
+from .checking import verdicts_against
 from .key import NAMES, truth_from_key, truth_of
 from .reading import MAX_NOTEBOOK_BYTES, NotebookError, read_notebook
 from .roster import KEY_COLUMNS, KEY_FILE
@@ -124,6 +124,7 @@ def grade_notebook(raw: bytes | None, student: str, data: ExamData,
     if owner is not None and owner != student:
         problems.append(f"the notebook says it is {owner!r}'s (graded as {student}'s)")
     given = {name: a.value for name, a in answers.items() if a.status == "value"}
+    written = {name: a.text for name, a in answers.items() if a.status == "value" and a.text}
     if not given:
         checked = {}
     elif key is not None:
@@ -131,9 +132,9 @@ def grade_notebook(raw: bytes | None, student: str, data: ExamData,
             truth = truth_from_key(data, key)
         except (ValueError, TypeError, KeyError, DataError):
             truth = truth_of(data)
-        checked = {v.name: v for v in verdicts_against(truth, given)}
+        checked = {v.name: v for v in verdicts_against(truth, given, written)}
     else:
-        checked = {v.name: v for v in verdicts(data, **given)}
+        checked = {v.name: v for v in verdicts_against(truth_of(data), given, written)}
     for name in NAMES:
         answer = answers[name]
         if answer.status == "value":

@@ -71,7 +71,9 @@ ANSWERS: dict[str, Answer] = {
                  "outer radius of the primary workspace"),
     "secondary": Answer("the secondary workspace, as the distances ρ from the base it holds", "m",
                         "a list of (lo, hi) intervals of ρ", "a list of (lo, hi) intervals of ρ; "
-                        "a disk is (0, hi), empty is []", "a disk is (0, hi), empty is []"),
+                        "a disk is (0, hi), empty is []", "a disk is (0, hi), empty is []; a "
+                        "single point or circle r is (r, r) or just r, so [0, 1] is two such "
+                        "pieces and [(0, 1)] one interval"),
     "singular": Answer("every singular configuration", "deg", "a list of (q2, q3) pairs",
                        "a list of (q2, q3) pairs"),
     "H_max": Answer("the maximum H* of the manipulability index H, to two significant digits",
@@ -114,10 +116,10 @@ QUESTIONS = (
              ("singular",)),
     Question("maximum manipulability",
              "The bonus exercise: the maximum H* of H = √det(J Jᵀ) over all configurations, to "
-             "two significant digits (at least approximately, as the exam asks: a value right to "
-             "within one unit of its second digit is right), and a configuration (q2, q3) where "
-             "it is reached (either of the two; a point where H is H* to those digits, e.g. the "
-             "best point of a grid of step 0.02 rad, will do).",
+             "two significant digits (at least approximately, as the exam asks: H* rounded or "
+             "cut to two digits is right, a wrong second digit is not), and a configuration "
+             "(q2, q3) where it is reached (either of the two; the best point of a grid of step "
+             "0.02 rad will do, or any point where H is as close to H* as that can be).",
              ("H_max", "q_max")),
     Question("minimum time",
              "Exercise 2, question 1: the minimum time T of the rest-to-rest motion from r_A to "
@@ -446,3 +448,26 @@ def answer_key(data: ExamData) -> PracticeKey:
     (0.25, 0.7955, [53.13, -90.0, 36.87])
     """
     return truth_of(data).key
+
+
+def worked_solution(data: ExamData) -> None:
+    """Show the worked solution of the exam ``data`` (what ``planar3r practice --seed N --key
+    --markdown`` prints): rendered as Markdown in a notebook, printed elsewhere.
+
+    A practice notebook tells a student practising alone to run
+    ``from planar3r.practice import worked_solution; worked_solution(my_exam)``: a call that
+    works in the notebook's own kernel, with no command on a PATH.
+    """
+    from ..exam.solution import build_solution, solution_markdown
+
+    text = solution_markdown(build_solution(data))
+    try:
+        from IPython import get_ipython
+        from IPython.display import Markdown, display
+    except ImportError:  # pragma: no cover -- IPython comes with Jupyter
+        print(text, end="")
+        return
+    if get_ipython() is None:
+        print(text, end="")
+    else:
+        display(Markdown(text))

@@ -24,6 +24,12 @@ from .key import (
 )
 from .values import count_words
 
+#: What a practice notebook for one seed says about its worked solution: a call that runs as
+#: written in the notebook's own kernel (no command on a PATH, no virtual environment to
+#: activate).
+SOLUTION_CALL = f"from planar3r.practice import worked_solution; worked_solution({EXAM_VARIABLE})"
+SOLUTION_HINT = f"The worked solution of your exam: run `{SOLUTION_CALL}` in a new cell."
+
 
 def _demoted(markdown: str) -> str:
     """Every heading one level deeper (the statement sits under the notebook's title)."""
@@ -49,11 +55,11 @@ def setup_source(data: ExamData) -> str:
     width = max(len(f"    {f}={_tuple(v)},") for f, v, _ in fields)
     lines = ["# Run this cell first. The data of your exam: leave them as they are.",
              "from planar3r.exam import ExamData",
-             "from planar3r.practice import check",
+             "from planar3r.practice import check, watch_answer_cells",
              "",
              f"{EXAM_VARIABLE} = ExamData("]
     lines += [f"{f'    {f}={_tuple(v)},':<{width}}  # {what}" for f, v, what in fields]
-    lines.append(")")
+    lines += [")", "watch_answer_cells()  # so that a check says when its answer cell did not run"]
     return "\n".join(lines)
 
 
@@ -84,8 +90,7 @@ def _answers_table() -> str:
 def _introduction(seed: int | None, student: str | None) -> str:
     who = f" for {student}" if student else ""
     variant = f", variant {seed}" if seed is not None else ""
-    drawn = (f", drawn from the seed {seed} (`planar3r variant --seed {seed}` prints the same "
-             f"statement)" if seed is not None else "")
+    drawn = f", drawn from the seed {seed}" if seed is not None else ""
     lines = [
         f"# Practice exam{who} — planar 3R arm{variant}",
         "",
@@ -100,22 +105,23 @@ def _introduction(seed: int | None, student: str | None) -> str:
         "3. In the answer cell under the question, replace each `...` by your answer, in the "
         "unit its comment names, then run it.",
         "4. Run the check cell below it. It prints one line per answer: `✓` right, `✗` not yet "
-        "(with a hint), `…` not answered yet. (A `NameError` there: run the set-up cell and "
-        "the answer cell first.)",
+        "(with a hint), `…` not answered yet, or not checked because its answer cell did not "
+        "run (fix that cell, run it, then check again). (A `NameError` there: run the set-up "
+        "cell first.)",
         "",
         "Change an answer and check again as often as you like: the check says whether an answer "
         "is right, never what it is. Numbers are checked, not strings: lengths to "
         f"{number(LENGTH_TOL_M * 1000)} mm per metre of the arm's reach (l1 + l2 + l3), H* to "
         f"{count_words(H_MAX_DIGITS)} significant digits, T to {number(T_TOL_S * 1000)} ms, angles "
         f"to {number(ANGLE_TOL_DEG)} deg modulo a full turn (180 and −180 are the same), lists "
-        "of pairs in any order; a configuration where H is H* to the digits asked is a "
-        "maximiser.",
+        "of pairs in any order; a configuration is a maximiser where H is as close to H* as "
+        "the best point of a grid of step 0.02 rad can be for your arm.",
         "",
         "The questions that ask for a sketch or an explanation (Exercise 1, question 4; "
         "Exercise 2, questions 2 and 3) are not checked here.",
     ]
     if seed is not None:  # a student practising alone may see the worked solution
-        lines[-1] += f" The worked solution: `planar3r practice --seed {seed} --key --markdown`."
+        lines += ["", f"Stuck, or done? {SOLUTION_HINT}"]
     else:
         lines[-1] += (" Each check cell also records your answers in its output, so that your "
                       "instructor can grade the notebook you hand in without running it.")

@@ -9,6 +9,15 @@ Anything else -- a name it cannot know, an import, a call of anything else, an a
 that answer *unreadable*, with the reason; the grader then takes the value the check cell
 recorded as data in its output (:data:`~planar3r.practice.checking.ANSWERS_MIME`) when the
 student ran it.
+
+The work per notebook is bounded, whatever it holds: the file is scanned, not parsed
+(:mod:`.scanning`: only its top levels are followed, each cell's members known by their size in
+the file); an answer cell's source larger than :data:`MAX_CELL_BYTES` and a check cell's
+outputs larger than :data:`MAX_OUTPUT_BYTES` are refused *before* they are parsed, as JSON or
+as Python; and the notebook as a whole gets a budget (:class:`Budget`): at most
+:data:`SOURCE_BUDGET` bytes of answer cells parsed, :data:`MAX_NODES` syntax nodes evaluated
+and :data:`TIME_BUDGET_S` seconds of the process's time. What is beyond a limit is unreadable,
+with the reason; the rest of the notebook is read as usual.
 """
 
 from __future__ import annotations
@@ -17,6 +26,8 @@ import ast
 import json
 import math
 import operator
+import re
+import time
 import warnings
 from collections.abc import Callable
 from typing import Any, NamedTuple
@@ -25,13 +36,32 @@ import numpy as np
 
 from .checking import ANSWERS_MIME
 from .key import ANSWER_TAG, CHECK_TAG, NAMES
+from .scanning import Node, ScanError, parse_json, scan
 
 #: A notebook file larger than this (bytes) is not read.
 MAX_NOTEBOOK_BYTES = 64 * 1024 * 1024
 
-#: An answer cell with more syntax nodes than this is not read (a list of 100 000 pairs has
-#: about 300 000).
-MAX_NODES = 1_500_000
+#: An answer cell whose source takes more than this in the file (bytes) is not parsed (its
+#: answers are unreadable): an answer cell holds a few lines. Parsing Python takes about a
+#: kilobyte of memory per number written, so this also bounds the parse.
+MAX_CELL_BYTES = 32 * 1024
+
+#: A check cell's outputs taking more than this in the file (bytes) are not parsed (the answers
+#: it recorded are not read); they hold a few printed lines and a few numbers.
+MAX_OUTPUT_BYTES = 256 * 1024
+
+#: A cell's metadata taking more than this in the file (bytes) is not read (nor its tags).
+MAX_METADATA_BYTES = 64 * 1024
+
+#: The answer cells of one notebook together: at most this many bytes of source are parsed.
+SOURCE_BUDGET = 128 * 1024
+
+#: The answer cells of one notebook together: at most this many syntax nodes are read (a pair
+#: written as ``(84.8, 13.7)`` is four).
+MAX_NODES = 100_000
+
+#: At most this much of the process's time (CPU seconds) is spent reading one notebook's answers.
+TIME_BUDGET_S = 1.0
 
 #: Integers in an answer are at most this many bits (no ``10 ** 10 ** 10``).
 MAX_INT_BITS = 4096
@@ -42,6 +72,42 @@ MAX_ITEMS = 1_000_000
 
 class UnreadableError(Exception):
     """An answer the grader cannot compute without running code; the message says why."""
+
+
+class Budget:
+    """What is left of one notebook's reading budget: source bytes, syntax nodes and time
+    (:data:`SOURCE_BUDGET`, :data:`MAX_NODES`, :data:`TIME_BUDGET_S`; the process's time, so
+    that a busy machine does not turn an honest notebook down)."""
+
+    def __init__(self, source_bytes: int = SOURCE_BUDGET, nodes: int = MAX_NODES,
+                 seconds: float = TIME_BUDGET_S):
+        self.source_bytes = source_bytes
+        self.nodes = nodes
+        self.deadline = time.process_time() + seconds
+
+    def spend_source(self, size: int) -> None:
+        """Take ``size`` bytes of source, or raise :class:`UnreadableError` if not left."""
+        if size > self.source_bytes:
+            raise UnreadableError(f"the notebook's answer cells are longer than the "
+                                  f"{SOURCE_BUDGET // 1024} KB the grader reads")
+        self.source_bytes -= size
+
+    def spend_nodes(self, n: int) -> None:
+        """Take ``n`` syntax nodes, or raise :class:`UnreadableError` (also past the time)."""
+        self.nodes -= n
+        if self.nodes < 0:
+            raise UnreadableError(f"the notebook's answers are more than the "
+                                  f"{MAX_NODES:,} syntax items the grader reads")
+        self.on_time()
+
+    def on_time(self) -> None:
+        if time.process_time() > self.deadline:
+            raise UnreadableError(f"the notebook takes longer than {number_text(TIME_BUDGET_S)}"
+                                  f" s to read")
+
+
+def number_text(x: float) -> str:
+    return f"{x:g}"
 
 
 _CONSTANTS: dict[str, Any] = {"pi": math.pi, "e": math.e, "tau": math.tau, "inf": math.inf,
@@ -132,7 +198,27 @@ def _checked(x: Any) -> Any:
     return x
 
 
-def evaluate(node: ast.AST, names: dict[str, Any]) -> Any:
+def _broadcast_size(values: list[Any]) -> int:
+    """How many numbers numpy would make of ``values`` broadcast together (0 when none is an
+    array or a list)."""
+    shapes = []
+    for v in values:
+        if isinstance(v, np.ndarray):
+            shapes.append(v.shape)
+        elif isinstance(v, (list, tuple)):
+            try:
+                shapes.append(np.shape(v))
+            except ValueError:  # ragged: numpy refuses it too
+                continue
+    if not shapes:
+        return 0
+    try:
+        return math.prod(np.broadcast_shapes(*shapes))
+    except ValueError:  # shapes that do not broadcast: numpy refuses them too
+        return 0
+
+
+def evaluate(node: ast.AST, names: dict[str, Any], budget: Budget | None = None) -> Any:
     """The value of the expression ``node``, computed without running code.
 
     Parameters
@@ -141,6 +227,8 @@ def evaluate(node: ast.AST, names: dict[str, Any]) -> Any:
         An expression (e.g. ``ast.parse("1 + 0.5", mode="eval").body``).
     names : dict
         Values of names the expression may use (the answers given before it).
+    budget : Budget, optional
+        The notebook's: its time is checked at every arithmetic operation and call.
 
     Returns
     -------
@@ -150,7 +238,8 @@ def evaluate(node: ast.AST, names: dict[str, Any]) -> Any:
     ------
     UnreadableError
         If the expression is not literals, arithmetic on numbers, the functions of
-        :data:`FUNCTIONS` and the constants of :data:`CONSTANTS` and ``names``.
+        :data:`FUNCTIONS` and the constants of :data:`CONSTANTS` and ``names``; if it would
+        make an array of more than :data:`MAX_ITEMS` numbers; if the budget is spent.
 
     Examples
     --------
@@ -168,18 +257,22 @@ def evaluate(node: ast.AST, names: dict[str, Any]) -> Any:
     if isinstance(node, (ast.Tuple, ast.List)):
         if any(isinstance(item, ast.Starred) for item in node.elts):
             raise UnreadableError("a starred item")
-        items = [evaluate(item, names) for item in node.elts]
+        items = [evaluate(item, names, budget) for item in node.elts]
         return tuple(items) if isinstance(node, ast.Tuple) else items
     if isinstance(node, ast.UnaryOp) and type(node.op) in _UNARY:
-        value = evaluate(node.operand, names)
+        value = evaluate(node.operand, names, budget)
         if not (_is_number(value) or isinstance(value, (complex, np.ndarray))):
             raise UnreadableError("a sign before something that is not a number")
         return _UNARY[type(node.op)](value)
     if isinstance(node, ast.BinOp) and type(node.op) in _BINARY:
-        left, right = evaluate(node.left, names), evaluate(node.right, names)
+        left, right = evaluate(node.left, names, budget), evaluate(node.right, names, budget)
         for side in (left, right):
             if not (_is_number(side) or isinstance(side, (complex, np.ndarray))):
                 raise UnreadableError("arithmetic on something that is not a number")
+        if budget is not None:
+            budget.on_time()
+        if _broadcast_size([left, right]) > MAX_ITEMS:
+            raise UnreadableError("an array too large to work with")
         if isinstance(node.op, ast.Pow) and isinstance(left, int) and isinstance(right, int) \
                 and right > 0 and left not in (0, 1, -1) \
                 and right * max(left.bit_length(), 1) > MAX_INT_BITS:
@@ -196,16 +289,20 @@ def evaluate(node: ast.AST, names: dict[str, Any]) -> Any:
         if any(isinstance(a, ast.Starred) for a in node.args) or any(
                 k.arg is None for k in node.keywords):
             raise UnreadableError("a call with * or ** arguments")
-        args = [evaluate(a, names) for a in node.args]
+        args = [evaluate(a, names, budget) for a in node.args]
         kwargs = {}
         for k in node.keywords:
             if k.arg == "dtype" and _dotted(k.value) in ("float", "int", "np.float64",
                                                          "numpy.float64"):
                 kwargs["dtype"] = float if _dotted(k.value) != "int" else int
             else:
-                kwargs[k.arg] = evaluate(k.value, names)
+                kwargs[k.arg] = evaluate(k.value, names, budget)
         if any(isinstance(a, str) for a in [*args, *kwargs.values()]):
             raise UnreadableError(f"calls {name} on a string")
+        if budget is not None:
+            budget.on_time()
+        if _broadcast_size([*args, *kwargs.values()]) > MAX_ITEMS:
+            raise UnreadableError("an array too large to work with")
         try:
             return _checked(FUNCTIONS[name](*args, **kwargs))
         except UnreadableError:
@@ -227,11 +324,13 @@ def evaluate(node: ast.AST, names: dict[str, Any]) -> Any:
 class Answer(NamedTuple):
     """One answer as read from a notebook: ``status`` is ``'value'`` (``value`` holds it),
     ``'missing'`` (not answered: ``...`` or no line for it) or ``'unreadable'`` (``reason``
-    says why)."""
+    says why); ``text`` is the number as written when the answer is a number literal
+    (``'0.80'``: its digits, which the float ``0.8`` has lost)."""
 
     status: str
     value: Any = None
     reason: str = ""
+    text: str = ""
 
 
 def _targets(node: ast.AST) -> list[ast.AST]:
@@ -256,7 +355,7 @@ def _bound_names(statement: ast.AST) -> set[str]:
 
 
 def _assign(target: ast.AST, value: Any, answers: dict[str, Answer], known: dict[str, Any],
-            reason: str | None) -> None:
+            reason: str | None, text: str = "") -> None:
     if isinstance(target, ast.Name):
         if reason is not None:
             answers[target.id] = Answer("unreadable", reason=reason)
@@ -265,7 +364,7 @@ def _assign(target: ast.AST, value: Any, answers: dict[str, Answer], known: dict
             answers[target.id] = Answer("missing")
             known.pop(target.id, None)
         else:
-            answers[target.id] = Answer("value", value)
+            answers[target.id] = Answer("value", value, text=text)
             known[target.id] = value
         return
     if isinstance(target, (ast.Tuple, ast.List)):
@@ -284,12 +383,23 @@ def _assign(target: ast.AST, value: Any, answers: dict[str, Answer], known: dict
         known.pop(base.id, None)
 
 
-def answers_in_source(source: str, known: dict[str, Any] | None = None) -> dict[str, Answer]:
+def _literal_text(node: ast.AST | None, source: str) -> str:
+    """The text of a number literal, signed or not, as written (``''`` for anything else)."""
+    inner = node.operand if isinstance(node, ast.UnaryOp) and isinstance(
+        node.op, (ast.UAdd, ast.USub)) else node
+    if isinstance(inner, ast.Constant) and type(inner.value) in (int, float):
+        return ast.get_source_segment(source, node) or ""
+    return ""
+
+
+def answers_in_source(source: str, known: dict[str, Any] | None = None,
+                      budget: Budget | None = None) -> dict[str, Answer]:
     """The answers an answer cell's source gives, by name, read without running it.
 
     Each ``NAME = expression`` (also ``NAME: type = ...``, ``a, b = x, y``, ``NAME += x``) is
     computed with :func:`evaluate`; any other statement that binds a name makes that name
-    unreadable (the grader does not run it). Names given earlier (``known``) may be used.
+    unreadable (the grader does not run it). Names given earlier (``known``) may be used. The
+    source is parsed only if it is within ``budget`` (one is made when none is given).
 
     Examples
     --------
@@ -301,15 +411,18 @@ def answers_in_source(source: str, known: dict[str, Any] | None = None) -> dict[
     (1.75, 'calls f, which the grader does not run')
     """
     known = {} if known is None else known
+    budget = Budget() if budget is None else budget
     answers: dict[str, Answer] = {}
+    if len(source) > MAX_CELL_BYTES:
+        raise UnreadableError(f"an answer cell longer than {MAX_CELL_BYTES // 1024} KB, not read")
+    budget.spend_source(len(source.encode("utf-8", "surrogatepass")))
     try:
         tree = ast.parse(source)
     except SyntaxError as error:
         raise UnreadableError(f"not Python (line {error.lineno}: {error.msg})") from None
     except (ValueError, RecursionError, MemoryError):
         raise UnreadableError("not Python the grader can read") from None
-    if sum(1 for _ in ast.walk(tree)) > MAX_NODES:
-        raise UnreadableError("too long to read")
+    budget.spend_nodes(sum(1 for _ in ast.walk(tree)))
     for statement in tree.body:
         targets = _targets(statement)
         if not targets or (isinstance(statement, ast.AnnAssign) and statement.value is None):
@@ -328,15 +441,17 @@ def answers_in_source(source: str, known: dict[str, Any] | None = None) -> dict[
                                            if isinstance(statement.target, ast.Name)
                                            else statement.target,
                                            op=statement.op, right=statement.value)
-                    value = evaluate(expression, known)
+                    value = evaluate(expression, known, budget)
                 else:
-                    value = evaluate(statement.value, known)
+                    value = evaluate(statement.value, known, budget)
         except UnreadableError as error:
             reason = str(error)
         except (RecursionError, MemoryError):
             reason = "too deeply nested to read"
+        text = "" if isinstance(statement, ast.AugAssign) else _literal_text(statement.value,
+                                                                              source)
         for target in targets:
-            _assign(target, value, answers, known, reason)
+            _assign(target, value, answers, known, reason, text)
     return answers
 
 
@@ -369,9 +484,11 @@ def recorded_answers(cell: dict) -> dict[str, Any]:
         data = output.get("data") if isinstance(output, dict) else None
         payload = data.get(ANSWERS_MIME) if isinstance(data, dict) else None
         if isinstance(payload, str):  # some tools store JSON outputs as text
+            if len(payload) > MAX_OUTPUT_BYTES:
+                continue
             try:
                 payload = json.loads(payload)
-            except ValueError:
+            except (ValueError, RecursionError):
                 continue
         answers = payload.get("answers") if isinstance(payload, dict) else None
         if isinstance(answers, dict):
@@ -379,50 +496,111 @@ def recorded_answers(cell: dict) -> dict[str, Any]:
     return out
 
 
+def _size(n: int) -> str:
+    """A size in the file for a reason: ``'2.8 MB'``, ``'40 KB'``."""
+    return f"{n / 2**20:.1f} MB" if n >= 2**20 else f"{max(1, round(n / 1024))} KB"
+
+
+class _Cell(NamedTuple):
+    """A cell of a scanned notebook: its type, tags and the nodes of its source and outputs."""
+
+    kind: str
+    tags: list[str]
+    source: Node | None
+    outputs: Node | None
+
+
+def _small(raw: bytes, node: Node | None, limit: int) -> Any:
+    """The value of a node no larger than ``limit`` bytes (None when larger, missing, broken)."""
+    if node is None or node.size > limit:
+        return None
+    try:
+        return parse_json(raw, node)
+    except (ValueError, RecursionError):
+        return None
+
+
+def _cells(raw: bytes, top: Node) -> list[_Cell]:
+    cells = []
+    for item in top.members["cells"].items:
+        if item.kind != "object":
+            continue
+        members = item.members
+        kind = _small(raw, members.get("cell_type"), 64)
+        metadata = _small(raw, members.get("metadata"), MAX_METADATA_BYTES)
+        cells.append(_Cell(kind if isinstance(kind, str) else "", _tags({"metadata": metadata}),
+                           members.get("source"), members.get("outputs")))
+    return cells
+
+
+def _names_in(raw: bytes, node: Node) -> list[str]:
+    """The answer names a source too long to parse seems to assign (searched in the file)."""
+    return [name for name in NAMES
+            if re.compile(rb"(?<![\w.])" + name.encode() + rb"\s*(?::[^=\n]*)?=(?!=)").search(
+                raw, node.start, node.end)]
+
+
+def _student(raw: bytes, top: Node) -> str | None:
+    metadata = top.members.get("metadata")
+    ours = metadata.members.get("planar3r") if metadata is not None and metadata.members else None
+    practice = ours.members.get("practice") if ours is not None and ours.members else None
+    practice = _small(raw, practice, MAX_METADATA_BYTES)
+    student = practice.get("student") if isinstance(practice, dict) else None
+    return student if isinstance(student, str) else None
+
+
 def read_notebook(raw: bytes) -> tuple[dict[str, Answer], str | None]:
     """The answers of a handed-in notebook (its bytes), by answer name, and its student id as
     its metadata says (None if it says none).
 
+    Bounded work, whatever the file holds (see the module's docstring): an answer cell's source
+    over :data:`MAX_CELL_BYTES`, a check cell's outputs over :data:`MAX_OUTPUT_BYTES` and what is
+    beyond the notebook's :class:`Budget` are not parsed, their answers unreadable with the
+    reason.
+
     Raises
     ------
     NotebookError
-        If it is not a notebook (not JSON, truncated, too large, not nbformat 4) or not a
+        If it is not a notebook (not JSON, truncated, too large, not nbformat 4, more than
+        :data:`~planar3r.practice.scanning.TOKEN_BUDGET` items in its top levels) or not a
         practice notebook (no answer cell).
     """
     if len(raw) > MAX_NOTEBOOK_BYTES:
         raise NotebookError(f"larger than {MAX_NOTEBOOK_BYTES // 2**20} MB, not read")
     try:
-        nb = json.loads(raw.decode("utf-8-sig"))
-    except UnicodeDecodeError:
-        raise NotebookError("not UTF-8 text, so not a notebook") from None
-    except RecursionError:
-        raise NotebookError("nested too deeply to be a notebook") from None
-    except ValueError as error:
-        raise NotebookError(f"not a notebook: its JSON is broken or truncated ({error})") \
-            from None
-    if not isinstance(nb, dict) or not isinstance(nb.get("cells"), list):
+        top = scan(raw)
+    except ScanError as error:
+        raise NotebookError(f"not a notebook: {error}") from None
+    if top.kind != "object" or "cells" not in top.members or \
+            top.members["cells"].kind != "array":
+        if top.kind == "scalar":
+            try:
+                raw[top.start:top.end].decode("utf-8")
+            except UnicodeDecodeError:
+                raise NotebookError("not UTF-8 text, so not a notebook") from None
+            raise NotebookError("not a notebook: its JSON is broken or truncated") from None
         raise NotebookError("not a Jupyter notebook (no list of cells)")
-    if nb.get("nbformat") != 4:
+    version = _small(raw, top.members.get("nbformat"), 64)
+    if version != 4 or isinstance(version, bool):
         raise NotebookError(f"not a Jupyter notebook of format 4 (nbformat "
-                              f"{str(nb.get('nbformat'))[:20]!s})")
-    cells = [c for c in nb["cells"] if isinstance(c, dict)]
-    answer_cells = [c for c in cells if ANSWER_TAG in _tags(c) and c.get("cell_type") == "code"]
-    if not answer_cells:
+                            f"{str(version)[:20]!s})")
+    cells = _cells(raw, top)
+    if not any(ANSWER_TAG in c.tags and c.kind == "code" for c in cells):
         raise NotebookError("not a practice notebook: no answer cell (tag 'answer')")
+    budget = Budget()
     known: dict[str, Any] = {}
     found: dict[str, Answer] = {}
     recorded: dict[str, Any] = {}
+    too_large: list[str] = []  # the check cells' outputs not read
     for cell in cells:
-        tags = _tags(cell)
-        if ANSWER_TAG in tags and cell.get("cell_type") == "code":
-            try:
-                found.update(answers_in_source(_source(cell), known))
-            except UnreadableError as error:
-                for name in NAMES:
-                    if name not in found and name in _source(cell):
-                        found[name] = Answer("unreadable", reason=str(error))
-        if CHECK_TAG in tags:
-            recorded.update(recorded_answers(cell))
+        if ANSWER_TAG in cell.tags and cell.kind == "code":
+            _read_answer_cell(raw, cell.source, known, found, budget)
+        if CHECK_TAG in cell.tags and cell.outputs is not None:
+            if cell.outputs.size > MAX_OUTPUT_BYTES:
+                too_large.append(_size(cell.outputs.size))
+                continue
+            outputs = _small(raw, cell.outputs, MAX_OUTPUT_BYTES)
+            recorded.update(recorded_answers({"outputs": outputs}))
     answers: dict[str, Answer] = {}
     for name in NAMES:
         answer = found.get(name, Answer("missing"))
@@ -430,9 +608,34 @@ def read_notebook(raw: bytes) -> tuple[dict[str, Answer], str | None]:
             answer = Answer("value", recorded[name], reason="from the check cell's output")
         elif name not in found and name in recorded:
             answer = Answer("value", recorded[name], reason="from the check cell's output")
+        elif answer.status == "unreadable" and too_large:
+            answer = answer._replace(reason=f"{answer.reason}; and a check cell's outputs "
+                                            f"({too_large[0]}) are too large to read")
         answers[name] = answer
-    metadata = nb.get("metadata")
-    practice = metadata.get("planar3r", {}).get("practice", {}) if isinstance(
-        metadata, dict) and isinstance(metadata.get("planar3r"), dict) else {}
-    student = practice.get("student") if isinstance(practice, dict) else None
-    return answers, student if isinstance(student, str) else None
+    return answers, _student(raw, top)
+
+
+def _read_answer_cell(raw: bytes, node: Node | None, known: dict[str, Any],
+                      found: dict[str, Answer], budget: Budget) -> None:
+    """The answers of one answer cell into ``found``, within its size limit and the budget."""
+    if node is None:
+        return
+    if node.size > MAX_CELL_BYTES:
+        reason = (f"an answer cell of {_size(node.size)}, longer than the "
+                  f"{MAX_CELL_BYTES // 1024} KB the grader reads")
+        for name in _names_in(raw, node):
+            found.setdefault(name, Answer("unreadable", reason=reason))
+        return
+    try:
+        source = _source({"source": parse_json(raw, node)})
+    except (ValueError, RecursionError, NotebookError):
+        for name in _names_in(raw, node):
+            found.setdefault(name, Answer("unreadable", reason="an answer cell whose source is "
+                                                               "not text (not UTF-8, or broken)"))
+        return
+    try:
+        found.update(answers_in_source(source, known, budget))
+    except UnreadableError as error:
+        for name in NAMES:
+            if name not in found and name in source:
+                found[name] = Answer("unreadable", reason=str(error))
