@@ -116,11 +116,12 @@ def grade_notebook(raw: bytes | None, student: str, data: ExamData,
     ``data``."""
     if raw is None:
         return Row(student, dict.fromkeys(NAMES, "missing"), "no notebook handed in")
+    notes: list[str] = []
     try:
-        answers, owner = read_notebook(raw)
+        answers, owner = read_notebook(raw, notes)
     except NotebookError as error:
         return Row(student, dict.fromkeys(NAMES, "unreadable"), str(error))
-    marks, hints, problems = {}, {}, []
+    marks, hints, problems = {}, {}, list(notes)
     if owner is not None and owner != student:
         problems.append(f"the notebook says it is {owner!r}'s (graded as {student}'s)")
     given = {name: a.value for name, a in answers.items() if a.status == "value"}

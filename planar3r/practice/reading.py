@@ -74,6 +74,11 @@ class UnreadableError(Exception):
     """An answer the grader cannot compute without running code; the message says why."""
 
 
+class BudgetError(UnreadableError):
+    """A source left unread for its size or the notebook's budget: what it assigns is unknown,
+    so an earlier value of the same name is no answer either."""
+
+
 class Budget:
     """What is left of one notebook's reading budget: source bytes, syntax nodes and time
     (:data:`SOURCE_BUDGET`, :data:`MAX_NODES`, :data:`TIME_BUDGET_S`; the process's time, so
@@ -88,7 +93,7 @@ class Budget:
     def spend_source(self, size: int) -> None:
         """Take ``size`` bytes of source, or raise :class:`UnreadableError` if not left."""
         if size > self.source_bytes:
-            raise UnreadableError(f"the notebook's answer cells are longer than the "
+            raise BudgetError(f"the notebook's answer cells are longer than the "
                                   f"{SOURCE_BUDGET // 1024} KB the grader reads")
         self.source_bytes -= size
 
@@ -96,13 +101,13 @@ class Budget:
         """Take ``n`` syntax nodes, or raise :class:`UnreadableError` (also past the time)."""
         self.nodes -= n
         if self.nodes < 0:
-            raise UnreadableError(f"the notebook's answers are more than the "
+            raise BudgetError(f"the notebook's answers are more than the "
                                   f"{MAX_NODES:,} syntax items the grader reads")
         self.on_time()
 
     def on_time(self) -> None:
         if time.process_time() > self.deadline:
-            raise UnreadableError(f"the notebook takes longer than {number_text(TIME_BUDGET_S)}"
+            raise BudgetError(f"the notebook takes longer than {number_text(TIME_BUDGET_S)}"
                                   f" s to read")
 
 
@@ -414,7 +419,8 @@ def answers_in_source(source: str, known: dict[str, Any] | None = None,
     budget = Budget() if budget is None else budget
     answers: dict[str, Answer] = {}
     if len(source) > MAX_CELL_BYTES:
-        raise UnreadableError(f"an answer cell longer than {MAX_CELL_BYTES // 1024} KB, not read")
+        raise BudgetError(f"an answer cell longer than the {MAX_CELL_BYTES // 1024} KB the "
+                          f"grader reads")
     budget.spend_source(len(source.encode("utf-8", "surrogatepass")))
     try:
         tree = ast.parse(source)
@@ -520,24 +526,43 @@ def _small(raw: bytes, node: Node | None, limit: int) -> Any:
         return None
 
 
-def _cells(raw: bytes, top: Node) -> list[_Cell]:
+def _cells(raw: bytes, top: Node, notes: list[str]) -> list[_Cell]:
     cells = []
-    for item in top.members["cells"].items:
+    for k, item in enumerate(top.members["cells"].items, start=1):
         if item.kind != "object":
             continue
         members = item.members
         kind = _small(raw, members.get("cell_type"), 64)
         metadata = _small(raw, members.get("metadata"), MAX_METADATA_BYTES)
+        if members.get("metadata") is not None and members["metadata"].size > MAX_METADATA_BYTES:
+            notes.append(f"cell {k}: its metadata ({_size(members['metadata'].size)}) is too "
+                         f"large to read, so are its tags")
         cells.append(_Cell(kind if isinstance(kind, str) else "", _tags({"metadata": metadata}),
                            members.get("source"), members.get("outputs")))
     return cells
 
 
+#: How much of the start and of the end of a source too long to parse is searched for the
+#: answer names it assigns (bytes each).
+_NAMES_WINDOW = 4 * 1024
+
+
+def _assigned(source: str) -> list[str]:
+    """The answer names a source seems to assign (``NAME =`` somewhere in it)."""
+    return [name for name in NAMES if name in source and re.search(
+        r"(?<![\w.])" + name + r"\s*(?::[^=\n]*)?=(?!=)", source)]
+
+
 def _names_in(raw: bytes, node: Node) -> list[str]:
-    """The answer names a source too long to parse seems to assign (searched in the file)."""
-    return [name for name in NAMES
-            if re.compile(rb"(?<![\w.])" + name.encode() + rb"\s*(?::[^=\n]*)?=(?!=)").search(
-                raw, node.start, node.end)]
+    """The answer names a source too long to parse seems to assign (``NAME =`` in its first or
+    last :data:`_NAMES_WINDOW` bytes in the file: where a cell's lines are, around a long one)."""
+    head = raw[node.start:min(node.end, node.start + _NAMES_WINDOW)]
+    tail = raw[max(node.start, node.end - _NAMES_WINDOW):node.end]
+    head, tail = (part.replace(b"\\n", b"\n").replace(b"\\t", b"\t") for part in (head, tail))
+    return [name for name in NAMES if any(
+        name.encode() in part and re.search(
+            rb"(?<![\w.])" + name.encode() + rb"\s*(?::[^=\n]*)?=(?!=)", part)
+        for part in (head, tail))]
 
 
 def _student(raw: bytes, top: Node) -> str | None:
@@ -549,9 +574,11 @@ def _student(raw: bytes, top: Node) -> str | None:
     return student if isinstance(student, str) else None
 
 
-def read_notebook(raw: bytes) -> tuple[dict[str, Answer], str | None]:
+def read_notebook(raw: bytes, notes: list[str] | None = None
+                  ) -> tuple[dict[str, Answer], str | None]:
     """The answers of a handed-in notebook (its bytes), by answer name, and its student id as
-    its metadata says (None if it says none).
+    its metadata says (None if it says none); what could not be read beyond the answers (a
+    check cell's outputs too large, a cell's metadata too large) is added to ``notes``.
 
     Bounded work, whatever the file holds (see the module's docstring): an answer cell's source
     over :data:`MAX_CELL_BYTES`, a check cell's outputs over :data:`MAX_OUTPUT_BYTES` and what is
@@ -584,7 +611,8 @@ def read_notebook(raw: bytes) -> tuple[dict[str, Answer], str | None]:
     if version != 4 or isinstance(version, bool):
         raise NotebookError(f"not a Jupyter notebook of format 4 (nbformat "
                             f"{str(version)[:20]!s})")
-    cells = _cells(raw, top)
+    notes = [] if notes is None else notes
+    cells = _cells(raw, top, notes)
     if not any(ANSWER_TAG in c.tags and c.kind == "code" for c in cells):
         raise NotebookError("not a practice notebook: no answer cell (tag 'answer')")
     budget = Budget()
@@ -598,6 +626,8 @@ def read_notebook(raw: bytes) -> tuple[dict[str, Answer], str | None]:
         if CHECK_TAG in cell.tags and cell.outputs is not None:
             if cell.outputs.size > MAX_OUTPUT_BYTES:
                 too_large.append(_size(cell.outputs.size))
+                notes.append(f"a check cell's outputs ({_size(cell.outputs.size)}, more than the "
+                             f"{MAX_OUTPUT_BYTES // 1024} KB the grader reads) not read")
                 continue
             outputs = _small(raw, cell.outputs, MAX_OUTPUT_BYTES)
             recorded.update(recorded_answers({"outputs": outputs}))
@@ -620,11 +650,21 @@ def _read_answer_cell(raw: bytes, node: Node | None, known: dict[str, Any],
     """The answers of one answer cell into ``found``, within its size limit and the budget."""
     if node is None:
         return
+    reason = None
     if node.size > MAX_CELL_BYTES:
         reason = (f"an answer cell of {_size(node.size)}, longer than the "
                   f"{MAX_CELL_BYTES // 1024} KB the grader reads")
+    else:
+        try:  # out of time, or of source to read: not even parsed as JSON
+            budget.on_time()
+            if node.size > budget.source_bytes:
+                budget.spend_source(node.size)
+        except BudgetError as error:
+            reason = str(error)
+    if reason is not None:
         for name in _names_in(raw, node):
-            found.setdefault(name, Answer("unreadable", reason=reason))
+            found[name] = Answer("unreadable", reason=reason)
+            known.pop(name, None)
         return
     try:
         source = _source({"source": parse_json(raw, node)})
@@ -635,7 +675,11 @@ def _read_answer_cell(raw: bytes, node: Node | None, known: dict[str, Any],
         return
     try:
         found.update(answers_in_source(source, known, budget))
-    except UnreadableError as error:
+    except BudgetError as error:  # not read: what it assigns replaces nothing known
+        for name in _assigned(source):
+            found[name] = Answer("unreadable", reason=str(error))
+            known.pop(name, None)
+    except UnreadableError as error:  # not Python: a kernel would not run it either
         for name in NAMES:
             if name not in found and name in source:
                 found[name] = Answer("unreadable", reason=str(error))

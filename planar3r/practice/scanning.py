@@ -161,8 +161,11 @@ class _Parser:
         first = _NOT_SPACE.search(self.raw, self.cursor, stop)
         if first is None:
             return None
-        space = _SPACE.search(self.raw, first.start(), stop)
-        last = stop if space is None else space.start()
+        # its end: the next whitespace, looked for no farther than a scalar may be long
+        space = _SPACE.search(self.raw, first.start(),
+                              min(stop, first.start() + MAX_SCALAR_BYTES + 1))
+        last = min(stop, first.start() + MAX_SCALAR_BYTES + 1) if space is None \
+            else space.start()
         if space is not None and _NOT_SPACE.search(self.raw, last, stop):
             raise self.fail("two values without a comma")
         if last - first.start() > MAX_SCALAR_BYTES:

@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import copy
 import json
+import re
 import subprocess
 import sys
 from concurrent.futures import ThreadPoolExecutor
@@ -149,3 +150,50 @@ def test_a_practice_notebook_runs_under_nbval(written, tmp_path):
         capture_output=True, text=True, timeout=pace.seconds(300), cwd=tmp_path)
     assert result.returncode == 0, result.stdout + result.stderr
     assert f"{len([c for c in nb.cells if c.cell_type == 'code'])} passed" in result.stdout
+
+
+#: An inline code span of a notebook's text that is something to run (a call, an import, a
+#: command line), not a name or a symbol.
+COMMAND = re.compile(r"planar3r |^!|^%|^make |^python|^jupyter|\bimport\b|\w\(")
+
+
+def commands(nb) -> list[str]:
+    return [span for cell in nb.cells if cell.cell_type == "markdown"
+            for span in re.findall(r"`([^`\n]+)`", cell.source) if COMMAND.search(span)]
+
+
+def test_every_command_the_notebook_tells_a_student_to_run_works_as_written(written, tmp_path):
+    # from the notebook's own folder, in a kernel started without the project's environment
+    # on its PATH (JupyterLab opened by make practice, or by a hub, activates nothing)
+    notebooks, _ = written
+    path, nb = notebooks[SEED]
+    folder = tmp_path / "student"
+    folder.mkdir()
+    (folder / path.name).write_bytes(path.read_bytes())
+    told = commands(nb)
+    assert told, "the notebook names the way to its worked solution"
+    clean = {"PATH": "/usr/bin:/bin", "HOME": str(tmp_path), "LANG": "C.UTF-8"}
+    setup = next(c for c in nb.cells if c.id == "setup")
+    cells = [copy.deepcopy(setup)]
+    for k, command in enumerate(told):
+        python = re.search(r"\bimport\b|\w\(", command) and not command.startswith(("!", "%"))
+        if not python:  # a command line: run where the student is, with nothing activated
+            result = subprocess.run(command, shell=True, cwd=folder, env=clean, text=True,
+                                    capture_output=True, timeout=pace.seconds(120))
+            assert result.returncode == 0, (command, result.stderr)
+            continue
+        cells.append(nbformat.v4.new_code_cell(command, id=f"told-{k}"))
+    run = nbformat.v4.new_notebook(cells=cells, metadata=nb.metadata)
+    NotebookClient(run, kernel_name="python3", timeout=int(pace.seconds(120)),
+                   resources={"metadata": {"path": str(folder)}}).execute(env=clean)
+    shown = [o for cell in run.cells[1:] for o in cell.outputs]
+    solution = planar3r("practice", "--seed", str(SEED), "--key", "--markdown").stdout
+    assert any(o.get("data", {}).get("text/markdown") == solution for o in shown), shown
+
+
+def test_a_class_notebook_names_no_way_to_its_key(tmp_path):
+    from planar3r.practice import practice_notebook
+
+    nb = practice_notebook(draw_variant(SEED), None, "s001")
+    assert not commands(nb)
+    assert "worked_solution" not in json.dumps(nb)
