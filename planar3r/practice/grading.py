@@ -16,6 +16,7 @@ from ..core.formats import number, percentage
 from ..exam import DataError, ExamData
 from ..exam.variant import draw_variant
 from ._files import write_atomically
+from .checking import verdicts as verdicts  # its name here before
 from .checking import verdicts_against
 from .key import NAMES, truth_from_key, truth_of
 from .reading import MAX_NOTEBOOK_BYTES, NotebookError, read_notebook

@@ -14,10 +14,10 @@ enough. Work and memory are then bounded by the file's size (at most
 :data:`~planar3r.practice.reading.MAX_NOTEBOOK_BYTES`), whatever it holds: a chunk's temporary
 arrays, and at most :data:`TOKEN_BUDGET` items kept from the top levels.
 
->>> node = scan(b'{"cells": [{"source": ["r1 = 0.25"], "outputs": []}], "nbformat": 4}')
->>> cell = node.members["cells"].items[0]
->>> cell.members["source"].kind, parse_json(b'{"source": ["r1 = 0.25"]}', cell.members["source"])
-('array', ['r1 = 0.25'])
+>>> raw = b'{"cells": [{"source": ["r1 = 0.25"], "outputs": []}], "nbformat": 4}'
+>>> source = scan(raw).members["cells"].items[0].members["source"]
+>>> source.kind, source.size, parse_json(raw, source)
+('array', 13, ['r1 = 0.25'])
 """
 
 from __future__ import annotations
