@@ -10,23 +10,25 @@ import os
 import sys
 import time
 
-from . import baseline, browser, grid, machine, notebooks, present, sliders
+from . import baseline, browser, grading, grid, machine, notebooks, present, sliders
 from .timing import Row, markdown_table
 
 
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(prog="python -m benchmarks", description=__doc__)
     parser.add_argument("--quick", action="store_true",
-                        help="fewer repeats, no 2000 x 2000 grid, no nbval run and no browser "
-                             "(a smoke test; with --only present: notebook 01 only)")
-    parser.add_argument("--only", choices=["grid", "sliders", "notebooks", "present", "browser"],
+                        help="fewer repeats, no 2000 x 2000 grid, no nbval run, no browser and "
+                             "no grading (a smoke test; with --only present: notebook 01 only; "
+                             "with --only grading: a class of 60)")
+    parser.add_argument("--only", choices=["grid", "sliders", "notebooks", "present", "browser",
+                                           "grading"],
                         action="append",
                         help="measure only these groups of rows (repeatable)")
     parser.add_argument("--nbval-repeats", type=int, default=1, metavar="N",
                         help="how many times to re-execute the notebooks (default 1)")
     args = parser.parse_args(argv)
-    groups = args.only or ["grid", "sliders"] + ([] if args.quick else ["notebooks",
-                                                                          "present", "browser"])
+    groups = args.only or ["grid", "sliders"] + ([] if args.quick else [
+        "notebooks", "present", "browser", "grading"])
 
     command = "python -m benchmarks" + "".join(f" {a}" for a in (argv or sys.argv[1:]))
     # the machine first: every timing row is also given as a multiple of this baseline, and the
@@ -54,6 +56,8 @@ def main(argv: list[str] | None = None) -> int:
         rows += present.rows(quick=args.quick)
     if "browser" in groups:
         rows += browser.rows(quick=args.quick)
+    if "grading" in groups:
+        rows += grading.rows(quick=args.quick)
     print(markdown_table(rows, base.ms))
     about = {
         "sliders": "slider rows: the callback a slider change triggers, recomputation, Agg "
@@ -62,6 +66,8 @@ def main(argv: list[str] | None = None) -> int:
                    "slider's first changed frame (see benchmarks/present.py)",
         "browser": "browser rows: a key press to the first changed pixels, timed in the page "
                    "(see benchmarks/browser.py)",
+        "grading": "grading rows: a roster's class graded by `grade_folder`, honest notebooks "
+                   "beside 64 MB ones built to be slow (see benchmarks/grading.py)",
     }
     print(f"\nload average at the end: {machine.load_average()}; "
           f"benchmark wall time {time.perf_counter() - start:.0f} s. Every time column is "

@@ -19,6 +19,7 @@ import nbformat
 import pytest
 from support import pace
 
+from benchmarks.grading import notebook_bytes, slow_notebooks
 from planar3r.exam.variant import draw_variant
 from planar3r.practice import answer_key
 from planar3r.practice.checking import ANSWERS_MIME, _recorded
@@ -30,19 +31,6 @@ NAMES = ("r1", "R1", "secondary", "singular", "H_max", "q_max", "T", "q_goal")
 #: The issue's limits for one notebook built to be slow: its row within this many seconds (on
 #: the reference machine) and this much peak memory.
 SECONDS, MEGABYTES = 2.0, 200
-
-
-def notebook_bytes(cells: list[tuple[list[str], str, list | None]]) -> bytes:
-    """A notebook's file from ``(tags, source, outputs)`` triples, written as bytes directly
-    (a 60 MB source through nbformat would take longer than grading it)."""
-    parts = []
-    for k, (tags, source, outputs) in enumerate(cells):
-        out = json.dumps(outputs or [])
-        parts.append(f'{{"cell_type": "code", "execution_count": null, "id": "c{k}", '
-                     f'"metadata": {{"tags": {json.dumps(tags)}}}, "outputs": {out}, '
-                     f'"source": {json.dumps(source, ensure_ascii=False)}}}')
-    return ('{"cells": [' + ", ".join(parts) + '], "metadata": {}, "nbformat": 4, '
-            '"nbformat_minor": 5}').encode()
 
 
 def record(answers: dict) -> list:
@@ -117,36 +105,7 @@ def test_a_notebooks_answer_cells_share_one_budget(exam):
 
 
 # --- 64 MB notebooks built to be slow, graded in a subprocess -----------------------------------
-
-
-def slow_notebooks(key: dict):
-    """Notebooks of (about) 64 MB, each filled another way with what makes a reader slow: the
-    pairs ``(name, its bytes)``, made one at a time."""
-    limit = MAX_NOTEBOOK_BYTES - 4096
-    right = (["answer"], f"r1 = {key['r1']!r}", None)
-    yield "one answer cell of 32 million items", notebook_bytes(
-        [right, (["answer"], "singular = [" + "0," * ((limit - 400) // 2) + "0]", None)])
-    yield "ten million source lines", notebook_bytes(
-        [right, (["answer"], ["T = 1.5\n"] * ((limit - 400) // 13), None)])
-    yield "2200 answer cells of 30 KB", notebook_bytes(
-        [right] + [(["answer"], "# " + "x" * 30_000 + "\nR1 = 1", None)] * 2200)
-    yield "a 60 MB cell that is not ASCII", notebook_bytes(
-        [right, (["answer"], "T = '😀" + "é" * ((limit - 400) // 2 - 10) + "'", None)])
-    yield "twenty million empty cells", b'{"cells": [' + b"{}, " * ((limit - 100) // 4) \
-        + b'{}], "nbformat": 4}'
-    yield "a 60 MB number", b'{"cells": [], "nbformat": 4' + b"0" * (limit - 100) + b"}"
-
-    def with_check_outputs(outputs: bytes) -> bytes:  # the check cell's, the last cell's
-        head, tail = notebook_bytes([right, (["check"], "check(my_exam, r1=r1)", [])]).rsplit(
-            b'"outputs": []', 1)
-        return head + b'"outputs": ' + outputs + tail
-
-    pairs = b"[" + b"[0,0]," * ((limit - 1000) // 6) + b"[0,0]]"
-    yield "a record of ten million pairs", with_check_outputs(
-        b'[{"output_type": "display_data", "metadata": {}, "data": {"' + ANSWERS_MIME.encode()
-        + b'": {"answers": {"singular": ' + pairs + b"}}}}]")
-    yield "an output nested 32 million deep", with_check_outputs(
-        b"[" * ((limit - 1000) // 2) + b"]" * ((limit - 1000) // 2))
+# (benchmarks/grading.py's, which grades a class of 300 with ten of them)
 
 
 GRADER = textwrap.dedent("""
@@ -181,7 +140,7 @@ def test_a_64_mb_notebook_built_to_be_slow_is_a_row_with_its_problem_within_2_s_
         exam, tmp_path):
     data, key = exam
     names = {}
-    for k, (name, raw) in enumerate(slow_notebooks(key)):
+    for k, (name, raw) in enumerate(slow_notebooks(key["r1"])):
         assert 60 * 2**20 < len(raw) <= MAX_NOTEBOOK_BYTES, (name, len(raw))
         (tmp_path / f"n{k}.ipynb").write_bytes(raw)
         names[f"n{k}"] = name
