@@ -26,11 +26,13 @@ EXAM_REACH_M = 1.75
 LENGTH_TOL_M = 1e-3
 
 #: The precision the question asks of ``H_max``: this many significant digits. A value is right
-#: within one unit of the last of them (rounded or truncated: the exam's 0.79 for 0.7955).
+#: when it is ``H*`` to them, rounded or cut (the exam's 0.79 for 0.7955, or 0.80; only 0.82 for
+#: 0.8202): :func:`~planar3r.practice.values.same_to_digits`.
 H_MAX_DIGITS = 2
 
-#: ``H_max`` of the exam's arm is right to within this, in m^2 (one unit of its second
-#: significant digit; :func:`area_tol` for any arm).
+#: One unit of the second significant digit of the exam's ``H*``, in m^2 (:func:`area_tol` for
+#: any arm): the precision the question asks, in m^2 (no longer a tolerance of ``H_max`` or
+#: ``q_max``: see :data:`H_MAX_DIGITS` and :func:`grid_miss`).
 AREA_TOL_M2 = 1e-2
 
 #: Angles are right to within this, modulo 360 deg, in deg.
@@ -118,8 +120,8 @@ QUESTIONS = (
              "The bonus exercise: the maximum H* of H = √det(J Jᵀ) over all configurations, to "
              "two significant digits (at least approximately, as the exam asks: H* rounded or "
              "cut to two digits is right, a wrong second digit is not), and a configuration "
-             "(q2, q3) where it is reached (either of the two; the best point of a grid of step "
-             "0.02 rad will do, or any point where H is as close to H* as that can be).",
+             f"(q2, q3) where it is reached (either of the two; the best point of a grid of step "
+             f"{GRID_STEP:g} rad will do, or any point where H is as close to H* as that can be).",
              ("H_max", "q_max")),
     Question("minimum time",
              "Exercise 2, question 1: the minimum time T of the rest-to-rest motion from r_A to "

@@ -8,7 +8,7 @@ from collections.abc import Iterable, Sequence
 from pathlib import Path
 
 from ..core.formats import number
-from ..exam import ExamData
+from ..exam import GRID_STEP, ExamData
 from ..exam.variant import statement_markdown
 from ._files import write_atomically
 from .key import (
@@ -112,10 +112,11 @@ def _introduction(seed: int | None, student: str | None) -> str:
         "Change an answer and check again as often as you like: the check says whether an answer "
         "is right, never what it is. Numbers are checked, not strings: lengths to "
         f"{number(LENGTH_TOL_M * 1000)} mm per metre of the arm's reach (l1 + l2 + l3), H* to "
-        f"{count_words(H_MAX_DIGITS)} significant digits, T to {number(T_TOL_S * 1000)} ms, angles "
+        f"{count_words(H_MAX_DIGITS)} significant digits (rounded or cut), T to "
+        f"{number(T_TOL_S * 1000)} ms, angles "
         f"to {number(ANGLE_TOL_DEG)} deg modulo a full turn (180 and −180 are the same), lists "
         "of pairs in any order; a configuration is a maximiser where H is as close to H* as "
-        "the best point of a grid of step 0.02 rad can be for your arm.",
+        f"the best point of a grid of step {number(GRID_STEP)} rad can be for your arm.",
         "",
         "The questions that ask for a sketch or an explanation (Exercise 1, question 4; "
         "Exercise 2, questions 2 and 3) are not checked here.",
