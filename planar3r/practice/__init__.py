@@ -84,12 +84,16 @@ from .key import (
 from .notebook import answer_source, check_source, practice_notebook, setup_source, write_notebook
 from .roster import (
     KEY_FILE,
+    ROSTER_FILE,
     SECRET_FILE,
     RosterError,
+    Student,
     key_rows,
     new_secret,
     notebook_name,
+    read_class,
     read_roster,
+    read_saved_class,
     read_secret,
     roster_seeds,
     student_seed,
@@ -99,10 +103,10 @@ from .roster import (
 __all__ = [
     "ANGLE_TOL_DEG", "ANSWERS", "ANSWERS_MIME", "ANSWER_TAG", "AREA_TOL_M2", "Answer", "CHECK_TAG",
     "EXAM_REACH_M", "EXAM_VARIABLE", "GRADE_COLUMNS", "GradingError", "H_MAX_DIGITS", "KEY_FILE",
-    "LENGTH_TOL_M", "NAMES", "NOT_RUN", "PracticeKey", "QUESTIONS", "Question", "RosterError",
-    "SECRET_FILE", "T_TOL_S", "Verdict", "answer_key", "answer_source", "area_tol", "check",
-    "check_source", "grade_folder", "grid_miss", "key_rows", "length_tol", "new_secret",
-    "notebook_name", "practice_notebook", "read_roster", "read_secret", "roster_seeds",
-    "setup_source", "student_seed", "verdicts", "watch_answer_cells", "worked_solution",
-    "write_grades", "write_notebook", "write_roster",
+    "LENGTH_TOL_M", "NAMES", "NOT_RUN", "PracticeKey", "QUESTIONS", "Question", "ROSTER_FILE",
+    "RosterError", "SECRET_FILE", "Student", "T_TOL_S", "Verdict", "answer_key", "answer_source",
+    "area_tol", "check", "check_source", "grade_folder", "grid_miss", "key_rows", "length_tol",
+    "new_secret", "notebook_name", "practice_notebook", "read_class", "read_roster",
+    "read_saved_class", "read_secret", "roster_seeds", "setup_source", "student_seed", "verdicts",
+    "watch_answer_cells", "worked_solution", "write_grades", "write_notebook", "write_roster",
 ]
