@@ -97,6 +97,8 @@ def test_make_practice_opens_the_notebook_where_a_typed_answer_is_checked(make_p
     page = page_watch.page
     panel = lab_notebook(page, make_practice, f"{PRACTICE_DIR}/practice-{SEED}.ipynb")
     cells = panel.locator(".jp-Notebook .jp-Cell")
+    # JupyterLab attaches a long notebook's cells while the CPU is idle: wait for the last one
+    cells.nth(len(nb.cells) - 1).wait_for(state="attached")
     assert cells.count() == len(nb.cells)
     run_cell(page, cells.nth(index["setup"]))
     # a right r1, a wrong R1 (10 % too long)
