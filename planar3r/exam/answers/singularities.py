@@ -74,8 +74,9 @@ def nearest_singular(q2: float, q3: float) -> SingularConfiguration:
 SUM_OF_SQUARES = ("H² = det(J Jᵀ) = (l1 (l2 s2 + l3 s23))² + (l3 (l1 s23 + l2 s3))² + "
                   "(l2 l3 s3)²")
 
-#: When that sum vanishes, without the configurations it gives and without a number (a practice
-#: hint says it).
+#: When that sum vanishes, without the configurations it gives and without a number (the sheet
+#: and the explorer say it; a practice hint only names the sum of squares: it would give the
+#: configurations away).
 VANISHING_RULE = ("H² is a sum of three squares, so H vanishes iff each of them does: iff s3, "
                   "s23 and s2 all vanish, for any q1 and any positive lengths")
 
