@@ -182,8 +182,8 @@ def watch_answer_cells() -> None:
     shell = get_ipython()
     if shell is None:
         return
-    for old_shell, pre, post in _registered:
-        for event, hook in (("pre_run_cell", pre), ("post_run_cell", post)):
+    for old_shell, old_pre, old_post in _registered:
+        for event, hook in (("pre_run_cell", old_pre), ("post_run_cell", old_post)):
             try:
                 old_shell.events.unregister(event, hook)
             except ValueError:

@@ -115,7 +115,7 @@ def _as_data(value: Any, budget: list[int]) -> Any:
     return x
 
 
-def _recorded(name: str, value: Any) -> Any:
+def recorded_value(name: str, value: Any) -> Any:
     """``value`` as recorded: JSON data with the meaning the checker gave it (the pieces of
     ``secondary`` as ``[lo, hi]`` pairs, since JSON has no tuples to tell ``(0, 1)``, one
     interval, from ``[0, 1]``, two pieces)."""
@@ -143,7 +143,7 @@ def _record(answers: dict[str, Any]) -> None:
         if value is Ellipsis:
             continue
         try:
-            recorded[name] = _recorded(name, value)
+            recorded[name] = recorded_value(name, value)
         except (ValueError, TypeError, OverflowError, RecursionError):
             continue
     if recorded:

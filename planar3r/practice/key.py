@@ -242,7 +242,8 @@ def _lattice_around(lengths: tuple[float, float, float], q_star: np.ndarray, h_s
     farther (in that metric) than the corner of ``q*``'s cell, so at most
     ``sqrt(2 k_max / k_min)`` steps away in plain distance."""
     _, _, hessian = derivatives_of_squared(*lengths, *q_star)
-    K = -hessian / (2 * h_star)  # H = sqrt(H^2) and grad H^2 = 0 there
+    # H = sqrt(H^2) and grad H^2 = 0 there; no curvature to speak of where H* is not positive
+    K = -hessian / (2 * h_star) if h_star > 0 else np.zeros((2, 2))
     k_min, k_max = np.linalg.eigvalsh(K)
     reach = math.sqrt(2 * k_max / k_min) if k_min > 0 else 8.0
     return K, np.array([k_min, k_max]), int(math.ceil(min(reach, 8.0))) + 1
@@ -343,7 +344,7 @@ def exam_grid_best(data: ExamData, q_star_deg: tuple[float, float],
     axis = _grid_axis(step)
     q = np.radians(np.asarray(q_star_deg, dtype=float))
     h_star = float(np.sqrt(manipulability_squared(*data.lengths_m, *q)))
-    _, _, reach = _lattice_around(tuple(data.lengths_m), q, max(h_star, 1e-300))
+    _, _, reach = _lattice_around(tuple(data.lengths_m), q, h_star)
     near = []
     for angle in q:
         k = int(np.argmin(np.abs(np.mod(axis - angle + np.pi, 2 * np.pi) - np.pi)))

@@ -211,8 +211,10 @@ class _Parser:
             self.i += 1
             self.cursor = token[2]
             return Node(name, position, self.cursor)
-        node = Node(name, position, position, {} if name == "object" else None,
-                    [] if name == "array" else None)
+        members: dict[str, Node] = {}
+        items: list[Node] = []
+        node = Node(name, position, position, members if name == "object" else None,
+                    items if name == "array" else None)
         after = self.peek()
         if after is not None and after[1] == closing and \
                 _NOT_SPACE.search(self.raw, self.cursor, after[0]) is None:
@@ -226,9 +228,9 @@ class _Parser:
                 if key.kind != "string":
                     raise self.fail("a key that is not a string")
                 self.expect(b":")
-                node.members[self._key(key)] = self.value(depth + 1)
+                members[self._key(key)] = self.value(depth + 1)
             else:
-                node.items.append(self.value(depth + 1))
+                items.append(self.value(depth + 1))
             if self.expect(bytes([ord(","), closing])) == closing:
                 node.end = self.cursor
                 return node

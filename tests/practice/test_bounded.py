@@ -22,7 +22,7 @@ from support import pace
 from benchmarks.grading import notebook_bytes, slow_notebooks
 from planar3r.exam.variant import draw_variant
 from planar3r.practice import answer_key
-from planar3r.practice.checking import ANSWERS_MIME, _recorded
+from planar3r.practice.checking import ANSWERS_MIME, recorded_value
 from planar3r.practice.grading import grade_notebook
 from planar3r.practice.reading import MAX_NOTEBOOK_BYTES
 
@@ -202,7 +202,7 @@ def written(key: dict, data, form: str) -> tuple[str, list | None]:
                  f"T = {k['T']!r}", f"q_goal = tuple({[v + 720 for v in k['q_goal']]!r})"]
     else:  # computed by the student's own code, the values recorded by the check cell
         lines = [f"{n} = my_answer({n!r})" for n in NAMES]
-        return "\n".join(lines), record({n: _recorded(n, k[n]) for n in NAMES})
+        return "\n".join(lines), record({n: recorded_value(n, k[n]) for n in NAMES})
     return "\n".join(lines), None
 
 

@@ -168,8 +168,8 @@ def test_the_grader_reads_thin_pieces_as_the_checker_does():
         assert row.marks["secondary"] == mark, (source, row)
     # what a check cell records is the pieces as it read them ([lo, hi] pairs): JSON has no
     # tuples, so [0.75, 1.25] and (0.75, 1.25) would otherwise be recorded alike
-    from planar3r.practice.checking import _recorded
+    from planar3r.practice.checking import recorded_value
 
-    assert _recorded("secondary", (0.75, 1.25)) == [[0.75, 1.25]]
-    assert _recorded("secondary", [0.75, 1.25]) == [[0.75, 0.75], [1.25, 1.25]]
-    assert math.isclose(_recorded("r1", 0.25), 0.25)
+    assert recorded_value("secondary", (0.75, 1.25)) == [[0.75, 1.25]]
+    assert recorded_value("secondary", [0.75, 1.25]) == [[0.75, 0.75], [1.25, 1.25]]
+    assert math.isclose(recorded_value("r1", 0.25), 0.25)
