@@ -31,8 +31,10 @@ def verdicts(data: ExamData, **answers: Any) -> list[Verdict]:
         The exam (a practice notebook's ``my_exam``).
     **answers
         Answers by name (:data:`NAMES`), in the units of :data:`ANSWERS`; ``...`` (Ellipsis)
-        for one not answered yet. Any value is accepted: one of the wrong kind gets a wrong
-        verdict saying what was expected.
+        for one not answered yet; :data:`~planar3r.practice.cells.NOT_RUN` for one whose answer
+        cell has not run (a ``'not run'`` verdict). Any value is accepted: one of the wrong kind
+        gets a wrong verdict saying what was expected; a :class:`decimal.Decimal` keeps the
+        digits it is written with (``Decimal('0.80')``: the two digits of ``H_max``).
 
     Returns
     -------
