@@ -220,12 +220,12 @@ def run_of(name: str, value: Any) -> tuple[str | None, str | None]:
     and the literal text it was written with (None when unknown): the words of a ``not
     checked`` line, and the digits of a number."""
     if value is NOT_RUN:
-        return "its answer cell has not been run yet: run it, then this cell", None
+        return "its answer cell has not run yet: run it, then this cell", None
     run = RUNS.get(name)
     current = literal_texts(_current[0]).get(name)
     if run is None or value is not current_shell_value(name):
         return None, current  # a value written in the check call, or never tracked
     if not run.ok:
-        return (f"the last run of the cell that sets it stopped with {run.error}, so its value "
-                f"is not what the cell says: fix the cell and run it, then this cell"), None
+        return (f"its answer cell did not run through (it stopped with {run.error}), so its "
+                f"value is not what the cell says: fix the cell and run it, then this cell"), None
     return None, run.texts.get(name, current)

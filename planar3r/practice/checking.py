@@ -72,7 +72,7 @@ def verdicts_against(truth: Truth, answers: dict[str, Any],
                 continue
             if value is NOT_RUN:
                 out.append(Verdict(name, "not run", "not checked: its answer cell has not "
-                                                    "been run yet: run it, then this cell."))
+                                                    "run yet: run it, then this cell."))
                 continue
             try:
                 if name == "H_max":

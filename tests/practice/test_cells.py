@@ -22,19 +22,19 @@ from planar3r.practice.checking import ANSWERS_MIME
 #: check cells among them must print, line by line: a prefix of each line).
 STEPS = [
     ("check(my_exam, r1=r1, R1=R1)",  # never run
-     ["… r1 not checked: its answer cell has not been run yet",
-      "… R1 not checked: its answer cell has not been run yet"]),
+     ["… r1 not checked: its answer cell has not run yet",
+      "… R1 not checked: its answer cell has not run yet"]),
     ("r1 = 0.25\nR1 = 1.75", None),
     ("check(my_exam, r1=r1, R1=R1)", ["✓ r1 is right", "✓ R1 is right"]),
     ("r1 = 0.75\nR1 = 1.55 m", None),  # a syntax error: r1 and R1 keep the values above
     ("check(my_exam, r1=r1, R1=R1)",
-     ["… r1 not checked: the last run of the cell that sets it stopped with a SyntaxError on "
-      "line 2", "… R1 not checked: the last run of the cell that sets it stopped with a "
-      "SyntaxError on line 2"]),
+     ["… r1 not checked: its answer cell did not run through (it stopped with a SyntaxError "
+      "on line 2)", "… R1 not checked: its answer cell did not run through (it stopped with a "
+      "SyntaxError on line 2)"]),
     ("r1 = 0.75\nR1 = 1.75 / 0", None),  # an error when it runs
     ("check(my_exam, r1=r1, R1=R1)",
-     ["… r1 not checked: the last run of the cell that sets it stopped with a "
-      "ZeroDivisionError on line 2", "… R1 not checked"]),
+     ["… r1 not checked: its answer cell did not run through (it stopped with a "
+      "ZeroDivisionError on line 2)", "… R1 not checked"]),
     ("r1 = 0.75\nR1 = 1.75", None),  # fixed
     ("check(my_exam, r1=r1, R1=R1)", ["✗ r1 is not right", "✓ R1 is right"]),
     ("check(my_exam, r1=0.25, R1=R1)", ["✓ r1 is right", "✓ R1 is right"]),  # written in the call
