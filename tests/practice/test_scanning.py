@@ -40,11 +40,14 @@ CHUNKS = pytest.mark.parametrize("chunk", [1 << 20, 7, 2, 1],
 
 @CHUNKS
 @settings(max_examples=100, deadline=None)
-@given(value=JSON, indent=st.sampled_from([None, 0, 1, 2]), ascii_only=st.booleans())
-def test_the_scan_finds_what_json_loads_finds(chunk, value, indent, ascii_only):
+@given(value=JSON, indent=st.sampled_from([None, 0, 1, 2]), ascii_only=st.booleans(),
+       windows=st.booleans())
+def test_the_scan_finds_what_json_loads_finds(chunk, value, indent, ascii_only, windows):
     raw = json.dumps(value, indent=indent, ensure_ascii=ascii_only).encode()
+    if windows:  # tabs and CRLF between the items (a JSON string holds no raw line break), a BOM
+        raw = b"\xef\xbb\xbf" + raw.replace(b"\n", b"\r\n\t")
     with patch.object(scanning, "CHUNK_BYTES", chunk):
-        assert rebuilt(raw, scan(raw)) == json.loads(raw)
+        assert rebuilt(raw, scan(raw)) == json.loads(raw.decode("utf-8-sig"))
 
 
 @CHUNKS
