@@ -249,10 +249,38 @@ def _lattice_around(lengths: tuple[float, float, float], q_star: np.ndarray, h_s
     return K, np.array([k_min, k_max]), int(math.ceil(min(reach, 8.0))) + 1
 
 
-#: How :func:`grid_miss` samples the placements of a grid: ``n x n`` over one cell, then this
-#: many rounds, each a 9 x 9 grid around the worst so far, a quarter as wide as the one before;
+#: How :func:`grid_miss` samples the placements of a grid: ``n x n`` over one cell; then, from
+#: the quadratic model's deepest holes (or, without a model, the worst sample), this many
+#: rounds of a 9 x 9 grid around the worst so far, each a quarter as wide as the one before;
 #: and by how much it widens what it found (relative), for what the sampling left out.
-MISS_SAMPLES, MISS_ROUNDS, MISS_MARGIN = 16, 4, 0.01
+MISS_SAMPLES, MISS_ROUNDS, MISS_MARGIN = 12, 4, 0.01
+
+
+#: A circle's lattice points on its rim, to round-off (relative): the points a vertex is the
+#: centre of are as far from it as the radius, to a few ulps of the sums that give it.
+_ROUND_OFF = 64 * float(np.finfo(float).eps)
+
+
+def _deep_holes(M: np.ndarray, reach: int) -> list[np.ndarray]:
+    """The placements ``u`` (in steps) farthest from every grid point in the metric ``M``: the
+    Voronoi vertices of the integer lattice, each the centre of a circle through the origin and
+    two lattice points with no lattice point inside; the deepest first."""
+    n = np.arange(-reach, reach + 1, dtype=float)
+    points = np.stack(np.meshgrid(n, n, indexing="ij"), axis=-1).reshape(-1, 2)
+    points = points[np.any(points != 0, axis=1)]
+    near = points[np.argsort(np.einsum("ki,ij,kj->k", points, M, points))[:12]]
+    i, j = np.triu_indices(len(near), 1)
+    a, b = near[i], near[j]  # the circles through the origin, a and b: centre c with
+    system = np.stack([a @ M, b @ M], axis=1)  # 2 a.M c = a.M a, 2 b.M c = b.M b
+    rhs = np.stack([np.einsum("ki,ij,kj->k", a, M, a), np.einsum("ki,ij,kj->k", b, M, b)],
+                   axis=1) / 2
+    solvable = np.abs(np.linalg.det(system)) > _ROUND_OFF * np.abs(system).sum(axis=(1, 2)) ** 2
+    c = np.linalg.solve(system[solvable], rhs[solvable][..., None])[..., 0]
+    r2 = np.einsum("ki,ij,kj->k", c, M, c)
+    gaps = points[None, :, :] - c[:, None, :]
+    empty = np.einsum("pki,ij,pkj->pk", gaps, M, gaps).min(axis=1) >= r2 * (1 - _ROUND_OFF)
+    order = np.argsort(-r2[empty])
+    return [np.mod(centre, 1.0) for centre in c[empty][order][:2]]
 
 
 @functools.lru_cache(maxsize=1024)
@@ -263,11 +291,14 @@ def _grid_miss(lengths: tuple[float, float, float], q_star: tuple[float, float],
     n = np.arange(-reach, reach + 1, dtype=float)
     n2, n3 = (a.ravel() for a in np.meshgrid(n, n, indexing="ij"))
 
-    def miss(u: np.ndarray) -> np.ndarray:
+    def model(u: np.ndarray, m2: np.ndarray, m3: np.ndarray):
+        d2, d3 = step * (u[:, :1] + m2), step * (u[:, 1:] + m3)
+        return K[0, 0] * d2 * d2 + 2 * K[0, 1] * d2 * d3 + K[1, 1] * d3 * d3, d2, d3
+
+    def miss(u: np.ndarray, m2: np.ndarray = n2, m3: np.ndarray = n3) -> np.ndarray:
         # the grid placed u steps (in [0, 1)^2) off q*: its points q* + step (u + n)
-        d2, d3 = step * (u[:, :1] + n2), step * (u[:, 1:] + n3)
-        model = K[0, 0] * d2 * d2 + 2 * K[0, 1] * d2 * d3 + K[1, 1] * d3 * d3
-        near = np.argpartition(model, 5, axis=1)[:, :6]  # the six nearest in K's metric
+        cost, d2, d3 = model(u, m2, m3)
+        near = np.argpartition(cost, 5, axis=1)[:, :6]  # the six nearest in K's metric
         d2, d3 = np.take_along_axis(d2, near, axis=1), np.take_along_axis(d3, near, axis=1)
         H = np.sqrt(manipulability_squared(*lengths, q[0] + d2, q[1] + d3))
         return h_star - H.max(axis=1)  # H itself, not the model: its third-order terms too
@@ -276,16 +307,26 @@ def _grid_miss(lengths: tuple[float, float, float], q_star: tuple[float, float],
         s = np.linspace(-half, half, k)
         return centre + np.stack(np.meshgrid(s, s, indexing="ij"), axis=-1).reshape(-1, 2)
 
+    def refined(at: np.ndarray, half: float) -> float:
+        # around ``at`` the best grid point is one of the few nearest it: those alone
+        nearest = np.argsort(model(at[None], n2, n3)[0][0])[:16]
+        m2, m3 = n2[nearest], n3[nearest]
+        worst = float(miss(at[None], m2, m3)[0])
+        for _ in range(MISS_ROUNDS):
+            placements = square(at, half, 9)
+            misses = miss(placements, m2, m3)
+            if misses.max() > worst:
+                worst, at = float(misses.max()), placements[np.argmax(misses)]
+            half /= 4
+        return worst
+
     placements = square(np.array([0.5, 0.5]), 0.5 - 0.5 / MISS_SAMPLES, MISS_SAMPLES)
     misses = miss(placements)
     worst, at = float(misses.max()), placements[np.argmax(misses)]
-    half = 1.0 / MISS_SAMPLES
-    for _ in range(MISS_ROUNDS):
-        placements = square(at, half, 9)
-        misses = miss(placements)
-        if misses.max() > worst:
-            worst, at = float(misses.max()), placements[np.argmax(misses)]
-        half /= 4
+    holes = _deep_holes(step * step * K, reach) if np.all(np.isfinite(K)) and \
+        np.linalg.eigvalsh(K)[0] > 0 else []
+    for start in holes or [at]:  # where the model's worst is (or, without one, the samples')
+        worst = max(worst, refined(start, 1.0 / MISS_SAMPLES))
     return max(worst, 0.0) * (1 + MISS_MARGIN)
 
 
@@ -308,8 +349,8 @@ def grid_miss(data: ExamData, q_star_deg: tuple[float, float], h_star: float,
     answer by up to about 1 % for the drawn variants. The placements are sampled (a
     :data:`MISS_SAMPLES`-square over the cell, then :data:`MISS_ROUNDS` rounds of refinement
     around the worst) and the worst found widened by :data:`MISS_MARGIN` for what sampling
-    leaves out. About 3e-5 m^2 for the exam's arm: far below a unit of ``H*``'s second digit,
-    so a point a few degrees from the maximiser is wrong.
+    leaves out. About 3.5e-5 m^2 for the exam's arm: far below a unit of ``H*``'s second
+    digit, so a point a few degrees from the maximiser is wrong.
 
     Parameters
     ----------

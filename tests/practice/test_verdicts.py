@@ -173,3 +173,22 @@ def test_the_grader_reads_thin_pieces_as_the_checker_does():
     assert recorded_value("secondary", (0.75, 1.25)) == [[0.75, 1.25]]
     assert recorded_value("secondary", [0.75, 1.25]) == [[0.75, 0.75], [1.25, 1.25]]
     assert math.isclose(recorded_value("r1", 0.25), 0.25)
+
+
+@pytest.mark.parametrize("seed", [None, 7, 1, 2027])
+def test_what_the_grid_can_miss_is_its_worst_over_placements_by_brute_force(seed):
+    # eq. (1) on the grid points around the maximiser, the grid placed on a 60 x 60 set of
+    # offsets within a cell: the checker's figure bounds every one, and is no looser than
+    # the sampling's few per cent
+    from planar3r.practice.key import grid_miss
+
+    data = EXAM if seed is None else draw_variant(seed)
+    h_star, q_star, _ = maximum_by_newton(data.lengths_m)
+    u = (np.arange(60) + 0.5) / 60
+    n = np.arange(-6, 7)
+    offsets = STEP * (u[:, None] + n[None, :])  # (60 placements, 13 grid points) per axis
+    H = exam_H(*data.lengths_m, q_star[0] + offsets[:, None, :, None],
+               q_star[1] + offsets[None, :, None, :])
+    worst = float((h_star - H.max(axis=(2, 3))).max())
+    figure = grid_miss(data, tuple(np.degrees(q_star)), h_star)
+    assert worst <= figure <= 1.05 * worst, (worst, figure)
