@@ -60,6 +60,15 @@ class Planar3R:
         See :func:`planar3r.core.kinematics.jacobian`."""
         return kinematics.jacobian(*self.lengths, self._q(q))
 
+    def pose_jacobian(self, q) -> np.ndarray:
+        """The 3x3 Jacobian of the pose ``(x, y, phi)``, shape ``(..., 3, 3)``; its determinant
+        is ``l1 l2 s2``. See :func:`planar3r.core.kinematics.pose_jacobian`.
+
+        >>> round(float(np.linalg.det(Planar3R(1, 0.5, 0.25).pose_jacobian([0, np.pi / 2, 0]))), 12)
+        0.5
+        """
+        return kinematics.pose_jacobian(*self.lengths, self._q(q))
+
     def ik(self, x: float, y: float, phi: float) -> np.ndarray:
         """All ``n`` (0, 1 or 2) joint solutions for the pose ``(x, y, phi)``, shape ``(n, 3)``.
         See :func:`planar3r.core.kinematics.ik`."""

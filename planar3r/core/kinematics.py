@@ -111,6 +111,68 @@ def jacobian(l1: float, l2: float, l3: float, q) -> np.ndarray:
     return np.stack([-col_s, col_c], axis=-2)
 
 
+def pose_jacobian(l1: float, l2: float, l3: float, q) -> np.ndarray:
+    """The 3x3 Jacobian of the whole pose ``(x, y, phi)``: ``(vx, vy, phidot) = J_r(q) qdot``.
+
+    The exam's position Jacobian (:func:`jacobian`) with the orientation row ``[1, 1, 1]`` under
+    it (``phi = q1 + q2 + q3``). For the pose task the arm is not redundant (``m = n = 3``), and
+
+        det J_r = l1 l2 s2,
+
+    so ``s2 = 0`` (the sub-arm ``(l1, l2)`` stretched or folded) is the only singularity of
+    pose control, whatever ``q3``: with the wrist's distance from the base at an extreme, the
+    wrist cannot move along that line, and a fixed ``phi`` holds the tip to the wrist.
+
+    Parameters
+    ----------
+    l1, l2, l3 : float
+        Link lengths in m.
+    q : array_like, shape (..., 3)
+        Joint angles in rad.
+
+    Returns
+    -------
+    ndarray, shape (..., 3, 3)
+        Rows ``vx``, ``vy`` (m/rad) and ``phidot`` (rad/rad, all ones).
+
+    Examples
+    --------
+    >>> J = pose_jacobian(1, 0.5, 0.25, np.radians([30, 90, 0]))
+    >>> J[2].tolist(), round(float(np.linalg.det(J)), 12)
+    ([1.0, 1.0, 1.0], 0.5)
+    >>> round(float(np.linalg.det(pose_jacobian(1, 0.5, 0.25, np.radians([0, 0, 90])))), 12)
+    0.0
+    """
+    J = jacobian(l1, l2, l3, q)
+    ones = np.ones(J.shape[:-2] + (1, 3))
+    return np.concatenate([J, ones], axis=-2)
+
+
+def pose_jacobian_determinant(l1: float, l2: float, q2) -> np.ndarray:
+    """``det J_r = l1 l2 sin(q2)``, in m^2 (two rows in m/rad, one in rad/rad): the determinant
+    of :func:`pose_jacobian`, which depends on ``q2`` alone (and not on ``l3``).
+
+    Seen from link 1 (turning the position rows by ``-q1`` leaves the determinant alone), the
+    columns of ``J_r`` are ``c1 = (-u, l1 + w, 1)``, ``c2 = (-u, w, 1)``, ``c3 = (-l3 s23, l3 c23,
+    1)`` with ``u = l2 s2 + l3 s23``, ``w = l2 c2 + l3 c23``. Then ``c1 - c2 = (0, l1, 0)`` and
+    ``c2 - c3 = (-l2 s2, l2 c2, 0)``, and ``det(c1, c2, c3) = det(c1 - c2, c2 - c3, c3)``, which
+    expanded along the last row is ``0 * l2 c2 - (-l2 s2) l1 = l1 l2 s2``.
+
+    Parameters
+    ----------
+    l1, l2 : float
+        Link lengths in m.
+    q2 : array_like
+        The elbow angle in rad, any shape.
+
+    Examples
+    --------
+    >>> [float(pose_jacobian_determinant(1, 0.5, q2)) for q2 in (np.pi / 2, 0.0)]
+    [0.5, 0.0]
+    """
+    return l1 * l2 * np.sin(np.asarray(q2, dtype=float))
+
+
 def arm_scale(l1: float, l2: float, l3: float) -> float:
     """The power of two nearest below ``l1 + l2 + l3`` (m) if the arm is far from size 1 (outside
     [2^-64, 2^64] m), else 1: dividing lengths and positions by it is exact and brings the arm to

@@ -10,8 +10,16 @@ With ``Delta = |delta|``, the exam's cases are
   ``Ts = sqrt(Delta / A)``, ``T = 2 Ts``;
 - ``'d'``: ``Delta = 0``, no motion: ``T = 0``.
 
-A motion of the arm puts every joint on such a profile: uncoordinated (each joint as fast as it
-can, ``T = max(T_i)``) or coordinated (every joint slowed to end exactly at a common ``T``).
+These are the cases of a joint's *fastest* profile. A profile made to last longer than that --
+to end with the other joints -- is none of them: its case is ``'slowed'`` (:data:`SLOWED`). It
+is still a trapezoid, but it coasts below ``V`` (:func:`timed_profile`, full acceleration, a
+lowered coast velocity), or ramps below ``A`` too (:func:`straight_line_motion`, the joints'
+share of one time scaling).
+
+A motion of the arm puts every joint on a profile: uncoordinated (each joint as fast as it can,
+``T = max(T_i)``, :func:`min_time_motion`), coordinated (every joint slowed to end exactly at a
+common ``T``, :func:`coordinated_motion`: only the end times are shared) or on a straight line in
+joint space (one time scaling ``s(t)`` for all joints, :func:`straight_line_motion`).
 """
 
 from __future__ import annotations
@@ -35,6 +43,11 @@ from .tolerances import BOUNDS_RTOL, CASE_B_RTOL, MIN_TIME_RTOL, NO_MOTION_RAD
 # :func:`min_time_profile` itself treats only 0 as no motion) are in
 # :mod:`planar3r.core.tolerances`.
 
+#: The case of a profile that lasts longer than the joint's fastest one (the exam's cases a-d
+#: describe fastest profiles only): it coasts below ``V``, and on a straight line it may ramp
+#: below ``A``.
+SLOWED = "slowed"
+
 
 @dataclass(frozen=True)
 class JointProfile:
@@ -53,8 +66,13 @@ class JointProfile:
     peak_velocity : float
         The largest ``|qd|`` reached, in rad/s (``<= V``).
     case : str
-        ``'a'`` (with a coast phase), ``'b'`` (bang-bang reaching ``V``), ``'c'`` (triangular,
-        peak below ``V``) or ``'d'`` (no motion), as the exam names them.
+        For a fastest profile, as the exam names them: ``'a'`` (a coast phase at ``V``), ``'b'``
+        (bang-bang reaching ``V``), ``'c'`` (triangular, peak below ``V``) or ``'d'`` (no
+        motion); ``'slowed'`` (:data:`SLOWED`) for a profile that lasts longer than the fastest,
+        coasting below ``V``.
+    ramp_acceleration : float or None
+        The magnitude of the acceleration in the two ramps, rad/s^2, when it is below ``A`` (a
+        joint's share of a straight line's time scaling); ``None``: the full ``A``.
     """
 
     delta: float
@@ -64,12 +82,15 @@ class JointProfile:
     Ts: float
     peak_velocity: float
     case: str
+    ramp_acceleration: float | None = None
 
     @property
     def acceleration(self) -> float:
-        """The magnitude of the acceleration in the two bang phases, rad/s^2: the bound ``A``
-        (every profile here accelerates at full ``A``), 0 when the joint does not move."""
-        return self.A if self.case != "d" and self.Ts > 0 else 0.0
+        """The magnitude of the acceleration in the two ramps, rad/s^2: the bound ``A`` (or
+        :attr:`ramp_acceleration` when it is given), 0 when the joint does not move."""
+        if self.case == "d" or self.Ts <= 0:
+            return 0.0
+        return self.A if self.ramp_acceleration is None else self.ramp_acceleration
 
     def sample(self, t) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Position (from 0 to ``delta``), velocity and acceleration at the times ``t`` (s).
@@ -190,6 +211,9 @@ def timed_profile(delta: float, T: float, V: float, A: float) -> JointProfile:
     """The rest-to-rest profile over ``delta`` that lasts exactly ``T``, at full acceleration ``A``
     and a lowered coast velocity ``v`` (so it stays within both bounds).
 
+    Longer than the minimum time, the profile is none of the exam's cases a-d (they are the
+    fastest profiles): its case is ``'slowed'``, a trapezoid coasting at ``v < V``.
+
     From ``Delta = v (T - v / A)``, the smaller root ``v = (A T - sqrt(A^2 T^2 - 4 A Delta)) / 2``
     -- written without the cancellation of that difference, and without squaring ``T``:
 
@@ -216,8 +240,8 @@ def timed_profile(delta: float, T: float, V: float, A: float) -> JointProfile:
     Examples
     --------
     >>> p = timed_profile(1.0, 3.0, V=1.0, A=2.0)
-    >>> round(p.T, 6), round(p.peak_velocity, 6), p.peak_velocity <= 1.0
-    (3.0, 0.354249, True)
+    >>> round(p.T, 6), round(p.peak_velocity, 6), p.peak_velocity <= 1.0, p.case
+    (3.0, 0.354249, True, 'slowed')
     >>> round(timed_profile(1.0, 1e4, V=1.0, A=1e6).peak_velocity / 1e-4, 12)  # about Delta / T
     1.0
     """
@@ -234,13 +258,7 @@ def timed_profile(delta: float, T: float, V: float, A: float) -> JointProfile:
     k = min(2 * (np.sqrt(Delta) / np.sqrt(A)) / T, 1.0)
     v = float(2 * (Delta / T) / (1 + np.sqrt((1 - k) * (1 + k))))
     v = min(v, fastest.peak_velocity)
-    Ts = v / A
-    coast = T - 2 * Ts
-    if coast > CASE_B_RTOL * T:
-        case = "a"
-    else:
-        case = "b" if v >= V * (1 - CASE_B_RTOL) else "c"
-    return JointProfile(fastest.delta, V, A, T, Ts, float(v), case)
+    return JointProfile(fastest.delta, V, A, T, v / A, float(v), SLOWED)
 
 
 @dataclass(frozen=True)
@@ -359,3 +377,128 @@ def coordinated_motion(q_start, q_goal, V, A, T: float | None = None) -> Motion:
     T = fastest.T if T is None else finite_scalar("T", T, "s")
     profiles = tuple(timed_profile(p.delta, T, p.V, p.A) for p in fastest.profiles)
     return Motion(fastest.q_start, fastest.q_goal, profiles, T)
+
+
+def straight_line_scaling(delta, V, A) -> JointProfile:
+    """The fastest time scaling ``s(t)`` (from 0 to 1) of the straight line in joint space
+    ``q(t) = q_start + s(t) delta`` under the joint bounds ``|qd_i| <= V_i``, ``|qdd_i| <= A_i``.
+
+    Along the line ``qd_i = delta_i sd`` and ``qdd_i = delta_i sdd``, so the joint bounds are
+    bounds on the one scaling, the same at every point of the line (Lynch and Park, *Modern
+    Robotics*, sect. 9.2):
+
+        |sd| <= V_s = min_i V_i / |delta_i|,     |sdd| <= A_s = min_i A_i / |delta_i|
+
+    over the joints that move, and the fastest ``s`` is the bang-coast-bang profile of a
+    displacement 1 under ``V_s``, ``A_s`` (:func:`min_time_profile`):
+    ``T = 1 / V_s + V_s / A_s`` if ``V_s^2 / A_s <= 1``, else ``T = 2 / sqrt(A_s)``.
+
+    Parameters
+    ----------
+    delta : array_like, shape (n,)
+        The joints' signed displacements in rad.
+    V, A : float or array_like, shape (n,)
+        Velocity (rad/s) and acceleration (rad/s^2) bounds per joint.
+
+    Returns
+    -------
+    JointProfile
+        The profile of ``s``: ``delta = 1``, ``V = V_s`` (1/s), ``A = A_s`` (1/s^2), its case
+        a, b or c; when no joint moves, case d with ``T = 0`` (and ``V_s = A_s = inf``).
+
+    Examples
+    --------
+    >>> V, A = np.radians([90, 120, 60]), np.radians([150, 160, 240])
+    >>> s = straight_line_scaling(np.radians([53.13, -90, 36.87]), V, A)  # towards q_B''
+    >>> round(s.V, 4), round(s.A, 4), s.case, round(s.T, 4)
+    (1.3333, 1.7778, 'b', 1.5)
+    >>> round(straight_line_scaling(np.radians([0, 90, -90]), V, A).T, 4)   # towards q_B'
+    1.875
+    """
+    delta = np.abs(finite_array("delta", delta, "rad"))
+    size = delta.shape[-1] if delta.ndim else 1
+    V = positive_bounds("V", V, "rad/s", size=size)
+    A = positive_bounds("A", A, "rad/s^2", size=size)
+    moving = delta.reshape(-1) > 0
+    if not moving.any():
+        return JointProfile(0.0, np.inf, np.inf, 0.0, 0.0, 0.0, "d")
+    d = delta.reshape(-1)[moving]
+    V_s = float(np.min(np.asarray(V, dtype=float).reshape(-1)[moving] / d))
+    A_s = float(np.min(np.asarray(A, dtype=float).reshape(-1)[moving] / d))
+    return min_time_profile(1.0, V_s, A_s)
+
+
+def straight_line_motion(q_start, q_goal, V, A, T: float | None = None) -> Motion:
+    """The straight line in joint space from ``q_start`` to ``q_goal``, every joint on the one
+    time scaling ``s(t)`` of :func:`straight_line_scaling` (or that scaling slowed to last ``T``):
+    ``q(t) = q_start + s(t) delta``.
+
+    Joint ``i`` then moves ``delta_i s(t)``: its ramps last as long as every other joint's, at
+    ``|delta_i| A_s`` (the full ``A_i`` only for the joint that limits ``A_s``), and it coasts at
+    ``|delta_i| V_s``. Its case is its own fastest one when the line takes exactly its minimum
+    time, else ``'slowed'``. ``T`` of the line is at least :func:`min_time_motion`'s, with equality
+    when the joint that sets the uncoordinated time also limits both ``V_s`` and ``A_s``.
+
+    Parameters
+    ----------
+    q_start, q_goal, V, A
+        As in :func:`min_time_motion` (each joint turns the shorter way round).
+    T : float, optional
+        The duration in s, at least the line's minimum time; by default that minimum.
+
+    Examples
+    --------
+    >>> V, A = np.radians([90, 120, 60]), np.radians([150, 160, 240])
+    >>> line = straight_line_motion([0, 0, 0], np.radians([53.13, -90, 36.87]), V, A)
+    >>> round(line.T, 4), line.cases, [round(p.Ts, 4) for p in line.profiles]
+    (1.5, ('slowed', 'b', 'slowed'), [0.75, 0.75, 0.75])
+    >>> q, _, _ = line.sample([0.3, 0.9])
+    >>> (q / np.radians([53.13, -90, 36.87])).round(6).tolist()   # the same fraction s(t)
+    [[0.08, 0.08, 0.08], [0.68, 0.68, 0.68]]
+    """
+    q_start, q_goal, delta = _displacements(q_start, q_goal)
+    V = positive_bounds("V", V, "rad/s", size=3)
+    A = positive_bounds("A", A, "rad/s^2", size=3)
+    s = straight_line_scaling(delta, V, A)
+    if T is not None:
+        T = finite_scalar("T", T, "s")
+        if s.case == "d":
+            s = replace(s, T=T) if T >= 0 else s
+        else:
+            s = timed_profile(1.0, T, s.V, s.A)
+    profiles = []
+    for d, v, a in zip(delta, V, A, strict=True):
+        if d == 0 or s.case == "d":
+            profiles.append(JointProfile(float(d), float(v), float(a), s.T, 0.0, 0.0, "d"))
+            continue
+        fastest = min_time_profile(d, v, a)
+        own = s.T <= fastest.T * (1 + MIN_TIME_RTOL)
+        profiles.append(JointProfile(
+            float(d), float(v), float(a), s.T, s.Ts, abs(d) * s.peak_velocity,
+            fastest.case if own else SLOWED, ramp_acceleration=abs(d) * s.acceleration))
+    return Motion(q_start, q_goal, tuple(profiles), s.T)
+
+
+def displacement_fractions(motion: Motion, t) -> np.ndarray:
+    """How far each joint has got along its own displacement at the times ``t`` (s): ``(q_i(t) -
+    q_start_i) / delta_i``, from 0 to 1 (``nan`` for a joint that does not move).
+
+    The motion's path is the straight line of joint space exactly when the moving joints'
+    fractions are equal at every instant (one time scaling ``s(t)`` for all).
+
+    Returns
+    -------
+    ndarray, shape (len(t), 3)
+
+    Examples
+    --------
+    >>> V, A = np.radians([90, 120, 60]), np.radians([150, 160, 240])
+    >>> m = coordinated_motion([0, 0, 0], np.radians([53.13, -90, 36.87]), V, A)
+    >>> displacement_fractions(m, [0.3]).round(3).tolist()    # joint 3 is far ahead
+    [[0.127, 0.08, 0.176]]
+    """
+    q, _, _ = motion.sample(t)
+    delta = motion.delta
+    with np.errstate(divide="ignore", invalid="ignore"):
+        return np.where(delta != 0, (q - motion.q_start) / np.where(delta != 0, delta, 1.0),
+                        np.nan)

@@ -257,3 +257,37 @@ def test_arm_rejects_configurations_with_nan_or_the_wrong_shape(method):
         getattr(arm, method)([[0.0, 0.0, np.inf]])
     with pytest.raises(ValueError, match=r"^q must have shape \(\.\.\., 3\)"):
         getattr(arm, method)([0.0, 0.0])
+
+
+# -- the 3x3 Jacobian of the pose task (x, y, phi) --------------------------------------------
+
+def test_pose_jacobian_matches_central_finite_differences_of_the_whole_pose():
+    rng = np.random.default_rng(SEED + 31)
+    h = 1e-6
+    for l, q in zip(random_lengths(rng, 40), rng.uniform(-np.pi, np.pi, (40, 3)), strict=True):
+        J = kinematics.pose_jacobian(*l, q)
+        steps = np.eye(3) * h
+        numeric = np.stack([(exam_fk(*l, q + e) - exam_fk(*l, q - e)) / (2 * h) for e in steps],
+                           axis=-1)
+        np.testing.assert_allclose(J, numeric, atol=1e-7 * max(1.0, sum(l)))
+
+
+@given(lengths, configuration)
+def test_pose_jacobian_determinant_is_l1_l2_s2_for_any_arm(l, q):
+    """det J_r = l1 l2 sin q2: numerically and by the closed form; s2 = 0 is the only pose
+    singularity, whatever q3 (where the position Jacobian can still have full rank)."""
+    J = kinematics.pose_jacobian(*l, q)
+    scale = l[0] * l[1] * (l[0] + l[1] + l[2])
+    assert np.linalg.det(J) == pytest.approx(l[0] * l[1] * np.sin(q[1]), abs=1e-12 * scale)
+    assert kinematics.pose_jacobian_determinant(l[0], l[1], q[1]) == pytest.approx(
+        l[0] * l[1] * np.sin(q[1]), abs=1e-15 * scale)
+
+
+def test_the_pose_task_is_singular_where_the_position_task_is_not():
+    """At q2 = 0 with q3 = 90 deg the tip can move in every direction (H > 0), but not with phi
+    held: the 3x3 Jacobian has rank 2."""
+    l = (1.0, 0.5, 0.25)
+    q = np.radians([0.0, 0.0, 90.0])
+    assert np.linalg.matrix_rank(kinematics.jacobian(*l, q)) == 2
+    assert np.linalg.matrix_rank(kinematics.pose_jacobian(*l, q)) == 2
+    assert np.linalg.matrix_rank(kinematics.pose_jacobian(*l, np.radians([0, 90, 0]))) == 3

@@ -169,3 +169,36 @@ def test_a_coarser_starting_grid_finds_the_same_maximum():
     coarse = max_manipulability(*l, step=0.2)
     assert coarse.value == pytest.approx(fine.value, rel=1e-12)
     assert same_angles(coarse.configurations, fine.configurations, atol=1e-6)
+
+
+# -- how round the ellipse is: condition number and isotropy ----------------------------------
+
+def test_condition_number_and_isotropy_are_the_ratio_of_the_semi_axes_from_J_JT():
+    """sigma_1^2, sigma_2^2 are the eigenvalues of J J^T: (tr -+ sqrt(tr^2 - 4 det)) / 2, so the
+    ratio comes from the trace (the sum of the squared entries) and H^2 = det, without an SVD."""
+    from planar3r.core.manipulability import condition_number, isotropy
+
+    rng = np.random.default_rng(SEED + 41)
+    L = random_lengths(rng, 200, high=2.0)
+    q = rng.uniform(-np.pi, np.pi, (200, 3))
+    J = np.stack([Planar3R(*l).jacobian(qq) for l, qq in zip(L, q, strict=True)])
+    trace = (J**2).sum(axis=(-1, -2))
+    det = exam_H(*L.T, q[:, 1], q[:, 2]) ** 2
+    root = np.sqrt(np.maximum(trace**2 - 4 * det, 0))
+    ratio = np.sqrt((trace - root) / (trace + root))
+    np.testing.assert_allclose(isotropy(J), ratio, atol=1e-7)
+    np.testing.assert_allclose(condition_number(J) * isotropy(J), 1.0, rtol=1e-12)
+    assert condition_number(J).min() >= 1 and isotropy(J).max() <= 1
+    # scale-free: doubling every link changes H by 4 and the ratio not at all
+    np.testing.assert_allclose(isotropy(2 * J), isotropy(J), rtol=1e-12)
+
+
+def test_the_ellipse_is_a_segment_exactly_at_the_singular_pairs_for_any_arm():
+    from planar3r.core.manipulability import condition_number, isotropy
+
+    rng = np.random.default_rng(SEED + 42)
+    for l in random_lengths(rng, 30, high=2.0):
+        arm = Planar3R(*l)
+        for q2, q3 in arm.singular_configurations():
+            J = arm.jacobian([0.3, q2, q3])
+            assert isotropy(J) < 1e-12 and condition_number(J) > 1e11

@@ -10,7 +10,7 @@ One module per idea:
 
 - :mod:`.index` -- ``H`` and ``H^2`` by eq. (1), for any shapes, and on a grid (the exam's);
 - :mod:`.singular` -- where ``H`` vanishes (the same four ``(q2, q3)`` for every arm);
-- :mod:`.ellipse` -- the velocity ellipse of a Jacobian;
+- :mod:`.ellipse` -- the velocity ellipse of a Jacobian, its condition number and isotropy;
 - :mod:`.derivatives` -- the gradient and Hessian of ``H^2``, the one source of both;
 - :mod:`.maximum` -- the global maximum ``H*`` (grid, then ascent) and the best point of a grid;
 - :mod:`.critical` -- every critical point over the torus, and the ridges between them.
@@ -22,7 +22,7 @@ One module per idea:
 
 from .critical import CriticalPoint, CriticalPoints, Ridge, critical_points, saddle_ridges
 from .derivatives import derivatives_of_squared, gradient_and_hessian_of_squared
-from .ellipse import velocity_ellipse
+from .ellipse import condition_number, isotropy, velocity_ellipse
 from .index import (
     GRID_STEP,
     MIN_GRID_STEP,
@@ -43,10 +43,12 @@ __all__ = [
     "ManipulabilityMaximum",
     "Ridge",
     "checked_grid_step",
+    "condition_number",
     "critical_points",
     "derivatives_of_squared",
     "gradient_and_hessian_of_squared",
     "grid_maximum",
+    "isotropy",
     "manipulability",
     "manipulability_grid",
     "manipulability_squared",
