@@ -262,11 +262,12 @@ def plot_H_along_q1(arm: Planar3R, shapes_deg) -> Figure:
         qs = np.column_stack([q1, np.full_like(q1, np.radians(q2)),
                               np.full_like(q1, np.radians(q3))])
         J = arm.jacobian(qs)
+        H = float(arm.manipulability(np.radians(q2), np.radians(q3)))
         ax.plot(np.degrees(q1), np.sqrt(np.linalg.det(J @ J.swapaxes(-1, -2))), "o",
                 color=color, markersize=4,
-                label=f"$\\sqrt{{\\det JJ^T}}$ at $(q_2, q_3)$ = {vector(np.radians([q2, q3]))}")
-        ax.axhline(float(arm.manipulability(np.radians(q2), np.radians(q3))), color=color,
-                   linewidth=1.2, linestyle="--")
+                label=f"$\\sqrt{{\\det JJ^T}}$ at $(q_2, q_3)$ = {vector(np.radians([q2, q3]))}"
+                      f": H = {formats.manipulability(H)}")
+        ax.axhline(H, color=color, linewidth=1.2, linestyle="--")
     ax.plot([], [], "k--", linewidth=1.2, label="eq. (1), no $q_1$ in it")
     ax.set_xlabel("$q_1$ [deg]")
     ax.set_ylabel("$H$ [m$^2$]")

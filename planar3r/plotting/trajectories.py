@@ -10,7 +10,7 @@ from matplotlib.figure import Figure
 
 from ..core.arm import Planar3R
 from ..core.formats import acceleration, angle, time, velocity
-from ..core.trajectory import Motion, min_time_profile
+from ..core.trajectory import SLOWED, Motion, min_time_profile
 from .basics import draw_arm, figure, finish, legend_below, set_arm, square_axes
 
 BOUND_STYLE = {"color": "#D55E00", "linestyle": "--", "linewidth": 0.8}
@@ -83,9 +83,17 @@ def set_bounds(lines: np.ndarray, V, A) -> None:
             lines[row, i, 1].set_ydata([-b, -b])
             lines[row, i, 0].axes.set_ylim(-1.15 * b, 1.15 * b)
 
+def case_text(profile) -> str:
+    """A profile's case as a title says it: ``'case c'`` for one of the exam's fastest profiles,
+    ``'slowed'`` for a profile made to last longer than its fastest (it coasts below ``V``: none
+    of the exam's cases, :data:`planar3r.core.trajectory.SLOWED`)."""
+    return "slowed" if profile.case == SLOWED else f"case {profile.case}"
+
+
 def joint_title(motion: Motion, i: int) -> str:
     """``'joint 1: case c, $T_1$ = 1.1903 s'``: joint ``i`` (0-based) of a motion."""
-    return f"joint {i + 1}: case {motion.cases[i]}, $T_{i + 1}$ = {time(motion.profiles[i].T)}"
+    return f"joint {i + 1}: {case_text(motion.profiles[i])}, $T_{i + 1}$ = " \
+           f"{time(motion.profiles[i].T)}"
 
 def plot_profile_cases(deltas_deg, V: float, A: float) -> Figure:
     """The fastest rest-to-rest velocity profile of one joint with bounds ``V`` (rad/s) and
@@ -138,7 +146,7 @@ def plot_profiles_compared(motions, labels, V, A, n: int = 601, title: str = "")
     draw_bounds(axes, V, A)
     names = ["solid", "dashed", "dotted"]
     for i in range(3):
-        parts = [f"{names[min(k, 2)]}: case {m.cases[i]}, {time(m.profiles[i].T)}"
+        parts = [f"{names[min(k, 2)]}: {case_text(m.profiles[i])}, {time(m.profiles[i].T)}"
                  for k, m in enumerate(motions)]
         axes[0, i].set_title(f"joint {i + 1}\n" + "\n".join(parts))
     fig.legend(loc="outside lower center", ncols=len(motions), fontsize=10, frameon=False)

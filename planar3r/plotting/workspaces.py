@@ -11,7 +11,7 @@ from matplotlib.patches import PathPatch
 from matplotlib.path import Path
 
 from ..core.arm import Planar3R
-from ..core.formats import interval, length, vector
+from ..core.formats import interval, length, listed, vector
 from ..core.workspace import Region, orientations_reached
 from .basics import (
     SECONDARY_COLOR,
@@ -72,7 +72,7 @@ def plot_primary_workspace(arm: Planar3R, ax: Axes,
 
     With ``legend`` the legend goes under the figure (:func:`~.basics.legend_below`)."""
     region = arm.primary_workspace()
-    draw_region(ax, region, label="primary workspace")
+    draw_region(ax, region, label=f"primary workspace {_radius_label(region)}")
     draw_links(ax, arm, [0.0, 0.0, 0.0])
     folded = np.array(arm.innermost_configuration(), dtype=float)
     if region.annuli[0][0] == 0:   # tip on the base: turn the triangle away from the other arm
@@ -134,7 +134,8 @@ def plot_wrist_circles(arm: Planar3R, rhos, phis) -> Figure:
         draw_region(ax, auxiliary, facecolor="0.9", label="where the sub-arm puts the wrist")
         for k, radius in enumerate(sorted({ra, Ra})):
             ax.plot(*circle_xy(radius, n=721), "k--", linewidth=1,
-                    label="its rims $r_a$, $R_a$" if k == 0 else None)
+                    label=f"its rims $r_a$, $R_a$ = {listed((ra, Ra), length)}" if k == 0
+                    else None)
         wx, wy = circle_xy(arm.l3, (rho, 0.0), n=721)
         held = auxiliary.contains(wx, wy)
         ax.plot(np.where(held, wx, np.nan), np.where(held, wy, np.nan), "-",
@@ -168,11 +169,17 @@ def plot_secondary_workspace(arm: Planar3R, ax: Axes, wrist_circles: bool = Fals
     ``legend`` the legend goes under the figure; the title (default: the shape) names the radii.
     """
     primary, secondary = arm.primary_workspace(), arm.secondary_workspace()
-    draw_region(ax, primary, alpha=0.5, label="primary workspace")
-    draw_region(ax, secondary, facecolor=SECONDARY_COLOR, label="secondary workspace")
-    for k, radius in enumerate(sorted(set(arm.auxiliary_workspace().annuli[0]))):
+    rims = sorted(set(arm.auxiliary_workspace().annuli[0]))
+    # with its own legend, each entry says its numbers (a shared legend, none: the titles do)
+    numbers = {"primary": f" {_radius_label(primary)}", "secondary": f" {_radius_label(secondary)}",
+               "rims": f" at {listed(rims, length, sep=' and ')}"} if legend else {}
+    draw_region(ax, primary, alpha=0.5, label="primary workspace" + numbers.get("primary", ""))
+    draw_region(ax, secondary, facecolor=SECONDARY_COLOR,
+                label="secondary workspace" + numbers.get("secondary", ""))
+    for k, radius in enumerate(rims):
         ax.plot(*circle_xy(radius), "k--", linewidth=1,
-                label="rims of the sub-arm $(\\ell_1, \\ell_2)$" if k == 0 else None)
+                label="rims of the sub-arm $(\\ell_1, \\ell_2)$" + numbers.get("rims", "")
+                if k == 0 else None)
     for k, pose in enumerate(arm.secondary_rim_configurations()):
         color = RIM_COLORS[k % len(RIM_COLORS)]
         draw_arm(ax, arm, pose.q, color=color, linewidth=2.5,

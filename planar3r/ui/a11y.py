@@ -187,26 +187,149 @@ def paragraphs(lines) -> str:
     return "".join(f"<p>{html.escape(line, quote=False)}</p>" for line in lines)
 
 
-def figure_alt(figure, lead: str = "Figure, the steps above drawn") -> str:
-    """A text alternative of a static figure for its ``<img>``: what its panels are (their
-    titles, else their axis labels), the numbers being in the solution's steps beside it.
+#: TeX commands of the figures' labels, as a person reads them.
+_SYMBOLS = {
+    "ell": "ℓ", "phi": "φ", "varphi": "φ", "Delta": "Δ", "delta": "δ", "sigma": "σ",
+    "theta": "θ", "rho": "ρ", "pi": "π", "kappa": "κ", "omega": "ω", "alpha": "α", "mu": "μ",
+    "cdot": "·", "times": "×", "pm": "±", "leq": "≤", "le": "≤", "geq": "≥", "ge": "≥",
+    "infty": "∞", "to": "→", "approx": "≈", "ldots": "…", "dots": "…", "circ": "°", "|": "‖",
+    "det": "det", "sin": "sin", "cos": "cos", "max": "max", "min": "min", "log": "log",
+    "prime": "′", "degree": "°",
+}
+_SUPERSCRIPTS = str.maketrans("0123456789+-−=()nTi", "⁰¹²³⁴⁵⁶⁷⁸⁹⁺⁻⁻⁼⁽⁾ⁿᵀⁱ")
 
-    >>> from matplotlib.figure import Figure
-    >>> fig = Figure()
-    >>> fig.subplots().set_title("Primary workspace")
-    Text(0.5, 1.0, 'Primary workspace')
-    >>> figure_alt(fig)
-    'Figure, the steps above drawn: Primary workspace.'
+
+def _tex_plain(tex: str) -> str:
+    """One mathtext span (without its ``$``) in plain words and Unicode: ``\\ell_3`` is ``ℓ3``,
+    ``V^2/A`` is ``V²/A``, ``\\ddot q_1`` is ``d²q1/dt²``, ``\\sqrt{\\det JJ^T}`` is
+    ``√(det JJᵀ)``."""
+    import re
+
+    for wrapper in ("mathrm", "boldsymbol", "mathbf", "mathit", "text", "operatorname"):
+        tex = re.sub(r"\\" + wrapper + r"\s*\{([^{}]*)\}", r"\1", tex)
+    tex = re.sub(r"\\left|\\right|\\big|\\Big", "", tex)
+    tex = re.sub(r"\\[,;:! ]|\\quad|~", " ", tex)
+    # derivatives: \ddot q_1 -> d²q1/dt², \dot{q}_{2} -> dq2/dt
+    def derivative(m):
+        order, name, sub = m.group(1), m.group(2), m.group(3) or ""
+        sub = sub.strip("_{}")
+        return f"d²{name}{sub}/dt²" if order == "ddot" else f"d{name}{sub}/dt"
+    tex = re.sub(r"\\(ddot|dot)(?![A-Za-z])\s*\{?\s*([A-Za-z])\s*\}?(_\{[^{}]*\}|_\w)?",
+                 derivative, tex)
+    while True:   # innermost groups first
+        new = re.sub(r"\\sqrt\s*\{([^{}]*)\}", r"√(\1)", tex)
+        new = re.sub(r"\\frac\s*\{([^{}]*)\}\s*\{([^{}]*)\}", r"(\1)/(\2)", new)
+        if new == tex:
+            break
+        tex = new
+    tex = _symbols(tex)
+
+    def superscript(m):
+        body = m.group(1) if m.group(1) is not None else m.group(2)
+        body = _symbols(body)
+        if body in ("*", "′", "'", "″"):
+            return body
+        plain = body.translate(_SUPERSCRIPTS)
+        return plain if all(c in "⁰¹²³⁴⁵⁶⁷⁸⁹⁺⁻⁼⁽⁾ⁿᵀⁱ" for c in plain) else f"^({body})"
+    tex = re.sub(r"\^\{([^{}]*)\}|\^(\\\w+|.)", superscript, tex)
+    tex = re.sub(r"_\{([^{}]*)\}|_(\\\w+|.)",
+                 lambda m: m.group(1) if m.group(1) is not None else m.group(2), tex)
+    tex = _symbols(tex)
+    return tex.replace("{", "").replace("}", "").replace("\\", "")
+
+
+def _symbols(tex: str) -> str:
+    import re
+
+    return re.sub(r"\\([A-Za-z]+|\|)", lambda m: _SYMBOLS.get(m.group(1), m.group(1)), tex)
+
+
+def plain(text: str) -> str:
+    r"""A figure's label in plain words: each mathtext span ``$...$`` read as a person would say
+    it (Unicode symbols, super- and subscripts written out), spaces and line breaks collapsed.
+
+    >>> plain(r"$\ell$ = (1, 0.5, 0.25) m, $V^2/A$ = 54°, towards $q_B''$")
+    "ℓ = (1, 0.5, 0.25) m, V²/A = 54°, towards qB''"
+    >>> plain(r"$\ddot q_1$ [deg/s$^2$], $\sqrt{\det JJ^T}$, $(q_2^*, q_3^*)$, $10^{-5}$")
+    'd²q1/dt² [deg/s²], √(det JJᵀ), (q2*, q3*), 10⁻⁵'
     """
     import re
 
+    text = re.sub(r"\$([^$]*)\$", lambda m: _tex_plain(m.group(1)), str(text))
+    return "; ".join(" ".join(line.split()) for line in text.splitlines() if line.strip())
+
+
+def _range(axis_label: str, limits) -> str:
+    """``'x0 from -2 to 2 m'`` for the label ``'$x_0$ [m]'`` and the limits ``(-2, 2)``."""
+    import re
+
+    from ..core.formats import number
+
+    label = plain(axis_label)
+    found = re.fullmatch(r"(.*?)\s*\[([^\]]*)\]", label)
+    name, unit = (found.group(1), " " + found.group(2)) if found else (label, "")
+    lo, hi = sorted(float(v) for v in limits)
+    return f"{name} from {number(lo, 2)} to {number(hi, 2)}{unit}"
+
+
+def _panel(axes) -> str:
+    """One panel in words: its title, its own legend's entries, the words written on it, and
+    the range of each labelled axis."""
     parts = []
-    for axis in figure.axes:
-        title = axis.get_title() or " vs ".join(t for t in (axis.get_ylabel(), axis.get_xlabel())
-                                                if t)
-        title = re.sub(r"[$\\{}]", "", title).strip()
-        if title and title not in parts:
-            parts.append(title)
-    if figure.get_suptitle() if hasattr(figure, "get_suptitle") else False:
-        parts.insert(0, figure.get_suptitle())
-    return f"{lead}: " + ("; ".join(parts) or "the arm") + "."
+    titles = [plain(axes.get_title(loc)) for loc in ("left", "center", "right")]
+    title = "; ".join(t for t in titles if t)
+    legend = axes.get_legend()
+    if legend is not None:
+        entries = [plain(t.get_text()) for t in legend.get_texts() if t.get_text()]
+        if entries:
+            parts.append("shows " + "; ".join(entries))
+    words = [plain(t.get_text()) for t in axes.texts if t.get_visible()
+             and any(c.isalpha() for c in t.get_text())]   # not the joints' numbers
+    if words and len(words) <= 12:
+        parts.append("marked " + ", ".join(dict.fromkeys(words)))
+    if axes.axison:
+        ranges = []
+        axis_names = [("horizontal", axes.get_xlabel, axes.get_xlim),
+                      ("vertical", axes.get_ylabel, axes.get_ylim)]
+        if hasattr(axes, "get_zlabel"):
+            axis_names.append(("height", axes.get_zlabel, axes.get_zlim))
+        for _, label, limits in axis_names:
+            if label():
+                ranges.append(_range(label(), limits()))
+        if ranges:
+            parts.append(", ".join(ranges))
+    if axes.get_label() == "<colorbar>" and parts:
+        return "colour scale: " + "; ".join(parts)
+    if title:
+        return f"{title}: " + "; ".join(parts) if parts else title
+    return "; ".join(parts)
+
+
+def figure_alt(figure, lead: str = "Figure, the steps above drawn") -> str:
+    r"""A text alternative of a static figure for its ``<img>``, in plain words (no TeX): its
+    title, then each panel -- its title, what its legend says is drawn, the words written on it
+    and the range of each axis, all read from the objects drawn -- and the figure's own legend.
+
+    >>> from matplotlib.figure import Figure
+    >>> fig = Figure()
+    >>> ax = fig.subplots()
+    >>> _ = ax.plot([0, 1.75], [0, 0], label=r"stretched, $\ell_1 + \ell_2 + \ell_3$ = 1.75 m")
+    >>> _ = ax.set(title="Primary workspace", xlabel="$x_0$ [m]", xlim=(-2, 2))
+    >>> _ = ax.legend()
+    >>> figure_alt(fig, "Figure")
+    'Figure: Primary workspace: shows stretched, ℓ1 + ℓ2 + ℓ3 = 1.75 m; x0 from -2 to 2 m.'
+    """
+    parts = []
+    suptitle = figure.get_suptitle() if hasattr(figure, "get_suptitle") else ""
+    if suptitle:
+        parts.append(plain(suptitle))
+    panels = [p for p in (_panel(ax) for ax in figure.axes if ax.get_visible()) if p]
+    if len(panels) == 1:
+        parts.append(panels[0])
+    else:
+        parts += [f"panel {k}, {p}" for k, p in enumerate(panels, start=1)]
+    entries = [plain(t.get_text()) for legend in figure.legends for t in legend.get_texts()
+               if t.get_text()]
+    if entries:
+        parts.append("key: " + "; ".join(dict.fromkeys(entries)))
+    return f"{lead}: " + (". ".join(parts) or "the arm") + "."

@@ -2,22 +2,28 @@
 same in JupyterLab, Voila, VS Code and Colab), tables with units in their header, and the arm's
 animation.
 
+A table's numbers are written by the formatters of :mod:`planar3r.core.formats`, one per quantity
+(the unit in the column's header, so the formatter is called with ``unit=False``):
+
+>>> from planar3r.core.formats import time
 >>> from planar3r.ui.cells import setup, table
->>> print(table(["joint", "T_i [s]"], [[1, 1.19029], [2, 1.5]], formats=[None, ".4f"]))
+>>> print(table(["joint", "T_i [s]"], [[1, 1.19029], [2, 1.5]], formats=[None, time]))
 joint  T_i [s]
     1   1.1903
-    2   1.5000
+    2      1.5
 """
 
 from __future__ import annotations
 
 import html
+import inspect
 import sys
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 
 import numpy as np
 
+from ..core import formats as _formats
 from . import environment
 
 
@@ -69,28 +75,46 @@ def figure_img(fig) -> str:
     return f'<img src="data:image/png;base64,{data}" alt="{alt}">'
 
 
-def cell(value, spec: str | None = None) -> str:
-    """One table entry as text: ``spec`` formats a number (default ``'.4g'`` for floats), a
-    bool is 'yes' or 'no', anything else its ``str``; a number that rounds to zero shows no
-    minus sign.
+def cell(value, spec=None) -> str:
+    """One table entry as text. ``spec`` is a formatter of :mod:`planar3r.core.formats`
+    (``formats.time``, ``formats.angle``: called with ``unit=False``, the header holding the
+    unit) or any function of the value, or a format spec string; without one, a number is
+    written by :func:`planar3r.core.formats.number` (4 decimals, no trailing zeros, never -0).
+    A bool is 'yes' or 'no', a string itself.
 
-    >>> [cell(-0.0001, ".2f"), cell(np.True_), cell(3), cell("q_B'"), cell(2.0 / 3)]
-    ['0.00', 'yes', '3', "q_B'", '0.6667']
+    >>> from planar3r.core import formats
+    >>> [cell(-0.0001), cell(np.True_), cell(3), cell("q_B'"), cell(2.0 / 3), cell(1.5)]
+    ['-0.0001', 'yes', '3', "q_B'", '0.6667', '1.5']
+    >>> [cell(np.pi / 2, formats.angle), cell(1.19029, formats.time), cell(-1e-17, formats.angle)]
+    ['90', '1.1903', '0']
     """
     if isinstance(value, (bool, np.bool_)):
         return "yes" if value else "no"
     if isinstance(value, str):
         return value
-    if spec is None and isinstance(value, int):
+    if callable(spec):
+        return spec(value, unit=False) if _takes_unit(spec) else str(spec(value))
+    if spec is None and isinstance(value, (int, np.integer)):
         return str(value)
     try:
         number = float(value)
     except (TypeError, ValueError):
         return str(value)
-    text = format(number, spec or ".4g")
+    if spec is None:
+        return _formats.number(number)
+    text = format(number, spec)
     if text.startswith("-") and float(text) == 0:
         text = text[1:]
     return text
+
+
+def _takes_unit(formatter) -> bool:
+    """Whether ``formatter`` has a ``unit`` keyword (the formatters of :mod:`planar3r.core.formats`
+    do)."""
+    try:
+        return "unit" in inspect.signature(formatter).parameters
+    except (TypeError, ValueError):  # pragma: no cover - builtins without a signature
+        return False
 
 
 @dataclass(frozen=True)
@@ -152,8 +176,10 @@ class Table:
 
 def table(header: Sequence[str], rows: Iterable[Sequence], formats: Sequence | None = None,
           title: str = "") -> Table:
-    """A :class:`Table` of ``rows`` under ``header``; ``formats`` gives one format spec per
-    column (``None``: the default of :func:`cell`).
+    """A :class:`Table` of ``rows`` under ``header``; ``formats`` gives each column its
+    formatter -- one of :mod:`planar3r.core.formats` for a quantity (given in the package's
+    units: an angle in rad is shown in degrees), any function, or a format spec -- or ``None``
+    for the default of :func:`cell`.
 
     Raises
     ------
@@ -162,9 +188,10 @@ def table(header: Sequence[str], rows: Iterable[Sequence], formats: Sequence | N
 
     Examples
     --------
-    >>> t = table(["case", "Delta [deg]"], [["a", 90.0], ["c", 53.130102]], [None, ".2f"])
+    >>> from planar3r.core.formats import angle
+    >>> t = table(["case", "Δ [deg]"], [["a", np.pi / 2], ["c", 0.927295218]], [None, angle])
     >>> t.rows
-    (('a', '90.00'), ('c', '53.13'))
+    (('a', '90'), ('c', '53.13'))
     """
     header = tuple(str(h) for h in header)
     formats = [None] * len(header) if formats is None else list(formats)
@@ -180,17 +207,39 @@ def table(header: Sequence[str], rows: Iterable[Sequence], formats: Sequence | N
     return Table(header, tuple(out), title)
 
 
+#: The player's button icons, drawn with characters instead of a web font (matplotlib's player
+#: asks a CDN for Font Awesome, which fails offline); each button keeps its own name.
+_PLAYER_ICONS = {"fa-minus": "−", "fa-fast-backward": "⏮", "fa-step-backward": "◂|",
+                 "fa-play fa-flip-horizontal": "◀", "fa-pause": "⏸", "fa-play": "▶",
+                 "fa-step-forward": "|▸", "fa-fast-forward": "⏭", "fa-plus": "+"}
+
+
 def animation(arm, motion, frames: int = 31):
-    """The arm moving along ``motion``, as an HTML player stored in the notebook (it plays on
-    GitHub and without a kernel too); under a test, 10 frames instead of ``frames``."""
+    """The arm moving along ``motion``, as an HTML player stored in the notebook: it plays
+    without a kernel wherever the notebook's JavaScript runs (JupyterLab, VS Code, a browser);
+    where scripts do not run (GitHub's preview) the player is still and shows its first frame.
+    Under a test, 10 frames instead of ``frames``. Nothing is asked of the internet."""
+    import re
+
     from IPython.display import HTML
 
+    from ..core.formats import time, vector
     from ..plotting import motion_animation
 
     anim = motion_animation(arm, motion, frames=10 if environment.UNDER_TEST else frames)
-    # matplotlib's player: its frame slider gets a name, its picture a text alternative.
-    page = anim.to_jshtml().replace(
-        '<input id="_anim_slider', '<input aria-label="animation frame" id="_anim_slider')
-    page = page.replace('<img id="_anim_img', '<img alt="the arm moving along the motion, '
-                        'frame by frame" id="_anim_img')
+    page = anim.to_jshtml()
+    page = re.sub(r'<link rel="stylesheet"\s+href="[^"]*font-awesome[^"]*">', "", page)
+    for icon, text in _PLAYER_ICONS.items():
+        page = page.replace(f'<i class="fa {icon}"></i>',
+                            f'<span aria-hidden="true">{text}</span>')
+    # its frame slider gets a name, its picture a text alternative and the first frame as src
+    first = re.search(r'frames\[0\] = "(data:image/png;base64,[^"]*)"', page)
+    alt = html.escape(
+        f"the arm moving from {vector(motion.q_start)} to "
+        f"{vector(motion.q_start + motion.delta)} in {time(motion.T)}, frame by frame "
+        "(the player's slider and buttons step through the frames)", quote=True)
+    src = f' src="{first.group(1)}"' if first else ""
+    page = page.replace('<input id="_anim_slider',
+                        '<input aria-label="animation frame" id="_anim_slider')
+    page = page.replace('<img id="_anim_img', f'<img alt="{alt}"{src} id="_anim_img')
     return HTML(page)
