@@ -214,7 +214,7 @@ _PLAYER_ICONS = {"fa-minus": "−", "fa-fast-backward": "⏮", "fa-step-backward
                  "fa-step-forward": "|▸", "fa-fast-forward": "⏭", "fa-plus": "+"}
 
 
-def animation(arm, motion, frames: int = 31):
+def animation(arm, motion, frames: int = 25):
     """The arm moving along ``motion``, as an HTML player stored in the notebook: it plays
     without a kernel wherever the notebook's JavaScript runs (JupyterLab, VS Code, a browser);
     where scripts do not run (GitHub's preview) the player is still and shows its first frame.
