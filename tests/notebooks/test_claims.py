@@ -26,11 +26,11 @@ import pytest
 from planar3r import Planar3R, exam, plan_rest_to_rest, timed_profile
 from planar3r.core.manipulability import (
     critical_points,
+    gradient_and_hessian_of_squared,
     grid_maximum,
     manipulability_grid,
     max_manipulability,
 )
-from planar3r.core.manipulability import gradient_and_hessian_of_squared
 from planar3r.core.trajectory import (
     coordinated_motion,
     displacement_fractions,
@@ -571,7 +571,6 @@ def test_03_the_morse_count_holds_for_arms_whose_critical_points_are_non_degener
 def test_03_problem_answers_are_the_packages():
     assert round(max_manipulability(1.5, 1.5, 1.5).value, 4) == 5.9279
     best = max_manipulability(*ARM.lengths)
-    from planar3r.core.manipulability import gradient_and_hessian_of_squared
     _, K2 = gradient_and_hessian_of_squared(*ARM.lengths, *best.configurations[0])
     kappa1 = np.linalg.eigvalsh(K2 / (2 * best.value))[0]
     assert round(kappa1, 3) == -0.943
@@ -586,7 +585,7 @@ def test_03_problem_answers_are_the_packages():
 
 
 def test_04_the_coordinated_joints_1_and_3_are_slowed_and_the_animation_claims_no_github():
-    from planar3r.core.trajectory import SLOWED, coordinated_motion
+    from planar3r.core.trajectory import SLOWED
     plan = plan_rest_to_rest(ARM, exam.R_A, exam.R_B, np.radians(V_DEG), np.radians(A_DEG))
     m = coordinated_motion(plan.best.q_start, plan.best.q_goal, np.radians(V_DEG),
                            np.radians(A_DEG))
@@ -606,8 +605,6 @@ def test_04_the_coordinated_joints_1_and_3_are_slowed_and_the_animation_claims_n
 
 
 def test_04_the_straight_line_takes_what_the_text_says_and_keeps_its_path():
-    from planar3r.core.trajectory import coordinated_motion, displacement_fractions, \
-        straight_line_motion
     V, A = np.radians(V_DEG), np.radians(A_DEG)
     plan = plan_rest_to_rest(ARM, exam.R_A, exam.R_B, V, A)
     q_a, (q_b1, q_b2) = plan.best.q_start, plan.q_goal_solutions
@@ -663,7 +660,6 @@ def test_04_problem_answers_are_the_packages():
         m = plan_rest_to_rest(ARM, exam.R_A, exam.R_B, np.radians([90, v2, 60]),
                               np.radians(A_DEG)).candidates[1]
         assert m.T == pytest.approx(1.5)
-    from planar3r.core.trajectory import straight_line_motion
     line = straight_line_motion(plan.best.q_start, plan.q_goal_solutions[0], np.radians(V_DEG),
                                 np.radians([150, 240, 240]))
     assert line.T == pytest.approx(1.75)
