@@ -10,25 +10,27 @@ import os
 import sys
 import time
 
-from . import baseline, browser, grid, hub, machine, notebooks, present, sliders
+from . import baseline, browser, grading, grid, hub, machine, notebooks, present, sliders
 from .timing import Row, markdown_table
 
 
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(prog="python -m benchmarks", description=__doc__)
     parser.add_argument("--quick", action="store_true",
-                        help="fewer repeats, no 2000 x 2000 grid, no nbval run, no browser "
-                             "and no hub (a smoke test; with --only present: notebook 01 "
-                             "only; with --only hub: 10 students only)")
+                        help="fewer repeats, no 2000 x 2000 grid, no nbval run, no browser, "
+                             "no hub and no grading (a smoke test; with --only present: notebook "
+                             "01 only; with --only hub: 10 students only; with --only grading: a "
+                             "class of 60)")
     parser.add_argument("--only",
-                        choices=["grid", "sliders", "notebooks", "present", "browser", "hub"],
+                        choices=["grid", "sliders", "notebooks", "present", "browser", "hub",
+                                 "grading"],
                         action="append",
                         help="measure only these groups of rows (repeatable)")
     parser.add_argument("--nbval-repeats", type=int, default=1, metavar="N",
                         help="how many times to re-execute the notebooks (default 1)")
     args = parser.parse_args(argv)
-    groups = args.only or ["grid", "sliders"] + ([] if args.quick else ["notebooks", "present",
-                                                                          "browser", "hub"])
+    groups = args.only or ["grid", "sliders"] + ([] if args.quick else [
+        "notebooks", "present", "browser", "hub", "grading"])
 
     command = "python -m benchmarks" + "".join(f" {a}" for a in (argv or sys.argv[1:]))
     # the machine first: every timing row is also given as a multiple of this baseline, and the
@@ -58,6 +60,8 @@ def main(argv: list[str] | None = None) -> int:
         rows += browser.rows(quick=args.quick)
     if "hub" in groups:
         rows += hub.rows(quick=args.quick)
+    if "grading" in groups:
+        rows += grading.rows(quick=args.quick)
     print(markdown_table(rows, base.ms))
     about = {
         "sliders": "slider rows: the callback a slider change triggers, recomputation, Agg "
@@ -68,6 +72,8 @@ def main(argv: list[str] | None = None) -> int:
                    "(see benchmarks/browser.py)",
         "hub": "hub rows: this repository's deploy/ recipe on one JupyterHub on this machine, "
                "the local-process spawner, memory as PSS (see benchmarks/hub.py)",
+        "grading": "grading rows: a roster's class graded by `grade_folder`, honest notebooks "
+                   "beside 64 MB ones built to be slow (see benchmarks/grading.py)",
     }
     print(f"\nload average at the end: {machine.load_average()}; "
           f"benchmark wall time {time.perf_counter() - start:.0f} s. Every time column is "

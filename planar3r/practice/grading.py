@@ -16,7 +16,8 @@ from pathlib import Path
 from ..core.formats import number, percentage
 from ..exam import DataError, ExamData
 from ..exam.variant import draw_variant
-from .checking import verdicts, verdicts_against
+from .checking import verdicts as verdicts  # its name here before
+from .checking import verdicts_against
 from .csvsafe import csv_text, read_dicts
 from .escaping import markdown_text
 from .files import PRIVATE_MODE, keep_aside, write_atomically
@@ -154,14 +155,16 @@ def grade_notebook(raw: bytes | None, student: str, data: ExamData,
     ``data``."""
     if raw is None:
         return Row(student, dict.fromkeys(NAMES, "missing"), NOT_HANDED_IN)
+    notes: list[str] = []
     try:
-        answers, owner = read_notebook(raw)
+        answers, owner = read_notebook(raw, notes)
     except NotebookError as error:
         return Row(student, dict.fromkeys(NAMES, "unreadable"), str(error))
-    marks, hints, problems, reasons = {}, {}, [], {}
+    marks, hints, problems, reasons = {}, {}, list(notes), {}
     if owner is not None and owner != student:
         problems.append(f"the notebook says it is {owner!r}'s (graded as {student}'s)")
     given = {name: a.value for name, a in answers.items() if a.status == "value"}
+    written = {name: a.text for name, a in answers.items() if a.status == "value" and a.text}
     if not given:
         checked = {}
     elif key is not None:
@@ -169,9 +172,9 @@ def grade_notebook(raw: bytes | None, student: str, data: ExamData,
             truth = truth_from_key(data, key)
         except (ValueError, TypeError, KeyError, DataError):
             truth = truth_of(data)
-        checked = {v.name: v for v in verdicts_against(truth, given)}
+        checked = {v.name: v for v in verdicts_against(truth, given, written)}
     else:
-        checked = {v.name: v for v in verdicts(data, **given)}
+        checked = {v.name: v for v in verdicts_against(truth_of(data), given, written)}
     for name in NAMES:
         answer = answers[name]
         if answer.status == "value":
