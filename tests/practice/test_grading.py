@@ -191,7 +191,7 @@ def test_the_summary_is_printed_and_written_beside_grades_csv_with_a_chart(grade
     # scores handed in: s001 8, s002 8, s003 3, s004 0, s005 0, s006 6, s007 0
     assert ("mean 3.6, median 3, lowest 0, highest 8, standard deviation 3.46"
             in markdown), markdown
-    assert "Most common hints" in markdown and "add up the link lengths" in markdown
+    assert "Most common hints" in markdown and "takes it farthest" in markdown
     assert "![Share of the class right per answer](grades.png)" in markdown
     assert (folder / "grades.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     for line in ("| `r1` | 3 of 7 |", "Most common hints", "intruder"):
