@@ -97,9 +97,9 @@ CRITICAL_MERGE_RAD = 1e-6
 #: Whether a critical point's ``q2`` is zero (then ``q3`` orders a symmetric pair), in rad.
 CRITICAL_ZERO_RAD = 1e-9
 
-#: The gradient norm at which BFGS stops polishing the grid's best point of ``H^2 / H_grid^2``
-#: (dimensionless, per rad): below the round-off of ``H^2`` itself, so it stops at the true
-#: maximum to float precision (or after its iteration limit).
+#: The gradient norm at which Newton's method stops polishing the grid's best point of
+#: ``H^2 / H_grid^2`` (dimensionless, per rad): below the round-off of ``H^2`` itself, so it stops
+#: at the true maximum to float precision (or once no step makes ``H^2`` grow).
 MAXIMISER_GTOL = 1e-14
 
 #: Whether ``H`` at a configuration is zero -- a singular configuration -- as a fraction of the

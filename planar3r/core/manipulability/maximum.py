@@ -1,5 +1,5 @@
-"""The global maximum of ``H`` (the bonus exercise): the exam's grid, then a quasi-Newton ascent;
-and the best point of a shifted grid against the exact maximiser."""
+"""The global maximum of ``H`` (the bonus exercise): the exam's grid, then a Newton ascent with
+the analytic Hessian; and the best point of a shifted grid against the exact maximiser."""
 
 from __future__ import annotations
 
@@ -48,12 +48,14 @@ class ManipulabilityMaximum:
 def max_manipulability(
     l1: float, l2: float, l3: float, step: float = GRID_STEP
 ) -> ManipulabilityMaximum:
-    """Global maximum of ``H(q2, q3)``: the best point of a grid, refined by ``scipy.optimize``.
+    """Global maximum of ``H(q2, q3)``: the best point of a grid, refined by Newton's method.
 
     The grid (step ``step`` rad over [-pi, pi]^2, the exam's 0.02 by default) finds the basin
-    of the global maximum; a quasi-Newton ascent on ``H^2`` with its analytic gradient then
-    converges to the maximiser to machine precision. Symmetry ``H(q2, q3) = H(-q2, -q3)`` gives
-    the second maximiser.
+    of the global maximum; a Newton ascent on ``H^2`` with its analytic gradient and Hessian
+    (:func:`_ascend`: a step halved until ``H^2`` grows, the gradient's direction where the
+    Hessian is not negative definite) then converges to the maximiser to machine precision.
+    Symmetry ``H(q2, q3) = H(-q2, -q3)`` gives the second maximiser. (numpy alone: SciPy's
+    optimiser cost a live explorer's kernel 30 MB and a notebook's start a second.)
 
     Parameters
     ----------
@@ -79,8 +81,6 @@ def max_manipulability(
     >>> best.accuracy < 1e-8
     True
     """
-    from scipy import optimize  # here, not at import: it is most of a command's start-up time
-
     l1, l2, l3 = link_lengths(l1, l2, l3)
     scale = arm_scale(l1, l2, l3)
     if scale != 1.0:  # computed at size 1 (exactly: a power of two), H scaled back as length^2
@@ -93,16 +93,8 @@ def max_manipulability(
     i, j = np.unravel_index(np.argmax(grid), grid.shape)
     start = np.array([axis[i], axis[j]])
     scale = max(float(grid[i, j]), np.finfo(float).tiny)
-
-    def negative(q):
-        return -float(manipulability_squared(l1, l2, l3, q[0], q[1])) / scale
-
-    def negative_gradient(q):
-        return -derivatives_of_squared(l1, l2, l3, q[0], q[1])[1] / scale
-
-    result = optimize.minimize(negative, start, jac=negative_gradient, method="BFGS",
-                               options={"gtol": MAXIMISER_GTOL, "maxiter": 500})
-    q_best = result.x if -result.fun >= grid[i, j] / scale else start
+    q_best, f_best = _ascend(l1, l2, l3, start, scale)
+    q_best = q_best if f_best >= grid[i, j] else start
     h_best = float(np.sqrt(manipulability_squared(l1, l2, l3, *q_best)))
     accuracy = _newton_gain(l1, l2, l3, q_best, h_best)
     q_best = wrap(q_best)
@@ -111,6 +103,39 @@ def max_manipulability(
     configurations = np.array([q_best, -q_best])
     grid_best = float(np.sqrt(grid[i, j]))
     return ManipulabilityMaximum(h_best, configurations, float(accuracy), grid_best, start)
+
+
+def _ascend(l1: float, l2: float, l3: float, start: np.ndarray, scale: float,
+            max_steps: int = 200) -> tuple[np.ndarray, float]:
+    """The maximiser of ``H^2`` near ``start`` and ``H^2`` there, by Newton's method on
+    ``H^2 / scale``: the Newton step where the Hessian is negative definite, else the gradient
+    (as long as the Newton step in rad), each halved until ``H^2`` grows; until the scaled
+    gradient is below :data:`planar3r.core.tolerances.MAXIMISER_GTOL` (or nothing grows)."""
+    q = np.array(start, dtype=float)
+    f, g, hessian = derivatives_of_squared(l1, l2, l3, q[0], q[1])
+    f, g, hessian = float(f) / scale, g / scale, hessian / scale
+    for _ in range(max_steps):
+        if np.max(np.abs(g)) <= MAXIMISER_GTOL:
+            break
+        try:
+            step = np.linalg.solve(hessian, -g)
+        except np.linalg.LinAlgError:
+            step = np.full(2, np.nan)
+        if not (np.all(np.isfinite(step)) and g @ step > 0
+                and np.all(np.linalg.eigvalsh(hessian) < 0)):
+            step = g * min(1.0, 0.1 / max(float(np.max(np.abs(g))), np.finfo(float).tiny))
+        for _ in range(60):  # halved until H^2 grows
+            q_new = q + step
+            f_new = float(manipulability_squared(l1, l2, l3, q_new[0], q_new[1])) / scale
+            if f_new > f:
+                break
+            step = step / 2
+        else:
+            break  # nothing grows any more: at the maximum to round-off
+        q = q_new
+        f, g, hessian = derivatives_of_squared(l1, l2, l3, q[0], q[1])
+        f, g, hessian = float(f) / scale, g / scale, hessian / scale
+    return q, f * scale
 
 
 def _newton_gain(l1: float, l2: float, l3: float, q: np.ndarray, h: float) -> float:

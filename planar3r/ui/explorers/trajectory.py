@@ -348,7 +348,8 @@ class TrajectoryExplorer(Explorer):
                 title.set_text(f"joint {i + 1}\n" + (" " if motion is not None else "no motion"))
             else:
                 j = shown.times.joints[i]
-                title.set_text(f"joint {i + 1}: case {j.case}\n$T_{i + 1}$ = {time(j.profile.T)}")
+                # T with a subscript digit, not mathtext: a new value would be parsed anew
+                title.set_text(f"joint {i + 1}: case {j.case}\nT{'₁₂₃'[i]} = {time(j.profile.T)}")
         self.time_text.set_text(f"T = {time(T)}")
 
     # -- readout -----------------------------------------------------------------------------

@@ -1,0 +1,84 @@
+"""The live figure's frames as the page decodes them itself (``planar3r.ui.canvas.FRAME_SCRIPT``:
+its own inflate, instead of loading each frame as an image): in Chromium, every frame the canvas
+encodes -- full frames, diff frames cut to their change, runs of unchanged pixels of every
+length, zlib's fixed, dynamic and stored blocks -- decodes to exactly the pixels encoded, and a
+PNG that is not one of them is left to the browser."""
+
+from __future__ import annotations
+
+import base64
+import io
+import zlib
+
+import numpy as np
+import pytest
+from PIL import Image
+
+from planar3r.ui import canvas
+
+pytestmark = pytest.mark.browser
+
+#: In the page: decode each base64 PNG with the frame script's decoder; its pixels, base64.
+DECODE = """pngs => pngs.map(text => {
+    const bytes = Uint8Array.from(atob(text), c => c.charCodeAt(0));
+    const frame = window.__planar3rFrames.decode(bytes);
+    if (!frame) return null;
+    let binary = '';
+    const data = new Uint8Array(frame.data.buffer);
+    for (let i = 0; i < data.length; i += 32768)
+        binary += String.fromCharCode.apply(null, data.subarray(i, i + 32768));
+    return [frame.width, frame.height, btoa(binary)];
+})"""
+
+
+def frames(monkeypatch) -> list[tuple[bytes, np.ndarray]]:
+    """(PNG, the RGBA pixels it must decode to) for frames of every kind."""
+    monkeypatch.setattr(canvas, "ZERO_RUN", 256)
+    monkeypatch.setattr(canvas, "_ZERO_BLOCK", 3000)
+    rng = np.random.default_rng(31)
+    out = []
+    for k in range(24):
+        height, width = rng.integers(1, 120, size=2)
+        old = rng.integers(0, 2**32, size=(height, width), dtype=np.uint32) | 0xFF000000
+        if k % 3 == 0:  # flat colour, as a figure mostly is
+            old[:] = 0xFFFFFFFF
+        changed = rng.random((height, width)) < [0.001, 0.02, 0.3, 1.0][k % 4]
+        if k % 5 == 1:
+            changed[:] = False
+            changed[height // 3:, width // 2:] = True
+        new = np.where(changed, rng.integers(0, 2**32, size=(height, width), dtype=np.uint32)
+                       | 0xFF000000, old)
+        changed = new != old
+        png = canvas.diff_png(new, changed)
+        out.append((png, np.asarray(Image.open(io.BytesIO(png)))))
+        full = canvas.png_bytes(new.view(np.uint8).reshape(height, width, 4), level=k % 10)
+        out.append((full, np.asarray(Image.open(io.BytesIO(full)))))
+    return out
+
+
+def test_the_page_decodes_every_kind_of_frame_to_exactly_its_pixels(page_watch, monkeypatch):
+    page = page_watch.page
+    page.set_content("<html><body></body></html>")
+    page.evaluate(canvas.FRAME_SCRIPT)
+    cases = frames(monkeypatch)
+    # stored blocks too: a frame compressed at level 0
+    pixels = np.random.default_rng(2).integers(0, 256, size=(7, 9, 4), dtype=np.uint8)
+    rows = np.zeros((7, 1 + 36), dtype=np.uint8)
+    rows[:, 1:] = pixels.reshape(7, 36)
+    stored = canvas._png(9, 7, zlib.compress(rows.tobytes(), 0))
+    cases.append((stored, pixels))
+    decoded = page.evaluate(DECODE, [base64.b64encode(png).decode() for png, _ in cases])
+    for (png, expected), got in zip(cases, decoded, strict=True):
+        assert got is not None, "a frame of planar3r.ui.canvas was not decoded"
+        width, height, data = got
+        array = np.frombuffer(base64.b64decode(data), dtype=np.uint8).reshape(height, width, 4)
+        np.testing.assert_array_equal(array, expected)
+
+
+def test_a_png_that_is_not_a_frame_is_left_to_the_browser(page_watch):
+    page = page_watch.page
+    page.set_content("<html><body></body></html>")
+    page.evaluate(canvas.FRAME_SCRIPT)
+    buffer = io.BytesIO()
+    Image.fromarray(np.full((4, 5, 4), 200, dtype=np.uint8)).save(buffer, format="png")
+    assert page.evaluate(DECODE, [base64.b64encode(buffer.getvalue()).decode()]) == [None]
