@@ -10,7 +10,7 @@ import os
 import sys
 import time
 
-from . import baseline, browser, grid, hub, machine, notebooks, present, sliders
+from . import baseline, browser, grid, hub, machine, memory, notebooks, present, sliders
 from .timing import Row, markdown_table
 
 
@@ -21,7 +21,8 @@ def main(argv: list[str] | None = None) -> int:
                              "and no hub (a smoke test; with --only present: notebook 01 "
                              "only; with --only hub: 10 students only)")
     parser.add_argument("--only",
-                        choices=["grid", "sliders", "notebooks", "present", "browser", "hub"],
+                        choices=["grid", "sliders", "memory", "notebooks", "present", "browser",
+                                 "hub"],
                         action="append",
                         help="measure only these groups of rows (repeatable)")
     parser.add_argument("--nbval-repeats", type=int, default=1, metavar="N",
@@ -31,8 +32,8 @@ def main(argv: list[str] | None = None) -> int:
                              "a notebook's and make present's)")
     args = parser.parse_args(argv)
     scales = tuple(float(s) for s in args.scales.split(","))
-    groups = args.only or ["grid", "sliders"] + ([] if args.quick else ["notebooks", "present",
-                                                                          "browser", "hub"])
+    groups = args.only or ["grid", "sliders"] + ([] if args.quick else [
+        "memory", "notebooks", "present", "browser", "hub"])
 
     command = "python -m benchmarks" + "".join(f" {a}" for a in (argv or sys.argv[1:]))
     # the machine first: every timing row is also given as a multiple of this baseline, and the
@@ -54,6 +55,8 @@ def main(argv: list[str] | None = None) -> int:
         rows += grid.rows(quick=args.quick)
     if "sliders" in groups:
         rows += sliders.rows(quick=args.quick, scales=scales)
+    if "memory" in groups:
+        rows += memory.rows(quick=args.quick)
     if "notebooks" in groups:
         rows += notebooks.rows(repeats=args.nbval_repeats)
     if "present" in groups:

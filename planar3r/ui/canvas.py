@@ -211,7 +211,23 @@ def frames_json(since: float = 0.0) -> str:
 
 
 #: How many bytes of rendered texts a live figure's renderer keeps (:func:`renderer_class`).
-TEXT_CACHE_BYTES = 4 << 20
+TEXT_CACHE_BYTES = 2 << 20
+
+
+def release_memory() -> None:
+    """Give the memory a figure's construction left behind back to the system: Python's cyclic
+    garbage collected, then the C library's free memory returned (glibc's ``malloc_trim``;
+    elsewhere nothing). A kernel keeps only what its explorer uses: a few MB less per seat."""
+    import ctypes
+    import gc
+    import sys
+
+    gc.collect()
+    if sys.platform.startswith("linux"):
+        try:
+            ctypes.CDLL("libc.so.6").malloc_trim(0)
+        except (OSError, AttributeError):  # not glibc (musl): nothing to trim
+            pass
 
 
 @functools.cache

@@ -69,7 +69,7 @@ from matplotlib.artist import Artist
 # which tests patch), not its own.
 from ..core._checks import positive_scalar as positive_scalar
 from . import a11y
-from .canvas import live_figure, width_fraction
+from .canvas import live_figure, release_memory, width_fraction
 from .environment import app_mode, display_scale
 from .layers import LayeredCanvas
 from .markup import figure_html, html_table, question_html, text
@@ -244,6 +244,7 @@ class Explorer:
         for name, control in controls.items():
             refuse_outside_range(name, control)
             control.observe(lambda change, name=name: self._on_change(name), names="value")
+        release_memory()  # what building the figure left behind
 
     # -- what subclasses write -------------------------------------------------------------
     def build(self) -> None:

@@ -68,7 +68,7 @@ def test_the_page_decodes_every_kind_of_frame_to_exactly_its_pixels(page_watch, 
     stored = canvas._png(9, 7, zlib.compress(rows.tobytes(), 0))
     cases.append((stored, pixels))
     decoded = page.evaluate(DECODE, [base64.b64encode(png).decode() for png, _ in cases])
-    for (png, expected), got in zip(cases, decoded, strict=True):
+    for (_, expected), got in zip(cases, decoded, strict=True):
         assert got is not None, "a frame of planar3r.ui.canvas was not decoded"
         width, height, data = got
         array = np.frombuffer(base64.b64decode(data), dtype=np.uint8).reshape(height, width, 4)

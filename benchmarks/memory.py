@@ -1,0 +1,140 @@
+"""Rows 6: what a seat costs in memory -- a kernel's PSS (proportional set size: its private
+pages, and its share of the pages it shares with other processes), from ``/proc/<pid>/smaps_rollup``
+(Linux).
+
+- **A notebook's kernel** (JupyterLab's, SCALE 1): a fresh IPython kernel (jupyter_client,
+  ``python3``, ipc sockets in a short temporary folder), its PSS when started, after the
+  notebook's set-up cell (its first code cell) and after its explorer's cell (the one shown in
+  the app), answers shown as in JupyterLab. Targets (issue #31): 60 MB.
+- **A Voila app's kernel**: ``make present NB=.. POOL=1`` (its defaults: SCALE 1.5), the pool's
+  kernel once it ran the notebook (``present: ready``), before a page took it. Target: 70 MB.
+
+PSS depends on what else runs (a page shared by ten kernels counts a tenth in each): the rows are
+this machine's, with the load average in the header. Memory is not a time: the budgets are judged
+on the MB as measured, not on a multiple of the baseline.
+"""
+
+from __future__ import annotations
+
+import os
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+import nbformat
+
+from planar3r.ui.collection import NOTEBOOKS
+
+from .timing import Budget, Row
+
+ROOT = Path(__file__).resolve().parents[1]
+
+#: Issue #31's targets, MB of PSS.
+NOTEBOOK_TARGET_MB, APP_TARGET_MB = 60.0, 70.0
+
+
+def pss_mb(pid: int) -> float:
+    """The PSS of process ``pid``, MB (``/proc/<pid>/smaps_rollup``)."""
+    for line in Path(f"/proc/{pid}/smaps_rollup").read_text().splitlines():
+        if line.startswith("Pss:"):
+            return int(line.split()[1]) / 1024
+    raise OSError(f"no Pss in /proc/{pid}/smaps_rollup")
+
+
+def _cells(entry) -> tuple[str, str]:
+    """A notebook's set-up cell and the app's cell that makes its explorer."""
+    nb = nbformat.read(ROOT / "notebooks" / entry.filename, as_version=4)
+    code = [c for c in nb.cells if c.cell_type == "code" and c.source.strip()]
+    name = entry.explorer.split(":")[1]
+    explorer = next(c.source for c in code if f"{name}(" in c.source
+                    and "hide-in-app" not in c.metadata.get("tags", []))
+    return code[0].source, explorer
+
+
+def notebook_kernel(entry, folder: Path) -> list[float]:
+    """PSS (MB) of a fresh kernel: started, after the set-up cell, after the explorer's."""
+    from jupyter_client import KernelManager
+
+    env = {k: v for k, v in os.environ.items()
+           if k not in ("MPLBACKEND", "PLANAR3R_SCALE", "PLANAR3R_UNDER_TEST")}
+    manager = KernelManager(kernel_name="python3", transport="ipc",
+                            connection_file=str(folder / f"kernel-{entry.number}.json"))
+    manager.start_kernel(env=env, cwd=str(ROOT / "notebooks"))
+    client = manager.client()
+    try:
+        client.start_channels()
+        client.wait_for_ready(timeout=300)
+        pid = manager.provisioner.pid
+        sizes = [pss_mb(pid)]
+        for source in _cells(entry):
+            reply = client.execute_interactive(source, timeout=600, output_hook=lambda m: None)
+            if reply["content"]["status"] != "ok":
+                raise RuntimeError(f"notebook {entry.number}: a cell failed: {reply['content']}")
+            sizes.append(pss_mb(pid))
+        return sizes
+    finally:
+        client.stop_channels()
+        manager.shutdown_kernel(now=True)
+
+
+def app_kernel(entry, base: Path) -> tuple[float, float]:
+    """PSS (MB) of ``make present NB=..``'s pool kernel once it ran the notebook, and the time
+    it took to be ready (s)."""
+    sys.path.insert(0, str(ROOT / "tests"))
+    from support import browser as bs
+    from support import present as ps
+
+    env = ps.present_env(bs.isolated_env(base / f"jupyter-{entry.number}"))
+    started = time.monotonic()
+    server = ps.start_present(entry.number, env, base, "POOL=1", port=bs.free_port())
+    try:
+        server.wait_ready(timeout=600)
+        ready = time.monotonic() - started
+        pids = [int(p.name) for p in Path("/proc").glob("[0-9]*")
+                if _mentions(p, server.kernel_marker) and _is_kernel(p)]
+        if len(pids) != 1:
+            raise RuntimeError(f"{len(pids)} kernels found for make present NB={entry.number}")
+        return pss_mb(pids[0]), ready
+    finally:
+        server.stop()
+
+
+def _mentions(proc: Path, marker: str) -> bool:
+    try:
+        return marker in (proc / "cmdline").read_bytes().decode(errors="replace")
+    except OSError:
+        return False
+
+
+def _is_kernel(proc: Path) -> bool:
+    try:
+        return b"ipykernel" in (proc / "cmdline").read_bytes()
+    except OSError:
+        return False
+
+
+def rows(quick: bool = False) -> list[Row]:
+    """Per notebook: the notebook kernel's PSS after its set-up and its explorer, and the app's
+    kernel's (``--quick``: notebook 01 only)."""
+    if not Path("/proc/self/smaps_rollup").exists():
+        return [Row("memory per seat", [], "MB", note="not measured: needs Linux's /proc")]
+    out = []
+    entries = NOTEBOOKS[:1] if quick else NOTEBOOKS
+    with tempfile.TemporaryDirectory(prefix="p3r-mem-", dir="/tmp") as folder:
+        base = Path(folder)
+        for entry in entries:
+            label = f"{entry.number} `{entry.explorer.split(':')[1]}`"
+            started, setup, explorer = notebook_kernel(entry, base)
+            out.append(Row(f"memory, {label}: a notebook's kernel after its set-up", [setup],
+                           "MB", note=f"PSS; the kernel alone {started:.0f} MB"))
+            out.append(Row(f"memory, {label}: a notebook's kernel after its explorer",
+                           [explorer], "MB", Budget(NOTEBOOK_TARGET_MB),
+                           note="PSS, SCALE 1, answers shown (JupyterLab)"))
+            pss, ready = app_kernel(entry, base)
+            out.append(Row(f"memory, {label}: a Voila app's kernel (`make present`)", [pss],
+                           "MB", Budget(APP_TARGET_MB),
+                           note=f"PSS of the pool's kernel once it ran the notebook (SCALE "
+                                f"1.5; POOL=1 ready after {ready:.1f} s)"))
+            print(f"memory: {entry.number} measured", file=sys.stderr)
+    return out
