@@ -10,7 +10,7 @@ import os
 import sys
 import time
 
-from . import baseline, browser, grading, grid, hub, machine, notebooks, present, sliders
+from . import baseline, browser, grading, grid, hub, machine, memory, notebooks, present, sliders
 from .timing import Row, markdown_table
 
 
@@ -22,8 +22,8 @@ def main(argv: list[str] | None = None) -> int:
                              "01 only; with --only hub: 10 students only; with --only grading: a "
                              "class of 60)")
     parser.add_argument("--only",
-                        choices=["grid", "sliders", "notebooks", "present", "browser", "hub",
-                                 "grading"],
+                        choices=["grid", "sliders", "memory", "notebooks", "present", "browser",
+                                 "hub", "grading"],
                         action="append",
                         help="measure only these groups of rows (repeatable)")
     parser.add_argument("--nbval-repeats", type=int, default=1, metavar="N",
@@ -34,7 +34,7 @@ def main(argv: list[str] | None = None) -> int:
     args = parser.parse_args(argv)
     scales = tuple(float(s) for s in args.scales.split(","))
     groups = args.only or ["grid", "sliders"] + ([] if args.quick else [
-        "notebooks", "present", "browser", "hub", "grading"])
+        "memory", "notebooks", "present", "browser", "hub", "grading"])
 
     command = "python -m benchmarks" + "".join(f" {a}" for a in (argv or sys.argv[1:]))
     # the machine first: every timing row is also given as a multiple of this baseline, and the
@@ -56,6 +56,8 @@ def main(argv: list[str] | None = None) -> int:
         rows += grid.rows(quick=args.quick)
     if "sliders" in groups:
         rows += sliders.rows(quick=args.quick, scales=scales)
+    if "memory" in groups:
+        rows += memory.rows(quick=args.quick)
     if "notebooks" in groups:
         rows += notebooks.rows(repeats=args.nbval_repeats)
     if "present" in groups:

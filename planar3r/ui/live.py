@@ -73,7 +73,7 @@ import ipywidgets as widgets
 from ..core import validation
 from ..core.deprecation import module_getattr
 from . import a11y, markup, reveal, sliders
-from .canvas import check_figure_size, live_figure, width_fraction
+from .canvas import check_figure_size, live_figure, release_memory, width_fraction
 from .environment import app_mode, display_scale
 from .layers import LayeredCanvas
 from .reveal import Reveal
@@ -282,6 +282,7 @@ class Explorer:
         for name, control in controls.items():
             refuse_outside_range(name, control)
             control.observe(lambda change, name=name: self._on_change(name), names="value")
+        release_memory()  # what building the figure left behind
 
     # -- what subclasses write -------------------------------------------------------------
     def build(self) -> None:

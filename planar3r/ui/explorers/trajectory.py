@@ -346,7 +346,8 @@ class TrajectoryExplorer(Explorer):
         if self.candidate is None:
             return "\nno motion"
         j = self.candidate.times.joints[i]
-        return f": case {j.case}\n$T_{i + 1}$ = {time(j.profile.T)}"
+        # T with a subscript digit, not mathtext: a new value would be parsed anew
+        return f": case {j.case}\nT{'₁₂₃'[i]} = {time(j.profile.T)}"
 
     # -- what is always shown ----------------------------------------------------------------
     def _bounds(self, sep: str = ", ") -> str:
