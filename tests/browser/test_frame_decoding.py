@@ -8,7 +8,6 @@ from __future__ import annotations
 
 import base64
 import io
-import zlib
 
 import numpy as np
 import pytest
@@ -63,9 +62,7 @@ def test_the_page_decodes_every_kind_of_frame_to_exactly_its_pixels(page_watch, 
     cases = frames(monkeypatch)
     # stored blocks too: a frame compressed at level 0
     pixels = np.random.default_rng(2).integers(0, 256, size=(7, 9, 4), dtype=np.uint8)
-    rows = np.zeros((7, 1 + 36), dtype=np.uint8)
-    rows[:, 1:] = pixels.reshape(7, 36)
-    stored = canvas._png(9, 7, zlib.compress(rows.tobytes(), 0))
+    stored = canvas.png_bytes(pixels, level=0)  # (the private-name lint: the public writer)
     cases.append((stored, pixels))
     decoded = page.evaluate(DECODE, [base64.b64encode(png).decode() for png, _ in cases])
     for (_, expected), got in zip(cases, decoded, strict=True):
