@@ -125,19 +125,24 @@ class RoomKernelManager(AsyncMappingKernelManager):
         self._cells_run.pop(kernel_id, None)
         return super().stop_watching_activity(kernel_id)
 
+    #: With the cells counted, how long an idle kernel must have been silent to count as done
+    #: all the same (a cell that failed stops the run short of the count), s.
+    STALLED_S = 10.0
+
     def _running_its_notebook(self, kernel_id: str) -> bool:
         if kernel_id in self._ever_connected or kernel_id not in self:
             return False
         ran = self.ran_its_notebook(kernel_id)
-        if ran is not None:
-            return not ran
+        if ran:
+            return False
         kernel = self.get_kernel(kernel_id)
         try:  # a kernel still being set up has no last activity yet (a TraitError, which
             last = kernel.last_activity  # getattr's default does not catch): it is busy
         except (AttributeError, TraitError):
             return True
+        quiet = self.STALLED_S if ran is not None else 1.0
         return (getattr(kernel, "execution_state", "") != "idle" or last is None
-                or (datetime.datetime.now(datetime.timezone.utc) - last).total_seconds() < 1)
+                or (datetime.datetime.now(datetime.timezone.utc) - last).total_seconds() < quiet)
 
     async def start_kernel(self, *args, **kwargs):
         if kwargs.get("env", {}).get("VOILA_PREHEAT") != "True":  # for a page: at once
@@ -192,9 +197,13 @@ class RoomKernelManager(AsyncMappingKernelManager):
 
     def _warm(self, kernel_id: str, now: datetime.datetime) -> bool:
         """Whether a pool kernel is done with its notebook: every cell run (exact), else idle
-        and silent for 2 s (:func:`presenter.supervise.is_warm`)."""
+        and silent for 2 s (:func:`presenter.supervise.is_warm`; with the cells counted, for
+        :data:`STALLED_S`: a run stopped short by a failing cell)."""
         ran = self.ran_its_notebook(kernel_id)
-        return ran if ran is not None else is_warm(self.kernel_model(kernel_id), now)
+        if ran:
+            return True
+        quiet = self.STALLED_S if ran is not None else 2.0
+        return is_warm(self.kernel_model(kernel_id), now, quiet=quiet)
 
     async def shutdown_all(self, *args, **kwargs):
         self._closing = True  # kernels Voila still starts to shut them down: at once
