@@ -248,14 +248,20 @@ def kernel_frames(folder: Path, since: float, timeout: float = 10.0) -> list[dic
     """The frames (:class:`planar3r.ui.canvas.FrameCost` as dicts) that the kernels whose
     connection files are under ``folder`` sent after ``since`` (``time.time()``, s), asked of
     each by a client of its own with a silent request (nothing in the page's outputs)."""
+    import zmq
     from jupyter_client import BlockingKernelClient
 
     found: list[dict] = []
+    # a context of this call's own, destroyed at its end: the connection files of kernels shut
+    # down meanwhile stay behind, and sockets left to the shared context would pile up there
+    # (zmq's limit of 1023 per context, reached over a whole benchmark run)
+    context = zmq.Context()
     for connection in sorted(folder.glob("**/kernel-*.json")):
-        client = BlockingKernelClient(connection_file=str(connection))
+        client = BlockingKernelClient(connection_file=str(connection), context=context)
         try:
             client.load_connection_file()
-            client.start_channels()
+            # the shell channel alone: no heartbeat thread, nothing on IOPub to read
+            client.start_channels(iopub=False, stdin=False, hb=False, control=False)
             msg_id = client.execute("", silent=True, store_history=False,
                                     user_expressions={"f": _FRAMES_EXPRESSION.format(since)})
             deadline = time.monotonic() + timeout
@@ -271,6 +277,7 @@ def kernel_frames(folder: Path, since: float, timeout: float = 10.0) -> list[dic
             pass
         finally:
             client.stop_channels()
+    context.destroy(linger=0)
     return sorted(found, key=lambda f: f["start"])
 
 
