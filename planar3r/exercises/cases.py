@@ -66,6 +66,11 @@ def _degrees(values) -> tuple[float, ...]:
     return tuple(math.radians(v) for v in values)
 
 
+def _configuration(q1: float, q2: float, q3: float) -> tuple[float, float, float]:
+    """A configuration given in degrees, in rad (as :func:`_degrees`)."""
+    return math.radians(q1), math.radians(q2), math.radians(q3)
+
+
 #: A link length in m: 1 m first, then halves and quarters (dyadic: sums and differences of
 #: them are exact, so an edge such as ``l3 = |l1 - l2|`` holds exactly in floats).
 LENGTH = Kind("length", "m", (1.0, 0.5, 0.25, 2.0, 0.75, 1.5, 0.125))
@@ -121,7 +126,7 @@ def random_arms(rng: np.random.Generator, n: int) -> list[tuple[float, float, fl
     """
     dyadic = rng.integers(1, 33, size=(n // 2, 3)) / 16
     anything = rng.uniform(1 / 16, 2.0, size=(n - n // 2, 3))
-    return [tuple(float(x) for x in row) for row in np.concatenate([dyadic, anything])]
+    return [(float(a), float(b), float(c)) for a, b, c in np.concatenate([dyadic, anything])]
 
 
 def arms(rng: np.random.Generator, n: int) -> list[tuple[float, float, float]]:
@@ -136,10 +141,10 @@ def arms(rng: np.random.Generator, n: int) -> list[tuple[float, float, float]]:
 #: Configurations at the edges: stretched, folded at either joint, the exam's poses, and right
 #: angles (``q1`` is turned too, so that a Jacobian's first row is not zero).
 EDGE_CONFIGURATIONS: tuple[tuple[float, float, float], ...] = tuple(
-    _degrees(q) for q in ((0, 0, 0), (0, 180, 0), (0, 0, 180), (0, 180, 180), (90, 0, 0),
-                          (0, 90, -90), (53.13010235415598, -90, 36.86989764584402),
-                          (30, 90, 0), (-90, 180, 180), (180, 0, 0), (45, 45, 45),
-                          (0, 84.237, 14.172), (120, -150, 60)))
+    _configuration(q1, q2, q3) for q1, q2, q3 in (
+        (0, 0, 0), (0, 180, 0), (0, 0, 180), (0, 180, 180), (90, 0, 0), (0, 90, -90),
+        (53.13010235415598, -90, 36.86989764584402), (30, 90, 0), (-90, 180, 180), (180, 0, 0),
+        (45, 45, 45), (0, 84.237, 14.172), (120, -150, 60)))
 
 
 def random_configurations(rng: np.random.Generator, n: int) -> list[tuple[float, float, float]]:
@@ -151,7 +156,7 @@ def random_configurations(rng: np.random.Generator, n: int) -> list[tuple[float,
     """
     q = rng.uniform(-np.pi, np.pi, size=(n, 3))
     q[: n // 10] *= 3
-    return [tuple(float(x) for x in row) for row in q]
+    return [(float(a), float(b), float(c)) for a, b, c in q]
 
 
 def configurations(rng: np.random.Generator, n: int) -> list[tuple[float, float, float]]:

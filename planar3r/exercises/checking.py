@@ -39,6 +39,7 @@ from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
+import numpy.typing as npt
 
 from .cases import Kind
 from .phrasing import Counterexample, Verdict, call_text
@@ -84,7 +85,7 @@ class Exercise:
     name: str
     what: str
     kinds: tuple[Kind, ...]
-    draw: Callable[[], list[Case]]
+    draw: Callable[[], Sequence[Case]]
     arguments: Callable[[Case], tuple]
     expected: Callable[[Case], Any]
     compare: Callable[[Case, Any, Any], str]
@@ -156,7 +157,7 @@ class Exercise:
         print(self.verdict(func).line)
 
 
-def compare_numbers(got: Any, expected: Sequence[float] | float, scale: float,
+def compare_numbers(got: Any, expected: npt.ArrayLike, scale: float,
                     ) -> bool:
     """Whether ``got`` is numbers of the shape of ``expected``, each within :data:`RTOL` times
     ``scale`` of it.

@@ -107,7 +107,7 @@ def describe(value: Any) -> str:
     return f"an object of type {type(value).__name__}"
 
 
-def _numbers(values: Sequence[float], decimals: int) -> str:
+def _numbers(values: np.ndarray, decimals: int) -> str:
     parts = [formats.number(v, decimals) for v in values]
     return parts[0] if len(parts) == 1 else "(" + ", ".join(parts) + ")"
 
@@ -142,8 +142,8 @@ def literal(value: Any, angles: bool = False) -> str:
     if isinstance(value, (list, tuple, np.ndarray)):
         items = [float(v) if np.ndim(v) == 0 else v for v in value]
         if angles and all(np.ndim(v) == 0 for v in items):
-            degrees = [_simple_degrees(v) for v in items]
-            if all(d is not None for d in degrees):
+            degrees = [d for d in map(_simple_degrees, items) if d is not None]
+            if len(degrees) == len(items):
                 return "np.radians([" + ", ".join(degrees) + "])"
         return "[" + ", ".join(literal(v, angles) for v in items) + "]"
     if isinstance(value, str):

@@ -43,6 +43,7 @@ from .cases import (
 )
 from .checking import RTOL, Exercise, compare_numbers
 from .phrasing import DIAGNOSIS_RTOL, describe, diagnosis, differing
+from .shrinking import Case
 
 
 def _arm_text(lengths) -> str:
@@ -82,11 +83,17 @@ def _compare_jacobian(case, got: Any, expected: np.ndarray) -> str:
             f"{diagnosis(J[k], expected[k])}{also}")
 
 
+def _package_jacobian(case: Case) -> np.ndarray:
+    """The package's Jacobian at the case ``(l1, l2, l3, q1, q2, q3)``, m/rad."""
+    l1, l2, l3, *q = case
+    return package_jacobian(l1, l2, l3, np.array(q))
+
+
 #: ``jacobian(l1, l2, l3, q)`` against :func:`planar3r.core.kinematics.jacobian`.
 JACOBIAN = Exercise(
     name="jacobian", what="arms and configurations", kinds=(LENGTH,) * 3 + (ANGLE,) * 3,
     draw=_jacobian_cases, arguments=lambda case: (*case[:3], list(case[3:])),
-    expected=lambda case: package_jacobian(*case[:3], np.array(case[3:])),
+    expected=_package_jacobian,
     compare=_compare_jacobian,
     where=lambda case: f"at {_arm_text(case[:3])}, q = {formats.vector(case[3:])}",
     edges="stretched and folded arms, equal links and angles beyond a full turn among them",

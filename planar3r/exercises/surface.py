@@ -26,7 +26,7 @@ equal links, and steps that put pi on the grid among them).
 
 from __future__ import annotations
 
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from typing import Any, NamedTuple
 
 import numpy as np
@@ -36,6 +36,7 @@ from ..core.manipulability import GRID_STEP, manipulability, manipulability_grid
 from .cases import ANGLE, EDGE_ARMS, LENGTH, STEP, generator, random_arms
 from .checking import RTOL, Exercise
 from .phrasing import DIAGNOSIS_RTOL, describe, differing
+from .shrinking import Case
 
 #: How near a whole number of steps a point must be to be a point of the grid (in steps).
 ON_GRID_STEPS = 1e-6
@@ -51,8 +52,9 @@ class Grid(NamedTuple):
     at: tuple[float, float]  # a point where it is reached, rad
 
 
-def _grid(q2: np.ndarray, q3: np.ndarray, lengths) -> Grid:
-    H = manipulability(*lengths, q2[:, None], q3[None, :])
+def _grid(q2: np.ndarray, q3: np.ndarray, lengths: Sequence[float]) -> Grid:
+    l1, l2, l3 = lengths
+    H = manipulability(l1, l2, l3, q2[:, None], q3[None, :])
     i, j = np.unravel_index(np.argmax(H), H.shape)
     return Grid(q2, q3, H, float(H[i, j]), (float(q2[i]), float(q3[j])))
 
@@ -103,9 +105,10 @@ def _compare_search(lengths, got: Any, grid: Grid, which: str) -> str:
 
 
 # -- the grid search ---------------------------------------------------------------------------
-def _search_grid(case) -> Grid:
-    q, _ = manipulability_grid(*case[:3], case[3])
-    return _grid(q, q, case[:3])
+def _search_grid(case: Case) -> Grid:
+    l1, l2, l3, step = case
+    q, _ = manipulability_grid(l1, l2, l3, step)
+    return _grid(q, q, (l1, l2, l3))
 
 
 def _search_cases() -> list[tuple[float, ...]]:

@@ -301,7 +301,7 @@ def _check_T(name: str, value: Any, truth: Truth) -> Verdict:
         return wrong(name, "that is the time of a slower candidate: the minimum is over every "
                             "pairing of a start and a goal inverse-kinematics solution.")
     best = truth.plan.best
-    moving = [t for t in best.joint_times if t > 0]
+    moving = [t for t in best.joint_times if t > 0] if best is not None else []
     if moving and close(x, min(moving), T_TOL_S):
         return wrong(name, "a motion ends when its slowest joint arrives: a candidate takes the "
                             "largest of its joints' times.")

@@ -219,9 +219,10 @@ def grade_folder(folder: Path, progress: Callable[[int, int], None] | None = Non
                                  answers)
         except NotebookError as error:
             row = Row(student, dict.fromkeys(NAMES, "unreadable"), str(error))
-        except OSError as error:
+        except OSError as error:  # reading the handed-in file
+            what = path.name if path is not None else f"{student}'s notebook"
             row = Row(student, dict.fromkeys(NAMES, "unreadable"),
-                      f"cannot read {path.name}: {error.strerror or error}")
+                      f"cannot read {what}: {error.strerror or error}")
         if path is not None and all(m == "unreadable" for m in row.marks.values()):
             unread += 1
         row.saved, row.late = collected.get(student, ("", ""))
@@ -360,7 +361,7 @@ def write_grades(report: Report, out: Path) -> tuple[Path, Path, Path]:
         keep_aside(out)
     write_atomically(out, text, mode=PRIVATE_MODE)
     write_chart(report, chart)
-    text = ["# Grades", "", *summary_lines(report), "",
-            f"![Share of the class right per answer]({chart.name})", ""]
-    write_atomically(markdown, "\n".join(text), mode=PRIVATE_MODE)
+    lines = ["# Grades", "", *summary_lines(report), "",
+             f"![Share of the class right per answer]({chart.name})", ""]
+    write_atomically(markdown, "\n".join(lines), mode=PRIVATE_MODE)
     return out, markdown, chart

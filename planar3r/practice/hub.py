@@ -24,8 +24,8 @@ import time
 import urllib.error
 import urllib.parse
 import urllib.request
-from collections.abc import Iterator
-from typing import Any
+from collections.abc import Callable, Iterator
+from typing import Any, Literal, TypeVar, overload
 
 #: How long a server may take to start, s (the hub's own ``start_timeout`` may be shorter).
 START_TIMEOUT_S = 180.0
@@ -273,6 +273,12 @@ class Hub:
             time.sleep(0.5)
         raise HubError(f"{name}'s server did not stop within {self.start_timeout:.0f} s")
 
+    @overload
+    def _wait(self, name: str, ready: Literal[True]) -> str: ...
+
+    @overload
+    def _wait(self, name: str, ready: Literal[False]) -> None: ...
+
     def _wait(self, name: str, ready: bool) -> str | None:
         """Wait until ``name``'s server is ready (``ready``: its URL) or stopped (None)."""
         deadline = time.monotonic() + self.start_timeout
@@ -332,9 +338,13 @@ class Hub:
 #: How many students' servers are worked on at once (a server's start takes seconds).
 JOBS = 4
 
+#: What one job of :func:`for_each_seat` gives for its student.
+Result = TypeVar("Result")
 
-def for_each_seat(servers: Any, users: list[tuple[str, str]], job, jobs: int = JOBS,
-                  progress=None) -> list[Any]:
+
+def for_each_seat(servers: Any, users: list[tuple[str, str]],
+                  job: Callable[[str, Contents], Result], jobs: int = JOBS,
+                  progress=None) -> list[Result | HubError]:
     """``job(student, contents)`` for each ``(student, hub user)``, in the user's seat
     (``servers.seat(user)``: :meth:`Hub.seat`), ``jobs`` at a time; the results in the order of
     ``users``. A :class:`HubError` (no such user, a server that does not start, a request that
@@ -342,7 +352,7 @@ def for_each_seat(servers: Any, users: list[tuple[str, str]], job, jobs: int = J
     """
     from concurrent.futures import ThreadPoolExecutor
 
-    def one(item: tuple[str, str]) -> Any:
+    def one(item: tuple[str, str]) -> Result | HubError:
         student, user = item
         try:
             with servers.seat(user) as contents:
@@ -350,7 +360,7 @@ def for_each_seat(servers: Any, users: list[tuple[str, str]], job, jobs: int = J
         except HubError as error:
             return error
 
-    results: list[Any] = []
+    results: list[Result | HubError] = []
     with ThreadPoolExecutor(max_workers=max(1, jobs)) as pool:
         for k, result in enumerate(pool.map(one, users), start=1):
             results.append(result)

@@ -205,6 +205,18 @@ def _deg(angles) -> tuple[float, ...]:
     return tuple(_clean(a, 180.0) for a in np.degrees(wrap(np.asarray(angles, dtype=float))))
 
 
+def _deg_pair(angles) -> tuple[float, float]:
+    """A pair ``(q2, q3)`` in rad, in degrees as :func:`_deg` gives them."""
+    q2, q3 = _deg(angles)
+    return q2, q3
+
+
+def _deg_configuration(angles) -> tuple[float, float, float]:
+    """A configuration ``(q1, q2, q3)`` in rad, in degrees as :func:`_deg` gives them."""
+    q1, q2, q3 = _deg(angles)
+    return q1, q2, q3
+
+
 def length_tol(data: ExamData) -> float:
     """The length tolerance of ``data``'s arm, m: :data:`LENGTH_TOL_M` per metre of its reach.
 
@@ -385,14 +397,14 @@ def exam_grid_best(data: ExamData, q_star_deg: tuple[float, float],
     axis = _grid_axis(step)
     q = np.radians(np.asarray(q_star_deg, dtype=float))
     h_star = float(np.sqrt(manipulability_squared(*data.lengths_m, *q)))
-    _, _, reach = _lattice_around(tuple(data.lengths_m), q, h_star)
+    _, _, reach = _lattice_around(data.lengths_m, q, h_star)
     near = []
     for angle in q:
         k = int(np.argmin(np.abs(np.mod(axis - angle + np.pi, 2 * np.pi) - np.pi)))
         near.append(axis[np.arange(k - reach, k + reach + 1) % len(axis)])
     H2 = manipulability_squared(*data.lengths_m, near[0][:, None], near[1][None, :])
     i, j = np.unravel_index(np.argmax(H2), H2.shape)
-    return _deg((near[0][i], near[1][j]))
+    return _deg_pair((near[0][i], near[1][j]))
 
 
 @dataclass(frozen=True)
@@ -428,18 +440,22 @@ def truth_of(data: ExamData) -> Truth:
     size = sum(data.lengths_m)
     secondary = tuple((_clean(lo, size), _clean(hi, size))
                       for lo, hi in arm.secondary_workspace().annuli)
-    singular = tuple(_deg(pair) for pair in arm.singular_configurations())
+    singular = tuple(_deg_pair(pair) for pair in arm.singular_configurations())
     best_h = arm.max_manipulability(step=GRID_STEP)
-    maximisers = tuple(_deg(q) for q in best_h.configurations)
+    maximisers = tuple(_deg_pair(q) for q in best_h.configurations)
     plan = data.plan()
     for option, r in (("start", data.r_start), ("goal", data.r_goal)):
         reach = answers.reachability(*data.lengths_m, *r)
         if not reach.reachable:
             raise DataError(option, f"the pose is {reach.reason}")
+    best = plan.best
+    if best is None:  # reachable, yet no inverse-kinematics solution (at the reach's edge)
+        raise DataError("start" if len(plan.q_start_solutions) == 0 else "goal",
+                        "the pose is out of reach")
     key = PracticeKey(_clean(r1, size), _clean(R1, size), secondary, singular,
-                      _clean(best_h.value, size**2), maximisers[0], _clean(plan.T, plan.T),
-                      _deg(plan.best.q_goal))
-    return _with_the_grid(data, key, maximisers, plan, _deg(best_h.grid_configuration))
+                      _clean(best_h.value, size**2), maximisers[0], _clean(best.T, best.T),
+                      _deg_configuration(best.q_goal))
+    return _with_the_grid(data, key, maximisers, plan, _deg_pair(best_h.grid_configuration))
 
 
 def truth_from_key(data: ExamData, key: dict[str, Any]) -> Truth:
@@ -451,11 +467,12 @@ def truth_from_key(data: ExamData, key: dict[str, Any]) -> Truth:
     if not plan.reachable:
         raise DataError("goal", "the pose is out of reach")
     q2, q3 = (float(v) for v in key["q_max"])
+    g1, g2, g3 = (float(v) for v in key["q_goal"])
     as_key = PracticeKey(float(key["r1"]), float(key["R1"]),
                          tuple((float(a), float(b)) for a, b in key["secondary"]),
                          tuple((float(a), float(b)) for a, b in key["singular"]),
                          float(key["H_max"]), (q2, q3), float(key["T"]),
-                         tuple(float(v) for v in key["q_goal"]))
+                         (g1, g2, g3))
     if not (math.isfinite(as_key.H_max) and as_key.H_max > 0):
         raise ValueError("H_max")
     maximisers = ((q2, q3), (_clean(-q2, 180.0), _clean(-q3, 180.0)))

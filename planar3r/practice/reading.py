@@ -163,10 +163,12 @@ CONSTANTS: dict[str, Any] = {
        if not (k == "tau" and module != "math")},
 }
 
-_BINARY = {ast.Add: operator.add, ast.Sub: operator.sub, ast.Mult: operator.mul,
-           ast.Div: operator.truediv, ast.FloorDiv: operator.floordiv, ast.Mod: operator.mod,
-           ast.Pow: operator.pow}
-_UNARY = {ast.UAdd: operator.pos, ast.USub: operator.neg}
+_BINARY: dict[type[ast.operator], Callable[[Any, Any], Any]] = {
+    ast.Add: operator.add, ast.Sub: operator.sub, ast.Mult: operator.mul,
+    ast.Div: operator.truediv, ast.FloorDiv: operator.floordiv, ast.Mod: operator.mod,
+    ast.Pow: operator.pow}
+_UNARY: dict[type[ast.unaryop], Callable[[Any], Any]] = {ast.UAdd: operator.pos,
+                                                          ast.USub: operator.neg}
 
 
 def _dotted(node: ast.AST) -> str | None:
@@ -291,17 +293,18 @@ def evaluate(node: ast.AST, names: dict[str, Any], budget: Budget | None = None)
         if name is None or name not in FUNCTIONS or name in names:
             shown = name if name is not None else _shown(node.func)
             raise UnreadableError(f"calls {shown}, which the grader does not run")
-        if any(isinstance(a, ast.Starred) for a in node.args) or any(
-                k.arg is None for k in node.keywords):
+        keywords = [(k.arg, k.value) for k in node.keywords if k.arg is not None]
+        if any(isinstance(a, ast.Starred) for a in node.args) or \
+                len(keywords) != len(node.keywords):  # (a ** argument has no name)
             raise UnreadableError("a call with * or ** arguments")
         args = [evaluate(a, names, budget) for a in node.args]
-        kwargs = {}
-        for k in node.keywords:
-            if k.arg == "dtype" and _dotted(k.value) in ("float", "int", "np.float64",
+        kwargs: dict[str, Any] = {}
+        for keyword, given in keywords:
+            if keyword == "dtype" and _dotted(given) in ("float", "int", "np.float64",
                                                          "numpy.float64"):
-                kwargs["dtype"] = float if _dotted(k.value) != "int" else int
+                kwargs["dtype"] = float if _dotted(given) != "int" else int
             else:
-                kwargs[k.arg] = evaluate(k.value, names, budget)
+                kwargs[keyword] = evaluate(given, names, budget)
         if any(isinstance(a, str) for a in [*args, *kwargs.values()]):
             raise UnreadableError(f"calls {name} on a string")
         if budget is not None:
@@ -390,6 +393,8 @@ def _assign(target: ast.AST, value: Any, answers: dict[str, Answer], known: dict
 
 def _literal_text(node: ast.AST | None, source: str) -> str:
     """The text of a number literal, signed or not, as written (``''`` for anything else)."""
+    if node is None:
+        return ""
     inner = node.operand if isinstance(node, ast.UnaryOp) and isinstance(
         node.op, (ast.UAdd, ast.USub)) else node
     if isinstance(inner, ast.Constant) and type(inner.value) in (int, float):
@@ -430,8 +435,9 @@ def answers_in_source(source: str, known: dict[str, Any] | None = None,
         raise UnreadableError("not Python the grader can read") from None
     budget.spend_nodes(sum(1 for _ in ast.walk(tree)))
     for statement in tree.body:
-        targets = _targets(statement)
-        if not targets or (isinstance(statement, ast.AnnAssign) and statement.value is None):
+        targets = _targets(statement)  # (an assignment's: none for any other statement)
+        if not isinstance(statement, (ast.Assign, ast.AnnAssign, ast.AugAssign)) or \
+                statement.value is None:  # not an assignment, or an annotation alone
             for name in _bound_names(statement):
                 answers[name] = Answer("unreadable", reason=f"{name} is given by a statement "
                                                             f"the grader does not run")
@@ -526,12 +532,13 @@ def _small(raw: bytes, node: Node | None, limit: int) -> Any:
         return None
 
 
-def _cells(raw: bytes, top: Node, notes: list[str]) -> list[_Cell]:
+def _cells(raw: bytes, items: list[Node], notes: list[str]) -> list[_Cell]:
+    """The cells of a notebook, from the items of its ``cells`` list (objects only)."""
     cells = []
-    for k, item in enumerate(top.members["cells"].items, start=1):
-        if item.kind != "object":
+    for k, item in enumerate(items, start=1):
+        members = item.members  # (a cell is on a level the scan follows: an object has them)
+        if item.kind != "object" or members is None:
             continue
-        members = item.members
         kind = _small(raw, members.get("cell_type"), 64)
         metadata = _small(raw, members.get("metadata"), MAX_METADATA_BYTES)
         if members.get("metadata") is not None and members["metadata"].size > MAX_METADATA_BYTES:
@@ -565,8 +572,9 @@ def _names_in(raw: bytes, node: Node) -> list[str]:
         for part in (head, tail))]
 
 
-def _student(raw: bytes, top: Node) -> str | None:
-    metadata = top.members.get("metadata")
+def _student(raw: bytes, top: dict[str, Node]) -> str | None:
+    """The student id in a notebook's metadata (``top``: the notebook's members), if any."""
+    metadata = top.get("metadata")
     ours = metadata.members.get("planar3r") if metadata is not None and metadata.members else None
     practice = ours.members.get("practice") if ours is not None and ours.members else None
     practice = _small(raw, practice, MAX_METADATA_BYTES)
@@ -598,8 +606,10 @@ def read_notebook(raw: bytes, notes: list[str] | None = None
         top = scan(raw)
     except ScanError as error:
         raise NotebookError(f"not a notebook: {error}") from None
-    if top.kind != "object" or "cells" not in top.members or \
-            top.members["cells"].kind != "array":
+    members = top.members if top.kind == "object" else None  # (the top level: it has them)
+    cells_list = members.get("cells") if members is not None else None
+    if members is None or cells_list is None or cells_list.kind != "array" or \
+            cells_list.items is None:
         if top.kind == "scalar":
             try:
                 raw[top.start:top.end].decode("utf-8")
@@ -607,12 +617,12 @@ def read_notebook(raw: bytes, notes: list[str] | None = None
                 raise NotebookError("not UTF-8 text, so not a notebook") from None
             raise NotebookError("not a notebook: its JSON is broken or truncated") from None
         raise NotebookError("not a Jupyter notebook (no list of cells)")
-    version = _small(raw, top.members.get("nbformat"), 64)
+    version = _small(raw, members.get("nbformat"), 64)
     if version != 4 or isinstance(version, bool):
         raise NotebookError(f"not a Jupyter notebook of format 4 (nbformat "
                             f"{str(version)[:20]!s})")
     notes = [] if notes is None else notes
-    cells = _cells(raw, top, notes)
+    cells = _cells(raw, cells_list.items, notes)
     if not any(ANSWER_TAG in c.tags and c.kind == "code" for c in cells):
         raise NotebookError("not a practice notebook: no answer cell (tag 'answer')")
     budget = Budget()
@@ -642,7 +652,7 @@ def read_notebook(raw: bytes, notes: list[str] | None = None
             answer = answer._replace(reason=f"{answer.reason}; and a check cell's outputs "
                                             f"({too_large[0]}) are too large to read")
         answers[name] = answer
-    return answers, _student(raw, top)
+    return answers, _student(raw, members)
 
 
 def _read_answer_cell(raw: bytes, node: Node | None, known: dict[str, Any],

@@ -55,7 +55,7 @@ def return_feedback(servers: Any, folder: Path, path: str = SERVER_PATH, jobs: i
     out = []
     for student, user in users:
         result = results.get((student, user))
-        if (student, user) not in results:
+        if result is None:  # not among the jobs: no feedback to return
             out.append(Returned(student, user, "no feedback",
                                 f"no {FEEDBACK_DIR}/{student}.md: run practice grade first"))
         elif isinstance(result, HubError):

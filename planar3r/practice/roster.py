@@ -338,11 +338,11 @@ def write_roster(students: Sequence[str | Student], folder: Path, secret: str | 
         if progress is not None:
             progress(k, len(ids))
     key = folder / KEY_FILE
-    text = csv_text(KEY_COLUMNS, rows)
-    if not key.exists() or key.read_text(encoding="utf-8") != text:
+    key_text = csv_text(KEY_COLUMNS, rows)
+    if not key.exists() or key.read_text(encoding="utf-8") != key_text:
         if replace and key.exists():
             kept.append(keep_aside(key))
-        write_atomically(key, text, mode=PRIVATE_MODE)
+        write_atomically(key, key_text, mode=PRIVATE_MODE)
     return Written(written, left, kept, key)
 
 

@@ -151,9 +151,10 @@ def read_class(path: Path, id_column: str | None = None) -> list[Student]:
     header: list[str] | None = None
     lms = lms_of(rows[0][1]) if rows else None
     column = 0
-    if id_column is not None or lms is not None:
+    wanted = id_column if id_column is not None else \
+        LMS_ID_COLUMNS[lms] if lms is not None else None
+    if wanted is not None:
         header = rows[0][1] if rows else []
-        wanted = id_column if id_column is not None else LMS_ID_COLUMNS[lms]
         matches = [k for k, h in enumerate(header) if _key(h) == _key(wanted)]
         if not matches:
             raise RosterError(f"{path} has no column {wanted!r} (--id-column; its columns: "

@@ -309,7 +309,7 @@ def renderer_class() -> type:
     from matplotlib.backends.backend_agg import RendererAgg
 
     class TextPictureRenderer(RendererAgg):
-        def __init__(self, width, height, dpi):
+        def __init__(self, width: float, height: float, dpi: float) -> None:
             super().__init__(width, height, dpi)
             #: The pictures of the texts drawn: key -> (RGBA array, bottom row first; left, top
             #: from the anchor's pixel, y downwards) or None.

@@ -40,15 +40,35 @@ True
 from __future__ import annotations
 
 from collections.abc import Iterable
+from typing import Protocol, runtime_checkable
 
 from matplotlib.artist import Artist
+from matplotlib.backend_bases import RendererBase
 from matplotlib.figure import Figure
-from matplotlib.transforms import Bbox
+from matplotlib.transforms import Bbox, BboxBase
 
 #: How far a blank of :meth:`LayeredCanvas.redraw_axes` reaches beyond the boxes, px: the
 #: antialiased edge of a line on a box's border (a spine of 1.3 px at 121 dpi) spills into the
 #: next pixel column.
 BLANK_PAD = 2.0
+
+
+@runtime_checkable
+class PixelCanvas(Protocol):
+    """What a :class:`LayeredCanvas` asks of its figure's canvas: a renderer to measure with,
+    a copy of its pixels to keep and put back, a blit. Agg's canvas has it all, and so have
+    ipympl's and every interactive backend's (a canvas that only draws, such as a PDF's, has
+    not)."""
+
+    def draw(self) -> None: ...
+
+    def blit(self, bbox: BboxBase | None = None) -> None: ...
+
+    def get_renderer(self) -> RendererBase: ...
+
+    def copy_from_bbox(self, bbox: BboxBase) -> object: ...
+
+    def restore_region(self, region: object) -> None: ...
 
 
 class LayeredCanvas:
@@ -74,6 +94,7 @@ class LayeredCanvas:
         self._extents: dict[Artist, Bbox] = {}
         self._measured: dict[Artist, Bbox] = {}
         self._vouched: list[Artist] = []  # from axes_patch, not yet in redraw_background
+        self._checked_canvas: PixelCanvas | None = None  # fig.canvas, once it is checked
         fig.canvas.mpl_connect("draw_event", self._on_draw)
 
     # -- what a figure's owner calls once --------------------------------------------------
@@ -145,7 +166,7 @@ class LayeredCanvas:
         if before is None:
             return []
         fig = self.fig
-        renderer = fig.canvas.get_renderer()
+        renderer = self._canvas.get_renderer()
         changed = list(changed)
         for axis in changed:  # as they will be drawn
             self._measured[axis] = extent(axis, renderer)
@@ -193,7 +214,7 @@ class LayeredCanvas:
         if self._background_patch and numbers:
             lowest = min(lowest, numbers[0])
         redrawn = [n for n in numbers if n >= lowest] or numbers[-1:]
-        canvas = self.fig.canvas
+        canvas = self._canvas
         if (self._full_redraw or lowest < 1 or not redrawn
                 or redrawn[0] not in self._backgrounds):
             canvas.draw()  # caches the backgrounds again (_on_draw)
@@ -209,16 +230,28 @@ class LayeredCanvas:
         return True
 
     # -- plumbing ----------------------------------------------------------------------------
+    @property
+    def _canvas(self) -> PixelCanvas:
+        """The figure's canvas, which must keep a copy of its pixels (:class:`PixelCanvas`)."""
+        canvas, checked = self.fig.canvas, self._checked_canvas
+        if checked is None or canvas is not checked:  # (once per canvas: a slow isinstance)
+            if not isinstance(canvas, PixelCanvas):
+                raise TypeError(f"the figure's canvas ({type(canvas).__name__}) does not keep "
+                                f"a copy of its pixels (copy_from_bbox, restore_region): draw "
+                                f"the figure on Agg's, ipympl's or an interactive backend's")
+            checked = self._checked_canvas = canvas
+        return checked
+
     def _extent(self, artist: Artist) -> Bbox:
         """The extent of a static ``artist`` as the cached picture shows it."""
         if artist not in self._extents:
-            self._extents[artist] = extent(artist, self.fig.canvas.get_renderer())
+            self._extents[artist] = extent(artist, self._canvas.get_renderer())
         return self._extents[artist]
 
     def _draw_layers(self, numbers: list[int]) -> None:
         """Draw the layers ``numbers`` (ascending) over the canvas, caching the picture below
         each of them but the first (that one is cached already, or being restored)."""
-        canvas = self.fig.canvas
+        canvas = self._canvas
         for k, number in enumerate(numbers):
             if k:
                 self._backgrounds[number] = canvas.copy_from_bbox(self.fig.bbox)
@@ -239,7 +272,7 @@ class LayeredCanvas:
         self._extents = {}
         numbers = self.numbers
         if numbers:
-            self._backgrounds[numbers[0]] = self.fig.canvas.copy_from_bbox(self.fig.bbox)
+            self._backgrounds[numbers[0]] = self._canvas.copy_from_bbox(self.fig.bbox)
             self._draw_layers(numbers)
 
 
@@ -266,14 +299,18 @@ def extent(artist: Artist, renderer) -> Bbox:
     """
     from matplotlib.axes import Axes
     from matplotlib.legend import Legend
+    from mpl_toolkits.mplot3d import Axes3D
 
     if not isinstance(artist, Axes):
         return artist.get_window_extent(renderer)
     boxes = [artist.get_tightbbox(renderer)]  # places the axis labels, too
     boxes += [c.get_window_extent(renderer) for c in artist.get_children()
               if isinstance(c, Legend) and c.get_visible()]
-    three_d = getattr(artist, "name", "") == "3d"
-    for axis in (artist.xaxis, artist.yaxis, *((artist.zaxis,) if three_d else ())):
+    three_d = isinstance(artist, Axes3D)
+    axes = [artist.xaxis, artist.yaxis]
+    if isinstance(artist, Axes3D):
+        axes.append(artist.zaxis)
+    for axis in axes:
         if axis.get_visible():  # (an axis switched off: a box too many, harmless)
             if axis.label.get_visible() and axis.label.get_text():
                 boxes.append(axis.label.get_window_extent(renderer))
