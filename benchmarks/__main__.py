@@ -10,7 +10,7 @@ import os
 import sys
 import time
 
-from . import baseline, browser, grading, grid, hub, machine, notebooks, present, sliders
+from . import baseline, browser, grading, grid, hub, machine, memory, notebooks, present, sliders
 from .timing import Row, markdown_table
 
 
@@ -22,15 +22,19 @@ def main(argv: list[str] | None = None) -> int:
                              "01 only; with --only hub: 10 students only; with --only grading: a "
                              "class of 60)")
     parser.add_argument("--only",
-                        choices=["grid", "sliders", "notebooks", "present", "browser", "hub",
-                                 "grading"],
+                        choices=["grid", "sliders", "memory", "notebooks", "present", "browser",
+                                 "hub", "grading"],
                         action="append",
                         help="measure only these groups of rows (repeatable)")
     parser.add_argument("--nbval-repeats", type=int, default=1, metavar="N",
                         help="how many times to re-execute the notebooks (default 1)")
+    parser.add_argument("--scales", default="1,1.5", metavar="S,S",
+                        help="the display scales of the slider and browser rows (default 1,1.5: "
+                             "a notebook's and make present's)")
     args = parser.parse_args(argv)
+    scales = tuple(float(s) for s in args.scales.split(","))
     groups = args.only or ["grid", "sliders"] + ([] if args.quick else [
-        "notebooks", "present", "browser", "hub", "grading"])
+        "memory", "notebooks", "present", "browser", "hub", "grading"])
 
     command = "python -m benchmarks" + "".join(f" {a}" for a in (argv or sys.argv[1:]))
     # the machine first: every timing row is also given as a multiple of this baseline, and the
@@ -51,13 +55,15 @@ def main(argv: list[str] | None = None) -> int:
     if "grid" in groups:
         rows += grid.rows(quick=args.quick)
     if "sliders" in groups:
-        rows += sliders.rows(quick=args.quick)
+        rows += sliders.rows(quick=args.quick, scales=scales)
+    if "memory" in groups:
+        rows += memory.rows(quick=args.quick)
     if "notebooks" in groups:
         rows += notebooks.rows(repeats=args.nbval_repeats)
     if "present" in groups:
         rows += present.rows(quick=args.quick)
     if "browser" in groups:
-        rows += browser.rows(quick=args.quick)
+        rows += browser.rows(quick=args.quick, scales=scales)
     if "hub" in groups:
         rows += hub.rows(quick=args.quick)
     if "grading" in groups:

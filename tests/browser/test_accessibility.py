@@ -27,6 +27,7 @@ from support.browser import (
     assert_no_errors_on_page,
     keep_picture_if_failed,
 )
+from support.questions import shown_with
 
 from planar3r.ui.collection import NOTEBOOKS as COLLECTION
 
@@ -37,7 +38,9 @@ from .test_lecture_mode import (
     missing,
     numbers,
     open_app,
+    pair,
     singularity_answers,
+    surface_answers,
     workspace_answers,
 )
 
@@ -156,8 +159,8 @@ def test_no_serious_axe_violation_with_the_answers_hidden_and_shown(as_opened):
 
 
 #: For the notebooks with several questions: what each question's answers are (computed from
-#: the slider values), each looked for in the explorer once only that question is revealed, and
-#: for its absence while the others alone are.
+#: the slider values), each looked for in the explorer once that question is revealed (with
+#: those it builds on, tests/support/questions.py), and for its absence while it is not shown.
 def _primary(v):
     import planar3r
 
@@ -174,8 +177,19 @@ def _verdict(v):
     return [a for a in singularity_answers(v)]
 
 
-def _q1_independent(v):
-    return [Answer("independent of q1", pattern=r"independent of q1|the same for every q1")]
+def _sum_of_squares(v):
+    from planar3r.exam import answers
+
+    head = answers.SUM_OF_SQUARES.split(" = (")[0]  # "H² = det(J Jᵀ)": eq. (1) itself
+    return [Answer("eq. (1), H² as a sum of squares", pattern=re.escape(head) + r" = \(l1")]
+
+
+def _zeros(v):
+    return [pair(0, 0), pair(0, 180), pair(180, 0), pair(180, 180)]
+
+
+def _maximum(v):
+    return surface_answers(v)
 
 
 def _trajectory_T(v):
@@ -187,11 +201,22 @@ def _profiles_cases(v):
 
 
 def _unique(v):
-    return [Answer("the uniqueness verdict", pattern=r"(?i)\bunique\?\s*not unique|\bunique\b\.")]
+    import numpy as np
+
+    import planar3r
+    from planar3r import exam
+    from planar3r.exam import answers
+
+    V = np.radians([v["V1 [deg/s]"], v["V2 [deg/s]"], v["V3 [deg/s]"]])
+    A = np.radians([v["A1 [deg/s²]"], v["A2 [deg/s²]"], v["A3 [deg/s²]"]])
+    goal = [v["x_B [m]"], v["y_B [m]"], np.radians(v["φ_B [deg]"])]
+    choice = answers.choose(planar3r.plan_rest_to_rest(exam.ARM, exam.R_A, goal, V, A))
+    verdict = answers.uniqueness(choice).reason.split(":")[0]  # "Not unique" or "Unique"
+    return [Answer("the uniqueness verdict", pattern=rf"\b{re.escape(verdict)}:")]
 
 
-PER_QUESTION = {"01": [_primary, _secondary], "02": [_verdict, _q1_independent],
-                "04": [_trajectory_T, _profiles_cases, _unique]}
+PER_QUESTION = {"01": [_primary, _secondary], "02": [_verdict, _sum_of_squares],
+                "03": [_zeros, _maximum], "04": [_trajectory_T, _profiles_cases, _unique]}
 #: A slider moved first, where the exam's numbers coincide across questions (in 01,
 #: l2 + l3 = 0.75 m, printed by question 1, is question 2's r2): l2 0.50 -> 0.45 m.
 MOVE_FIRST = {"01": ("l2 [m]", "ArrowLeft")}
@@ -201,10 +226,7 @@ def test_each_question_s_answers_are_revealed_on_their_own_in_any_order(as_opene
     number, page, explorer = as_opened.number, as_opened.page, as_opened.explorer
     questions = questions_of(number)
     reveal = explorer.scope.locator("button").filter(has_text=" — show its answers")
-    if number not in PER_QUESTION:  # one question: "Show answers" is its own toggle
-        assert len(questions) == 1 and reveal.count() == 0, \
-            f"{number} has {len(questions)} questions and {reveal.count()} own toggles"
-        return
+    assert number in PER_QUESTION, f"notebook {number} has no case in PER_QUESTION"
     truths = PER_QUESTION[number]
     assert len(truths) == len(questions)
     assert [t.strip() for t in reveal.all_inner_texts()] == \
@@ -230,13 +252,20 @@ def test_each_question_s_answers_are_revealed_on_their_own_in_any_order(as_opene
         explorer.wait_settled()
         # what answers: the readout and the text alternative (the buttons name the questions)
         text = explorer.readout_text() + "\n" + figure_text(explorer).inner_text()
-        absent = missing(truths[k](values), text)
-        assert not absent, f"question {k + 1} revealed alone, the explorer lacks {absent}"
+        shown = shown_with(number, {k})
+        for j in sorted(shown):  # its own answers and those it builds on, said so
+            absent = missing(truths[j](values), text)
+            assert not absent, (f"question {k + 1} revealed alone, the explorer lacks question "
+                                f"{j + 1}'s {absent}")
+        pulled = [questions[j].split(" — ")[0] for j in sorted(shown - {k})]
+        if pulled:
+            note = f"shown with the answers of {' and '.join(pulled)}, which it builds on"
+            assert note in explorer.readout_text(), f"question {k + 1}: the screen says not"
         for j in range(len(questions)):
-            if j != k:
-                shown = given_away(truths[j](values), text)
-                assert not shown, (f"question {k + 1} revealed alone gives question {j + 1} "
-                                   f"away: {shown}")
+            if j not in shown:
+                found = given_away(truths[j](values), text)
+                assert not found, (f"question {k + 1} revealed alone gives question {j + 1} "
+                                   f"away: {found}")
         assert explorer.answers_label() == "Show answers"
         revealed = explorer.readout_text()
         button.click()  # hidden again

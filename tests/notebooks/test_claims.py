@@ -298,7 +298,9 @@ def test_the_trajectory_explorer_does_not_count_ik_solutions_before_the_answers(
     assert reason.split(":")[0] not in ex.readout.value
     ex.set(x_B=1.25)
     ex.answers_button.value = True
-    assert "2 IK solution(s)" in ex.readout.value
+    count = answers.reachability(*ex.arm.lengths, 1.25, 0.5, 0.0).count  # "two solutions"
+    assert f"IK solutions at the goal</td><td style=\"text-align:right\"><b>{count}" in \
+        ex.readout.value
 
 
 def test_the_surface_explorer_does_not_say_singular_before_the_answers():
