@@ -13,6 +13,7 @@ where the issue sets a limit (ten pages live within 45 s).
 from __future__ import annotations
 
 import ipaddress
+import math
 import re
 import socket
 import time
@@ -46,8 +47,16 @@ pytestmark = [pytest.mark.browser, pytest.mark.slow]
 #: The issue's limit for ten pages opened at once on a 2-core machine, in seconds, on the
 #: reference machine: stretched by this machine's factor (``tests/support/pace.py``).
 TEN_PAGES_LIVE_WITHIN = 45.0
-#: How often Voila's culler looks at the kernels with ``CULL=4`` (every 4 s).
-CULL_INTERVAL_S = 4.0
+
+
+def cull_timeout() -> int:
+    """The idle timeout the culling test sets, s: 4 s on the reference machine, stretched to
+    this one. A kernel handed to a page is culled if the page has not connected to it within
+    the timeout, and on a busy machine a page takes longer to load its scripts and connect:
+    with 4 s at a factor of 3, a page could lose its kernel before it connected (a page
+    without widgets). The culler then looks every that many seconds (``min(60, CULL)``,
+    tools/presenter/launch.py)."""
+    return max(4, math.ceil(pace.seconds(4.0)))
 
 
 @pytest.fixture
@@ -217,7 +226,8 @@ def test_make_present_frees_the_kernels_of_closed_and_abandoned_pages_but_not_op
         present, browser):
     """A closed tab's kernel is shut down at once; a page gone without closing (a laptop shut)
     has its kernel culled after CULL s; an open page's kernel and the pool's are kept."""
-    server = present("01", "POOL=1", "CULL=4")
+    cull = cull_timeout()
+    server = present("01", "POOL=1", f"CULL={cull}")
     server.wait_ready()
     slider, key = LIVE_SLIDER["01"]
     culled = re.compile(r"Culling '\w+' kernel '\w+' \(([0-9a-f-]{36})\)")
@@ -239,7 +249,7 @@ def test_make_present_frees_the_kernels_of_closed_and_abandoned_pages_but_not_op
         # two more rounds of the culler (stretched, as a busy server's rounds come late) leave
         # the open page's kernel and the pool's alone: watched throughout, not slept through
         pool = set(server.kernels_started()) - {kept_id, closed_id, abandoned_id}
-        end = time.monotonic() + pace.seconds(2 * CULL_INTERVAL_S + 1)
+        end = time.monotonic() + 2 * cull + pace.seconds(1)
         while True:
             log = server.log_text()
             gone = set(culled.findall(log)) | set(KERNEL_SHUT_DOWN.findall(log))
