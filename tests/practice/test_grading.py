@@ -16,7 +16,8 @@ from nbclient import NotebookClient
 from support.practice_truth import NAMES, fill, perturbations
 
 from planar3r.exam import ExamData
-from planar3r.practice.reading import UnreadableError, answers_in_source, evaluate, read_notebook
+from planar3r.practice.evaluating import UnreadableError, evaluate
+from planar3r.practice.reading import answers_in_source, read_notebook
 
 COLUMNS = ["id", *NAMES, "score", "of", "problem", "saved", "late",
            "H_expression", "profiles", "uniqueness", "override"]
