@@ -16,12 +16,12 @@ pressed once the kernel reported itself idle and the canvas has been still for
 :data:`SETTLE_MS`. Besides, each press records when the new frame's PNG reached ipympl (it turns
 it into a blob URL), how long ipympl's own ``canvas.toDataURL()`` took (ipympl 0.10 snapshots
 its canvas on every frame it receives, unless the explorer's page script answers it:
-:data:`planar3r.ui.canvas.FRAME_SCRIPT`), when the decoded frame was drawn (the image's
+:data:`planar3r.ui.frames.FRAME_SCRIPT`), when the decoded frame was drawn (the image's
 ``onload``), when the readout's HTML changed, and the kernel's CPU time (the CPU column).
 
 **Where a frame's time goes.** After each slider's presses the benchmark asks the page's kernel
 (a second client on its connection file, a silent request) for the cost of the frames it sent
-(:data:`planar3r.ui.canvas.FRAMES`: when the change began and the frame left, its compute, draw,
+(:data:`planar3r.ui.frames.FRAMES`: when the change began and the frame left, its compute, draw,
 encode and send), and matches them with the presses by time (both ends read the same clock:
 ``time.time()`` there, ``performance.timeOrigin + performance.now()`` here). A press is then
 split into **input** (key to the kernel's callback: the widget's message through the server),
@@ -241,11 +241,11 @@ def cpu_ms(marker: str) -> float:
 
 
 #: Asked of a kernel, silently: the frames its live figures sent since a time.
-_FRAMES_EXPRESSION = "__import__('planar3r.ui.canvas', fromlist=['frames_json']).frames_json({})"
+_FRAMES_EXPRESSION = "__import__('planar3r.ui.frames', fromlist=['frames_json']).frames_json({})"
 
 
 def kernel_frames(folder: Path, since: float, timeout: float = 10.0) -> list[dict]:
-    """The frames (:class:`planar3r.ui.canvas.FrameCost` as dicts) that the kernels whose
+    """The frames (:class:`planar3r.ui.frames.FrameCost` as dicts) that the kernels whose
     connection files are under ``folder`` sent after ``since`` (``time.time()``, s), asked of
     each by a client of its own with a silent request (nothing in the page's outputs)."""
     import zmq

@@ -16,9 +16,9 @@ Before timing, each canvas gets the message a browser sends once it shows the fi
 (``initialized``). Until then ipympl 0.10 would also re-encode every frame as a second, full PNG
 for the widget's saved snapshot (``_data_url``); :func:`planar3r.ui.canvas.live_figure` turns
 that off from the start, so headless and in a browser a step costs the same. The PNG encoder is
-:func:`planar3r.ui.canvas.png_bytes`. Not included: the comm's trip to the browser and the browser
+:func:`planar3r.ui.frames.png_bytes`. Not included: the comm's trip to the browser and the browser
 decoding and painting the PNG. Each row's note also splits a step as the canvas recorded it
-(:data:`planar3r.ui.canvas.FRAMES`: compute, draw, encode, send) and gives a frame's size.
+(:data:`planar3r.ui.frames.FRAMES`: compute, draw, encode, send) and gives a frame's size.
 
 Every explorer is measured at ``SCALE`` 1 (a notebook's) and 1.5 (``make present``'s default).
 
@@ -39,7 +39,7 @@ from dataclasses import dataclass
 import ipywidgets as widgets
 import numpy as np
 
-from planar3r.ui import canvas
+from planar3r.ui import frames as encoding
 from planar3r.ui.collection import NOTEBOOKS
 from planar3r.ui.environment import SCALE_VARIABLE
 
@@ -146,7 +146,7 @@ def measure(explorer, names: list[str], rounds: int,
         return patch(*artists)
 
     drawing.redraw_background = counted_patch
-    canvas.FRAMES.clear()
+    encoding.FRAMES.clear()
     plan = [(name, value) for _ in range(rounds) for name in names
             for value in _values(explorer.controls[name])]
     samples, cpu, png_ms, png_cpu = [], [], [], []
@@ -181,7 +181,7 @@ def measure(explorer, names: list[str], rounds: int,
         parts.append(f"{100 * patched / steps:.0f}% with axes drawn again")
     if draws:
         parts.append(f"{100 * draws / steps:.0f}% full draws")
-    kept = list(canvas.FRAMES)[-len(samples):] if samples else []
+    kept = list(encoding.FRAMES)[-len(samples):] if samples else []
     split = ""
     if kept:
         medians = {part: float(np.median([getattr(f, part) for f in kept]))

@@ -135,13 +135,13 @@ SCRIPT = r"""
 
 def page_helper() -> widgets.HTML:
     """An invisible HTML widget that installs :data:`STYLE` and, once per page, :data:`SCRIPT`
-    (and the live canvas's :data:`planar3r.ui.canvas.FRAME_SCRIPT`).
+    (and the live canvas's :data:`planar3r.ui.frames.FRAME_SCRIPT`).
 
     An HTML widget's ``<script>`` is not run (its content is set as ``innerHTML``); an image
     that fails to load runs its ``onerror`` handler, so the script rides on an empty one (with
     an empty ``alt``: it is not content).
     """
-    from .canvas import FRAME_SCRIPT
+    from .frames import FRAME_SCRIPT
 
     script = html.escape(FRAME_SCRIPT + SCRIPT, quote=True)
     return widgets.HTML(

@@ -383,7 +383,7 @@ class Explorer:
         text = self.update(**self.values())
         if self._render_figure(self.reveal):
             self.drawing.request_full_redraw()
-        # what the frame cost, kept by the canvas as it sends it (planar3r.ui.canvas.FRAMES)
+        # what the frame cost, kept by the canvas as it sends it (planar3r.ui.frames.FRAMES)
         canvas.change = (began, time.perf_counter(), 1e3 * (time.perf_counter() - counter))
         try:
             self.drawing.redraw(min((self.layers.get(name, 0) for name in changed),

@@ -1,4 +1,4 @@
-"""The live figure's frames as the page decodes them itself (``planar3r.ui.canvas.FRAME_SCRIPT``:
+"""The live figure's frames as the page decodes them itself (``planar3r.ui.frames.FRAME_SCRIPT``:
 its own inflate, instead of loading each frame as an image): in Chromium, every frame the canvas
 encodes -- full frames, diff frames cut to their change, runs of unchanged pixels of every
 length, zlib's fixed, dynamic and stored blocks -- decodes to exactly the pixels encoded, and a
@@ -13,7 +13,7 @@ import numpy as np
 import pytest
 from PIL import Image
 
-from planar3r.ui import canvas
+from planar3r.ui import frames as encoding
 
 pytestmark = pytest.mark.browser
 
@@ -32,8 +32,8 @@ DECODE = """pngs => pngs.map(text => {
 
 def frames(monkeypatch) -> list[tuple[bytes, np.ndarray]]:
     """(PNG, the RGBA pixels it must decode to) for frames of every kind."""
-    monkeypatch.setattr(canvas, "ZERO_RUN", 256)
-    monkeypatch.setattr(canvas, "_ZERO_BLOCK", 3000)
+    monkeypatch.setattr(encoding, "ZERO_RUN", 256)
+    monkeypatch.setattr(encoding, "_ZERO_BLOCK", 3000)
     rng = np.random.default_rng(31)
     out = []
     for k in range(24):
@@ -48,9 +48,9 @@ def frames(monkeypatch) -> list[tuple[bytes, np.ndarray]]:
         new = np.where(changed, rng.integers(0, 2**32, size=(height, width), dtype=np.uint32)
                        | 0xFF000000, old)
         changed = new != old
-        png = canvas.diff_png(new, changed)
+        png = encoding.diff_png(new, changed)
         out.append((png, np.asarray(Image.open(io.BytesIO(png)))))
-        full = canvas.png_bytes(new.view(np.uint8).reshape(height, width, 4), level=k % 10)
+        full = encoding.png_bytes(new.view(np.uint8).reshape(height, width, 4), level=k % 10)
         out.append((full, np.asarray(Image.open(io.BytesIO(full)))))
     return out
 
@@ -58,15 +58,15 @@ def frames(monkeypatch) -> list[tuple[bytes, np.ndarray]]:
 def test_the_page_decodes_every_kind_of_frame_to_exactly_its_pixels(page_watch, monkeypatch):
     page = page_watch.page
     page.set_content("<html><body></body></html>")
-    page.evaluate(canvas.FRAME_SCRIPT)
+    page.evaluate(encoding.FRAME_SCRIPT)
     cases = frames(monkeypatch)
     # stored blocks too: a frame compressed at level 0
     pixels = np.random.default_rng(2).integers(0, 256, size=(7, 9, 4), dtype=np.uint8)
-    stored = canvas.png_bytes(pixels, level=0)  # (the private-name lint: the public writer)
+    stored = encoding.png_bytes(pixels, level=0)  # (the private-name lint: the public writer)
     cases.append((stored, pixels))
     decoded = page.evaluate(DECODE, [base64.b64encode(png).decode() for png, _ in cases])
     for (_, expected), got in zip(cases, decoded, strict=True):
-        assert got is not None, "a frame of planar3r.ui.canvas was not decoded"
+        assert got is not None, "a frame of planar3r.ui.frames was not decoded"
         width, height, data = got
         array = np.frombuffer(base64.b64decode(data), dtype=np.uint8).reshape(height, width, 4)
         np.testing.assert_array_equal(array, expected)
@@ -75,7 +75,7 @@ def test_the_page_decodes_every_kind_of_frame_to_exactly_its_pixels(page_watch, 
 def test_a_png_that_is_not_a_frame_is_left_to_the_browser(page_watch):
     page = page_watch.page
     page.set_content("<html><body></body></html>")
-    page.evaluate(canvas.FRAME_SCRIPT)
+    page.evaluate(encoding.FRAME_SCRIPT)
     buffer = io.BytesIO()
     Image.fromarray(np.full((4, 5, 4), 200, dtype=np.uint8)).save(buffer, format="png")
     assert page.evaluate(DECODE, [base64.b64encode(buffer.getvalue()).decode()]) == [None]

@@ -55,7 +55,7 @@ def test_ipympl_still_snapshots_its_canvas_on_every_frame_so_the_frame_script_is
     # offscreen canvas for a model attribute that its sync drops: planar3r.ui.canvas's
     # FRAME_SCRIPT answers that call (right after an image/png blob URL, on a canvas outside
     # the document) with an empty URL.
-    from planar3r.ui.canvas import FRAME_SCRIPT
+    from planar3r.ui.frames import FRAME_SCRIPT
 
     source = _bundle("jupyter-matplotlib")
     handler = source[source.index("handle_binary("):][:400]

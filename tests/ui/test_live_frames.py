@@ -10,8 +10,9 @@ import numpy as np
 import pytest
 from PIL import Image
 
-from planar3r.ui import canvas
-from planar3r.ui.canvas import live_figure, png_bytes
+from planar3r.ui import frames as encoding
+from planar3r.ui.canvas import live_figure
+from planar3r.ui.frames import png_bytes
 
 
 def decode(png: bytes) -> np.ndarray:
@@ -65,8 +66,8 @@ def composite(shown: np.ndarray, png: bytes) -> np.ndarray:
 def test_a_diff_frame_rebuilds_any_change_exactly_and_is_cut_to_it(seed, monkeypatch):
     # Runs of unchanged pixels of every length, also longer than the deflate blocks kept
     # (made small here so that a few kilobytes cross them), in rows and across rows.
-    monkeypatch.setattr(canvas, "ZERO_RUN", [64, 512, 4096][seed % 3])
-    monkeypatch.setattr(canvas, "_ZERO_BLOCK", 1000)
+    monkeypatch.setattr(encoding, "ZERO_RUN", [64, 512, 4096][seed % 3])
+    monkeypatch.setattr(encoding, "_ZERO_BLOCK", 1000)
     rng = np.random.default_rng(seed)
     height, width = rng.integers(1, 90, size=2)
     old = rng.integers(0, 2**32, size=(height, width), dtype=np.uint32) | 0xFF000000
@@ -77,7 +78,7 @@ def test_a_diff_frame_rebuilds_any_change_exactly_and_is_cut_to_it(seed, monkeyp
     new = np.where(changed, rng.integers(0, 2**32, size=(height, width), dtype=np.uint32)
                    | 0xFF000000, old)
     changed = new != old
-    png = canvas.diff_png(new, changed)
+    png = encoding.diff_png(new, changed)
     np.testing.assert_array_equal(composite(old, png), new)
     image = decode(png)
     if changed.any():
@@ -89,18 +90,18 @@ def test_a_diff_frame_rebuilds_any_change_exactly_and_is_cut_to_it(seed, monkeyp
 
 def test_an_unchanged_frame_is_one_transparent_pixel():
     pixels = np.full((30, 40), 0xFFFFFFFF, dtype=np.uint32)
-    png = canvas.diff_png(pixels, np.zeros_like(pixels, dtype=bool))
+    png = encoding.diff_png(pixels, np.zeros_like(pixels, dtype=bool))
     assert decode(png).shape == (1, 1, 4) and not decode(png).any()
 
 
 def test_frame_costs_are_kept_for_each_frame_sent():
     fig = live_figure(3, 2, dpi=50)
     (line,) = fig.add_subplot().plot([0, 1], [0, 1])
-    canvas.FRAMES.clear()
+    encoding.FRAMES.clear()
     for k in range(3):
         line.set_ydata([0, 1 - 0.3 * k])
         fig.canvas.draw()
-    costs = list(canvas.FRAMES)
+    costs = list(encoding.FRAMES)
     assert [c.mode for c in costs] == ["full", "diff", "diff"]
     assert all(c.encode >= 0 and c.nbytes > 0 and c.sent >= c.start for c in costs)
     assert costs[0].size == fig.canvas.get_width_height()
