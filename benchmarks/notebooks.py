@@ -31,7 +31,9 @@ def _children_cpu() -> float:
 
 
 def rows(repeats: int = 1) -> list[Row]:
-    notebooks = sorted((ROOT / "notebooks").glob("*.ipynb"))
+    # the collection's notebooks, and the exercises' (notebooks/exercises/, their solutions)
+    notebooks = sorted(p for p in (ROOT / "notebooks").rglob("*.ipynb")
+                       if ".ipynb_checkpoints" not in p.parts)
     name = f"nbval: all {len(notebooks)} notebooks re-executed"
     if not notebooks:
         return [Row(name, [], "s", Budget(60.0), note="no notebooks yet")]
@@ -55,6 +57,7 @@ def rows(repeats: int = 1) -> list[Row]:
         for notebook, seconds in run.items():
             shares[notebook].append(seconds)
     out = [Row(name, samples, "s", Budget(60.0), note=note, cpu=cpu)]
-    out += [Row(f"nbval: {Path(nb).name}", seconds, "s", note="its items' set-up, cells, tear-down")
+    out += [Row(f"nbval: {Path(nb).relative_to('notebooks')}", seconds, "s",
+                note="its items' set-up, cells, tear-down")
             for nb, seconds in sorted(shares.items())]
     return out
