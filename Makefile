@@ -34,10 +34,13 @@ help:  ## list the targets
 	@grep -E '^[a-z]+:.*## ' $(MAKEFILE_LIST) | sed 's/:.*## /\t/'
 
 # The developers' set: everything (pyproject.toml's `dev` extra, editable).
+# Installed by uv (from the registry, into the venv: its downloads in parallel, a clean
+# machine's venv in a fraction of pip's time); PIP=pip installs it with pip instead.
+PIP ?= uv
 $(BIN)/.installed: requirements-dev.txt pyproject.toml
 	test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
-	$(BIN)/python -m pip install --quiet --upgrade pip
-	$(BIN)/python -m pip install --quiet -r requirements-dev.txt
+	$(BIN)/python -m pip install --quiet --upgrade pip $(if $(filter uv,$(PIP)),uv)
+	$(if $(filter uv,$(PIP)),$(BIN)/uv pip install --quiet --python $(BIN)/python,$(BIN)/python -m pip install --quiet) -r requirements-dev.txt
 	touch $@
 
 # The students' set: requirements.txt's extras (its one line `.[notebooks,...]`), editable so
