@@ -11,9 +11,9 @@ import json
 from pathlib import Path
 
 import nbformat
+from support.command import run
 from support.practice_truth import NAMES, fill
 
-from planar3r.cli import main
 from planar3r.practice.csvsafe import csv_text, read_dicts
 
 CANVAS_EXPORT = """\
@@ -32,15 +32,6 @@ First name,Last name,ID number,Institution,Department,Email address,\
 Ada,Okafor,S1001,Uni,Engineering,ada.okafor@uni.example,8.00,1700000000
 Bo,Ng,S1002,Uni,Engineering,bo.ng@uni.example,-,1700000000
 """
-
-
-def run(capsys, *args: str) -> tuple[int, str, str]:
-    try:
-        code = main(list(args))
-    except SystemExit as stop:
-        code = stop.code
-    out, err = capsys.readouterr()
-    return code, out, err
 
 
 def rows_of(path: Path) -> list[list[str]]:

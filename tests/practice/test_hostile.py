@@ -17,6 +17,7 @@ from pathlib import Path
 
 import nbformat
 import pytest
+from support.command import run
 from support.practice_truth import NAMES, fill
 
 from planar3r.cli import main
@@ -30,15 +31,6 @@ FORMULA_IDS = ["+1+1", "-2+3", "@A1", "-A1+B1"]
 #: another).
 HOSTILE_NAMES = ["<img src=x onerror=alert(1)>", "[click](https:evil.example)",
                  "| a | b |\n# injected heading", "\x1b[2J\x1b]0;pwned\x07"]
-
-
-def run(capsys, *args: str) -> tuple[int, str, str]:
-    try:
-        code = main(list(args))
-    except SystemExit as stop:
-        code = stop.code
-    out, err = capsys.readouterr()
-    return code, out, err
 
 
 def is_formula(cell: str) -> bool:

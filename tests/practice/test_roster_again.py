@@ -6,17 +6,9 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from planar3r.cli import main
+from support.command import run
+
 from planar3r.practice.csvsafe import read_dicts
-
-
-def run(capsys, *args: str) -> tuple[int, str, str]:
-    try:
-        code = main(list(args))
-    except SystemExit as stop:
-        code = stop.code
-    out, err = capsys.readouterr()
-    return code, out, err
 
 
 def files(folder: Path) -> dict[str, bytes]:
