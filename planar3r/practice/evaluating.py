@@ -1,7 +1,7 @@
 """The evaluator of a handed-in answer's right-hand side, and the budget of a notebook's reading.
 
 :func:`evaluate` computes a syntax tree (:func:`ast.parse` of an answer cell, never run) made of
-literals (numbers, tuples, lists, ``...``), arithmetic, comparisons' absence, and the math
+literals (numbers, tuples, lists, ``...``), arithmetic and the math
 functions and constants a student writes (``math.*``, ``np.*``, ``round``, ``abs``, ...), each
 result checked (a number, or an array of at most :data:`MAX_ITEMS` numbers; integers of at most
 :data:`MAX_INT_BITS` bits). Anything else -- a name it cannot know, an import, a call of

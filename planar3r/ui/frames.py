@@ -12,7 +12,7 @@ The page's side (:data:`FRAME_SCRIPT`, which the explorer's page helper installs
 inflated by the script itself, at once and in order, and no PNG snapshot of the whole canvas
 made for every frame received.
 
->>> import numpy as np, zlib
+>>> import numpy as np
 >>> pixels = np.zeros((2, 3, 4), np.uint8)
 >>> png = png_bytes(pixels)
 >>> png[1:4] == b"PNG" and FRAME_CHUNK in png
