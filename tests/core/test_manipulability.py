@@ -171,6 +171,31 @@ def test_a_coarser_starting_grid_finds_the_same_maximum():
     assert same_angles(coarse.configurations, fine.configurations, atol=1e-6)
 
 
+
+def test_a_remembered_maximum_is_the_one_computed_afresh_and_cannot_be_changed():
+    # A live explorer asks for the same arm's maximum at every step: it is remembered. What it
+    # hands back must be what a fresh computation gives, for each arm and step apart.
+    from planar3r.core.manipulability import maximum
+
+    arms = [(0.9, 0.7, 0.35), (0.9, 0.7, 0.36), (0.9 * 2.0**40, 0.7 * 2.0**40, 0.35 * 2.0**40)]
+    first = [max_manipulability(*l) for l in arms] + [max_manipulability(*arms[0], step=0.1)]
+    maximum._maximum.cache_clear()
+    fresh = [max_manipulability(*l) for l in arms] + [max_manipulability(*arms[0], step=0.1)]
+    for was, now, l in zip(first, fresh, [*arms, arms[0]], strict=True):
+        assert (was.value, was.accuracy, was.grid_value) == (now.value, now.accuracy,
+                                                             now.grid_value)
+        assert np.array_equal(was.configurations, now.configurations)
+        assert np.array_equal(was.grid_configuration, now.grid_configuration)
+        assert exam_H(*l, *was.configurations[0]) == pytest.approx(was.value, rel=1e-12)
+    assert first[0].value != first[1].value  # a length 1 cm apart: another arm
+    assert first[3].grid_value != first[0].grid_value  # another starting grid
+    assert max_manipulability(*arms[0]) is max_manipulability(*arms[0])
+    with pytest.raises(ValueError, match="read-only"):
+        first[0].configurations[0, 0] = 0.0
+    with pytest.raises(ValueError, match="read-only"):
+        first[0].grid_configuration[0] = 0.0
+
+
 # -- how round the ellipse is: condition number and isotropy ----------------------------------
 
 def test_condition_number_and_isotropy_are_the_ratio_of_the_semi_axes_from_J_JT():

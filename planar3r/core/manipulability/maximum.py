@@ -4,6 +4,7 @@ the analytic Hessian; and the best point of a shifted grid against the exact max
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import lru_cache
 from typing import NamedTuple
 
 import numpy as np
@@ -82,9 +83,28 @@ def max_manipulability(
     True
     """
     l1, l2, l3 = link_lengths(l1, l2, l3)
+    return _maximum(l1, l2, l3, checked_grid_step(step))
+
+
+#: How many arms' maxima are remembered: a live explorer asks for the same arm's at every step
+#: (its verdict, its readout) and a slider visits a few dozen lengths.
+REMEMBERED = 256
+
+
+@lru_cache(maxsize=REMEMBERED)
+def _maximum(l1: float, l2: float, l3: float, step: float) -> ManipulabilityMaximum:
+    """:func:`max_manipulability` of checked lengths and step, computed once per arm: the
+    result is immutable (a frozen dataclass of read-only arrays), so it is shared."""
+    best = _compute_maximum(l1, l2, l3, step)
+    for array in (best.configurations, best.grid_configuration):
+        array.flags.writeable = False
+    return best
+
+
+def _compute_maximum(l1: float, l2: float, l3: float, step: float) -> ManipulabilityMaximum:
     scale = arm_scale(l1, l2, l3)
     if scale != 1.0:  # computed at size 1 (exactly: a power of two), H scaled back as length^2
-        unit = max_manipulability(l1 / scale, l2 / scale, l3 / scale, step)
+        unit = _maximum(l1 / scale, l2 / scale, l3 / scale, step)
         return ManipulabilityMaximum(unit.value * scale * scale, unit.configurations,
                                      unit.accuracy * scale * scale,
                                      unit.grid_value * scale * scale, unit.grid_configuration)

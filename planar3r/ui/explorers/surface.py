@@ -12,10 +12,11 @@ The bonus exercise's two questions, each with its own toggle: question 1, ``H`` 
 read from that plot and refined (:func:`planar3r.exam.answers.max_manipulability`), which builds
 on question 1.
 
-A link-length slider recomputes ``H`` on both grids from their 1-D axes
-(:func:`planar3r.core.manipulability.manipulability_grid`), re-runs
-:func:`planar3r.core.manipulability.max_manipulability` and updates the level curves and the surface
-in place (:func:`planar3r.plotting.set_level_curves`, :func:`planar3r.plotting.set_surface`).
+A link-length slider re-runs :func:`planar3r.core.manipulability.max_manipulability` and, while
+question 1's answers are shown (they are what it draws), recomputes ``H`` on both grids from
+their 1-D axes (:func:`planar3r.core.manipulability.manipulability_grid`) and updates the level
+curves and the surface in place (:func:`planar3r.plotting.set_level_curves`,
+:func:`planar3r.plotting.set_surface`); hidden, they are brought up to date when revealed.
 An arm far from size 1 is drawn as the package computes it: at size 1
 (:func:`planar3r.core.kinematics.arm_scale`), the surface's ``H`` axis in units of the scale
 squared (``H [2^1030 m²]`` for an arm of 1e155 m).
@@ -116,7 +117,8 @@ class SurfaceExplorer(Explorer):
         The maximum of ``H`` for the current lengths.
     timings : dict of str to float
         Wall time (ms) of each piece of the last recomputation after a length change: ``grid``
-        (both grids of ``H``), ``maximum``, ``level_curves``, ``surface``.
+        (both grids of ``H``), ``maximum``, ``level_curves``, ``surface`` (0 for those not
+        recomputed: question 1's answer hidden).
     """
 
     #: A pose slider moves the markers and the arm (layer 2), a length slider layer 1 too.
@@ -145,6 +147,7 @@ class SurfaceExplorer(Explorer):
         self.levels = whole_keyword("levels", levels, 1, MAX_LEVELS, "level curves")
         self.timings: dict[str, float] = {}
         self._lengths: tuple[float, float, float] | None = None
+        self._surface_for: tuple[float, float, float] | None = None  # H drawn for these
         self._limits: tuple[float, float] | None = None
         self._z_label: str | None = None
         controls = {"q2": angle_slider("q2", q2), "q3": angle_slider("q3", q3)}
@@ -250,17 +253,14 @@ class SurfaceExplorer(Explorer):
                                    question=1)
 
     def _set_lengths(self, lengths: tuple[float, float, float]) -> None:
-        """Work done only when a link length changed: both grids of H, the maximum, the level
-        curves, the surface, the optimal arm and, if they must change, the limits."""
+        """Work done only when a link length changed: the maximum, the optimal arm and, if they
+        must change, the limits; ``H`` on both grids, the level curves and the surface too
+        while question 1's answers are shown (:meth:`_set_surface`)."""
         self._lengths = lengths
         self.arm = Planar3R(*lengths)
         # H and H* are those of the arm at size 1 times the scale squared (kinematics.arm_scale):
         # drawn so, in units of the scale squared, where nothing overflows or underflows.
         unit, scale, area = plotting.area_unit(lengths)
-        t0 = time.perf_counter()
-        q_map, H = manipulability_grid(*unit, self.step)
-        qs = self.surface_axis
-        H_surface = manipulability(*unit, qs[:, None], qs[None, :])
         t1 = time.perf_counter()
         self.answer = answers.max_manipulability(*lengths, step=self.step)
         self.best = self.answer.maximum
@@ -268,14 +268,10 @@ class SurfaceExplorer(Explorer):
         h_star = answers.max_manipulability(*unit, step=self.step).value if scale != 1 \
             else self.best.value
         # links in ratios beyond floats (1e300 : 1): H is 0 everywhere, drawn on a unit scale
-        h_star = h_star if h_star > 0 else 1.0
+        self._h_star = h_star if h_star > 0 else 1.0
         t2 = time.perf_counter()
-        d = np.degrees
-        plotting.set_level_curves(self.curves, d(q_map), d(q_map), H.T / h_star,
-                                  plotting.manipulability_levels(1.0, self.levels))
-        t3 = time.perf_counter()
         old = self._limits or (None, None)
-        limits = (plotting.snap_limit(1.05 * h_star, old[0]),
+        limits = (plotting.snap_limit(1.05 * self._h_star, old[0]),
                   plotting.snap_limit(1.1 * sum(lengths), old[1]))
         self._limits = limits
         z_label = f"$H$ [{area}]"
@@ -295,21 +291,41 @@ class SurfaceExplorer(Explorer):
             self._z_label = z_label
         if changed:
             self.drawing.redraw_axes(changed, before)
-        plotting.set_surface(self.surface, d(qs), d(qs), H_surface.T)
-        self.surface.set_array(self.surface.get_array() / h_star)  # colour: H / H*
-        t4 = time.perf_counter()
-        self.timings = {"grid": 1e3 * (t1 - t0), "maximum": 1e3 * (t2 - t1),
-                        "level_curves": 1e3 * (t3 - t2), "surface": 1e3 * (t4 - t3)}
+        self.timings = {"grid": 0.0, "maximum": 1e3 * (t2 - t1), "level_curves": 0.0,
+                        "surface": 0.0}
+        d = np.degrees
         for k, (q2, q3) in enumerate(d(self.best.configurations)):
-            self.surface_optima[k].set_data_3d([q2], [q3], [h_star])
+            self.surface_optima[k].set_data_3d([q2], [q3], [self._h_star])
             self.map_optima[k].set_data([q2], [q3])
         plotting.set_arm(self.optimal_arm, self.arm, [0.0, *self.best.configurations[0]])
         self._unit, self._scale = unit, scale
+
+    def _set_surface(self) -> None:
+        """``H`` on both grids from their 1-D axes, the level curves and the surface, for the
+        current lengths: question 1's answer, computed only while it is shown (a length step
+        with it hidden costs the maximum alone) and again when it is revealed."""
+        t0 = time.perf_counter()
+        q_map, H = manipulability_grid(*self._unit, self.step)
+        qs = self.surface_axis
+        H_surface = manipulability(*self._unit, qs[:, None], qs[None, :])
+        t1 = time.perf_counter()
+        d = np.degrees
+        plotting.set_level_curves(self.curves, d(q_map), d(q_map), H.T / self._h_star,
+                                  plotting.manipulability_levels(1.0, self.levels))
+        t2 = time.perf_counter()
+        plotting.set_surface(self.surface, d(qs), d(qs), H_surface.T)
+        self.surface.set_array(self.surface.get_array() / self._h_star)  # colour: H / H*
+        t3 = time.perf_counter()
+        self.timings |= {"grid": 1e3 * (t1 - t0), "level_curves": 1e3 * (t2 - t1),
+                         "surface": 1e3 * (t3 - t2)}
+        self._surface_for = self._lengths
 
     def update(self, q2, q3, l1, l2, l3) -> None:
         lengths = (float(l1), float(l2), float(l3))
         if lengths != self._lengths:
             self._set_lengths(lengths)
+        if self.reveal.shown(0) and self._surface_for != lengths:
+            self._set_surface()
         q = np.radians([0.0, q2, q3])
         self.verdict = answers.configuration_verdict(*lengths, q[1], q[2], self.best.value)
         H = self.verdict.H

@@ -128,6 +128,27 @@ def test_length_sliders_recompute_the_maximum_surface_and_level_curves(explorer,
     assert np.allclose(np.column_stack(explorer.optimal_arm.get_data()), expected)
 
 
+
+def test_the_surface_hidden_while_the_lengths_change_is_that_of_the_new_lengths_once_revealed():
+    # Hidden, question 1's surface and level curves are not recomputed at a length step (they
+    # are not drawn); revealed, they must be those of the lengths the sliders show, as drawn.
+    explorer = SurfaceExplorer(show_answers=False)
+    lengths = (0.6, 1.2, 0.45)
+    explorer.set(l1=lengths[0], l2=lengths[1], l3=lengths[2], q2=10.0, q3=20.0)
+    explorer.reveal_buttons[0].value = True
+    h_star, _ = brute_force_maximum(lengths)
+    verts = polygon_vertices(explorer.surface)
+    assert np.allclose(verts[:, 2], exam_H(*lengths, np.radians(verts[:, 0]),
+                                           np.radians(verts[:, 1])), atol=1e-12)
+    for path, level in zip(explorer.curves.get_paths()[::5], explorer.curves.get_array()[::5],
+                           strict=False):
+        v = np.radians(path.vertices)
+        assert np.allclose(exam_H(*lengths, v[:, 0], v[:, 1]) / h_star, level, atol=2e-3)
+    # and what the canvas shows is what a full draw of the same state shows
+    shown = pixels(explorer)
+    assert np.array_equal(shown, full_redraw(explorer))
+
+
 def test_equal_links_keep_the_maximiser_and_scale_H_star_as_the_square():
     explorer = SurfaceExplorer(lengths=(0.5, 0.5, 0.5))
     small = explorer.best
