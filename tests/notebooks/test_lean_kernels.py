@@ -1,7 +1,8 @@
 """A seat costs little (issue #31): a kernel imports only what its notebook uses. ``import
 planar3r`` brings numpy and nothing heavy (no matplotlib, SciPy or SymPy); a notebook's app --
-its set-up and explorer cells, as Voila runs them -- imports neither SciPy nor SymPy unless the
-notebook's own cells import them by name. Each in a fresh interpreter (subprocess), as a
+its set-up and explorer cells, as Voila runs them -- imports neither SciPy nor SymPy (no app
+uses them: a notebook imports SymPy in the worked solution's cell that begins to use it, which
+an app leaves out). Each in a fresh interpreter (subprocess), as a
 kernel starts."""
 
 from __future__ import annotations
@@ -40,18 +41,15 @@ def test_import_planar3r_imports_nothing_heavy():
 
 @pytest.mark.slow
 @pytest.mark.parametrize("entry", NOTEBOOKS, ids=[e.number for e in NOTEBOOKS])
-def test_a_notebooks_app_imports_no_scipy_or_sympy_it_does_not_ask_for(entry):
+def test_a_notebooks_app_imports_neither_scipy_nor_sympy(entry):
     import os
 
     nb = nbformat.read(ROOT / "notebooks" / entry.filename, as_version=4)
     cells = [c.source for c in nb.cells if c.cell_type == "code" and c.source.strip()
              and "hide-in-app" not in c.metadata.get("tags", [])]
-    asked = {name for name in NOT_IN_AN_APP for source in cells
-             if re.search(rf"^\s*(import|from)\s+{name}\b", source, re.M)}
     code = "\n".join(["import io, contextlib", "with contextlib.redirect_stdout(io.StringIO()):",
                       *(f"    exec(compile({source!r}, 'cell', 'exec'))" for source in cells)])
     env = {k: v for k, v in os.environ.items() if k != "MPLBACKEND"}
     env["VOILA_PREHEAT"] = "True"  # as Voila's kernels run it
     found = imported_after(code, ROOT / "notebooks", env) & set(NOT_IN_AN_APP)
-    assert found <= asked, (f"notebook {entry.number}'s app imports {sorted(found - asked)}, "
-                            "which its cells do not ask for")
+    assert not found, f"notebook {entry.number}'s app imports {sorted(found)}"
