@@ -1,5 +1,6 @@
 """A run leaves nothing running, however it ends: a pytest that started Voila (with a page's
-kernel), JupyterLab (with a notebook's kernel), ``make present`` (with its pool) and Chromium is
+kernel), JupyterLab (with a notebook's kernel), ``make present`` (with its pool, forked from
+its zygote) and Chromium is
 stopped with SIGTERM (as CI's timeout does) or SIGINT (Ctrl-C), and
 afterwards no process of its run is left (``tests/support/reaper.py``: every process the run starts
 carries its id in its environment, also the kernels, which run in sessions of their own)."""
@@ -22,7 +23,8 @@ pytestmark = [pytest.mark.browser, pytest.mark.slow]
 HELD_OPEN = ROOT / "tests" / "browser" / "held_open.py"
 #: What a browser test run starts, by a piece of its command line.
 KINDS = {"Voila": "voila", "JupyterLab": "jupyter-lab", "make present": "present.py",
-         "a kernel": "ipykernel_launcher", "Chromium": "chrom"}
+         "the room's zygote": "presenter/zygote.py", "a kernel": "ipykernel_launcher",
+         "Chromium": "chrom"}
 
 
 def kinds_in(processes: dict) -> dict[str, list[str]]:

@@ -8,7 +8,6 @@ kernel starts."""
 from __future__ import annotations
 
 import json
-import re
 import subprocess
 import sys
 from pathlib import Path

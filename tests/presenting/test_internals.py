@@ -86,7 +86,12 @@ def _private_uses(path: Path) -> set[str]:
             if isinstance(node, (ast.FunctionDef, ast.AsyncFunctionDef))}
     return {node.attr for node in ast.walk(tree) if isinstance(node, ast.Attribute)
             and node.attr.startswith("_") and not node.attr.startswith("__")
-            and node.attr not in own}
+            and node.attr not in own | DOCUMENTED}
+
+
+#: Names with a leading underscore that are documented, public API: ``os._exit`` (a forked
+#: process's way out, without the parent's clean-up handlers).
+DOCUMENTED = {"_exit"}
 
 
 @pytest.mark.parametrize("module", sorted(p.name for p in (TOOLS / "presenter").glob("*.py")))

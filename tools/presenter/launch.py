@@ -95,6 +95,9 @@ def serve(voila_args: list[str]) -> int:
     import logging
 
     sys.path.insert(0, str(Path(__file__).resolve().parents[1]))  # presenter, by import path
+    from .zygote import Zygote
+
+    Zygote.instance().start()  # its imports beside Voila's (the pool's kernels are forked)
     from .voila_internals import NotTrustedFilter, RoomVoila
 
     # the application's log (traitlets names it after the class), which the contents manager

@@ -18,7 +18,7 @@ import time
 
 from jupyter_client.session import Session
 from jupyter_server.services.kernels.kernelmanager import AsyncMappingKernelManager
-from traitlets import Float, Int, TraitError
+from traitlets import Float, Int, TraitError, default
 
 from .supervise import is_warm, plural_kernels
 
@@ -61,6 +61,11 @@ class RoomKernelManager(AsyncMappingKernelManager):
     """
 
     cores = os.cpu_count() or 2
+
+    @default("kernel_manager_class")
+    def _forking(self) -> str:
+        """Each kernel forked from the room's zygote (:mod:`presenter.forking`)."""
+        return "presenter.forking.ForkingKernelManager"
 
     ready_pool = Int(0, help="Print 'present: ready' once this many pool kernels are warm "
                              "(0: never).").tag(config=True)
