@@ -6,8 +6,10 @@ pages, and its share of the pages it shares with other processes), from ``/proc/
   ``python3``, ipc sockets in a short temporary folder), its PSS when started, after the
   notebook's set-up cell (its first code cell) and after its explorer's cell (the one shown in
   the app), answers shown as in JupyterLab. Targets (issue #31): 60 MB.
-- **A Voila app's kernel**: ``make present NB=.. POOL=1`` (its defaults: SCALE 1.5), the pool's
-  kernel once it ran the notebook (``present: ready``), before a page took it. Target: 70 MB.
+- **A Voila app's kernel**: ``make present NB=..`` (its defaults: SCALE 1.5, a pool of 10), once
+  the pool's kernels ran the notebook (``present: ready``), before a page took one: the mean PSS
+  of its kernels plus a kernel's share of the zygote they are forked from (its PSS over the
+  pool's size: what one more app costs the machine). Target: 70 MB.
 
 PSS depends on what else runs (a page shared by ten kernels counts a tenth in each): the rows are
 this machine's, with the load average in the header. Memory is not a time: the budgets are judged
@@ -78,26 +80,36 @@ def notebook_kernel(entry, folder: Path) -> list[float]:
         manager.shutdown_kernel(now=True)
 
 
-def app_kernel(entry, base: Path) -> tuple[float, float]:
-    """PSS (MB) of ``make present NB=..``'s pool kernel once it ran the notebook, and the time
-    it took to be ready (s)."""
+def app_kernel(entry, base: Path) -> tuple[float, float, float, int, float]:
+    """``make present NB=..``'s pool once it ran the notebook: a kernel's PSS (MB) with its
+    share of the zygote's, the kernels' mean PSS alone, the zygote's, how many kernels, and the
+    time to ``present: ready`` (s)."""
     sys.path.insert(0, str(ROOT / "tests"))
     from support import browser as bs
     from support import present as ps
 
     env = ps.present_env(bs.isolated_env(base / f"jupyter-{entry.number}"))
     started = time.monotonic()
-    server = ps.start_present(entry.number, env, base, "POOL=1", port=bs.free_port())
+    server = ps.start_present(entry.number, env, base, port=bs.free_port())
     try:
         server.wait_ready(timeout=600)
         ready = time.monotonic() - started
         pids = [int(p.name) for p in Path("/proc").glob("[0-9]*")
                 if _mentions(p, server.kernel_marker) and _is_kernel(p)]
-        if len(pids) != 1:
-            raise RuntimeError(f"{len(pids)} kernels found for make present NB={entry.number}")
-        return pss_mb(pids[0]), ready
+        if not pids:
+            raise RuntimeError(f"no kernel found for make present NB={entry.number}")
+        kernels = [pss_mb(pid) for pid in pids]
+        parents = {_parent(pid) for pid in pids}
+        zygotes = [pid for pid in parents if _mentions(Path(f"/proc/{pid}"), "zygote.py")]
+        zygote = sum(pss_mb(pid) for pid in zygotes)
+        mean = sum(kernels) / len(kernels)
+        return mean + zygote / len(kernels), mean, zygote, len(kernels), ready
     finally:
         server.stop()
+
+
+def _parent(pid: int) -> int:
+    return int(Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()[1])
 
 
 def _mentions(proc: Path, marker: str) -> bool:
@@ -131,10 +143,11 @@ def rows(quick: bool = False) -> list[Row]:
             out.append(Row(f"memory, {label}: a notebook's kernel after its explorer",
                            [explorer], "MB", Budget(NOTEBOOK_TARGET_MB),
                            note="PSS, SCALE 1, answers shown (JupyterLab)"))
-            pss, ready = app_kernel(entry, base)
+            pss, mean, zygote, n, ready = app_kernel(entry, base)
             out.append(Row(f"memory, {label}: a Voila app's kernel (`make present`)", [pss],
                            "MB", Budget(APP_TARGET_MB),
-                           note=f"PSS of the pool's kernel once it ran the notebook (SCALE "
-                                f"1.5; POOL=1 ready after {ready:.1f} s)"))
+                           note=f"PSS of a pool kernel once it ran the notebook, {mean:.0f} MB "
+                                f"(the mean of {n}), plus its share of the zygote's "
+                                f"{zygote:.0f} MB (SCALE 1.5; ready after {ready:.1f} s)"))
             print(f"memory: {entry.number} measured", file=sys.stderr)
     return out

@@ -142,6 +142,8 @@ class Zygote:
         self.process: subprocess.Popen | None = None
         self._requests = self._answers = -1
         self._lock = asyncio.Lock()
+        self._asked = 0  # requests sent: each answer names the one it answers
+        self._unread = b""
 
     @staticmethod
     def instance() -> Zygote:
@@ -158,6 +160,7 @@ class Zygote:
             self._start()
 
     def _start(self) -> None:
+        self._close_pipes()  # a zygote that died: its pipes with it
         request_r, request_w = os.pipe()
         answer_r, answer_w = os.pipe()
         self.process = subprocess.Popen(
@@ -166,21 +169,26 @@ class Zygote:
             cwd=str(Path(__file__).resolve().parents[1]))
         os.close(request_r)
         os.close(answer_w)
-        self._requests, self._answers = request_w, answer_r
+        self._requests, self._answers, self._unread = request_w, answer_r, b""
 
     def stop(self, timeout: float = 10.0) -> None:
         """End the zygote (its request pipe closed: it returns), its kernels left to their
         managers; killed if it has not ended within ``timeout`` s."""
         if self.process is None:
             return
-        os.close(self._requests)
-        os.close(self._answers)
+        self._close_pipes()
         try:
             self.process.wait(timeout)
         except subprocess.TimeoutExpired:
             self.process.kill()
             self.process.wait()
         self.process = None
+
+    def _close_pipes(self) -> None:
+        for fd in (self._requests, self._answers):
+            if fd >= 0:
+                os.close(fd)
+        self._requests = self._answers = -1
 
     def _alive(self) -> bool:
         return self.process is not None and self.process.poll() is None
@@ -189,21 +197,33 @@ class Zygote:
         """A kernel forked for ``cmd`` (see :func:`forkable`) with ``env`` in ``cwd``."""
         async with self._lock:
             self.start()
-            request = json.dumps({"argv": cmd, "env": env, "cwd": cwd}) + "\n"
-            os.write(self._requests, request.encode())
-            answer = await asyncio.get_running_loop().run_in_executor(None, self._answer)
-        return ForkedKernel(int(answer["pid"]))
+            self._asked += 1
+            request = json.dumps({"id": self._asked, "argv": cmd, "env": env, "cwd": cwd})
+            os.write(self._requests, request.encode() + b"\n")
+            pid = await asyncio.get_running_loop().run_in_executor(None, self._answer,
+                                                                   self._asked)
+        return ForkedKernel(pid)
 
-    def _answer(self) -> dict[str, Any]:
-        line, deadline = b"", time.monotonic() + ANSWER_TIMEOUT
-        while not line.endswith(b"\n"):
-            ready, _, _ = select.select([self._answers], [], [],
-                                        max(0.0, deadline - time.monotonic()))
-            chunk = os.read(self._answers, 4096) if ready else b""
-            if not chunk:
-                raise RuntimeError("the zygote did not answer")
-            line += chunk
-        return json.loads(line)
+    def _answer(self, asked: int) -> int:
+        """The pid the zygote answers request ``asked`` with. A late answer to a request given
+        up on (its kernel then started by ``Popen``) is a kernel nobody manages: stopped."""
+        deadline = time.monotonic() + ANSWER_TIMEOUT
+        while True:
+            while b"\n" not in self._unread:
+                ready, _, _ = select.select([self._answers], [], [],
+                                            max(0.0, deadline - time.monotonic()))
+                chunk = os.read(self._answers, 4096) if ready else b""
+                if not chunk:
+                    raise RuntimeError("the zygote did not answer")
+                self._unread += chunk
+            line, self._unread = self._unread.split(b"\n", 1)
+            answer = json.loads(line)
+            if answer["id"] == asked:
+                return int(answer["pid"])
+            try:
+                os.kill(int(answer["pid"]), signal.SIGKILL)
+            except ProcessLookupError:
+                pass
 
 
 # -- the zygote ----------------------------------------------------------------------------
@@ -328,7 +348,8 @@ def main(argv: list[str]) -> int:
                     os.setpgid(pid, pid)
                 except OSError:
                     pass  # the child did it first, or has already exec..., gone: it says so itself
-                os.write(answers, (json.dumps({"pid": pid}) + "\n").encode())
+                answer = {"id": request["id"], "pid": pid}
+                os.write(answers, (json.dumps(answer) + "\n").encode())
 
 
 if __name__ == "__main__":
