@@ -13,6 +13,11 @@ from .templates import voila_options
 
 #: Every how many seconds the culler looks, at most.
 CULL_INTERVAL = 60  # s
+#: How long Voila's executor waits, after a cell's reply, for the rest of its output, s.
+#: nbclient's 4 s is not enough on a busy machine while the pool fills (kernels running their
+#: notebook on every core): the output that comes later is dropped, and the page Voila then
+#: serves from that kernel has no explorer. Waiting only costs time when the output is late.
+IOPUB_TIMEOUT = 60  # s
 #: The classes Voila is configured with, by import path (this folder is on ``sys.path``).
 KERNEL_MANAGER = "presenter.pool.RoomKernelManager"
 IDENTITY_PROVIDER = "presenter.identity.RoomIdentityProvider"
@@ -38,19 +43,22 @@ def voila_argv(notebook: str, ip: str, port: int, token: str | None, pool: int,
     ``--pool_size`` (``VoilaConfiguration``), the kernel manager class
     (``VoilaConfiguration.multi_kernel_manager_class``, which Voila makes its pool of) and its
     culling options (``MappingKernelManager``), the identity provider class
-    (``Voila.identity_provider_class``). XSRF checks stay on (see :mod:`presenter.identity`).
+    (``Voila.identity_provider_class``), how long its executor waits for a cell's output
+    (``VoilaExecutor.iopub_timeout``, :data:`IOPUB_TIMEOUT`). XSRF checks stay on (see
+    :mod:`presenter.identity`).
 
     >>> argv = voila_argv("01.ipynb", "0.0.0.0", 9000, "abcd", 3, 60, ["--theme=dark"],
     ...                   connection_dir="/tmp/present-x")
     >>> [a for a in argv if "token" in a or "pool_" in a or "transport" in a], argv[-1]
     (['--KernelManager.transport=ipc', '--token=abcd', '--pool_size=3'], '--theme=dark')
-    >>> any("xsrf" in a for a in argv)
-    False
+    >>> any("xsrf" in a for a in argv), "--VoilaExecutor.iopub_timeout=60" in argv
+    (False, True)
     """
     argv = [sys.executable, str(SCRIPT), "--serve", notebook, "--no-browser",
             f"--port={port}", "--Voila.port_retries=0", f"--Voila.ip={ip}",
             f"--VoilaConfiguration.multi_kernel_manager_class={KERNEL_MANAGER}",
-            f"--Voila.identity_provider_class={IDENTITY_PROVIDER}", *voila_options()]
+            f"--Voila.identity_provider_class={IDENTITY_PROVIDER}",
+            f"--VoilaExecutor.iopub_timeout={IOPUB_TIMEOUT}", *voila_options()]
     if connection_dir is not None:
         argv += ["--KernelManager.transport=ipc", f"--Voila.connection_dir_root={connection_dir}"]
     if launched_at is not None:
