@@ -3,11 +3,14 @@ imports (a *zygote*), instead of each started as a new Python that imports it al
 
 A kernel started by Jupyter is a new interpreter: ipykernel, IPython, numpy, matplotlib,
 ipywidgets, ipympl and planar3r imported anew (about 2 s of a core, and 70 MB of memory of its
-own, in each). Forked from a process that has already imported them, a kernel starts in
-milliseconds, and the memory those imports take stays one copy shared by every kernel of the
-room (copy-on-write: a page is copied only when a kernel writes it; ``gc.freeze`` keeps the
-garbage collector from writing to every object it would otherwise visit). Each kernel's PSS
--- its own pages, plus its share of the shared ones -- is a fraction of a new interpreter's.
+own, in each). Forked from a process that has already imported them, a kernel is made in
+milliseconds and ready in a fraction of a second, and much of the memory those imports take
+stays one copy shared by every kernel of the room (copy-on-write: a page is copied only when a
+kernel writes it -- CPython writes an object's reference count whenever it is used, so about
+half of it is copied in the end; ``gc.freeze`` keeps the garbage collector from writing to
+every object it would otherwise visit). Each kernel's PSS
+-- its own pages, plus its share of the shared ones -- is smaller than a new interpreter's
+(``make bench``'s memory rows: about two thirds of it, the zygote's share included).
 
 How (the Jupyter side, :mod:`presenter.forking`, uses Jupyter Client's public API only):
 
