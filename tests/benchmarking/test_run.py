@@ -16,8 +16,11 @@ ROOT = Path(__file__).resolve().parents[2]
 
 @pytest.mark.slow
 def test_quick_benchmark_prints_a_markdown_row_for_every_measurement():
-    result = subprocess.run([sys.executable, "-m", "benchmarks", "--quick"], cwd=ROOT,
-                            capture_output=True, text=True, timeout=pace.seconds(600))
+    # One display scale, make present's (1.5), not the default two: the slider rows at a
+    # second scale are the same code measuring the same steps, at twice the cost.
+    result = subprocess.run([sys.executable, "-m", "benchmarks", "--quick", "--scales", "1.5"],
+                            cwd=ROOT, capture_output=True, text=True,
+                            timeout=pace.seconds(600))
     assert result.returncode == 0, result.stderr
     out = result.stdout
     assert "- CPU: " in out and "- BLAS: " in out and "- Python " in out
@@ -50,8 +53,9 @@ def test_quick_benchmark_prints_a_markdown_row_for_every_measurement():
     assert loop_1000[column["within budget"]] == ("yes" if ratio <= 10.0 / 74.2 else "**no**")
     for notebook, kind in [("01", "link lengths"), ("02", "pose"), ("03", "pose"),
                            ("03", "link lengths"), ("04", "bounds")]:
-        assert any(line.startswith(f"| {notebook} ") and f": {kind} (" in line for line in rows), \
-            f"no row for the {kind} sliders of notebook {notebook}"
+        assert any(line.startswith(f"| {notebook} ") and f": {kind} (" in line
+                   and "SCALE 1.5" in line for line in rows), \
+            f"no row for the {kind} sliders of notebook {notebook} at SCALE 1.5"
     measured = [line for line in rows[1:] if " | — | — | — | 0 | " not in line]
     assert len(measured) == len(rows) - 1, "a row was not measured"
     assert result.stderr == "", result.stderr
