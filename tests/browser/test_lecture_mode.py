@@ -15,6 +15,9 @@ read back from the page -- never for anything read from the page's answers. A nu
 answer away" when the page prints it with a decimal point, as a number of its own (not part of a
 longer number or of a name like ``q2``) and within half a unit of the answer's last decimal:
 ``1.5`` and ``1.5000`` are the exam's ``T = 1.5 s``, ``1.55`` and ``V2 = 120`` are not.
+
+One page per notebook serves both its tests (:class:`LectureApp`): the solutions' test first,
+the page then put back as it opened; the answers' test, which moves a slider, last.
 """
 
 from __future__ import annotations
@@ -34,8 +37,10 @@ from support.browser import (
     SHOW_ANSWERS,
     SHOW_SOLUTION,
     ExplorerView,
+    PageWatch,
     assert_no_errors_on_page,
     images_differ,
+    keep_picture_if_failed,
     timing,
 )
 
@@ -246,12 +251,139 @@ def wait_for_slider(explorer: ExplorerView, label: str, target: float, before_pn
         time.sleep(0.05)
 
 
-@pytest.mark.parametrize("number", NUMBERS)
-def test_the_app_holds_the_answers_back_until_the_toggle_is_pressed(number, voila, page_watch,
-                                                                    screenshots):
+class LectureApp:
+    """One notebook's app, opened as the room sees it and shared by this module's two tests of
+    that notebook (opening an app starts a kernel and runs the notebook, the most costly step).
+
+    The solutions test runs on it first: it only opens and closes the questions' solutions, and
+    :meth:`restore` then closes every one it left open, hides the answers and puts back the
+    window's size, so that the page is again as it opened (sliders at the exam's values). The
+    answers test moves a slider: a page is never given out again after it. A page on which a
+    test failed, or that could not be restored, is opened anew for the next test."""
+
+    def __init__(self, number: str, browser, voila) -> None:
+        self.number, self._browser, self._voila = number, browser, voila
+        self.watch, self.explorer, self.fresh = None, None, False
+
+    def open(self) -> None:
+        self.close()
+        self.watch = PageWatch(self._browser)
+        self.explorer = open_app(self._voila, self.watch.page, self.number)
+        self.fresh = True
+
+    def take_fresh(self, keep: bool = False) -> ExplorerView:
+        """The app as it opens; ``keep``: the test leaves its sliders alone (the page may serve
+        the next test once restored)."""
+        if not self.fresh:
+            self.open()
+        self.fresh = False
+        self.kept = keep
+        return self.explorer
+
+    def restore(self) -> None:
+        """Every solution closed, the answers hidden, the default window: as it opened."""
+        explorer, page = self.explorer, self.watch.page
+        page.set_viewport_size({"width": 1280, "height": 900})  # PageWatch's default
+        opened = [explorer.solution_toggles.nth(k).element_handle()
+                  for k in range(explorer.solution_toggles.count())
+                  if HIDE_SOLUTION in explorer.solution_toggles.nth(k).inner_text()]
+        for toggle in opened:
+            toggle.click()
+        page.wait_for_function(
+            "([toggles, panels]) => toggles.every(b => !b.innerText.includes('hide the "
+            "solution')) && panels.every(p => p.innerText.trim() === '')",
+            arg=[[explorer.solution_toggles.nth(k).element_handle()
+                  for k in range(explorer.solution_toggles.count())],
+                 [explorer.solution_panels.nth(k).element_handle()
+                  for k in range(explorer.solution_panels.count())]],
+            timeout=CHANGE_TIMEOUT_MS)
+        explorer.set_answers(False)
+        explorer.wait_settled()
+        self.fresh = True
+
+    def close(self) -> None:
+        if self.watch is not None:
+            self.watch.close()
+        self.watch = None
+
+
+@pytest.fixture(scope="module", params=NUMBERS)
+def lecture_app(request, browser, voila):
+    """Notebook ``number``'s app as ``make present`` serves it, one page for its two tests
+    (:class:`LectureApp`); a picture of it kept when a test fails."""
+    app = LectureApp(request.param, browser, voila)
+    app.open()
+    yield app
+    app.close()
+
+
+@pytest.fixture(autouse=True)
+def _picture_and_restore(request):
+    """After each test: a picture of the page if it failed (and the page not given out again);
+    else, after a test that kept the sliders, the page restored for the next test."""
+    yield
+    app = request.node.funcargs.get("lecture_app")
+    if app is None or app.watch is None:
+        return
+    if keep_picture_if_failed(request, app.watch):
+        app.fresh = False
+    elif getattr(app, "kept", False):
+        try:
+            app.restore()
+        except Exception as error:  # a page that cannot be restored is opened anew
+            print(f"the page of {app.number} not restored ({error}): opened anew")
+            app.fresh = False
+
+
+def test_each_question_reveals_its_worked_solution(lecture_app, screenshots):
+    number, page_watch = lecture_app.number, lecture_app.watch
+    lecture = lecture_of(number)
+    questions = next(n for n in COLLECTION if n.number == number).explorer_class().questions
+    page = page_watch.page
+    page.set_viewport_size({"width": 1280, "height": 3200})  # every panel on the screenshot
+    explorer = lecture_app.take_fresh(keep=True)  # only toggles: the page is closed after
+    toggles, panels = explorer.solution_toggles, explorer.solution_panels
+    assert [t.strip() for t in toggles.all_inner_texts()] == \
+        [f"{q}{SHOW_SOLUTION}" for q in questions]
+    assert len(lecture.solutions) == len(questions), "a question without expected steps"
+    assert all(not text.strip() for text in panels.all_inner_texts()), \
+        "a solution is shown before its button was pressed"
+    for k, (question, expected) in enumerate(zip(questions, lecture.solutions, strict=True)):
+        toggles.nth(k).click()
+        panel = panels.nth(k)
+        page.wait_for_function(
+            "([button, panel, label]) => button.innerText.trim() === label"
+            " && panel.querySelector('li') && panel.querySelector('img')"
+            " && panel.querySelector('img').complete",
+            arg=[toggles.nth(k).element_handle(), panel.element_handle(),
+                 f"{question}{HIDE_SOLUTION}"], timeout=CHANGE_TIMEOUT_MS)
+        steps = [s.strip() for s in panel.locator("li").all_inner_texts()]
+        assert steps and all(steps), f"{question}: empty steps {steps}"
+        image = panel.locator("img")
+        assert image.count() == 1
+        assert (image.get_attribute("src") or "").startswith("data:image/png;base64,")
+        width, height = image.evaluate("img => [img.naturalWidth, img.naturalHeight]")
+        assert width > 100 and height > 100, f"{question}: the picture is {width} x {height}"
+        assert image.is_visible()
+        absent = missing(expected, panel.inner_text())
+        assert not absent, f"{question}: the solution lacks {absent}:\n{panel.inner_text()}"
+    explorer.scope.screenshot(path=screenshots / f"{number}-lecture-solutions.png")
+
+    toggles.nth(0).click()  # closed again
+    page.wait_for_function(
+        "([button, label]) => button.innerText.trim() === label",
+        arg=[toggles.nth(0).element_handle(), f"{questions[0]}{SHOW_SOLUTION}"])
+    page.wait_for_function("panel => panel.innerText.trim() === ''",
+                           arg=panels.nth(0).element_handle())
+    assert explorer.answers_label() == SHOW_ANSWERS, "a solution button showed the answers"
+    assert_no_errors_on_page(page_watch, page.locator("body"))
+
+
+def test_the_app_holds_the_answers_back_until_the_toggle_is_pressed(lecture_app, screenshots):
+    number, page_watch = lecture_app.number, lecture_app.watch
     lecture = lecture_of(number)
     page = page_watch.page
-    explorer = open_app(voila, page, number)
+    explorer = lecture_app.take_fresh()  # the sliders are moved: the page is not reused after
     assert explorer.answers_label() == SHOW_ANSWERS and not explorer.answers_shown(), \
         f"an app opens with the answers hidden, the toggle reading {SHOW_ANSWERS!r}; it reads " \
         f"{explorer.answers_label()!r}"
@@ -287,48 +419,4 @@ def test_the_app_holds_the_answers_back_until_the_toggle_is_pressed(number, voil
     explorer.set_answers(True)
     assert explorer.slider_values() == moved
     assert_shown(lecture, explorer, lecture.answers(moved), "after the slider move and a click")
-    assert_no_errors_on_page(page_watch, page.locator("body"))
-
-
-@pytest.mark.parametrize("number", NUMBERS)
-def test_each_question_reveals_its_worked_solution(number, voila, page_watch, screenshots):
-    lecture = lecture_of(number)
-    questions = next(n for n in COLLECTION if n.number == number).explorer_class().questions
-    page = page_watch.page
-    page.set_viewport_size({"width": 1280, "height": 3200})  # every panel on the screenshot
-    explorer = open_app(voila, page, number)
-    toggles, panels = explorer.solution_toggles, explorer.solution_panels
-    assert [t.strip() for t in toggles.all_inner_texts()] == \
-        [f"{q}{SHOW_SOLUTION}" for q in questions]
-    assert len(lecture.solutions) == len(questions), "a question without expected steps"
-    assert all(not text.strip() for text in panels.all_inner_texts()), \
-        "a solution is shown before its button was pressed"
-    for k, (question, expected) in enumerate(zip(questions, lecture.solutions, strict=True)):
-        toggles.nth(k).click()
-        panel = panels.nth(k)
-        page.wait_for_function(
-            "([button, panel, label]) => button.innerText.trim() === label"
-            " && panel.querySelector('li') && panel.querySelector('img')"
-            " && panel.querySelector('img').complete",
-            arg=[toggles.nth(k).element_handle(), panel.element_handle(),
-                 f"{question}{HIDE_SOLUTION}"], timeout=CHANGE_TIMEOUT_MS)
-        steps = [s.strip() for s in panel.locator("li").all_inner_texts()]
-        assert steps and all(steps), f"{question}: empty steps {steps}"
-        image = panel.locator("img")
-        assert image.count() == 1
-        assert (image.get_attribute("src") or "").startswith("data:image/png;base64,")
-        width, height = image.evaluate("img => [img.naturalWidth, img.naturalHeight]")
-        assert width > 100 and height > 100, f"{question}: the picture is {width} x {height}"
-        assert image.is_visible()
-        absent = missing(expected, panel.inner_text())
-        assert not absent, f"{question}: the solution lacks {absent}:\n{panel.inner_text()}"
-    explorer.scope.screenshot(path=screenshots / f"{number}-lecture-solutions.png")
-
-    toggles.nth(0).click()  # closed again
-    page.wait_for_function(
-        "([button, label]) => button.innerText.trim() === label",
-        arg=[toggles.nth(0).element_handle(), f"{questions[0]}{SHOW_SOLUTION}"])
-    page.wait_for_function("panel => panel.innerText.trim() === ''",
-                           arg=panels.nth(0).element_handle())
-    assert explorer.answers_label() == SHOW_ANSWERS, "a solution button showed the answers"
     assert_no_errors_on_page(page_watch, page.locator("body"))
