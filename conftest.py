@@ -9,6 +9,13 @@ os.environ["PLANAR3R_UNDER_TEST"] = "1"
 os.environ.setdefault("MPLBACKEND", "Agg")
 
 
+def pytest_itemcollected(item):
+    """Every item this run collects, before ``-k``/``-m`` deselect any: what
+    tests/notebooks/test_collected.py reads when this run collected the configured testpaths
+    (``make test``), instead of collecting the whole suite again in a pytest of its own."""
+    item.config.__dict__.setdefault("planar3r_collected", []).append(item.nodeid)
+
+
 @pytest.hookimpl(trylast=True)
 def pytest_collection_modifyitems(config, items):
     """How ``make test`` spreads the suite over processes (``-n N --dist loadgroup``): every

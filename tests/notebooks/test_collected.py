@@ -15,15 +15,30 @@ ROOT = Path(__file__).resolve().parents[2]
 NOTEBOOKS = sorted((ROOT / "notebooks").glob("*.ipynb"))
 
 
-def test_every_notebook_is_part_of_the_nbval_run():
+def collected_as_configured(config) -> list[str] | None:
+    """The node ids this run collected (the root conftest records them), when it collected
+    what the configuration names -- its testpaths, as the README's test command does -- and
+    nothing else; None when it was asked for other paths."""
+    asked = sorted(os.path.relpath(os.path.abspath(a.split("::")[0]), ROOT) for a in config.args)
+    if asked != sorted(config.getini("testpaths")):
+        return None
+    return getattr(config, "planar3r_collected", None)
+
+
+def test_every_notebook_is_part_of_the_nbval_run(request):
     # Collect as the README's test command does (same configuration), without running: the
-    # collection's notebooks, and the exercises' (notebooks/exercises/, their solutions/).
-    result = subprocess.run(
-        [sys.executable, "-m", "pytest", "--collect-only", "-q", "-p", "no:randomly"],
-        cwd=ROOT, capture_output=True, text=True, timeout=pace.seconds(300),
-    )
-    assert result.returncode == 0, result.stdout + result.stderr
-    collected = {line.split("::")[0] for line in result.stdout.splitlines() if "::" in line}
+    # collection's notebooks, and the exercises' (notebooks/exercises/, their solutions/). A
+    # run of that command (make test) has just done so: its own collection is read; any other
+    # run collects in a pytest of its own.
+    ids = collected_as_configured(request.config)
+    if ids is None:
+        result = subprocess.run(
+            [sys.executable, "-m", "pytest", "--collect-only", "-q", "-p", "no:randomly"],
+            cwd=ROOT, capture_output=True, text=True, timeout=pace.seconds(300),
+        )
+        assert result.returncode == 0, result.stdout + result.stderr
+        ids = [line for line in result.stdout.splitlines() if "::" in line]
+    collected = {nodeid.split("::")[0] for nodeid in ids}
     assert NOTEBOOKS, "no notebooks found in notebooks/"
     everything = sorted((ROOT / "notebooks").rglob("*.ipynb"))
     assert len(everything) >= 3 * len(NOTEBOOKS), "the exercises and their solutions are missing"
