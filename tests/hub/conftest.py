@@ -54,3 +54,22 @@ def hub_page(hub_browser):
     watch = PageWatch(hub_browser)
     yield watch
     watch.close()
+
+
+#: The group's modules in the order they run: the recipe's first -- its login storm starts every
+#: student's server from none running -- then the course, which finds them running and so has
+#: only the two it wants stopped to stop (its fixture sets every server's state it relies on,
+#: whatever ran before), instead of starting eight servers the storm had just started.
+ORDER = ("tests/hub/test_recipe_on_a_hub.py", "tests/hub/test_course_on_hub.py")
+
+
+def pytest_collection_modifyitems(config, items):
+    """The hub's tests in :data:`ORDER`, each module's own order kept (a stable sort; the
+    root conftest then puts the browser tests first, keeping this order among the rest)."""
+    def rank(item) -> int:
+        path = item.nodeid.split("::")[0]
+        return ORDER.index(path) if path in ORDER else -1
+
+    hub = [k for k, item in enumerate(items) if rank(item) >= 0]
+    for k, item in zip(hub, sorted((items[k] for k in hub), key=rank), strict=True):
+        items[k] = item
