@@ -65,6 +65,7 @@ def lab(chromium_path, jupyter_dirs):
     root = base / "lab-notebooks"
     shutil.copytree(NOTEBOOKS, root, ignore=shutil.ignore_patterns(".ipynb_checkpoints"))
     server = start_lab(root, env, base)
+    server.root = root  # where a test may put a notebook of its own
     yield server
     server.stop()
 

@@ -9,15 +9,17 @@ variables its docstring says Voila sets, so that a Voila that stops setting them
 from __future__ import annotations
 
 import re
+import shutil
 import time
 import urllib.request
+import uuid
 from pathlib import Path
 
 import nbformat
 import pytest
 from nbclient import NotebookClient
 from support import pace
-from support.browser import isolated_env, lab_notebook, lab_run_all, start_lab, start_voila
+from support.browser import isolated_env, lab_notebook, lab_run_all, start_voila
 from support.present import KERNEL_STARTED, present_tool
 
 pytestmark = pytest.mark.slow
@@ -86,22 +88,25 @@ def test_app_mode_is_true_in_a_preheated_voila_kernel(probe_folder, tmp_path):
 
 @pytest.mark.browser
 def test_app_mode_is_true_under_jupyter_servers_voila_extension_and_false_in_jupyterlab(
-        probe_folder, tmp_path, browser, page_watch):
-    folder, env = probe_folder
-    lab = start_lab(folder, env, tmp_path)
+        probe_folder, lab, browser, page_watch):
+    # the browser tests' JupyterLab (a session's, on a copy of notebooks/), the probe put in
+    # its folder under a name of its own: one JupyterLab fewer to start
+    folder, _ = probe_folder
+    name = f"where-{uuid.uuid4().hex[:8]}.ipynb"
+    shutil.copy(folder / "where.ipynb", lab.root / name)
     try:
         # Binder's ?urlpath=voila/render/..., and JupyterLab's "Render with Voila" button
-        app_mode, preheat, software = seen_by(page_html(lab.url("voila/render/where.ipynb")))
+        app_mode, preheat, software = seen_by(page_html(lab.url(f"voila/render/{name}")))
         assert (app_mode, preheat) == ("True", "False") and software.startswith("voila/")
 
         page = page_watch.page
-        panel = lab_notebook(page, lab, "where.ipynb")
+        panel = lab_notebook(page, lab, name)
         lab_run_all(page, panel)
         output = panel.locator(".jp-OutputArea-output").first
         output.wait_for()
         assert seen_by(output.inner_text()) == ("False", "", "")
     finally:
-        lab.stop()
+        (lab.root / name).unlink(missing_ok=True)
 
 
 def test_app_mode_is_false_in_a_plain_kernel_as_nbval_starts(probe_folder):
