@@ -179,7 +179,7 @@ def test_a_remembered_maximum_is_the_one_computed_afresh_and_cannot_be_changed()
 
     arms = [(0.9, 0.7, 0.35), (0.9, 0.7, 0.36), (0.9 * 2.0**40, 0.7 * 2.0**40, 0.35 * 2.0**40)]
     first = [max_manipulability(*l) for l in arms] + [max_manipulability(*arms[0], step=0.1)]
-    maximum._maximum.cache_clear()
+    maximum.forget_maxima()
     fresh = [max_manipulability(*l) for l in arms] + [max_manipulability(*arms[0], step=0.1)]
     for was, now, l in zip(first, fresh, [*arms, arms[0]], strict=True):
         assert (was.value, was.accuracy, was.grid_value) == (now.value, now.accuracy,

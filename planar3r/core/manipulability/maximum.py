@@ -101,6 +101,11 @@ def _maximum(l1: float, l2: float, l3: float, step: float) -> ManipulabilityMaxi
     return best
 
 
+def forget_maxima() -> None:
+    """Forget every remembered maximum (:func:`max_manipulability` computes the next anew)."""
+    _maximum.cache_clear()
+
+
 def _compute_maximum(l1: float, l2: float, l3: float, step: float) -> ManipulabilityMaximum:
     scale = arm_scale(l1, l2, l3)
     if scale != 1.0:  # computed at size 1 (exactly: a power of two), H scaled back as length^2
