@@ -7,6 +7,7 @@ process, seeds of their own, and a zygote that ends with its server."""
 from __future__ import annotations
 
 import asyncio
+import concurrent.futures
 import os
 import subprocess
 import sys
@@ -37,7 +38,10 @@ def _one_zygote():
 
 
 def run(coroutine):
-    return asyncio.run(coroutine)
+    """``coroutine`` run to its end in a thread of its own (this test process may be running an
+    event loop already: a browser test's before it, in the same worker)."""
+    with concurrent.futures.ThreadPoolExecutor(1) as thread:
+        return thread.submit(asyncio.run, coroutine).result()
 
 
 async def started(tmp_path, **env: str):

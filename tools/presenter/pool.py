@@ -41,7 +41,9 @@ class RoomKernelManager(AsyncMappingKernelManager):
       fewer than ``runs_at_once`` of those kernels are still running their notebook (it waits
       a minute at most): every core while the pool fills for the first time (nobody is in the
       room yet), half of them after (one on two), when a pool refilling while a class opens
-      its pages would take every core. Voila would start the whole pool at once: the first
+      its pages would take every core; and after, only once no page has connected for
+      :data:`PAGES_FIRST_S` seconds (pages arriving have the machine first). Voila would
+      start the whole pool at once: the first
       page of a cold start would then wait for every notebook run instead of one. A kernel
       started for a page (the pool empty, or not filled yet) starts at once; kernels that a
       page is connected to are never waited for.
@@ -87,6 +89,7 @@ class RoomKernelManager(AsyncMappingKernelManager):
         self._ready = False
         self._cells_run: dict[str, int] = {}  # execute requests each kernel finished
         self._counters: dict[str, object] = {}  # their IOPub streams
+        self._last_connect = -float("inf")  # when a page last connected (time.monotonic())
 
     @property
     def runs_at_once(self) -> int:
@@ -157,11 +160,21 @@ class RoomKernelManager(AsyncMappingKernelManager):
         async with self._one_run_at_a_time:  # pool kernels queue here, in order
             deadline = time.monotonic() + 60.0
             while (not self._closing and time.monotonic() < deadline
-                   and self._runs_under_way() >= self.runs_at_once):
+                   and (self._runs_under_way() >= self.runs_at_once
+                        or self._pages_arriving())):
                 await asyncio.sleep(0.05)
             kernel_id = await super().start_kernel(*args, **kwargs)
         self._started_for_the_pool(kernel_id)
         return kernel_id
+
+    #: After the pool is ready, how long since the last page connected a kernel for the pool
+    #: waits, s: while a class opens its pages, they have the machine first.
+    PAGES_FIRST_S = 5.0
+
+    def _pages_arriving(self) -> bool:
+        """Whether pages are arriving: the pool ready, and a page connected in the last
+        :data:`PAGES_FIRST_S` s."""
+        return self._ready and time.monotonic() - self._last_connect < self.PAGES_FIRST_S
 
     def _runs_under_way(self) -> int:
         """How many kernels are running their notebook. Waiting is only a courtesy to the
@@ -215,6 +228,7 @@ class RoomKernelManager(AsyncMappingKernelManager):
         return await super().shutdown_all(*args, **kwargs)
 
     def notify_connect(self, kernel_id):
+        self._last_connect = time.monotonic()
         self._ever_connected.add(kernel_id)
         self._unclaimed_since.pop(kernel_id, None)
         return super().notify_connect(kernel_id)
