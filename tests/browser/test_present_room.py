@@ -165,20 +165,22 @@ def test_ten_pages_opened_at_once_on_make_present_all_get_a_live_slider(present,
     close_page(watch, server)
     server.wait_pool_warm()  # the kernel that replaced its kernel ran the notebook
 
-    limit = pace.seconds(TEN_PAGES_LIVE_WITHIN)
+    # The ten pages share the machine with the rest of the suite (make test's other process):
+    # the deadline is stretched by the pace measured as they are opened, if it is slower.
+    limit, stretched = pace.seconds_now(TEN_PAGES_LIVE_WITHIN)
     watches = [PageWatch(browser) for _ in range(10)]
     try:
         probes = [LiveProbe(w, server.local_url(), slider, key) for w in watches]
         elapsed = wait_all_live(probes, timeout=1.5 * limit)
         report = "\n".join(f"  page {k + 1}: {p.state()}" for k, p in enumerate(probes))
         print(f"ten pages opened at once ({elapsed:.1f} s until the last was live or given up; "
-              f"limit {limit:.0f} s, {pace.describe()}):\n{report}")
+              f"limit {limit:.0f} s, {stretched}):\n{report}")
         for watch in watches:
             assert_no_errors_on_page(watch, watch.page.locator("body"))
         late = [k + 1 for k, p in enumerate(probes) if p.live_s is None or p.live_s > limit]
         assert not late, (f"pages {late} not live within {limit:.0f} s (the issue's "
                           f"{TEN_PAGES_LIVE_WITHIN:.0f} s on the reference machine, stretched by "
-                          f"the {pace.describe()}); one page alone: {single.state()}:\n{report}")
+                          f"{stretched}); one page alone: {single.state()}:\n{report}")
     finally:
         for watch in watches:
             close_page(watch)

@@ -57,6 +57,19 @@ def seconds(reference: float) -> float:
     return reference * factor()
 
 
+def seconds_now(reference: float) -> tuple[float, str]:
+    """A deadline of ``reference`` s stretched by the larger of the session's factor and the
+    machine's pace measured now (the baseline again, on every core at once: what a test that
+    runs beside the rest of the suite meets), and how it was stretched."""
+    if str(ROOT) not in sys.path:
+        sys.path.insert(0, str(ROOT))
+    from benchmarks.baseline import measure
+
+    now = max(1.0, measure(repeats=3, together=True).busy_factor)
+    stretch = max(factor(), now)
+    return reference * stretch, f"{describe()}; measured again as the test began: {now:.2f}"
+
+
 def ms(reference: float) -> int:
     """A deadline of ``reference`` ms on the reference machine, stretched (for Playwright)."""
     return int(round(reference * factor()))
