@@ -67,17 +67,18 @@ SCRIPT = r"""
     var k = title.lastIndexOf(', ');
     return {name: title, unit: k < 0 ? '' : title.slice(k + 2)};
   }
-  function explorer(root) {
-    root.querySelectorAll('.widget-slider').forEach(function (el) {
-      var n = named(el), readout = el.querySelector('.widget-readout');
-      if (!n.name) return;
-      el.querySelectorAll('[role=slider]').forEach(function (handle) {
-        set(handle, 'aria-label', n.name);
-        var value = readout ? readout.textContent.trim() : handle.getAttribute('aria-valuenow');
-        set(handle, 'aria-valuetext', value + (n.unit ? ' ' + n.unit : ''));
-      });
-      if (readout) set(readout, 'aria-label', n.name + ' (type a value)');
+  function slider(el) {
+    var n = named(el), readout = el.querySelector('.widget-readout');
+    if (!n.name) return;
+    el.querySelectorAll('[role=slider]').forEach(function (handle) {
+      set(handle, 'aria-label', n.name);
+      var value = readout ? readout.textContent.trim() : handle.getAttribute('aria-valuenow');
+      set(handle, 'aria-valuetext', value + (n.unit ? ' ' + n.unit : ''));
     });
+    if (readout) set(readout, 'aria-label', n.name + ' (type a value)');
+  }
+  function explorer(root) {
+    root.querySelectorAll('.widget-slider').forEach(slider);
     root.querySelectorAll('.widget-dropdown').forEach(function (el) {
       var n = named(el), select = el.querySelector('select');
       if (n.name && select) set(select, 'aria-label', n.name);
@@ -117,7 +118,17 @@ SCRIPT = r"""
       .forEach(scrollable);
   };
   function later() { if (!queued) { queued = true; requestAnimationFrame(A.scan); } }
-  new MutationObserver(later).observe(document.body, {
+  // A slider's handle is put right at once, in the observer's microtask, before anything is
+  // painted or announced: the slider's own code sets its value text without the unit.
+  function observed(records) {
+    records.forEach(function (r) {
+      var el = r.target.nodeType === 1 ? r.target : r.target.parentElement;
+      var own = el && el.closest && el.closest('.EXPLORER .widget-slider');
+      if (own) slider(own);
+    });
+    later();
+  }
+  new MutationObserver(observed).observe(document.body, {
     childList: true, subtree: true, characterData: true, attributes: true,
     attributeFilter: ['title', 'aria-valuenow', 'aria-valuetext', 'class']});
   // ipympl's keydown handler (on the figure) takes every key, Tab too: a keyboard trap. In the
