@@ -1,7 +1,7 @@
 """The live figure's canvas: ipympl's canvas widget, with every override of its internals here.
 
 An explorer's figure is drawn by ipympl's canvas widget (created directly, not through pyplot,
-so any pyplot backend may be active). Three things of ipympl 0.10 are changed, and only here:
+so any pyplot backend may be active). Four things of ipympl 0.10 are changed, and only here:
 
 - **The frames.** :class:`LiveCanvas` re-implements matplotlib's
   ``FigureCanvasWebAggCore.get_diff_image`` on the private state that method keeps
@@ -11,6 +11,14 @@ so any pyplot backend may be active). Three things of ipympl 0.10 are changed, a
   holds, at its top left corner), both encoded by :mod:`planar3r.ui.frames` (which also holds
   the page's side of it, and the frames' costs). A step that moves an arm sends a few
   kilobytes, encoded in a millisecond, where the whole canvas took 7 to 20 ms.
+- **A page's "refresh" without a redraw.** A page that shows the figure (opened, or shown
+  again) says "refresh", which matplotlib answers with a draw request that the page sends back,
+  then a draw of the whole figure. When the pixels are the figure as last drawn or blitted, and
+  no draw was asked for since, they are sent at once as a full frame, and the full frame last
+  encoded is sent again while it is still the picture: a page opened on a kernel that ran its
+  notebook before (``make present``'s pool) is not kept behind two redraws and encodings of its
+  figure before its first key press is answered. A change to the figure made without a draw
+  shows at the next draw, as it does on the page already open.
 - **Real PNGs from the start** (``syncing_data_url = False``): until a browser view says
   "initialized", ipympl 0.10 sends raw RGBA pixels labelled as PNG and stores a base64 string
   without its ``data:`` prefix, which a page showed as a broken image.
@@ -238,6 +246,40 @@ def canvas_class() -> type:
         #: Set by an explorer as a change starts: (its ``time.time()``, perf counter, compute ms).
         change: tuple[float, float, float] | None = None
         _encoded: tuple[float, float, tuple[int, int], int, str] | None = None
+        #: Whether the renderer's pixels are the figure as last drawn or blitted, with no draw
+        #: asked for since (``draw_idle``): a page's "refresh" is then sent them as they are.
+        _current = False
+        _refreshing = False
+        #: The last full frame sent, while it is still the picture (else None).
+        _full_png: bytes | None = None
+
+        def draw(self):
+            self._current = False
+            super().draw()
+            self._current = True
+
+        def blit(self, bbox=None):
+            super().blit(bbox)
+            self._current = True
+
+        def draw_idle(self):
+            # A page that opens (or is shown again) says "refresh"; matplotlib answers it with a
+            # draw request, which the page sends back, and a draw of the whole figure. When the
+            # pixels are the figure as it is, they are sent at once instead, as a full frame:
+            # a page opened on a preheated kernel is not kept behind two redraws of its figure.
+            if self._refreshing and self._current:
+                self._png_is_old = True
+                self.manager.refresh_all()
+                return
+            self._current = False
+            super().draw_idle()
+
+        def handle_refresh(self, event):
+            self._refreshing = True
+            try:
+                super().handle_refresh(event)
+            finally:
+                self._refreshing = False
 
         def get_diff_image(self):
             # matplotlib's FigureCanvasWebAggCore.get_diff_image, for the frames of diff_png: a
@@ -254,13 +296,17 @@ def canvas_class() -> type:
                 full = bool((pixels[..., 3][changed] != 255).any())
             if full:
                 self.set_image_mode("full")
-                png = png_bytes(pixels)
-                self._last_buff = buff.copy()
+                if (self._full_png is None or buff.shape != self._last_buff.shape
+                        or not np.array_equal(buff, self._last_buff)):
+                    self._full_png = png_bytes(pixels)
+                    self._last_buff = buff.copy()
+                png = self._full_png  # else the same picture again: the same frame
                 size = buff.shape[::-1]
             else:
                 self.set_image_mode("diff")
                 png = diff_png(buff, changed)
                 np.copyto(self._last_buff, buff, where=changed)
+                self._full_png = None
                 size = struct.unpack(">II", png[16:24])
             self._force_full = False
             self._png_is_old = False

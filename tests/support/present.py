@@ -28,7 +28,6 @@ from support.browser import (
     ROOT,
     SERVER_START_TIMEOUT,
     Server,
-    images_differ,
     popen_server,
     timing,
 )
@@ -175,27 +174,85 @@ def slider_scope(page, slider: str):
         has=page.locator(".jupyter-matplotlib")).filter(has=label).last
 
 
-#: In the page: the explorer output that has the slider, and whether it is shown (the slider's
-#: handle laid out, the figure drawn, a readout printed) with the readout's text.
-_EXPLORER_STATE = """slider => {
+#: In every document of the page (an init script, before the page's own): times, in the page's
+#: own clock (``performance.now()``), of what a person sees. ``watch(slider)`` starts looking at
+#: the explorer that has that slider, at every animation frame: ``shownAt``, the first frame in
+#: which its slider's handle was laid out, its figure drawn and its readout printed; after a key
+#: press (``key``, the ``keydown`` event's time stamp), ``pixelsAt``, the first frame whose canvas
+#: pixels differ from those of the frame before the key (compared only in frames after something
+#: was drawn on the canvas, so that looking costs the page next to nothing), and ``readoutAt``,
+#: the first in which the readout's text differs from the one at the key. ``missing`` says what
+#: the explorer still lacks. ``timeOrigin`` turns these into the clock of the machine.
+LIVE_SCRIPT = r"""
+(() => {
+  if (window.__planar3rLive) return;
+  const st = window.__planar3rLive = {timeOrigin: performance.timeOrigin};
+  const reset = () => Object.assign(st, {shownAt: null, key: null, pixelsAt: null,
+                                         readoutAt: null, missing: 'not looked at yet'});
+  reset();
+  // a canvas something was drawn on since it was last compared
+  const dirty = new WeakSet();
+  const proto = CanvasRenderingContext2D.prototype;
+  for (const name of ['drawImage', 'putImageData', 'clearRect', 'fillRect']) {
+    const draw = proto[name];
+    proto[name] = function (...args) { dirty.add(this.canvas); return draw.apply(this, args); };
+  }
+  let slider = null, handle = null, canvas = null, readout = null, before = null;
+  let textAtKey = null;
+  const find = () => {
     const outputs = [...document.querySelectorAll('.jp-OutputArea-output')].filter(out =>
-        out.querySelector('.jupyter-matplotlib') && [...out.querySelectorAll(
-            '.widget-slider .widget-label')].some(l => l.textContent.trim() === slider));
+      out.querySelector('.jupyter-matplotlib') && [...out.querySelectorAll(
+        '.widget-slider .widget-label')].some(l => l.textContent.trim() === slider));
     const out = outputs[outputs.length - 1];
-    if (!out) return {shown: false, text: '', missing: 'no explorer output with that slider'};
+    if (!out) { st.missing = 'no explorer output with that slider'; return false; }
     const label = [...out.querySelectorAll('.widget-slider .widget-label')].find(
-        l => l.textContent.trim() === slider);
-    const handle = label.closest('.widget-slider').querySelector('.noUi-handle');
-    const canvas = out.querySelector('.jupyter-matplotlib-canvas-div canvas');
+      l => l.textContent.trim() === slider);
+    handle = label.closest('.widget-slider').querySelector('.noUi-handle');
+    canvas = out.querySelector('.jupyter-matplotlib-canvas-div canvas');
     // the readout is the HTML widget beside the figure (the solution panels are HTML too)
-    const readout = out.querySelector('.jupyter-matplotlib + .widget-html .widget-html-content');
-    const text = readout ? readout.innerText : '';
-    const missing = [
-        !(handle && handle.getBoundingClientRect().width > 0) && 'slider handle not laid out',
-        !(canvas && canvas.width > 0) && 'no drawn canvas',
-        !text.trim() && 'empty readout'].filter(Boolean).join(', ');
-    return {shown: !missing, text, missing};
-}"""
+    readout = out.querySelector('.jupyter-matplotlib + .widget-html .widget-html-content');
+    st.missing = [
+      !(handle && handle.getBoundingClientRect().width > 0) && 'slider handle not laid out',
+      !(canvas && canvas.width > 0) && 'no drawn canvas',
+      !(readout && readout.textContent.trim()) && 'empty readout'].filter(Boolean).join(', ');
+    return !st.missing;
+  };
+  const pixels = () => new Uint32Array(canvas.getContext('2d').getImageData(
+    0, 0, canvas.width, canvas.height).data.buffer);
+  const differ = (a, b) => {
+    if (a.length !== b.length) return true;
+    for (let i = 0; i < a.length; i++) if (a[i] !== b[i]) return true;
+    return false;
+  };
+  const frame = (now) => {
+    if (st.shownAt === null) {
+      // shown: the slider takes the keyboard's focus, as a person's click or Tab gives it
+      if (find()) { st.shownAt = now; before = pixels(); dirty.delete(canvas); handle.focus(); }
+    } else if (dirty.has(canvas)) {
+      dirty.delete(canvas);
+      const seen = pixels();
+      if (st.key !== null && st.pixelsAt === null && differ(seen, before)) st.pixelsAt = now;
+      if (st.key === null) before = seen;  // the picture the key press is to change
+    }
+    if (st.key !== null && st.readoutAt === null && readout.textContent !== textAtKey) {
+      st.readoutAt = now;
+    }
+    requestAnimationFrame(frame);
+  };
+  st.focused = () => handle !== null && document.activeElement === handle;
+  st.focus = () => handle.focus();
+  st.watch = (name) => {
+    const running = slider !== null;
+    reset(); slider = name;
+    if (!running) requestAnimationFrame(frame);
+  };
+  window.addEventListener('keydown', (event) => {
+    if (st.shownAt !== null && st.key === null) {
+      st.key = event.timeStamp; textAtKey = readout.textContent;
+    }
+  }, true);
+})();
+"""
 
 
 class LiveProbe:
@@ -205,52 +262,85 @@ class LiveProbe:
     The page is sent to ``url`` by script, which returns at once: probes made one after the
     other ask for their pages within milliseconds, as a class clicking a link together does.
     Without ``url`` the page stays where it is (to check that a page shown is still live).
-    Times are seconds from :attr:`start` (when the address was asked for): :attr:`shown_s` when
-    the slider, a drawn figure and a readout were there (the key is pressed then), and
-    :attr:`live_s` when the figure's pixels and the readout had both changed.
+
+    What the page shows is timed in the page (:data:`LIVE_SCRIPT`, at its animation frames), so
+    that how often this script looks does not count. Times are seconds from :attr:`start` (when
+    the address was asked for, or the probe made): :attr:`shown_s` when the slider, a drawn
+    figure and a readout were there (the slider then has the focus, and the key is pressed as
+    soon as this script sees it: at most a few tens of ms later when it watches one page), and
+    :attr:`live_s` when, after the key, the figure's pixels and the readout had both changed.
     """
 
     def __init__(self, watch, url: str | None, slider: str, key: str):
         self.watch, self.page, self.slider, self.key = watch, watch.page, slider, key
-        self.scope = slider_scope(self.page, slider)
-        self.canvas = self.scope.locator(".jupyter-matplotlib-canvas-div").first
-        self.handle = self.scope.locator(".widget-slider").filter(
-            has=self.page.locator(".widget-label").filter(
-                has_text=re.compile(rf"^{re.escape(slider)}$"))).locator(".noUi-handle")
         self.shown_s: float | None = None
         self.live_s: float | None = None
         #: What the page lacked when last looked at, while the slider was not shown.
         self.missing = "not looked at yet"
-        self._before: tuple[bytes, str] | None = None
+        self._pressed = False
+        self._watching = False
+        watch.context.add_init_script(LIVE_SCRIPT)  # once per document: it checks
         self.start = time.monotonic()
+        self._epoch = time.time()  # the same instant on the page's clock (its timeOrigin)
         if url is not None:  # else: the page already shown, e.g. to check it is still live
-            self.page.evaluate("url => { window.location.href = url; }", url)
+            # the document left behind is marked, so that only the new one is watched
+            self.page.evaluate(
+                "url => { window.__planar3rLeft = true; window.location.href = url; }", url)
+        else:
+            self.page.evaluate(LIVE_SCRIPT)
+            self._watch()
 
-    def _state(self) -> dict:
+    def _watch(self) -> bool:
         from playwright.sync_api import Error
 
         try:
-            return self.page.evaluate(_EXPLORER_STATE, self.slider)
+            self._watching = self.page.evaluate(
+                "s => { const st = window.__planar3rLive;"
+                " if (!st || window.__planar3rLeft) return false; st.watch(s); return true; }",
+                self.slider)
         except Error:  # still navigating: no document to look at yet
-            return {"shown": False, "text": "", "missing": "no document yet"}
+            self._watching = False
+        return self._watching
+
+    def _state(self) -> dict | None:
+        from playwright.sync_api import Error
+
+        try:
+            return self.page.evaluate(
+                "() => { const st = window.__planar3rLive; return st && {shownAt: st.shownAt,"
+                " key: st.key, pixelsAt: st.pixelsAt, readoutAt: st.readoutAt,"
+                " missing: st.missing, timeOrigin: st.timeOrigin, focused: st.focused()}; }")
+        except Error:  # still navigating: no document to look at yet
+            return None
+
+    def _seconds(self, state: dict, at: float) -> float:
+        """A time of the page's clock, in seconds from :attr:`start`."""
+        return (state["timeOrigin"] + at) / 1000.0 - self._epoch
 
     def step(self) -> bool:
         """Look once (a fraction of a second at most); press the key once the slider is shown.
         True once the page is live."""
         if self.live_s is not None:
             return True
-        state = self._state()
-        self.missing = state.get("missing", "")
-        if self._before is None:
-            if state["shown"]:
-                self.shown_s = time.monotonic() - self.start
-                self._before = (self.canvas.screenshot(), state["text"])
-                self.handle.first.focus()
-                self.page.keyboard.press(self.key)
+        if not self._watching and not self._watch():
+            self.missing = "no document yet"
             return False
-        png, text = self._before
-        if state["text"] != text and images_differ(self.canvas.screenshot(), png):
-            self.live_s = time.monotonic() - self.start
+        state = self._state()
+        if state is None:
+            self.missing = "no document yet"
+            return False
+        self.missing = state["missing"]
+        if state["shownAt"] is None:
+            return False
+        self.shown_s = self._seconds(state, state["shownAt"])
+        if not self._pressed:
+            self._pressed = True
+            if not state["focused"]:  # the page took the focus away since it was shown
+                self.page.evaluate("() => window.__planar3rLive.focus()")
+            self.page.keyboard.press(self.key)
+            return False
+        if state["pixelsAt"] is not None and state["readoutAt"] is not None:
+            self.live_s = self._seconds(state, max(state["pixelsAt"], state["readoutAt"]))
         return self.live_s is not None
 
     def state(self) -> str:
@@ -270,7 +360,7 @@ def wait_all_live(probes: list[LiveProbe], timeout: float) -> float:
     while time.monotonic() - start < timeout:
         if all([p.step() for p in probes]):
             break
-        time.sleep(0.1)
+        time.sleep(0.02 if len(probes) == 1 else 0.1)
     return time.monotonic() - start
 
 

@@ -105,3 +105,52 @@ def test_frame_costs_are_kept_for_each_frame_sent():
     assert [c.mode for c in costs] == ["full", "diff", "diff"]
     assert all(c.encode >= 0 and c.nbytes > 0 and c.sent >= c.start for c in costs)
     assert costs[0].size == fig.canvas.get_width_height()
+
+
+def _page(canvas) -> tuple[list[bytes], list[dict]]:
+    """The frames and events a page would get from ``canvas``, in order."""
+    frames: list[bytes] = []
+    events: list[dict] = []
+    canvas.send_binary = frames.append
+    canvas.send_json = events.append
+    return frames, events
+
+
+def test_a_pages_refresh_gets_the_picture_at_once_without_a_redraw():
+    fig = live_figure(3, 2, dpi=50)
+    (line,) = fig.add_subplot().plot([0, 1], [0, 1])
+    canvas = fig.canvas
+    frames, events = _page(canvas)
+    canvas.draw()  # the notebook ran (a preheated kernel): the figure drawn, no page yet
+    draws = []
+    canvas.mpl_connect("draw_event", draws.append)
+    frames.clear()
+    for _ in range(2):  # a page opens: "refresh", and again after ipympl's resize handshake
+        canvas.manager.handle_json({"type": "refresh"})
+    assert not draws, "a refresh of a figure already drawn drew it again"
+    assert "draw" not in [e["type"] for e in events], "a refresh asked the page for a draw"
+    assert len(frames) == 2 and frames[0] == frames[1]
+    picture = np.asarray(canvas.get_renderer().buffer_rgba())
+    np.testing.assert_array_equal(decode(frames[-1]), picture)  # every pixel: a full frame
+    # the next change is a diff frame over that picture, which rebuilds the new one
+    line.set_ydata([1, 0])
+    canvas.draw()
+    shown = composite(decode(frames[-2]).view(np.uint32)[..., 0], frames[-1])
+    np.testing.assert_array_equal(
+        shown, np.asarray(canvas.get_renderer().buffer_rgba()).view(np.uint32)[..., 0])
+
+
+def test_a_refresh_after_a_draw_was_asked_for_draws_as_matplotlib_does():
+    fig = live_figure(3, 2, dpi=50)
+    (line,) = fig.add_subplot().plot([0, 1], [0, 1])
+    canvas = fig.canvas
+    frames, events = _page(canvas)
+    canvas.draw()
+    line.set_ydata([1, 0])
+    canvas.draw_idle()  # the change is not drawn yet: the page is asked to ask for a draw
+    events.clear()
+    canvas.manager.handle_json({"type": "refresh"})
+    assert "draw" in [e["type"] for e in events]
+    canvas.manager.handle_json({"type": "draw"})  # the page's answer: the figure drawn anew
+    np.testing.assert_array_equal(decode(frames[-1]),
+                                  np.asarray(canvas.get_renderer().buffer_rgba()))
