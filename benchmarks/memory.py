@@ -6,8 +6,12 @@ pages, and its share of the pages it shares with other processes), from ``/proc/
   ``python3``, ipc sockets in a short temporary folder), its PSS when started, after the
   notebook's set-up cell (its first code cell) and after its explorer's cell (the one shown in
   the app), answers shown as in JupyterLab. Targets (issue #31): 60 MB.
+- **The floor**: a fresh kernel after importing the libraries a live figure needs
+  (:data:`LIBRARIES`: numpy, matplotlib's figure and Agg, ipywidgets, ipympl), before any of
+  planar3r: what no notebook of the collection can go below with these libraries.
 - **A Voila app's kernel**: ``make present NB=..`` (its defaults: SCALE 1.5, a pool of 10), once
-  the pool's kernels ran the notebook (``present: ready``), before a page took one: the mean PSS
+  the pool's kernels ran the notebook (``present: ready``) and are idle (no CPU used for 2 s:
+  :func:`settle`), before a page took one: the mean PSS
   of its kernels plus a kernel's share of the zygote they are forked from (its PSS over the
   pool's size: what one more app costs the machine). Target: 70 MB.
 
@@ -54,14 +58,22 @@ def _cells(entry) -> tuple[str, str]:
     return code[0].source, explorer
 
 
-def notebook_kernel(entry, folder: Path) -> list[float]:
-    """PSS (MB) of a fresh kernel: started, after the set-up cell, after the explorer's."""
+#: What any notebook with a live figure imports before a line of planar3r runs: the floor under
+#: a notebook's kernel (the libraries' code and data, as a kernel started anew loads them).
+LIBRARIES = ("import numpy, matplotlib.figure, matplotlib.backends.backend_agg, ipywidgets, "
+             "ipympl.backend_nbagg")
+
+
+def notebook_kernel(entry, folder: Path, cells: tuple[str, ...] | None = None) -> list[float]:
+    """PSS (MB) of a fresh kernel: started, after the set-up cell, after the explorer's (or
+    after each of ``cells``)."""
     from jupyter_client import KernelManager
 
     env = {k: v for k, v in os.environ.items()
            if k not in ("MPLBACKEND", "PLANAR3R_SCALE", "PLANAR3R_UNDER_TEST")}
+    name = f"kernel-{entry.number}{'-cells' if cells else ''}.json"
     manager = KernelManager(kernel_name="python3", transport="ipc",
-                            connection_file=str(folder / f"kernel-{entry.number}.json"))
+                            connection_file=str(folder / name))
     manager.start_kernel(env=env, cwd=str(ROOT / "notebooks"))
     client = manager.client()
     try:
@@ -69,7 +81,7 @@ def notebook_kernel(entry, folder: Path) -> list[float]:
         client.wait_for_ready(timeout=300)
         pid = manager.provisioner.pid
         sizes = [pss_mb(pid)]
-        for source in _cells(entry):
+        for source in cells or _cells(entry):
             reply = client.execute_interactive(source, timeout=600, output_hook=lambda m: None)
             if reply["content"]["status"] != "ok":
                 raise RuntimeError(f"notebook {entry.number}: a cell failed: {reply['content']}")
@@ -98,6 +110,7 @@ def app_kernel(entry, base: Path) -> tuple[float, float, float, int, float]:
                 if _mentions(p, server.kernel_marker) and _is_kernel(p)]
         if not pids:
             raise RuntimeError(f"no kernel found for make present NB={entry.number}")
+        settle(pids)
         kernels = [pss_mb(pid) for pid in pids]
         parents = {_parent(pid) for pid in pids}
         zygotes = [pid for pid in parents if _mentions(Path(f"/proc/{pid}"), "zygote.py")]
@@ -106,6 +119,28 @@ def app_kernel(entry, base: Path) -> tuple[float, float, float, int, float]:
         return mean + zygote / len(kernels), mean, zygote, len(kernels), ready
     finally:
         server.stop()
+
+
+def cpu_ticks(pid: int) -> int:
+    """The CPU time process ``pid`` has used so far (user and system), in clock ticks."""
+    fields = Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()
+    return int(fields[11]) + int(fields[12])
+
+
+def settle(pids: list[int], still_s: float = 2.0, timeout: float = 120.0) -> None:
+    """Wait until the processes ``pids`` used no CPU for ``still_s`` seconds (or ``timeout``
+    passed). ``present: ready`` is printed once the pool's kernels ran the notebook, while they
+    may still be finishing its last messages (and copying the zygote's pages as they run):
+    their memory is measured once they are idle."""
+    deadline = time.monotonic() + timeout
+    last, since = None, time.monotonic()
+    while time.monotonic() < deadline:
+        ticks = sum(cpu_ticks(pid) for pid in pids)
+        if ticks != last:
+            last, since = ticks, time.monotonic()
+        elif time.monotonic() - since >= still_s:
+            return
+        time.sleep(0.1)
 
 
 def _parent(pid: int) -> int:
@@ -135,6 +170,10 @@ def rows(quick: bool = False) -> list[Row]:
     entries = NOTEBOOKS[:1] if quick else NOTEBOOKS
     with tempfile.TemporaryDirectory(prefix="p3r-mem-", dir="/tmp") as folder:
         base = Path(folder)
+        started, floor = notebook_kernel(entries[0], base, (LIBRARIES,))
+        out.append(Row("memory: a kernel after importing the libraries alone", [floor], "MB",
+                       note=f"PSS; the floor under every notebook's kernel: `{LIBRARIES}` "
+                            f"in a kernel started anew ({started:.0f} MB before)"))
         for entry in entries:
             label = f"{entry.number} `{entry.explorer.split(':')[1]}`"
             started, setup, explorer = notebook_kernel(entry, base)

@@ -10,6 +10,7 @@ import shutil
 import subprocess
 import urllib.parse
 import urllib.request
+from pathlib import Path
 
 import nbformat
 import pytest
@@ -70,5 +71,42 @@ def test_make_present_asks_for_the_token_it_is_given(given, tmp_path):
         # redirected to log in
         with urllib.request.urlopen(base, timeout=pace.seconds(120)) as response:
             assert urllib.parse.urlparse(response.url).path == "/login"
+    finally:
+        server.stop()
+
+
+def test_present_says_ready_once_every_pool_kernel_ran_the_whole_notebook(tmp_path):
+    """``present: ready`` says the notebook ran in each pool kernel: a request sent to each then
+    is the first thing it does, with nothing of the notebook's run still coming before it (Voila
+    sends a request of its own before the cells, which is not one of them)."""
+    from jupyter_client import BlockingKernelClient
+
+    if shutil.which("make") is None or not (ROOT / ".venv" / "bin" / "voila").exists():
+        pytest.skip("needs make and the project's .venv (make venv)")
+    env = present_env(isolated_env(tmp_path))
+    server = start_present("03", env, tmp_path, "POOL=2", port=free_port())
+    try:
+        server.wait_ready("")
+        files = sorted(Path(server.kernel_marker).rglob("kernel-*.json"))
+        assert len(files) >= 2, server.log_text()
+        for file in files:
+            client = BlockingKernelClient(connection_file=str(file))
+            client.load_connection_file()
+            client.start_channels()
+            try:
+                msg_id = client.execute("", silent=False, store_history=False)
+                others = []
+                while True:
+                    msg = client.get_iopub_msg(timeout=pace.seconds(120))
+                    parent = msg["parent_header"].get("msg_id")
+                    if parent == msg_id:
+                        if msg["content"].get("execution_state") == "idle":
+                            break
+                    elif msg["msg_type"] != "iopub_welcome":
+                        others.append(msg["msg_type"])
+                assert not others, f"{file.name}: the notebook was still running at the ready " \
+                                   f"line ({others})\n{server.log_text()}"
+            finally:
+                client.stop_channels()
     finally:
         server.stop()

@@ -22,6 +22,11 @@ from traitlets import Float, Int, TraitError, default
 
 from .supervise import is_warm, plural_kernels
 
+#: What Voila's own first request to a kernel sets (``os.environ["VOILA_KERNEL_ID"] = ...``,
+#: voila/notebook_renderer.py, before the notebook's cells): an execute request that is not a
+#: cell, left out of the count of cells run.
+VOILA_PREAMBLE = "VOILA_KERNEL_ID"
+
 #: How long the ready line waits for the pool's kernels to run their notebook, in s.
 READY_TIMEOUT = 900.0
 
@@ -49,7 +54,8 @@ class RoomKernelManager(AsyncMappingKernelManager):
       page is connected to are never waited for.
     - **When a notebook has run.** With ``cells_to_run`` (the number of code cells Voila runs,
       which ``present.py`` counts), a kernel has run its notebook once it reported itself idle
-      after that many execute requests (its IOPub status messages, counted as they come):
+      after that many execute requests (its IOPub status messages, counted as they come; Voila's
+      own first request, which sets ``VOILA_KERNEL_ID``, is not a cell and is not counted):
       exact, at once. Without it, once it is idle and has been silent for a second.
     - **Culling.** Such a kernel counts as idle from the first time the culler sees it outside
       the pool, not from its last message. Voila hands a preheated kernel to a page when it
@@ -111,6 +117,7 @@ class RoomKernelManager(AsyncMappingKernelManager):
         session = Session(config=kernel.session.config, key=kernel.session.key)
         stream = kernel.connect_iopub()
         self._cells_run[kernel_id] = 0
+        preambles: set[str] = set()  # Voila's own requests, not cells of the notebook
 
         def count(parts) -> None:
             try:
@@ -118,9 +125,12 @@ class RoomKernelManager(AsyncMappingKernelManager):
                 msg = session.deserialize(parts)
             except Exception:  # noqa: BLE001 -- not a message of this session: not counted
                 return
-            if (msg["header"]["msg_type"] == "status"
-                    and msg["parent_header"].get("msg_type") == "execute_request"
-                    and msg["content"].get("execution_state") == "idle"):
+            kind, parent = msg["header"]["msg_type"], msg["parent_header"]
+            if kind == "execute_input" and VOILA_PREAMBLE in msg["content"].get("code", ""):
+                preambles.add(parent.get("msg_id"))
+            elif (kind == "status" and parent.get("msg_type") == "execute_request"
+                    and msg["content"].get("execution_state") == "idle"
+                    and parent.get("msg_id") not in preambles):
                 self._cells_run[kernel_id] = self._cells_run.get(kernel_id, 0) + 1
 
         stream.on_recv(count)
