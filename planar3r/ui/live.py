@@ -456,8 +456,12 @@ class Explorer:
         return buffer.getvalue()
 
     def _repr_mimebundle_(self, **kwargs):
+        # The widget, and a PNG of the figure for where widgets are not shown (a notebook on
+        # GitHub); an app (Voila) shows the widget only and leaves the PNG out of its page:
+        # there it is not drawn (a whole figure's render per app kernel, for nothing).
         bundle = self.widget._repr_mimebundle_(**kwargs)
         data = bundle[0] if isinstance(bundle, tuple) else bundle
-        data["image/png"] = base64.b64encode(self.png()).decode("ascii")
+        if not app_mode():
+            data["image/png"] = base64.b64encode(self.png()).decode("ascii")
         return bundle
 

@@ -4,6 +4,7 @@ top left corner (ipympl's protocol), cut to the last changed row and column."""
 
 from __future__ import annotations
 
+import base64
 import io
 
 import numpy as np
@@ -154,3 +155,23 @@ def test_a_refresh_after_a_draw_was_asked_for_draws_as_matplotlib_does():
     canvas.manager.handle_json({"type": "draw"})  # the page's answer: the figure drawn anew
     np.testing.assert_array_equal(decode(frames[-1]),
                                   np.asarray(canvas.get_renderer().buffer_rgba()))
+
+
+@pytest.mark.parametrize("preheat", [None, "True"])
+def test_a_notebook_gets_the_figure_as_a_png_beside_the_widget_and_an_app_the_widget_only(
+        preheat, monkeypatch):
+    from planar3r.ui.explorers.workspaces import WorkspaceExplorer
+
+    monkeypatch.delenv("SERVER_SOFTWARE", raising=False)
+    if preheat is None:
+        monkeypatch.delenv("VOILA_PREHEAT", raising=False)
+    else:
+        monkeypatch.setenv("VOILA_PREHEAT", preheat)  # what Voila gives its kernels
+    bundle = WorkspaceExplorer()._repr_mimebundle_()
+    data = bundle[0] if isinstance(bundle, tuple) else bundle
+    assert "application/vnd.jupyter.widget-view+json" in data
+    if preheat is None:  # the notebook on GitHub shows the PNG: the figure as drawn
+        png = decode(base64.b64decode(data["image/png"]))
+        assert png.ndim == 3 and png.shape[2] == 4 and png.std() > 0
+    else:
+        assert "image/png" not in data
