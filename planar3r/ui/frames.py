@@ -25,10 +25,19 @@ import collections
 import functools
 import json
 import struct
+import types
 import zlib
 from dataclasses import asdict, dataclass
 
 import numpy as np
+
+#: The deflate the frames are compressed with: zlib-ng's (the notebooks' extra) when installed,
+#: the same streams made 2 to 3 times faster at level 1, else the standard library's zlib.
+deflate: types.ModuleType
+try:
+    from zlib_ng import zlib_ng as deflate
+except ImportError:  # the standard library's: the same frames, more slowly
+    deflate = zlib
 
 #: A run of unchanged pixels at least this long (bytes of the PNG's rows) is written as
 #: ready-made deflate blocks of zeros (:func:`_zeros`); a shorter one is left to zlib.
@@ -60,9 +69,9 @@ def _png(width: int, height: int, stream: bytes) -> bytes:
 def png_bytes(pixels: np.ndarray, level: int = 1) -> bytes:
     """RGBA pixels, shape (height, width, 4) of uint8, as a PNG file's bytes.
 
-    Every row is stored unfiltered and compressed by zlib at ``level``. Pillow (which ipympl
-    uses) tries a filter per row, which costs three to four times the rest for a live frame and
-    barely shrinks it: a figure is mostly flat colour.
+    Every row is stored unfiltered and compressed at ``level`` (:data:`deflate`). Pillow (which
+    ipympl uses) tries a filter per row, which costs three to four times the rest for a live
+    frame and barely shrinks it: a figure is mostly flat colour.
 
     >>> import io
     >>> from PIL import Image
@@ -74,7 +83,7 @@ def png_bytes(pixels: np.ndarray, level: int = 1) -> bytes:
     height, width, _ = pixels.shape
     rows = np.zeros((height, 1 + 4 * width), dtype=np.uint8)  # a 0 byte per row: no filter
     rows[:, 1:] = pixels.reshape(height, 4 * width)
-    return _png(width, height, zlib.compress(rows.tobytes(), level))
+    return _png(width, height, deflate.compress(rows.tobytes(), level))
 
 
 @functools.lru_cache(maxsize=256)
@@ -100,7 +109,8 @@ def diff_png(pixels: np.ndarray, changed: np.ndarray) -> bytes:
 
     The zlib stream is made of pieces: the runs of unchanged pixels of at least
     :data:`ZERO_RUN` bytes as deflate blocks of zeros kept from frame to frame, the rest
-    compressed by zlib (level 1), each piece ending in a full flush; the Adler-32 checksum is
+    compressed at level 1 (by zlib-ng when installed, else zlib: :data:`deflate`), each piece
+    ending in a full flush; the Adler-32 checksum is
     carried over the zeros in closed form (a zero byte leaves its sum A as it is and adds A to
     its sum B).
 
@@ -137,7 +147,7 @@ def diff_png(pixels: np.ndarray, changed: np.ndarray) -> bytes:
     # runs closer than ZERO_RUN bytes are compressed together
     split = np.flatnonzero(starts[1:] - ends[:-1] >= ZERO_RUN) + 1
     begins, finishes = starts[np.r_[0, split]], ends[np.r_[split, len(starts)] - 1]
-    compressor = zlib.compressobj(1, zlib.DEFLATED, -15, 8, zlib.Z_FIXED)
+    compressor = deflate.compressobj(1, deflate.DEFLATED, -15, 8, deflate.Z_FIXED)
     pieces, position, a, b = [b"\x78\x01"], 0, 1, 0  # zlib header: deflate, fastest
     base = top * line
     for begin, end in zip(begins.tolist(), finishes.tolist(), strict=True):
@@ -145,8 +155,8 @@ def diff_png(pixels: np.ndarray, changed: np.ndarray) -> bytes:
         pieces += _zeros(zeros)
         b = (b + zeros * a) % _ADLER
         piece = data[begin - base:end - base]
-        pieces.append(compressor.compress(piece) + compressor.flush(zlib.Z_FULL_FLUSH))
-        adler = zlib.adler32(piece, (b << 16) | a)
+        pieces.append(compressor.compress(piece) + compressor.flush(deflate.Z_FULL_FLUSH))
+        adler = deflate.adler32(piece, (b << 16) | a)
         a, b = adler & 0xFFFF, adler >> 16
         position = end
     zeros = height * line - position

@@ -1,13 +1,15 @@
 """The live figure's frames as the page decodes them itself (``planar3r.ui.frames.FRAME_SCRIPT``:
 its own inflate, instead of loading each frame as an image): in Chromium, every frame the canvas
 encodes -- full frames, diff frames cut to their change, runs of unchanged pixels of every
-length, zlib's fixed, dynamic and stored blocks -- decodes to exactly the pixels encoded, and a
+length, fixed, dynamic and stored blocks, from zlib-ng's deflate and the standard library's --
+decodes to exactly the pixels encoded, and a
 PNG that is not one of them is left to the browser."""
 
 from __future__ import annotations
 
 import base64
 import io
+import zlib
 
 import numpy as np
 import pytest
@@ -55,7 +57,11 @@ def frames(monkeypatch) -> list[tuple[bytes, np.ndarray]]:
     return out
 
 
-def test_the_page_decodes_every_kind_of_frame_to_exactly_its_pixels(page_watch, monkeypatch):
+@pytest.mark.parametrize("deflate", ["zlib-ng", "zlib"])
+def test_the_page_decodes_every_kind_of_frame_to_exactly_its_pixels(page_watch, monkeypatch,
+                                                                    deflate):
+    if deflate == "zlib":  # the standard library's, where zlib-ng is not installed
+        monkeypatch.setattr(encoding, "deflate", zlib)
     page = page_watch.page
     page.set_content("<html><body></body></html>")
     page.evaluate(encoding.FRAME_SCRIPT)

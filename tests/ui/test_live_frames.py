@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import base64
 import io
+import zlib
 
 import numpy as np
 import pytest
@@ -63,8 +64,15 @@ def composite(shown: np.ndarray, png: bytes) -> np.ndarray:
     return out
 
 
+def test_frames_are_compressed_by_zlib_ng_which_the_notebooks_extra_installs():
+    assert encoding.deflate.__name__ == "zlib_ng.zlib_ng"
+
+
+@pytest.mark.parametrize("deflate", ["zlib-ng", "zlib"])
 @pytest.mark.parametrize("seed", range(12))
-def test_a_diff_frame_rebuilds_any_change_exactly_and_is_cut_to_it(seed, monkeypatch):
+def test_a_diff_frame_rebuilds_any_change_exactly_and_is_cut_to_it(seed, deflate, monkeypatch):
+    if deflate == "zlib":  # the standard library's, where zlib-ng is not installed
+        monkeypatch.setattr(encoding, "deflate", zlib)
     # Runs of unchanged pixels of every length, also longer than the deflate blocks kept
     # (made small here so that a few kilobytes cross them), in rows and across rows.
     monkeypatch.setattr(encoding, "ZERO_RUN", [64, 512, 4096][seed % 3])
