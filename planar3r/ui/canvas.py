@@ -241,6 +241,7 @@ def canvas_class() -> type:
             if self._lastKey != key:
                 self.renderer = renderer_class()(width, height, self.figure.dpi)
                 self._lastKey = key
+                self._current = False  # a new renderer holds no picture (after a savefig, say)
             return self.renderer
 
         #: Set by an explorer as a change starts: (its ``time.time()``, perf counter, compute ms).

@@ -183,3 +183,20 @@ def test_a_notebook_gets_the_figure_as_a_png_beside_the_widget_and_an_app_the_wi
         assert png.ndim == 3 and png.shape[2] == 4 and png.std() > 0
     else:
         assert "image/png" not in data
+
+
+def test_a_refresh_after_the_figure_was_saved_at_another_dpi_draws_it_again():
+    # a notebook's explorer: its static PNG (savefig at the static figures' dpi) leaves the
+    # canvas a renderer of another size; the page's refresh must not get that one's pixels
+    fig = live_figure(3, 2, dpi=50)
+    fig.add_subplot().plot([0, 1], [0, 1])
+    canvas = fig.canvas
+    frames, events = _page(canvas)
+    canvas.draw()
+    drawn = np.asarray(canvas.get_renderer().buffer_rgba()).copy()
+    fig.savefig(io.BytesIO(), format="png", dpi=30)
+    events.clear()
+    canvas.manager.handle_json({"type": "refresh"})
+    assert "draw" in [e["type"] for e in events]
+    canvas.manager.handle_json({"type": "draw"})
+    np.testing.assert_array_equal(decode(frames[-1]), drawn)
