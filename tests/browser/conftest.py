@@ -22,6 +22,7 @@ from support.browser import (
     start_lab,
     start_voila,
 )
+from support.present import present_env, start_present
 
 
 @pytest.fixture(scope="session")
@@ -66,6 +67,23 @@ def lab(chromium_path, jupyter_dirs):
     shutil.copytree(NOTEBOOKS, root, ignore=shutil.ignore_patterns(".ipynb_checkpoints"))
     server = start_lab(root, env, base)
     server.root = root  # where a test may put a notebook of its own
+    yield server
+    server.stop()
+
+
+@pytest.fixture(scope="session")
+def room_on_every_interface(chromium_path, jupyter_dirs):
+    """``make present NB=01 IP=0.0.0.0 POOL=1`` (on a free port): the room's server, with the
+    token it made. Shared by the tests that only look at it, each from a page or request of its
+    own (test_present_room.py's token test, test_present_xsrf.py): one ``make present`` (its
+    Voila, zygote and pool) started instead of two. A test takes the kernels it looks at from
+    what the log says after it began, and waits for the pool to be warm before it opens a page,
+    whatever a test before it did to the server."""
+    from support.browser import free_port
+
+    base, env = jupyter_dirs
+    server = start_present("01", present_env(env), base, "IP=0.0.0.0", "POOL=1",
+                           port=free_port())
     yield server
     server.stop()
 

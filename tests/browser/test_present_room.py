@@ -105,8 +105,8 @@ def assert_refused(status: int, url: str, body: str) -> None:
 
 
 def test_make_present_on_every_interface_makes_a_token_prints_it_and_refuses_requests_without_it(
-        present, browser):
-    server = present("01", "IP=0.0.0.0", "POOL=1")
+        room_on_every_interface, browser):
+    server = room_on_every_interface  # make present NB=01 IP=0.0.0.0 POOL=1 (shared)
     log = server.log_text()
     assert server.token, f"no token in the printed addresses:\n{log}"
     assert re.fullmatch(r"[a-z0-9-]{12,}", server.token), server.token
@@ -127,7 +127,8 @@ def test_make_present_on_every_interface_makes_a_token_prints_it_and_refuses_req
     # without the token, with a wrong one, and the kernels' API: refused
     assert_refused(*fetch(base))
     assert_refused(*fetch(f"{base}?token=not-{server.token}"))
-    kernel = server.kernels_started()[0]
+    server.wait_pool_warm()  # a kernel waiting in the pool, alive whatever ran before
+    kernel = server.pool_waiting()[0]
     status, _, _ = fetch(f"{base}api/kernels/{kernel}")
     assert status == 403, f"the kernel API answers without the token: {status}"
     status, _, _ = fetch(f"{base}api/kernels/{kernel}",

@@ -13,28 +13,16 @@ import urllib.request
 
 import pytest
 from support import pace
-from support.browser import PageWatch, free_port
+from support.browser import PageWatch
 from support.present import (
     KERNEL_SHUT_DOWN,
     KERNEL_USED,
     LIVE_SLIDER,
     close_page,
-    present_env,
-    start_present,
     time_to_interactive,
 )
 
 pytestmark = [pytest.mark.browser, pytest.mark.slow]
-
-
-@pytest.fixture
-def room(chromium_path, jupyter_dirs):
-    """``make present NB=01 IP=0.0.0.0 POOL=1``, stopped at the end."""
-    base, env = jupyter_dirs
-    server = start_present("01", present_env(env), base, "IP=0.0.0.0", "POOL=1",
-                           port=free_port())
-    yield server
-    server.stop()
 
 
 def post(opener, url: str, fields: dict[str, str]) -> int:
@@ -59,21 +47,22 @@ def kernel_status(base: str, token: str, kernel_id: str) -> int:
 
 
 def test_on_every_interface_a_post_without_the_xsrf_value_is_refused_the_beacon_is_not(
-        room, browser):
-    server = room
-    server.wait_ready()
+        room_on_every_interface, browser):
+    server = room_on_every_interface  # make present NB=01 IP=0.0.0.0 POOL=1 (shared)
+    server.wait_pool_warm()  # whatever a test before this one did to the server
     assert server.token, server.log_text()
     base = f"http://127.0.0.1:{server.port}/"
 
     # a browser's tab, opened from the printed address and closed: its kernel is shut down
     slider, key = LIVE_SLIDER["01"]
+    used_before = len(KERNEL_USED.findall(server.log_text()))  # by pages of tests before
     watch = PageWatch(browser)
     try:
         probe = time_to_interactive(watch, server.local_url(), slider, key)
         assert probe.live_s is not None, probe.state()
         assert any(c["name"] == "_xsrf" for c in watch.context.cookies()), \
             "the page has no XSRF cookie for its beacon"
-        closed_id = KERNEL_USED.findall(server.log_text())[0]
+        closed_id = KERNEL_USED.findall(server.log_text())[used_before]
     finally:
         # with the server: the context stays until the beacon is seen (closed at once, the
         # context may take the beacon's request with it)
