@@ -511,6 +511,27 @@ CANVAS_PAINTED = """el => {
 }"""
 
 
+#: In the page, for a canvas: whether its pixels (red, green, blue: what :func:`png_pixels`
+#: compares) differ from those it had when last asked (or it was not asked before, or its size
+#: changed), the pixels now remembered for the next call. :meth:`ExplorerView.wait_settled`
+#: looks every few tens of ms: nothing is encoded or sent back but the answer.
+CANVAS_CHANGED = """canvas => {
+    const now = canvas.width && canvas.height
+        ? canvas.getContext('2d').getImageData(0, 0, canvas.width, canvas.height).data : null;
+    const before = canvas.__planar3r_pixels;
+    canvas.__planar3r_pixels = now;
+    if (!now || !before || before.length !== now.length
+            || canvas.__planar3r_width !== canvas.width) {
+        canvas.__planar3r_width = canvas.width;
+        return true;
+    }
+    for (let i = 0; i < now.length; i += 4)
+        if (now[i] !== before[i] || now[i + 1] !== before[i + 1] || now[i + 2] !== before[i + 2])
+            return true;
+    return false;
+}"""
+
+
 def images_differ(a: bytes, b: bytes) -> bool:
     """Whether two PNG screenshots show different pixels (not only different encodings)."""
     from PIL import ImageChops
@@ -612,11 +633,17 @@ class ExplorerView:
         kernels and the figure's pixels unchanged for ``quiet_s`` (:data:`QUIET_S`, stretched
         to the machine). A frame's last message may come well after the readout's: a slider's
         callback sends the readout, then ipympl asks for the frame and the kernel draws it.
-        Returns the seconds it took."""
+        Returns the seconds it took.
+
+        Each look compares the canvas's pixels with those of the look before in the page
+        (:data:`CANVAS_CHANGED`): a PNG of the figure encoded by the browser and decoded here
+        on every look cost a large share of a core while a page settled."""
         timeout_ms = CHANGE_TIMEOUT_MS if timeout_ms is None else timeout_ms
         quiet_s = pace.seconds(QUIET_S) if quiet_s is None else quiet_s
         start = time.monotonic()
-        bitmap, changed = self.canvas_bitmap(), start
+        canvas = self.canvas.locator("canvas").first
+        canvas.evaluate(CANVAS_CHANGED)  # the pixels now, remembered in the page
+        changed = start
         while True:
             traffic = self.kernel_traffic()
             now = time.monotonic()
@@ -630,9 +657,8 @@ class ExplorerView:
                     f"traffic {traffic}, the figure last changed {now - changed:.1f} s ago, "
                     f"quiet wanted for {quiet_s:.2f} s)"))
             time.sleep(0.05)
-            now_bitmap = self.canvas_bitmap()
-            if images_differ(now_bitmap, bitmap):
-                bitmap, changed = now_bitmap, time.monotonic()
+            if canvas.evaluate(CANVAS_CHANGED):
+                changed = time.monotonic()
 
     def wait_for_picture(self, bitmap: bytes, what: str,
                          timeout_ms: int | None = None) -> float:
