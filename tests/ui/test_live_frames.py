@@ -4,7 +4,9 @@ top left corner (ipympl's protocol), cut to the last changed row and column."""
 
 from __future__ import annotations
 
+import base64
 import io
+import zlib
 
 import numpy as np
 import pytest
@@ -62,8 +64,15 @@ def composite(shown: np.ndarray, png: bytes) -> np.ndarray:
     return out
 
 
+def test_frames_are_compressed_by_zlib_ng_which_the_notebooks_extra_installs():
+    assert encoding.deflate.__name__ == "zlib_ng.zlib_ng"
+
+
+@pytest.mark.parametrize("deflate", ["zlib-ng", "zlib"])
 @pytest.mark.parametrize("seed", range(12))
-def test_a_diff_frame_rebuilds_any_change_exactly_and_is_cut_to_it(seed, monkeypatch):
+def test_a_diff_frame_rebuilds_any_change_exactly_and_is_cut_to_it(seed, deflate, monkeypatch):
+    if deflate == "zlib":  # the standard library's, where zlib-ng is not installed
+        monkeypatch.setattr(encoding, "deflate", zlib)
     # Runs of unchanged pixels of every length, also longer than the deflate blocks kept
     # (made small here so that a few kilobytes cross them), in rows and across rows.
     monkeypatch.setattr(encoding, "ZERO_RUN", [64, 512, 4096][seed % 3])
@@ -105,3 +114,72 @@ def test_frame_costs_are_kept_for_each_frame_sent():
     assert [c.mode for c in costs] == ["full", "diff", "diff"]
     assert all(c.encode >= 0 and c.nbytes > 0 and c.sent >= c.start for c in costs)
     assert costs[0].size == fig.canvas.get_width_height()
+
+
+def _page(canvas) -> tuple[list[bytes], list[dict]]:
+    """The frames and events a page would get from ``canvas``, in order."""
+    frames: list[bytes] = []
+    events: list[dict] = []
+    canvas.send_binary = frames.append
+    canvas.send_json = events.append
+    return frames, events
+
+
+def test_a_pages_refresh_gets_the_picture_at_once_without_a_redraw():
+    fig = live_figure(3, 2, dpi=50)
+    (line,) = fig.add_subplot().plot([0, 1], [0, 1])
+    canvas = fig.canvas
+    frames, events = _page(canvas)
+    canvas.draw()  # the notebook ran (a preheated kernel): the figure drawn, no page yet
+    draws = []
+    canvas.mpl_connect("draw_event", draws.append)
+    frames.clear()
+    for _ in range(2):  # a page opens: "refresh", and again after ipympl's resize handshake
+        canvas.manager.handle_json({"type": "refresh"})
+    assert not draws, "a refresh of a figure already drawn drew it again"
+    assert "draw" not in [e["type"] for e in events], "a refresh asked the page for a draw"
+    assert len(frames) == 2 and frames[0] == frames[1]
+    picture = np.asarray(canvas.get_renderer().buffer_rgba())
+    np.testing.assert_array_equal(decode(frames[-1]), picture)  # every pixel: a full frame
+    # the next change is a diff frame over that picture, which rebuilds the new one
+    line.set_ydata([1, 0])
+    canvas.draw()
+    shown = composite(decode(frames[-2]).view(np.uint32)[..., 0], frames[-1])
+    np.testing.assert_array_equal(
+        shown, np.asarray(canvas.get_renderer().buffer_rgba()).view(np.uint32)[..., 0])
+
+
+def test_a_refresh_after_a_draw_was_asked_for_draws_as_matplotlib_does():
+    fig = live_figure(3, 2, dpi=50)
+    (line,) = fig.add_subplot().plot([0, 1], [0, 1])
+    canvas = fig.canvas
+    frames, events = _page(canvas)
+    canvas.draw()
+    line.set_ydata([1, 0])
+    canvas.draw_idle()  # the change is not drawn yet: the page is asked to ask for a draw
+    events.clear()
+    canvas.manager.handle_json({"type": "refresh"})
+    assert "draw" in [e["type"] for e in events]
+    canvas.manager.handle_json({"type": "draw"})  # the page's answer: the figure drawn anew
+    np.testing.assert_array_equal(decode(frames[-1]),
+                                  np.asarray(canvas.get_renderer().buffer_rgba()))
+
+
+@pytest.mark.parametrize("preheat", [None, "True"])
+def test_a_notebook_gets_the_figure_as_a_png_beside_the_widget_and_an_app_the_widget_only(
+        preheat, monkeypatch):
+    from planar3r.ui.explorers.workspaces import WorkspaceExplorer
+
+    monkeypatch.delenv("SERVER_SOFTWARE", raising=False)
+    if preheat is None:
+        monkeypatch.delenv("VOILA_PREHEAT", raising=False)
+    else:
+        monkeypatch.setenv("VOILA_PREHEAT", preheat)  # what Voila gives its kernels
+    bundle = WorkspaceExplorer()._repr_mimebundle_()
+    data = bundle[0] if isinstance(bundle, tuple) else bundle
+    assert "application/vnd.jupyter.widget-view+json" in data
+    if preheat is None:  # the notebook on GitHub shows the PNG: the figure as drawn
+        png = decode(base64.b64decode(data["image/png"]))
+        assert png.ndim == 3 and png.shape[2] == 4 and png.std() > 0
+    else:
+        assert "image/png" not in data
