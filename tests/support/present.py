@@ -343,6 +343,21 @@ class LiveProbe:
             self.live_s = self._seconds(state, max(state["pixelsAt"], state["readoutAt"]))
         return self.live_s is not None
 
+    def wait_shown(self, timeout: float) -> None:
+        """Wait in the page (at its animation frames) until the slider is shown, at most
+        ``timeout`` s; at once if it is, or the probe does not watch the page yet."""
+        from playwright.sync_api import Error
+
+        if not self._watching or self._pressed or timeout <= 0:
+            time.sleep(0.02)
+            return
+        try:
+            self.page.wait_for_function(
+                "() => window.__planar3rLive && window.__planar3rLive.shownAt !== null",
+                polling="raf", timeout=1000 * timeout)
+        except Error:  # the deadline, or the document went: step() says which
+            pass
+
     def state(self) -> str:
         if self.live_s is not None:
             return f"live after {self.live_s:.1f} s (shown after {self.shown_s:.1f} s)"
@@ -360,7 +375,10 @@ def wait_all_live(probes: list[LiveProbe], timeout: float) -> float:
     while time.monotonic() - start < timeout:
         if all([p.step() for p in probes]):
             break
-        time.sleep(0.02 if len(probes) == 1 else 0.1)
+        if len(probes) == 1:  # one page: wait in it, so that the key follows its slider at once
+            probes[0].wait_shown(timeout - (time.monotonic() - start))
+        else:
+            time.sleep(0.1)
     return time.monotonic() - start
 
 
