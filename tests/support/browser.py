@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import base64
 import contextlib
+import http.client
 import io
 import json
 import os
@@ -186,7 +187,10 @@ class Server:
                 with urllib.request.urlopen(self.url(path), timeout=5) as response:
                     if response.status == 200:
                         return
-            except (urllib.error.URLError, ConnectionError, TimeoutError, OSError):
+            # not answering yet, or answering half (a connection closed before its status
+            # line: http.client.BadStatusLine, seen once in CI while the server started)
+            except (urllib.error.URLError, http.client.HTTPException, ConnectionError,
+                    TimeoutError, OSError):
                 pass
             time.sleep(0.2)
         self.stop()

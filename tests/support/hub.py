@@ -30,6 +30,7 @@ time. By hand, from ``tests/``::
 from __future__ import annotations
 
 import concurrent.futures
+import http.client
 import json
 import os
 import re
@@ -223,7 +224,8 @@ class Hub:
             try:
                 if request("GET", self.api("")).status == 200:
                     return
-            except (urllib.error.URLError, ConnectionError, TimeoutError, OSError):
+            except (urllib.error.URLError, http.client.HTTPException, ConnectionError,
+                    TimeoutError, OSError):
                 pass
             time.sleep(0.2)
         raise HubError(pace.describe() + f": the hub did not answer within "
@@ -303,7 +305,8 @@ class Hub:
         try:
             return request("GET", self.server_url(name, "api/status"),
                            self.instructor_token or None).status == 200
-        except (urllib.error.URLError, ConnectionError, TimeoutError, OSError):
+        except (urllib.error.URLError, http.client.HTTPException, ConnectionError,
+                TimeoutError, OSError):
             return False
 
     def stop_servers(self, names: list[str], wait: bool = True) -> None:
