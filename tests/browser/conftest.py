@@ -15,6 +15,7 @@ from support.browser import (
     NOTEBOOKS,
     SCREENSHOTS,
     PageWatch,
+    Server,
     chromium_or_skip,
     isolated_env,
     keep_picture_if_failed,
@@ -90,9 +91,17 @@ def room_on_every_interface(chromium_path, jupyter_dirs):
 
 @pytest.hookimpl(wrapper=True, tryfirst=True)
 def pytest_runtest_makereport(item, call):
+    """Marks the item with whether its test failed (:func:`page_watch` keeps a picture then); a
+    failed test's report carries the end of the log of every server it used, so that a failure
+    in CI says what the server and its kernels said (a kernel that died, a cell still running)."""
     report = yield
     if report.when == "call":
         item.browser_test_failed = report.failed
+        if report.failed:
+            for name, value in getattr(item, "funcargs", {}).items():
+                if isinstance(value, Server):
+                    report.sections.append((f"log of {value.name} ({name}), its end",
+                                            value.log_tail(60)))
     return report
 
 

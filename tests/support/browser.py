@@ -165,6 +165,8 @@ class Server:
     #: A path in the command line of every kernel this server starts (its connection files'
     #: folder): what is left of them when the server is gone is killed by :meth:`stop`.
     kernel_marker: str = ""
+    #: Whether ``kernel_marker`` is a folder made for this server only, removed by :meth:`stop`.
+    owns_kernel_folder: bool = False
 
     def url(self, path: str = "", query: str = "") -> str:
         """The address of ``path`` on this server, token included."""
@@ -216,6 +218,26 @@ class Server:
         self.process.wait(5)
         if self.kernel_marker:
             kill_processes_mentioning(self.kernel_marker)
+            if self.owns_kernel_folder:
+                shutil.rmtree(self.kernel_marker, ignore_errors=True)
+
+
+def short_kernel_folder(prefix: str = "p3r-") -> Path:
+    """A new folder for a server's kernels' connection files and ipc sockets, with a path short
+    enough that a socket's (``<folder>/voila_XXXXXXXX/kernel-<uuid>-ipc-<n>``, 65 characters
+    more) fits the 107 bytes of a Unix socket address: in the temporary folder if its path is
+    short, else in /tmp.
+
+    Kernels on ipc sockets, as ``make present`` and the hub run them, and not on TCP ports: a
+    port is picked free by the server, then bound by the kernel a moment later, and with many
+    servers starting kernels side by side another process can take it in between (the kernel
+    then dies, and Voila waits on it for ever)."""
+    root = tempfile.gettempdir() if len(tempfile.gettempdir()) <= 20 else "/tmp"
+    return Path(tempfile.mkdtemp(prefix=prefix, dir=root))
+
+
+#: The options that put a server's kernels on ipc sockets (connection files in a short folder).
+IPC_KERNELS = "--KernelManager.transport=ipc"
 
 
 def kill_processes_mentioning(marker: str, grace: float = 5.0) -> None:
@@ -268,13 +290,14 @@ def popen_server(argv: list[str], **kwargs) -> subprocess.Popen:
 
 
 def start_server(name: str, argv: list[str], *, cwd: Path, env: dict[str, str], logdir: Path,
-                 port: int, token: str, ready_path: str, kernel_marker: str = "") -> Server:
+                 port: int, token: str, ready_path: str, kernel_marker: str = "",
+                 owns_kernel_folder: bool = False) -> Server:
     """Start ``argv`` (a server listening on ``port``) and wait until ``ready_path`` answers."""
     log = logdir / f"{name}.log"
     with open(log, "wb") as out:
         process = popen_server(argv, cwd=cwd, env=env, stdout=out, stderr=subprocess.STDOUT,
                                stdin=subprocess.DEVNULL)
-    server = Server(name, port, token, process, log, kernel_marker)
+    server = Server(name, port, token, process, log, kernel_marker, owns_kernel_folder)
     try:
         server.wait_ready(ready_path)
     except BaseException:  # not ready, or interrupted while waiting: never left running
@@ -299,14 +322,15 @@ def start_voila(root: Path, env: dict[str, str], logdir: Path, *options: str) ->
     """Voila serving the folder ``root`` (its ``voila.json`` applies: it runs there), its page
     the one ``make present`` serves (:func:`presenter_templates`)."""
     port, token = free_port(), secrets.token_hex(16)
-    kernels = logdir / "voila-kernels"  # kernels' connection files: all ours, all in one place
-    kernels.mkdir(exist_ok=True)
+    # the kernels' connection files and sockets: all ours, all in one place
+    kernels = short_kernel_folder("voila-")
     templates = presenter_templates()
     argv = [sys.executable, "-m", "voila", str(root), "--no-browser", f"--port={port}",
-            "--Voila.ip=127.0.0.1", f"--token={token}",
+            "--Voila.ip=127.0.0.1", f"--token={token}", IPC_KERNELS,
             f"--Voila.connection_dir_root={kernels}", *templates.voila_options(), *options]
     return start_server("voila", argv, cwd=root, env=templates.page_env(env), logdir=logdir,
-                        port=port, token=token, ready_path="", kernel_marker=str(kernels))
+                        port=port, token=token, ready_path="", kernel_marker=str(kernels),
+                        owns_kernel_folder=True)
 
 
 def launch_chromium(playwright, executable: str | None = None):
@@ -344,8 +368,10 @@ def collection_in_chromium(prefix: str, scale: float | None = None):
 def start_lab(root: Path, env: dict[str, str], logdir: Path) -> Server:
     """JupyterLab serving ``root``, no browser, no update or news checks."""
     port, token = free_port(), secrets.token_hex(16)
+    # its kernels' connection files and ipc sockets (and its own runtime files) in a short folder
+    env = {**env, "JUPYTER_RUNTIME_DIR": str(short_kernel_folder("lab-"))}
     argv = [sys.executable, "-m", "jupyter", "lab", "--no-browser", f"--port={port}",
-            "--ServerApp.port_retries=0", "--ServerApp.ip=127.0.0.1",
+            "--ServerApp.port_retries=0", "--ServerApp.ip=127.0.0.1", IPC_KERNELS,
             f"--IdentityProvider.token={token}", f"--ServerApp.root_dir={root}",
             "--LabApp.news_url=None",
             "--LabApp.check_for_updates_class=jupyterlab.NeverCheckForUpdate"]
@@ -353,7 +379,7 @@ def start_lab(root: Path, env: dict[str, str], logdir: Path) -> Server:
         argv.append("--allow-root")
     return start_server("jupyterlab", argv, cwd=root, env=env, logdir=logdir, port=port,
                         token=token, ready_path="api/status",
-                        kernel_marker=env["JUPYTER_RUNTIME_DIR"])
+                        kernel_marker=env["JUPYTER_RUNTIME_DIR"], owns_kernel_folder=True)
 
 
 #: An iopub message of a Python error (a cell's, or a slider callback's), and output on stderr.

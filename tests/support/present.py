@@ -16,9 +16,7 @@ from __future__ import annotations
 import functools
 import importlib.util
 import re
-import shutil
 import subprocess
-import tempfile
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -29,6 +27,7 @@ from support.browser import (
     SERVER_START_TIMEOUT,
     Server,
     popen_server,
+    short_kernel_folder,
     timing,
 )
 
@@ -65,14 +64,6 @@ class Present(Server):
 
     def log_text(self) -> str:
         return self.log.read_text(errors="replace")
-
-    def stop(self, timeout: float = 20.0) -> None:
-        """Stop ``make present`` (:meth:`Server.stop`), then remove its kernels' folder."""
-        try:
-            super().stop(timeout)
-        finally:
-            if self.kernel_marker:
-                shutil.rmtree(self.kernel_marker, ignore_errors=True)
 
     def local_url(self) -> str:
         """The printed address for this machine (token included, if any)."""
@@ -136,8 +127,7 @@ def start_present(nb: str, env: dict[str, str], logdir: Path, *make_vars: str,
     group, its kernels' connection files in a folder of their own (so that :meth:`Server.stop`
     finds what is left of them; with a short path, as their ipc sockets are made there);
     returns once it printed its addresses (unless ``wait_urls`` is False)."""
-    root = tempfile.gettempdir() if len(tempfile.gettempdir()) <= 20 else "/tmp"
-    kernels = Path(tempfile.mkdtemp(prefix="p3r-", dir=root))
+    kernels = short_kernel_folder()
     log = logdir / f"present-{nb}-{port}.log"
     extra = [v for v in make_vars if v.startswith("VOILA_ARGS=")]
     voila_args = " ".join([f"--Voila.connection_dir_root={kernels}",
@@ -147,7 +137,8 @@ def start_present(nb: str, env: dict[str, str], logdir: Path, *make_vars: str,
     with open(log, "wb") as out:
         process = popen_server(argv, cwd=ROOT, env=env, stdout=out, stderr=subprocess.STDOUT,
                                stdin=subprocess.DEVNULL)
-    server = Present("make present", port, "", process, log, kernel_marker=str(kernels))
+    server = Present("make present", port, "", process, log, kernel_marker=str(kernels),
+                     owns_kernel_folder=True)
     if wait_urls:
         try:
             server.wait_for(re.compile(r"^=+\n(?:.*\n)*?=+$", re.M))  # the whole banner
