@@ -15,7 +15,6 @@ import re
 from importlib.metadata import version
 from pathlib import Path
 
-import numpy as np
 import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -23,12 +22,6 @@ ROOT = Path(__file__).resolve().parents[1]
 #: Each private attribute of a library that tests or benchmarks read: its library, the versions
 #: the readers were written for and checked on, and who reads it for what.
 CANARIES = {
-    "_faces": ("matplotlib", "3.11.0 to 3.11.2",
-               "tests/support/library_internals.py: a Poly3DCollection's 3D polygons, "
-               "shape (n, 4, 3) for quads, as set_verts left them (matplotlib 3.11)"),
-    "_vec": ("matplotlib", "3.10.0 to 3.10.0",
-             "tests/support/library_internals.py: a Poly3DCollection's vertices, rows x, y, "
-             "z, 1 (matplotlib 3.10, before _faces)"),
     "_handle_message": ("ipympl", "0.9.4 to 0.10.0",
                         "benchmarks/sliders.py: the canvas's handler of its front end's "
                         "messages, (self, object, content, buffers); 'initialized' stops the "
@@ -43,29 +36,6 @@ def _written_for(name: str) -> str:
     library, versions, reader = CANARIES[name]
     return (f"{library} {version(library)} changed {name}: {reader} was written for {library} "
             f"{versions}; revisit it, then update tests/test_library_internals.py")
-
-
-def test_the_vertices_of_a_drawn_poly3dcollection_are_still_where_the_tests_read_them():
-    """``polygon_vertices`` (``_faces`` from matplotlib 3.11, ``_vec`` before) gives back the
-    polygons set, once drawn, as the explorer's surface is when test_surface.py reads it."""
-    import matplotlib
-    from matplotlib.figure import Figure
-    from mpl_toolkits.mplot3d.art3d import Poly3DCollection
-    from support.library_internals import polygon_vertices
-
-    name = "_faces" if _version(matplotlib.__version__) >= (3, 11) else "_vec"
-    quads = np.arange(2 * 4 * 3, dtype=float).reshape(2, 4, 3)
-    ax = Figure().add_subplot(projection="3d")
-    collection = Poly3DCollection([])
-    ax.add_collection3d(collection)
-    collection.set_verts(quads)
-    ax.figure.canvas.draw()
-    assert getattr(collection, name, None) is not None, _written_for(name)
-    assert np.array_equal(polygon_vertices(collection), quads.reshape(-1, 3)), _written_for(name)
-
-
-def _version(text: str) -> tuple[int, ...]:
-    return tuple(int(part) for part in text.split(".")[:2])
 
 
 def test_ipympls_canvas_still_handles_its_front_ends_messages_in__handle_message():

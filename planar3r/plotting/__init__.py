@@ -2,7 +2,8 @@
 
 One module per topic -- :mod:`~planar3r.plotting.basics` (colours, the arm, circles, the velocity
 ellipse, square axes), :mod:`~planar3r.plotting.workspaces`,
-:mod:`~planar3r.plotting.manipulability` and :mod:`~planar3r.plotting.trajectories` -- each in two
+:mod:`~planar3r.plotting.manipulability` (its 3D surface a :mod:`~planar3r.plotting.surfaces`
+height field) and :mod:`~planar3r.plotting.trajectories` -- each in two
 layers: small drawing functions that add artists to given axes and can later move them in place
 (used by the live explorers too), and ``plot_*`` functions that return a whole labelled
 :class:`~matplotlib.figure.Figure` (used by the notebooks' static figures, the command line and
@@ -62,6 +63,7 @@ from .manipulability import (
     surface_quads,
     wrapped_path_deg,
 )
+from .surfaces import HeightField
 from .trajectories import (
     BOUND_STYLE,
     draw_bounds,
@@ -96,9 +98,9 @@ from .workspaces import (
 __all__ = [
     "ARM_COLOR", "BOUND_STYLE", "DPI", "ELLIPSE_COLOR", "LINK_COLORS", "MANIPULABILITY_CMAP",
     "MAX_WIDTH", "OPTIMUM_COLORS", "RIM_COLORS", "ROUND_LIMITS", "SADDLE_STYLE", "SECONDARY_COLOR",
-    "WORKSPACE_COLOR", "area_unit", "base_tip_line", "circle_xy", "draw_arm", "draw_bounds",
-    "draw_level_curves", "draw_links", "draw_profiles", "draw_region", "draw_surface",
-    "ellipse_xy", "figure", "finish", "h_limit", "save_png",
+    "WORKSPACE_COLOR", "HeightField", "area_unit", "base_tip_line", "circle_xy", "draw_arm",
+    "draw_bounds", "draw_level_curves", "draw_links", "draw_profiles", "draw_region",
+    "draw_surface", "ellipse_xy", "figure", "finish", "h_limit", "save_png",
     "joint_title", "legend_below", "level_curves", "manipulability_axes", "manipulability_levels",
     "motion_animation", "pair_label", "plot_configurations", "plot_dh_frames", "plot_ellipses",
     "plot_equal_link_optima", "plot_H_along_q1", "plot_joint_positions", "plot_manipulability",

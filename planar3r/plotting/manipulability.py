@@ -17,7 +17,6 @@ from matplotlib.colors import Normalize
 from matplotlib.figure import Figure
 from matplotlib.layout_engine import ConstrainedLayoutEngine
 from matplotlib.ticker import MaxNLocator
-from mpl_toolkits.mplot3d.art3d import Poly3DCollection
 
 from ..core import formats
 from ..core.angles import wrap
@@ -39,6 +38,7 @@ from .basics import (
     legend_below,
     square_axes,
 )
+from .surfaces import HeightField
 
 #: Colour map of H everywhere (surface, level curves, colour bars).
 MANIPULABILITY_CMAP = "viridis"
@@ -159,25 +159,30 @@ def surface_quads(x, y, Z) -> np.ndarray:
     corners = (P[:-1, :-1], P[:-1, 1:], P[1:, 1:], P[1:, :-1])
     return np.stack(corners, axis=-2).reshape(-1, 4, 3)
 
-def draw_surface(ax, x, y, Z, **style) -> Poly3DCollection:
-    """Add the surface ``z = Z`` (grid layout as in :func:`level_curves`) to 3D axes, each cell
-    coloured by its mean height through ``cmap`` and ``norm``; :func:`set_surface` updates it.
+def draw_surface(ax, x, y, Z, **style) -> HeightField:
+    """Add the surface ``z = Z`` (grid layout as in :func:`level_curves`, ``x`` and ``y``
+    increasing) to 3D axes, each cell coloured by its mean height through ``cmap`` and ``norm``:
+    a :class:`~planar3r.plotting.surfaces.HeightField`, its cells drawn in one pass from far to
+    near; :func:`set_surface` moves it.
 
-    The polygon count, ``(nx - 1) (ny - 1)``, sets the cost of drawing it: a live figure keeps
-    the grid coarse (e.g. 41 x 41, every 9 deg) while its contour map stays fine.
+    Its cells, ``(nx - 1) (ny - 1)``, set the cost of drawing it: a live figure keeps the grid
+    coarse (e.g. 41 x 41, every 9 deg) while its contour map stays fine.
     """
-    style = {"cmap": MANIPULABILITY_CMAP, "linewidths": 0, "edgecolors": "none",
-             "antialiased": False} | style
-    surface = Poly3DCollection(surface_quads(x, y, Z), **style)
-    set_surface(surface, x, y, Z)
-    ax.add_collection3d(surface, autolim=False)
+    style = {"cmap": MANIPULABILITY_CMAP} | style
+    surface = HeightField(x, y, Z, **style)
+    ax.add_collection(surface, autolim=False)
     return surface
 
-def set_surface(surface: Poly3DCollection, x, y, Z) -> None:
-    """Move a :func:`draw_surface` surface to new heights ``Z``, in place."""
-    quads = surface_quads(x, y, Z)
-    surface.set_verts(quads)
-    surface.set_array(quads[:, :, 2].mean(axis=1))
+
+def set_surface(surface: HeightField, x, y, Z) -> None:
+    """Move a :func:`draw_surface` surface to new heights ``Z`` over the same grid ``x`` by
+    ``y``, in place."""
+    if not (np.array_equal(surface.x, np.asarray(x, dtype=float))
+            and np.array_equal(surface.y, np.asarray(y, dtype=float))):
+        raise ValueError("set_surface moves a surface over its own grid: x and y must be the "
+                         "ones it was drawn over")
+    surface.set_heights(Z)
+
 
 def manipulability_axes(ax: Axes, title: str = "", tick_step: float = 90) -> None:
     """The ``(q2, q3)`` plane in degrees, [-180, 180]^2, ticks every ``tick_step`` deg."""

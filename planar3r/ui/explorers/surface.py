@@ -70,11 +70,12 @@ from ..sliders import angle_slider, length_sliders, refuse_renamed, triple, whol
 from ..views import Question, Solution
 
 #: Nodes per axis of the 3D surface: 41 covers [-180, 180] deg every 9 deg, with 0 and +-180
-#: among the nodes, so the surface touches 0 at every singular pair. 40 x 40 = 1600 polygons.
+#: among the nodes, so the surface touches 0 at every singular pair. 40 x 40 = 1600 cells.
 SURFACE_POINTS = 41
 
-#: The most nodes per axis of the surface: 200 x 200 polygons, drawn in about a second (a live
-#: figure redraws them on every length step).
+#: The most nodes per axis of the surface: 200 x 200 cells, which a live figure redraws on every
+#: length step (one mesh, :class:`planar3r.plotting.surfaces.HeightField`: some 20 ms more per
+#: step than the default's, here).
 MAX_SURFACE_POINTS = 201
 
 #: The finest step of the level curves' grid, rad: 2001 x 2001 points (32 MB of H), the most a
@@ -314,7 +315,7 @@ class SurfaceExplorer(Explorer):
                                   plotting.manipulability_levels(1.0, self.levels))
         t2 = time.perf_counter()
         plotting.set_surface(self.surface, d(qs), d(qs), H_surface.T)
-        self.surface.set_array(self.surface.get_array() / self._h_star)  # colour: H / H*
+        self.surface.set_array(np.asarray(self.surface.get_array()) / self._h_star)  # H / H*
         t3 = time.perf_counter()
         self.timings |= {"grid": 1e3 * (t1 - t0), "level_curves": 1e3 * (t2 - t1),
                          "surface": 1e3 * (t3 - t2)}

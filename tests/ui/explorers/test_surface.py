@@ -14,7 +14,6 @@ import numpy as np
 import pytest
 from PIL import Image
 from support.arms import exam_H
-from support.library_internals import polygon_vertices
 
 from planar3r.core import formats
 from planar3r.exam import answers
@@ -111,8 +110,8 @@ def test_length_sliders_recompute_the_maximum_surface_and_level_curves(explorer,
         assert explorer.map_optima[k].get_data() == ([q2], [q3])
         assert explorer.surface_optima[k].get_data_3d()[2][0] == best.value
     # The surface: every vertex on eq. (1), coloured by H / H*.
-    verts = polygon_vertices(explorer.surface)  # the 3D vertices the collection holds
-    assert len(verts) == 4 * 40 * 40
+    verts = explorer.surface.nodes().reshape(-1, 3)  # the 3D nodes the surface is drawn from
+    assert len(verts) == 41 * 41
     assert np.allclose(verts[:, 2], exam_H(*lengths, np.radians(verts[:, 0]),
                                            np.radians(verts[:, 1])), atol=1e-12)
     assert explorer.ax_surface.get_zlim()[1] >= best.value
@@ -137,7 +136,7 @@ def test_the_surface_hidden_while_the_lengths_change_is_that_of_the_new_lengths_
     explorer.set(l1=lengths[0], l2=lengths[1], l3=lengths[2], q2=10.0, q3=20.0)
     explorer.reveal_buttons[0].value = True
     h_star, _ = brute_force_maximum(lengths)
-    verts = polygon_vertices(explorer.surface)
+    verts = explorer.surface.nodes().reshape(-1, 3)
     assert np.allclose(verts[:, 2], exam_H(*lengths, np.radians(verts[:, 0]),
                                            np.radians(verts[:, 1])), atol=1e-12)
     for path, level in zip(explorer.curves.get_paths()[::5], explorer.curves.get_array()[::5],
