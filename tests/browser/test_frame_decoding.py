@@ -85,3 +85,65 @@ def test_a_png_that_is_not_a_frame_is_left_to_the_browser(page_watch):
     buffer = io.BytesIO()
     Image.fromarray(np.full((4, 5, 4), 200, dtype=np.uint8)).save(buffer, format="png")
     assert page.evaluate(DECODE, [base64.b64encode(buffer.getvalue()).decode()]) == [None]
+
+
+#: In the page, as ipympl shows frames: each frame's bytes made a blob and a URL, the image's
+#: ``src`` set to it (the URL before revoked), one frame after another without waiting for any
+#: to load; the image's ``onload`` draws it on a canvas. Resolves once every frame is drawn (or
+#: the deadline passed) with how many were drawn, how many the script decoded, and the pixels.
+SHOW_ALL = """async ([pngs, width, height, deadline]) => {
+    const canvas = document.createElement('canvas');
+    canvas.width = width; canvas.height = height;
+    const context = canvas.getContext('2d');
+    const image = new Image();
+    let drawn = 0;
+    image.onload = () => { context.drawImage(image, 0, 0); drawn += 1; };
+    for (const text of pngs) {
+        const bytes = Uint8Array.from(atob(text), c => c.charCodeAt(0));
+        const url = URL.createObjectURL(new Blob([bytes], {type: 'image/png'}));
+        if (image.src) URL.revokeObjectURL(image.src);
+        image.src = url;
+    }
+    const start = performance.now();
+    while (drawn < pngs.length && performance.now() - start < deadline)
+        await new Promise(resolve => requestAnimationFrame(resolve));
+    const data = context.getImageData(0, 0, width, height).data;
+    let binary = '';
+    for (let i = 0; i < data.length; i += 32768)
+        binary += String.fromCharCode.apply(null, data.subarray(i, i + 32768));
+    return [drawn, window.__planar3rFrames.decoded, window.__planar3rFrames.failed, btoa(binary)];
+}"""
+
+
+@pytest.mark.parametrize("native", [True, False], ids=["createImageBitmap", "own inflate"])
+def test_frames_set_one_after_another_are_all_drawn_in_order_to_exactly_the_last_picture(
+        page_watch, native):
+    # a full frame, then diff frames of random changes, sent as fast as ipympl can: the
+    # canvas must end as the last picture, every pixel (a frame skipped or drawn out of order
+    # leaves pixels of an older one)
+    from support import pace
+
+    page = page_watch.page
+    page.set_content("<html><body></body></html>")
+    if not native:  # a browser without it: the script's own inflate
+        page.evaluate("delete window.createImageBitmap")
+    page.evaluate(encoding.FRAME_SCRIPT)
+    rng = np.random.default_rng(7)
+    height, width = 90, 140
+    picture = rng.integers(0, 2**32, size=(height, width), dtype=np.uint32) | 0xFF000000
+    pngs = [encoding.png_bytes(picture.view(np.uint8).reshape(height, width, 4))]
+    for k in range(12):
+        new = picture.copy()
+        top, left = rng.integers(0, height - 10), rng.integers(0, width - 10)
+        new[top:top + 30, left:left + 50] = rng.integers(0, 2**32, size=new[
+            top:top + 30, left:left + 50].shape, dtype=np.uint32) | 0xFF000000
+        if k % 4 == 3:
+            new[rng.random((height, width)) < 0.05] = 0xFF00FF00
+        pngs.append(encoding.diff_png(new, new != picture))
+        picture = new
+    drawn, decoded, failed, data = page.evaluate(
+        SHOW_ALL, [[base64.b64encode(p).decode() for p in pngs], width, height,
+                   pace.ms(10_000)])
+    assert (drawn, decoded, failed) == (len(pngs), len(pngs), 0)
+    shown = np.frombuffer(base64.b64decode(data), dtype=np.uint8).reshape(height, width, 4)
+    np.testing.assert_array_equal(shown, picture.view(np.uint8).reshape(height, width, 4))
