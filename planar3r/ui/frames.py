@@ -9,9 +9,8 @@ and sent, when), which the benchmark's profile asks a running kernel for (:func:
 
 The page's side (:data:`FRAME_SCRIPT`, which the explorer's page helper installs,
 :func:`planar3r.ui.a11y.page_helper`): the frames this module encodes (:data:`FRAME_CHUNK`)
-decoded by the browser's PNG decoder as they arrive and drawn every one, in order (by a small
-inflate of the script's own where that decoder is missing), and no PNG snapshot of the whole
-canvas made for every frame received.
+inflated by the script itself, at once and in order, and no PNG snapshot of the whole canvas
+made for every frame received.
 
 >>> import numpy as np
 >>> pixels = np.zeros((2, 3, 4), np.uint8)
@@ -206,26 +205,22 @@ def frames_json(since: float = 0.0) -> str:
 #:   ``sync`` never sends) with an empty data URL. That call comes right after the frame's blob
 #:   URL is made (``URL.createObjectURL`` of an ``image/png`` blob), in the same task, on a
 #:   canvas outside the document; any other call is the browser's own.
-#: - decodes the frames this module encodes (:data:`FRAME_CHUNK`) as they arrive, and draws
-#:   every one, in the order they came. Chromium loads an image from a blob URL in a later task,
-#:   10 to 40 ms after its ``src`` is set (more on a busy machine), before it even decodes it;
-#:   and a frame that comes before the last one loaded is never drawn (the image loads its last
-#:   ``src`` only), which breaks a picture made of diff frames. ipympl makes a blob of the
-#:   frame's bytes (the script keeps those bytes: ``Blob`` is subclassed), sets its image's
-#:   ``src`` to the blob's URL and draws the image from the image's ``onload``. For a frame of
-#:   this module the script starts the browser's own PNG decoder on those bytes at once
-#:   (``createImageBitmap``, off the page's thread: twice as fast as an inflate in JavaScript
-#:   for a large frame), keeps the URL (``src`` reads it back), calls that handler once the
-#:   frame is decoded and the frame before it shown, and ``drawImage`` draws the decoded
-#:   picture in the image's stead. Where ``createImageBitmap`` is missing or fails, a small
-#:   inflate of its own (the frames' zlib streams, unfiltered rows) decodes the frame onto a
-#:   canvas at once. Any other PNG is loaded as the browser would
-#:   (``window.__planar3rFrames`` counts both; its ``decode`` is the inflate's decoder, for the
-#:   tests).
+#: - decodes the frames this module encodes (:data:`FRAME_CHUNK`) itself, at once, as they
+#:   arrive: Chromium loads an image from a blob URL in a later task, 10 to 40 ms after its
+#:   ``src`` is set (more on a busy machine), before it even decodes it. ipympl makes a blob of
+#:   the frame's bytes (the script keeps those bytes: ``Blob`` is subclassed), sets its image's
+#:   ``src`` to the blob's URL and draws the image from the image's ``onload``; for a frame of
+#:   this module the script inflates it (a small inflate of its own: the frames' zlib streams,
+#:   unfiltered rows) onto a canvas, keeps the URL (``src`` reads it back), calls that handler
+#:   right after the message (a microtask), and ``drawImage`` draws the canvas in the image's
+#:   stead. Frames are drawn in the order they came, every one (two in one task too: each on
+#:   a canvas of its own). Any other PNG, and any frame
+#:   it cannot decode, is loaded as the browser would (``window.__planar3rFrames`` counts both;
+#:   its ``decode`` is the decoder, for the tests).
 FRAME_SCRIPT = r"""
 (function () {
   if (window.__planar3rFrames) return;
-  var counts = window.__planar3rFrames = {decoded: 0, loaded: 0, failed: 0, decode: null};
+  var counts = window.__planar3rFrames = {decoded: 0, loaded: 0, decode: null};
   // window.URL: in an inline event handler (where the page helper runs this) a bare URL is
   // document.URL, the page's address
   var urls = window.URL, frameArrived = false, frames = new Map(), bytesOf = new WeakMap();
@@ -405,80 +400,50 @@ FRAME_SCRIPT = r"""
   }
   counts.decode = decode;
 
-  // whether bytes are a PNG of this module's (its private chunk before the image data)
-  function ours(bytes) {
-    var view = new DataView(bytes.buffer, bytes.byteOffset, bytes.byteLength), pos = 8;
-    while (pos + 12 <= bytes.length) {
-      var type = String.fromCharCode(bytes[pos + 4], bytes[pos + 5], bytes[pos + 6],
-                                     bytes[pos + 7]);
-      if (type === 'plFr') return true;
-      if (type === 'IDAT' || type === 'IEND') return false;
-      pos += 12 + view.getUint32(pos);
-    }
-    return false;
-  }
-  // a frame's picture on a canvas, by the inflate above; null if it is not one of ours
-  function decodedCanvas(bytes, reuse) {
-    var frame = null;
-    try { frame = decode(bytes); } catch (error) { frame = null; }
-    if (!frame) return null;
-    var canvas = reuse instanceof HTMLCanvasElement ? reuse : document.createElement('canvas');
-    if (canvas.width !== frame.width || canvas.height !== frame.height) {
-      canvas.width = frame.width; canvas.height = frame.height;
-    }
-    canvas.getContext('2d').putImageData(frame, 0, 0);
-    return canvas;
-  }
   var source = Object.getOwnPropertyDescriptor(HTMLImageElement.prototype, 'src');
-  var shown = new WeakMap(), drawn = new WeakMap(), queues = new WeakMap();
-  var native = typeof window.createImageBitmap === 'function';
-  function show(image, picture) {  // as the image's load would: ipympl draws it from onload
-    var old = drawn.get(image);
-    drawn.set(image, picture);
-    counts.decoded += 1;
-    if (typeof image.onload === 'function') image.onload(new Event('load'));
-    if (old && old !== picture && typeof old.close === 'function') old.close();
-  }
+  // shown: the URL the image's src reads back; drawn: the canvas drawImage draws in its stead;
+  // waiting: how many of its frames are decoded but not yet handed to its onload
+  var shown = new WeakMap(), drawn = new WeakMap(), waiting = new WeakMap();
   Object.defineProperty(HTMLImageElement.prototype, 'src', {
     configurable: true,
     get: function () { return shown.has(this) ? shown.get(this) : source.get.call(this); },
     set: function (url) {
-      var bytes = frames.get(url), image = this;
-      if (!bytes || !ours(bytes)) {  // as the browser loads it
+      var bytes = frames.get(url), image = this, frame = null;
+      if (bytes) { try { frame = decode(bytes); } catch (error) { frame = null; } }
+      if (!frame) {  // as the browser loads it
         if (bytes) counts.loaded += 1;
-        shown.delete(image); drawn.delete(image); queues.delete(image);
+        shown.delete(image); drawn.delete(image);
         return source.set.call(image, url);
       }
-      shown.set(image, url);  // what ipympl reads back (and revokes) at the next frame
-      if (!native) {  // the inflate above, at once
-        var canvas = decodedCanvas(bytes, drawn.get(image));
-        if (!canvas) {  // not decodable here: as the browser loads it
-          counts.loaded += 1; shown.delete(image);
-          return source.set.call(image, url);
-        }
-        queueMicrotask(function () { show(image, canvas); });
-        return;
+      // the last frame's canvas again, unless a frame on it is still to be drawn (two frames
+      // in one task): then a canvas of its own, so that every frame is drawn as it came
+      var pending = waiting.get(image) || 0;
+      var canvas = (!pending && drawn.get(image)) || document.createElement('canvas');
+      if (canvas.width !== frame.width || canvas.height !== frame.height) {
+        canvas.width = frame.width; canvas.height = frame.height;
       }
-      // the browser's own decoder, which starts at once (off the page's thread); each frame
-      // shown once decoded and after the one before it: every one, in the order they came
-      var picture = createImageBitmap(new NativeBlob([bytes], {type: 'image/png'}),
-                                      {premultiplyAlpha: 'none', colorSpaceConversion: 'none'})
-        .catch(function () { return decodedCanvas(bytes, null); });
-      var ticket = Promise.all([picture, queues.get(image)]).then(function (done) {
-        if (done[0]) show(image, done[0]);
-        else counts.failed += 1;
-      }).catch(function (error) {  // the page's error, as a load handler's would be; the
-        setTimeout(function () { throw error; });  // frames after it are still shown
+      canvas.getContext('2d').putImageData(frame, 0, 0);
+      drawn.set(image, canvas); shown.set(image, url);
+      waiting.set(image, pending + 1);
+      counts.decoded += 1;
+      queueMicrotask(function () {  // as the load event would, once the message is handled
+        waiting.set(image, waiting.get(image) - 1);
+        var latest = drawn.get(image);
+        drawn.set(image, canvas);  // this frame's picture, for the handler's drawImage
+        try {
+          if (typeof image.onload === 'function') image.onload(new Event('load'));
+        } finally {
+          if (drawn.get(image) === canvas) drawn.set(image, latest);
+        }
       });
-      queues.set(image, ticket);
     },
   });
   var drawImage = CanvasRenderingContext2D.prototype.drawImage;
   CanvasRenderingContext2D.prototype.drawImage = function (image) {
-    var picture = drawn.get(image);
-    if (picture === undefined) return drawImage.apply(this, arguments);
+    var canvas = drawn.get(image);
+    if (canvas === undefined) return drawImage.apply(this, arguments);
     var args = Array.prototype.slice.call(arguments);
-    args[0] = picture;
+    args[0] = canvas;
     return drawImage.apply(this, args);
   };
 })();

@@ -90,7 +90,8 @@ def test_a_png_that_is_not_a_frame_is_left_to_the_browser(page_watch):
 #: In the page, as ipympl shows frames: each frame's bytes made a blob and a URL, the image's
 #: ``src`` set to it (the URL before revoked), one frame after another without waiting for any
 #: to load; the image's ``onload`` draws it on a canvas. Resolves once every frame is drawn (or
-#: the deadline passed) with how many were drawn, how many the script decoded, and the pixels.
+#: the deadline passed) with how many were drawn, how many the script decoded, how many it left
+#: to the browser, and the pixels.
 SHOW_ALL = """async ([pngs, width, height, deadline]) => {
     const canvas = document.createElement('canvas');
     canvas.width = width; canvas.height = height;
@@ -111,13 +112,13 @@ SHOW_ALL = """async ([pngs, width, height, deadline]) => {
     let binary = '';
     for (let i = 0; i < data.length; i += 32768)
         binary += String.fromCharCode.apply(null, data.subarray(i, i + 32768));
-    return [drawn, window.__planar3rFrames.decoded, window.__planar3rFrames.failed, btoa(binary)];
+    return [drawn, window.__planar3rFrames.decoded, window.__planar3rFrames.loaded,
+            btoa(binary)];
 }"""
 
 
-@pytest.mark.parametrize("native", [True, False], ids=["createImageBitmap", "own inflate"])
 def test_frames_set_one_after_another_are_all_drawn_in_order_to_exactly_the_last_picture(
-        page_watch, native):
+        page_watch):
     # a full frame, then diff frames of random changes, sent as fast as ipympl can: the
     # canvas must end as the last picture, every pixel (a frame skipped or drawn out of order
     # leaves pixels of an older one)
@@ -125,8 +126,6 @@ def test_frames_set_one_after_another_are_all_drawn_in_order_to_exactly_the_last
 
     page = page_watch.page
     page.set_content("<html><body></body></html>")
-    if not native:  # a browser without it: the script's own inflate
-        page.evaluate("delete window.createImageBitmap")
     page.evaluate(encoding.FRAME_SCRIPT)
     rng = np.random.default_rng(7)
     height, width = 90, 140
@@ -141,9 +140,9 @@ def test_frames_set_one_after_another_are_all_drawn_in_order_to_exactly_the_last
             new[rng.random((height, width)) < 0.05] = 0xFF00FF00
         pngs.append(encoding.diff_png(new, new != picture))
         picture = new
-    drawn, decoded, failed, data = page.evaluate(
+    drawn, decoded, loaded, data = page.evaluate(
         SHOW_ALL, [[base64.b64encode(p).decode() for p in pngs], width, height,
                    pace.ms(10_000)])
-    assert (drawn, decoded, failed) == (len(pngs), len(pngs), 0)
+    assert (drawn, decoded, loaded) == (len(pngs), len(pngs), 0)
     shown = np.frombuffer(base64.b64decode(data), dtype=np.uint8).reshape(height, width, 4)
     np.testing.assert_array_equal(shown, picture.view(np.uint8).reshape(height, width, 4))
