@@ -40,7 +40,10 @@ def test_every_notebook_is_part_of_the_nbval_run(request):
         ids = [line for line in result.stdout.splitlines() if "::" in line]
     collected = {nodeid.split("::")[0] for nodeid in ids}
     assert NOTEBOOKS, "no notebooks found in notebooks/"
-    everything = sorted((ROOT / "notebooks").rglob("*.ipynb"))
+    # every notebook of the tree, but JupyterLab's checkpoints (``.ipynb_checkpoints/``, which
+    # a saved notebook leaves beside it: copies, git-ignored, not the collection's)
+    everything = sorted(nb for nb in (ROOT / "notebooks").rglob("*.ipynb")
+                        if ".ipynb_checkpoints" not in nb.parts)
     assert len(everything) >= 3 * len(NOTEBOOKS), "the exercises and their solutions are missing"
     missing = [nb.relative_to(ROOT).as_posix() for nb in everything
                if nb.relative_to(ROOT).as_posix() not in collected]
