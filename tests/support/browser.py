@@ -35,6 +35,10 @@ from pathlib import Path
 from support import pace
 
 ROOT = Path(__file__).resolve().parents[2]
+#: What asking a starting server raises while it does not answer yet (a refused connection, a
+#: time-out: OSErrors, urllib's URLError too), or answers half (a connection closed before its
+#: status line: http.client.BadStatusLine, seen once in CI while a server started).
+NOT_ANSWERING = (OSError, http.client.HTTPException)
 NOTEBOOKS = ROOT / "notebooks"
 #: Screenshots of every notebook's interactive section, kept for people to look at (git-ignored).
 SCREENSHOTS = ROOT / "artifacts" / "screenshots"
@@ -189,10 +193,7 @@ class Server:
                 with urllib.request.urlopen(self.url(path), timeout=5) as response:
                     if response.status == 200:
                         return
-            # not answering yet, or answering half (a connection closed before its status
-            # line: http.client.BadStatusLine, seen once in CI while the server started)
-            except (urllib.error.URLError, http.client.HTTPException, ConnectionError,
-                    TimeoutError, OSError):
+            except NOT_ANSWERING:
                 pass
             time.sleep(0.2)
         self.stop()

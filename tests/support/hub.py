@@ -30,7 +30,6 @@ time. By hand, from ``tests/``::
 from __future__ import annotations
 
 import concurrent.futures
-import http.client
 import json
 import os
 import re
@@ -49,6 +48,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from . import pace, reaper
+from .browser import NOT_ANSWERING
 
 ROOT = Path(__file__).resolve().parents[2]
 DEPLOY = ROOT / "deploy"
@@ -224,8 +224,7 @@ class Hub:
             try:
                 if request("GET", self.api("")).status == 200:
                     return
-            except (urllib.error.URLError, http.client.HTTPException, ConnectionError,
-                    TimeoutError, OSError):
+            except NOT_ANSWERING:
                 pass
             time.sleep(0.2)
         raise HubError(pace.describe() + f": the hub did not answer within "
@@ -305,8 +304,7 @@ class Hub:
         try:
             return request("GET", self.server_url(name, "api/status"),
                            self.instructor_token or None).status == 200
-        except (urllib.error.URLError, http.client.HTTPException, ConnectionError,
-                TimeoutError, OSError):
+        except NOT_ANSWERING:
             return False
 
     def stop_servers(self, names: list[str], wait: bool = True) -> None:
