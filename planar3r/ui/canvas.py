@@ -19,6 +19,14 @@ so any pyplot backend may be active). Four things of ipympl 0.10 are changed, an
   notebook before (``make present``'s pool) is not kept behind two redraws and encodings of its
   figure before its first key press is answered. A change to the figure made without a draw
   shows at the next draw, as it does on the page already open.
+- **The last frame's copy, given back while the figure rests.** A diff frame needs the
+  pixels the page shows; matplotlib keeps them (``_last_buff``) as a second copy of the whole
+  canvas (4 to 6 MB at ``SCALE`` 1.5) for as long as the kernel lives. Here that copy is held in
+  memory of its own (an anonymous mapping, :func:`frame_copy`) and unmapped once no frame was
+  sent for :data:`RELEASE_AFTER_S` (a timer on the kernel's event loop): a kernel whose student
+  is not moving a slider holds one picture, not two. While nothing asked for the renderer since
+  the last frame, its pixels are still that frame, so the copy is taken again from them the
+  next time anything asks for the renderer to draw (about 3 to 7 ms, once per pause).
 - **Real PNGs from the start** (``syncing_data_url = False``): until a browser view says
   "initialized", ipympl 0.10 sends raw RGBA pixels labelled as PNG and stores a base64 string
   without its ``data:`` prefix, which a page showed as a broken image.
@@ -39,7 +47,9 @@ versions this was written for (pyproject.toml holds the same upper bound), and
 
 from __future__ import annotations
 
+import asyncio
 import functools
+import mmap
 import struct
 import time
 
@@ -54,6 +64,34 @@ IPYMPL_TESTED = ((0, 9, 4), (0, 11))
 
 #: The private attributes of matplotlib's web canvas that :meth:`LiveCanvas.get_diff_image` uses.
 PRIVATE_STATE = ("_png_is_old", "_force_full", "_last_buff")
+
+#: How long a live figure rests, s -- no frame sent -- before the copy of its last frame is given
+#: back to the system (:class:`LiveCanvas`): longer than the pause between two steps of a drag or
+#: of a held key, short against a lecture's pause.
+RELEASE_AFTER_S = 1.0
+
+
+def frame_copy(pixels: np.ndarray) -> np.ndarray:
+    """A copy of ``pixels`` in an anonymous memory mapping of its own, given back to the system
+    as soon as the copy is dropped (a block of this size that ``malloc`` frees stays in its heap,
+    counted in the process's memory). Pages faulted in at once (``MAP_POPULATE``), as huge pages
+    where the system allows: about 3 ms for 6 MB here, against 7 ms page by page.
+
+    >>> frame = frame_copy(np.arange(6, dtype=np.uint32).reshape(2, 3))
+    >>> frame.tolist(), frame.flags.writeable
+    ([[0, 1, 2], [3, 4, 5]], True)
+    """
+    if pixels.nbytes == 0:
+        return pixels.copy()
+    flags = mmap.MAP_PRIVATE | mmap.MAP_ANONYMOUS | getattr(mmap, "MAP_POPULATE", 0)
+    block = mmap.mmap(-1, pixels.nbytes, flags=flags)
+    try:
+        block.madvise(mmap.MADV_HUGEPAGE)
+    except (AttributeError, OSError):  # not Linux, or no transparent huge pages
+        pass
+    copy = np.frombuffer(block, dtype=pixels.dtype).reshape(pixels.shape)
+    copy[...] = pixels
+    return copy
 
 #: The most pixels a live figure may have (at its display scale): 4 times a 4K screen's. A frame
 #: is 4 bytes a pixel, kept twice (the picture and the last frame sent) besides the cached
@@ -235,6 +273,12 @@ def canvas_class() -> type:
 
     class LiveCanvas(Canvas):
         def get_renderer(self):
+            # Whoever asks for the renderer may draw over the pixels: the last frame's copy,
+            # given back while the figure rested, is taken again from them first.
+            if self._frame_released:
+                self._last_buff = frame_copy(self._frame_pixels())
+                self._frame_released = False
+            self._untouched = False
             # FigureCanvasAgg.get_renderer, with the renderer that keeps its texts' pictures
             width, height = self.get_width_height(physical=True)
             key = width, height, self.figure.dpi
@@ -253,6 +297,41 @@ def canvas_class() -> type:
         _refreshing = False
         #: The last full frame sent, while it is still the picture (else None).
         _full_png: bytes | None = None
+        #: Whether nothing asked for the renderer since the last frame was sent: its pixels are
+        #: still that frame's.
+        _untouched = False
+        #: Whether the last frame's copy (``_last_buff``) was given back while the figure
+        #: rested, to be taken again from the untouched pixels (:func:`frame_copy`).
+        _frame_released = False
+        #: The event loop's timer that gives the copy back (:data:`RELEASE_AFTER_S`).
+        _release: asyncio.TimerHandle | None = None
+
+        @property
+        def frame_copy_bytes(self) -> int:
+            """Bytes of the last frame's copy this canvas holds: the whole canvas's, or 0 while
+            the figure rests (given back after :data:`RELEASE_AFTER_S`)."""
+            return int(self._last_buff.nbytes)
+
+        def _frame_pixels(self) -> np.ndarray:
+            """The renderer's pixels, RGBA packed in uint32, shape (height, width)."""
+            return np.asarray(self.renderer.buffer_rgba()).view(np.uint32).squeeze(2)
+
+        def _release_later(self) -> None:
+            """Give the last frame's copy back once no frame was sent for
+            :data:`RELEASE_AFTER_S` (only where an event loop runs: a kernel's)."""
+            try:
+                loop = asyncio.get_running_loop()
+            except RuntimeError:  # no event loop (a script, a test): the copy is kept
+                return
+            if self._release is not None:
+                self._release.cancel()
+            self._release = loop.call_later(RELEASE_AFTER_S, self._release_frame)
+
+        def _release_frame(self) -> None:
+            self._release = None
+            if self._untouched and not self._frame_released and self._last_buff.size:
+                self._last_buff = np.empty((0, 0), dtype=np.uint32)  # its mapping unmapped
+                self._frame_released = True
 
         def draw(self):
             self._current = False
@@ -300,7 +379,10 @@ def canvas_class() -> type:
                 if (self._full_png is None or buff.shape != self._last_buff.shape
                         or not np.array_equal(buff, self._last_buff)):
                     self._full_png = png_bytes(pixels)
-                    self._last_buff = buff.copy()
+                    if buff.shape == self._last_buff.shape:
+                        np.copyto(self._last_buff, buff)
+                    else:
+                        self._last_buff = frame_copy(buff)
                 png = self._full_png  # else the same picture again: the same frame
                 size = buff.shape[::-1]
             else:
@@ -311,6 +393,8 @@ def canvas_class() -> type:
                 size = struct.unpack(">II", png[16:24])
             self._force_full = False
             self._png_is_old = False
+            self._untouched = True
+            self._release_later()
             self._encoded = (began, time.perf_counter(), tuple(size), len(png),
                              "full" if full else "diff")
             return png

@@ -4,17 +4,22 @@ top left corner (ipympl's protocol), cut to the last changed row and column."""
 
 from __future__ import annotations
 
+import asyncio
 import base64
 import io
+import time
 import zlib
 
 import numpy as np
 import pytest
 from PIL import Image
+from support import pace
 
+from planar3r.ui import canvas as live
 from planar3r.ui import frames as encoding
 from planar3r.ui.canvas import live_figure
 from planar3r.ui.frames import png_bytes
+from planar3r.ui.layers import LayeredCanvas
 
 
 def decode(png: bytes) -> np.ndarray:
@@ -200,3 +205,78 @@ def test_a_refresh_after_the_figure_was_saved_at_another_dpi_draws_it_again():
     assert "draw" in [e["type"] for e in events]
     canvas.manager.handle_json({"type": "draw"})
     np.testing.assert_array_equal(decode(frames[-1]), drawn)
+
+
+def _resident_mb() -> float:
+    for line in open("/proc/self/smaps_rollup"):
+        if line.startswith("Rss:"):
+            return int(line.split()[1]) / 1024
+    raise OSError("no Rss")
+
+
+@pytest.mark.skipif(not hasattr(__import__("os"), "sched_getaffinity"), reason="Linux's /proc")
+def test_the_last_frames_copy_is_given_back_while_the_figure_rests_and_frames_stay_exact(
+        monkeypatch):
+    """In a kernel (an event loop running), a figure that sent no frame for RELEASE_AFTER_S
+    gives its copy of the last frame back to the system -- the process's resident memory falls
+    by that much -- and the frames after the rest still rebuild the picture exactly: a full
+    draw, a blit of a layer, and a savefig at another size in between."""
+    monkeypatch.setattr(live, "RELEASE_AFTER_S", 0.05)
+    wait = pace.seconds(5.0)  # (measured before any memory is)
+
+    async def rest(canvas) -> None:
+        deadline = time.monotonic() + wait
+        while canvas.frame_copy_bytes and time.monotonic() < deadline:
+            await asyncio.sleep(0.01)
+
+    async def scenario() -> None:
+        fig = live_figure(9.8, 10, dpi=125)  # 1225 x 1250 px: a copy of 6 MB
+        ax = fig.add_subplot()
+        (line,) = ax.plot([0, 1], [0, 1])
+        (moving,) = ax.plot([0, 1], [1, 0], animated=True)
+        drawing = LayeredCanvas(fig)
+        drawing.animate(moving)
+        canvas = fig.canvas
+        frames, _ = _page(canvas)
+        canvas.draw()
+        shown = decode(frames[-1]).view(np.uint32)[..., 0].copy()
+        size = shown.nbytes
+        assert canvas.frame_copy_bytes == size
+        before = _resident_mb()
+        await rest(canvas)
+        assert canvas.frame_copy_bytes == 0, "the copy was kept while the figure rested"
+        assert before - _resident_mb() >= 0.8 * size / 2**20, "the copy's memory was not freed"
+
+        def check(what: str) -> None:
+            np.testing.assert_array_equal(
+                shown, np.asarray(canvas.get_renderer().buffer_rgba()).view(np.uint32)[..., 0],
+                err_msg=what)
+
+        line.set_ydata([0.2, 0.9])  # a full draw after the rest: a diff frame
+        canvas.draw()
+        assert (decode(frames[-1])[..., 3] == 0).any(), "the rest cost a full frame"
+        shown = composite(shown, frames[-1])
+        check("a full draw after a rest")
+        await rest(canvas)
+        drawing.begin()  # a blit after the rest
+        moving.set_ydata([0.7, 0.1])
+        assert drawing.redraw(lowest=1)
+        shown = composite(shown, frames[-1])
+        assert (decode(frames[-1])[..., 3] == 0).any(), "the rest cost a full frame"
+        check("a blit after a rest")
+        await rest(canvas)
+        fig.savefig(io.BytesIO(), format="png", dpi=40)  # another renderer, for a while
+        moving.set_ydata([0.5, 0.5])
+        canvas.draw()
+        shown = composite(shown, frames[-1])
+        check("a draw after a rest and a savefig at another size")
+
+    asyncio.run(scenario())
+
+
+def test_without_an_event_loop_the_last_frames_copy_is_kept(monkeypatch):
+    monkeypatch.setattr(live, "RELEASE_AFTER_S", 0.0)
+    fig = live_figure(3, 2, dpi=50)
+    fig.add_subplot().plot([0, 1], [0, 1])
+    fig.canvas.draw()
+    assert fig.canvas.frame_copy_bytes == 150 * 100 * 4
