@@ -5,13 +5,14 @@ pages, and its share of the pages it shares with other processes), from ``/proc/
 - **A notebook's kernel** (JupyterLab's, SCALE 1): a fresh IPython kernel (jupyter_client,
   ``python3``, ipc sockets in a short temporary folder), its PSS when started, after the
   notebook's set-up cell (its first code cell) and after its explorer's cell (the one shown in
-  the app), answers shown as in JupyterLab. Targets (issue #31): 60 MB.
+  the app), answers shown as in JupyterLab, each once the kernel rested (:data:`RESTED_S`: a
+  live figure at rest gives back its copy of the last frame). Targets (issue #31): 60 MB.
 - **The floor**: a fresh kernel after importing the libraries a live figure needs
   (:data:`LIBRARIES`: numpy, matplotlib's figure and Agg, ipywidgets, ipympl), before any of
   planar3r: what no notebook of the collection can go below with these libraries.
 - **A Voila app's kernel**: ``make present NB=..`` (its defaults: SCALE 1.5, a pool of 10), once
-  the pool's kernels ran the notebook (``present: ready``) and are idle (no CPU used for 2 s:
-  :func:`settle`), before a page took one: the mean PSS
+  the pool's kernels ran the notebook (``present: ready``) and are idle (no CPU used for
+  :data:`RESTED_S`: :func:`settle`), before a page took one: the mean PSS
   of its kernels plus a kernel's share of the zygote they are forked from (its PSS over the
   pool's size: what one more app costs the machine). Target: 70 MB.
 
@@ -30,6 +31,7 @@ from pathlib import Path
 
 import nbformat
 
+from planar3r.ui.canvas import RELEASE_AFTER_S
 from planar3r.ui.collection import NOTEBOOKS
 
 from .timing import Budget, Row
@@ -38,6 +40,11 @@ ROOT = Path(__file__).resolve().parents[1]
 
 #: Issue #31's targets, MB of PSS.
 NOTEBOOK_TARGET_MB, APP_TARGET_MB = 60.0, 70.0
+
+#: How long a kernel is left idle (no CPU used) before its memory is measured, s: longer than a
+#: live figure waits before it gives back its copy of the last frame
+#: (:data:`planar3r.ui.canvas.RELEASE_AFTER_S`), so that every row is a kernel at rest.
+RESTED_S = RELEASE_AFTER_S + 1.0
 
 
 def pss_mb(pid: int) -> float:
@@ -85,6 +92,7 @@ def notebook_kernel(entry, folder: Path, cells: tuple[str, ...] | None = None) -
             reply = client.execute_interactive(source, timeout=600, output_hook=lambda m: None)
             if reply["content"]["status"] != "ok":
                 raise RuntimeError(f"notebook {entry.number}: a cell failed: {reply['content']}")
+            settle([pid], still_s=RESTED_S)
             sizes.append(pss_mb(pid))
         return sizes
     finally:
@@ -110,7 +118,7 @@ def app_kernel(entry, base: Path) -> tuple[float, float, float, int, float]:
                 if _mentions(p, server.kernel_marker) and _is_kernel(p)]
         if not pids:
             raise RuntimeError(f"no kernel found for make present NB={entry.number}")
-        settle(pids)
+        settle(pids, still_s=RESTED_S)
         kernels = [pss_mb(pid) for pid in pids]
         parents = {_parent(pid) for pid in pids}
         zygotes = [pid for pid in parents if _mentions(Path(f"/proc/{pid}"), "zygote.py")]

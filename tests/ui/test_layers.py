@@ -260,3 +260,66 @@ def test_from_change_to_change_only_the_axes_whose_limits_moved_are_measured(mon
         redraw_axes_after(fig, drawing, lambda top=top: left.set_ylim(-top, top), left)
     assert measured == [left, left]  # after each change; before: as it was drawn
     assert np.array_equal(pixels(fig), full_draw(fig))
+
+
+def test_the_cached_pictures_cover_what_their_layers_can_draw_into_and_no_more():
+    """A layer of artists clipped to one small axes caches only that axes' box (padded), not the
+    figure; a blit over it still equals a full draw."""
+    fig = figure(4.0, 3.0)
+    drawing = LayeredCanvas(fig)
+    small = fig.add_axes((0.1, 0.1, 0.3, 0.3))
+    fig.add_axes((0.6, 0.6, 0.3, 0.3)).plot([0, 1], [1, 0])
+    (line,) = small.plot([0, 1], [0, 1], linewidth=3)
+    drawing.animate(line)
+    fig.canvas.draw()
+    box, axes = drawing.reach()[1], small.bbox
+    assert box.x0 <= axes.x0 and box.y0 <= axes.y0 and axes.x1 <= box.x1 and axes.y1 <= box.y1
+    assert box.width * box.height < 0.2 * fig.bbox.width * fig.bbox.height
+    drawing.begin()
+    line.set_ydata([1, 0.2])
+    assert drawing.redraw() is True
+    assert np.array_equal(pixels(fig), full_draw(fig))
+
+
+def test_an_unclipped_text_moved_out_of_its_room_is_drawn_in_full_and_within_it_blitted():
+    fig = figure(4.0, 3.0)
+    drawing = LayeredCanvas(fig)
+    ax = fig.add_axes((0.1, 0.1, 0.4, 0.4))
+    (line,) = ax.plot([0, 1], [0, 1])
+    label = fig.text(0.3, 0.6, "q2 = 10 deg", fontsize=12)  # unclipped: a text of the figure
+    drawing.animate(line, label)
+    fig.canvas.draw()
+    draws = counted_draws(fig)
+    drawing.begin()
+    label.set_position((0.6, 0.6))  # across: within its room (the figure's width)
+    label.set_text("q2 = 120 deg, longer")
+    assert drawing.redraw() is True and draws == []
+    assert np.array_equal(pixels(fig), full_draw(fig))
+    drawing.begin()
+    label.set_position((0.3, 0.9))  # up, out of its room: a full draw
+    assert drawing.redraw() is False
+    shown = pixels(fig)
+    assert np.array_equal(shown, full_draw(fig))
+    drawing.begin()  # the boxes were made again around where it is now: blitted again
+    label.set_text("q2 = 30 deg")
+    assert drawing.redraw() is True
+    assert np.array_equal(pixels(fig), full_draw(fig))
+
+
+def test_an_unclipped_line_that_leaves_its_axes_is_drawn_in_full():
+    fig = figure(4.0, 3.0)
+    drawing = LayeredCanvas(fig)
+    ax = fig.add_axes((0.1, 0.1, 0.3, 0.3))
+    ax.set_xlim(0, 1)
+    ax.set_ylim(0, 1)
+    (dot,) = ax.plot([0.5], [0.5], "o", markersize=10, clip_on=False)
+    drawing.animate(dot)
+    fig.canvas.draw()
+    drawing.begin()
+    dot.set_data([0.9], [0.1])  # still over its axes
+    assert drawing.redraw() is True
+    assert np.array_equal(pixels(fig), full_draw(fig))
+    drawing.begin()
+    dot.set_data([2.5], [2.0])  # far outside them
+    assert drawing.redraw() is False
+    assert np.array_equal(pixels(fig), full_draw(fig))
