@@ -305,7 +305,7 @@ class LayeredCanvas:
             box = artist.get_window_extent(renderer)
             axes = artist.axes
             return box if axes is None else Bbox.union([box, axes.bbox])
-        return self.fig.bbox
+        return Bbox(self.fig.bbox.get_points())
 
     def reach(self) -> dict[int, Bbox]:
         """For each layer, the pixel box its cached picture covers: all that the visible
@@ -315,7 +315,7 @@ class LayeredCanvas:
         markers; the whole figure for anything else -- padded by :data:`BLANK_PAD` px, in whole
         pixels, within the figure."""
         renderer = self._canvas.get_renderer()
-        fig = self.fig.bbox
+        fig = Bbox(self.fig.bbox.get_points())
         out: dict[int, Bbox] = {}
         boxes: list[Bbox] = []
         for number in reversed(self.numbers):
@@ -332,6 +332,7 @@ class LayeredCanvas:
         """Whether every visible artist of the layers ``numbers`` draws within its layer's
         cached box now (an unclipped one may have moved out of it)."""
         renderer = None
+        figure = Bbox(self.fig.bbox.get_points())
         for number in numbers:
             room = self._reach.get(number)
             if room is None:
@@ -342,8 +343,8 @@ class LayeredCanvas:
                 box = _clip_box(artist)
                 if box is None:
                     renderer = renderer or self._canvas.get_renderer()
-                    box = _drawn_box(artist, renderer, self.fig.bbox)
-                box = Bbox.intersection(box, self.fig.bbox)  # (beyond it, nothing is drawn)
+                    box = _drawn_box(artist, renderer, figure)
+                box = Bbox.intersection(box, figure)  # (beyond it, nothing is drawn)
                 if box is not None and not (room.x0 <= box.x0 and room.y0 <= box.y0
                         and box.x1 <= room.x1 and box.y1 <= room.y1):
                     return False
@@ -358,8 +359,8 @@ def _clip_box(artist: Artist) -> Bbox | None:
     box = artist.get_clip_box()
     if box is not None:
         return Bbox(box.get_points())
-    path = artist.get_clip_path()
-    if path is not None:
+    path = artist.get_clip_path()  # a TransformedPath (or TransformedPatchPath)
+    if path is not None and hasattr(path, "get_fully_transformed_path"):
         return path.get_fully_transformed_path().get_extents()
     return None
 
