@@ -330,23 +330,34 @@ class LayeredCanvas:
 
     def _within_reach(self, numbers: list[int]) -> bool:
         """Whether every visible artist of the layers ``numbers`` draws within its layer's
-        cached box now (an unclipped one may have moved out of it)."""
+        cached box now (an unclipped one may have moved out of it). On every blit: in plain
+        floats, each clip box read once (most artists share their axes')."""
         renderer = None
-        figure = Bbox(self.fig.bbox.get_points())
+        fx0, fy0, fx1, fy1 = self.fig.bbox.get_points().ravel().tolist()
+        clips: dict[int, list[float]] = {}
         for number in numbers:
             room = self._reach.get(number)
             if room is None:
                 return False
+            rx0, ry0, rx1, ry1 = room.get_points().ravel().tolist()
             for artist in self._layers[number]:
                 if not artist.get_visible():
                     continue
-                box = _clip_box(artist)
-                if box is None:
-                    renderer = renderer or self._canvas.get_renderer()
-                    box = _drawn_box(artist, renderer, figure)
-                box = Bbox.intersection(box, figure)  # (beyond it, nothing is drawn)
-                if box is not None and not (room.x0 <= box.x0 and room.y0 <= box.y0
-                        and box.x1 <= room.x1 and box.y1 <= room.y1):
+                clip = artist.get_clip_box() if artist.get_clip_on() else None
+                if clip is not None:
+                    points = clips.get(id(clip))
+                    if points is None:
+                        points = clips[id(clip)] = clip.get_points().ravel().tolist()
+                else:
+                    box = _clip_box(artist)  # a clip path, or None
+                    if box is None:
+                        renderer = renderer or self._canvas.get_renderer()
+                        box = _drawn_box(artist, renderer, Bbox([[fx0, fy0], [fx1, fy1]]))
+                    points = box.get_points().ravel().tolist()
+                # what it draws within the figure (beyond it, nothing is drawn)
+                x0, y0 = max(points[0], fx0), max(points[1], fy0)
+                x1, y1 = min(points[2], fx1), min(points[3], fy1)
+                if x0 < x1 and y0 < y1 and (x0 < rx0 or y0 < ry0 or x1 > rx1 or y1 > ry1):
                     return False
         return True
 
