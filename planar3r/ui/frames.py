@@ -289,25 +289,18 @@ FRAME_SCRIPT = r"""
   for (var f = 0; f < 288; f++) fixedLengths[f] = f < 144 ? 8 : f < 256 ? 9 : f < 280 ? 7 : 8;
   fixedDistances.fill(5);
   var FIXED = [table(fixedLengths), table(fixedDistances)];
+  // The bit reader is inlined, with no inner function: a variable an inner function captures
+  // lives in a context object for the whole function, not in a register (V8), and this loop
+  // runs once per symbol of the frame.
   function inflate(data, out) {
     if ((data[0] & 15) !== 8 || ((data[0] << 8) | data[1]) % 31) throw new Error('zlib');
     // out starts zero-filled: a copy from past the last byte written non-zero (nz) copies
     // zeros, and is skipped (a diff frame is mostly runs of zeros)
-    var pos = 2, buf = 0, cnt = 0, op = 0, last = 0, n = data.length, nz = -1;
-    function need(k) {
-      while (cnt < k) { buf |= (pos < n ? data[pos] : 0) << cnt; pos++; cnt += 8; }
-    }
-    function take(k) { need(k); var v = buf & ((1 << k) - 1); buf >>>= k; cnt -= k; return v; }
-    function symbol(t) {
-      need(t.bits);
-      var e = t.entries[buf & t.mask], len = e >>> 16;
-      if (!len) throw new Error('code');
-      buf >>>= len; cnt -= len;
-      return e & 0xffff;
-    }
+    var pos = 2, buf = 0, cnt = 0, op = 0, n = data.length, nz = -1, last = 0, type = 0;
+    var lit, dist, entries, mask, dentries, dmask, e, len, s, k, back, from, m;
     while (!last) {
-      last = take(1);
-      var type = take(2);
+      while (cnt < 3) { buf |= (pos < n ? data[pos] : 0) << cnt; pos++; cnt += 8; }
+      last = buf & 1; type = (buf >>> 1) & 3; buf >>>= 3; cnt -= 3;
       if (type === 0) {  // stored: from the next byte boundary (bytes read ahead given back)
         pos -= cnt >> 3; buf = 0; cnt = 0;
         var length = data[pos] | (data[pos + 1] << 8);
@@ -317,43 +310,75 @@ FRAME_SCRIPT = r"""
         if (length) nz = op - 1;
         continue;
       }
-      var lit, dist;
       if (type === 1) { lit = FIXED[0]; dist = FIXED[1]; }
       else if (type === 2) {
-        var hlit = take(5) + 257, hdist = take(5) + 1, hclen = take(4) + 4;
+        while (cnt < 14) { buf |= (pos < n ? data[pos] : 0) << cnt; pos++; cnt += 8; }
+        var hlit = (buf & 31) + 257, hdist = ((buf >>> 5) & 31) + 1;
+        var hclen = ((buf >>> 10) & 15) + 4;
+        buf >>>= 14; cnt -= 14;
         var codeLengths = new Uint8Array(19);
-        for (var i = 0; i < hclen; i++) codeLengths[ORDER[i]] = take(3);
-        var ct = table(codeLengths), lengths = new Uint8Array(hlit + hdist), k = 0;
-        while (k < hlit + hdist) {
-          var sym = symbol(ct);
-          if (sym < 16) lengths[k++] = sym;
-          else {
-            var repeat, value = 0;
-            if (sym === 16) { value = lengths[k - 1]; repeat = 3 + take(2); }
-            else if (sym === 17) repeat = 3 + take(3);
-            else repeat = 11 + take(7);
-            while (repeat--) lengths[k++] = value;
-          }
+        for (var i = 0; i < hclen; i++) {
+          while (cnt < 3) { buf |= (pos < n ? data[pos] : 0) << cnt; pos++; cnt += 8; }
+          codeLengths[ORDER[i]] = buf & 7; buf >>>= 3; cnt -= 3;
+        }
+        var ct = table(codeLengths), total = hlit + hdist, lengths = new Uint8Array(total);
+        k = 0;
+        while (k < total) {
+          // a code of at most 7 bits, then at most 7 extra bits
+          while (cnt < 14) { buf |= (pos < n ? data[pos] : 0) << cnt; pos++; cnt += 8; }
+          e = ct.entries[buf & ct.mask]; len = e >>> 16;
+          if (!len) throw new Error('code');
+          buf >>>= len; cnt -= len; s = e & 0xffff;
+          if (s < 16) { lengths[k++] = s; continue; }
+          var repeat, value = 0;
+          if (s === 16) {
+            if (!k) throw new Error('lengths');
+            value = lengths[k - 1]; repeat = 3 + (buf & 3); buf >>>= 2; cnt -= 2;
+          } else if (s === 17) { repeat = 3 + (buf & 7); buf >>>= 3; cnt -= 3; }
+          else { repeat = 11 + (buf & 127); buf >>>= 7; cnt -= 7; }
+          if (k + repeat > total) throw new Error('lengths');
+          while (repeat--) lengths[k++] = value;
         }
         lit = table(lengths.subarray(0, hlit));
         dist = table(lengths.subarray(hlit));
       } else throw new Error('block');
+      entries = lit.entries; mask = lit.mask; dentries = dist.entries; dmask = dist.mask;
       for (;;) {
-        var s = symbol(lit);
+        if (cnt < 15) {  // a code is at most 15 bits
+          buf |= (pos < n ? data[pos] : 0) << cnt; pos++; cnt += 8;
+          if (cnt < 15) { buf |= (pos < n ? data[pos] : 0) << cnt; pos++; cnt += 8; }
+        }
+        e = entries[buf & mask]; len = e >>> 16;
+        if (!len) throw new Error('code');
+        buf >>>= len; cnt -= len; s = e & 0xffff;
         if (s < 256) { if (s) nz = op; out[op++] = s; continue; }
         if (s === 256) break;
         s -= 257;
-        var len = LBASE[s] + take(LEXTRA[s]);
-        var d = symbol(dist), back = DBASE[d] + take(DEXTRA[d]);
+        if (s > 28) throw new Error('length');
+        len = LBASE[s]; k = LEXTRA[s];
+        if (k) {
+          while (cnt < k) { buf |= (pos < n ? data[pos] : 0) << cnt; pos++; cnt += 8; }
+          len += buf & ((1 << k) - 1); buf >>>= k; cnt -= k;
+        }
+        while (cnt < 15) { buf |= (pos < n ? data[pos] : 0) << cnt; pos++; cnt += 8; }
+        e = dentries[buf & dmask]; m = e >>> 16;
+        if (!m) throw new Error('code');
+        buf >>>= m; cnt -= m; s = e & 0xffff;
+        if (s > 29) throw new Error('distance');
+        back = DBASE[s]; k = DEXTRA[s];
+        if (k) {
+          while (cnt < k) { buf |= (pos < n ? data[pos] : 0) << cnt; pos++; cnt += 8; }
+          back += buf & ((1 << k) - 1); buf >>>= k; cnt -= k;
+        }
         if (back > op || op + len > out.length) throw new Error('distance');
-        var from = op - back;
+        from = op - back;
         if (from > nz) { op += len; continue; }  // zeros, there already
         if (back === 1) {
           out.fill(out[from], op, op + len);
         } else if (back >= len && len > 32) {
           out.copyWithin(op, from, from + len);
         } else {
-          for (var m = 0; m < len; m++) out[op + m] = out[from + m];
+          for (m = 0; m < len; m++) out[op + m] = out[from + m];
         }
         op += len;
         nz = op - 1;
@@ -361,8 +386,18 @@ FRAME_SCRIPT = r"""
     }
     return op;
   }
-  // a frame of planar3r.ui.canvas (8-bit RGBA, its chunk, unfiltered rows): its ImageData;
-  // null if it is not one
+  // The decoder's two buffers, kept from frame to frame (as large as the largest frame yet):
+  // a new one of a few MB costs the page faults of every page of it, more than the copy. A
+  // frame's pixels are put on its canvas as soon as it is decoded, so the next frame may
+  // reuse them.
+  var spares = {rows: new ArrayBuffer(0), pixels: new ArrayBuffer(0)};
+  function spare(name, length) {
+    if (spares[name].byteLength < length) spares[name] = new ArrayBuffer(length);
+    return name === 'rows' ? new Uint8Array(spares[name], 0, length)
+                           : new Uint8ClampedArray(spares[name], 0, length);
+  }
+  // a frame of planar3r.ui.canvas (8-bit RGBA, its chunk, unfiltered rows): its ImageData
+  // (whose pixels the next frame decoded reuses); null if it is not one
   function decode(bytes) {
     var view = new DataView(bytes.buffer, bytes.byteOffset, bytes.byteLength);
     var pos = 8, width = 0, height = 0, ours = false, idat = [], total = 0;
@@ -388,10 +423,11 @@ FRAME_SCRIPT = r"""
     if (idat.length !== 1) {
       for (var i = 0, at = 0; i < idat.length; at += idat[i].length, i++) stream.set(idat[i], at);
     }
-    var line = 1 + 4 * width, rows = new Uint8Array(line * height);
+    var line = 1 + 4 * width, rows = spare('rows', line * height);
+    rows.fill(0);  // (the inflate counts on it)
     if (inflate(stream, rows) !== rows.length) return null;
-    var pixels = new Uint8ClampedArray(4 * width * height);
-    var bytes8 = new Uint8Array(pixels.buffer);  // the same type as rows: a plain copy
+    var pixels = spare('pixels', 4 * width * height);
+    var bytes8 = new Uint8Array(pixels.buffer, 0, pixels.length);  // a plain copy from rows
     for (var y = 0; y < height; y++) {
       if (rows[y * line] !== 0) return null;  // a filtered row: not ours
       bytes8.set(rows.subarray(y * line + 1, (y + 1) * line), 4 * width * y);

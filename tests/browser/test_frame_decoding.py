@@ -25,7 +25,7 @@ DECODE = """pngs => pngs.map(text => {
     const frame = window.__planar3rFrames.decode(bytes);
     if (!frame) return null;
     let binary = '';
-    const data = new Uint8Array(frame.data.buffer);
+    const data = new Uint8Array(frame.data.buffer, frame.data.byteOffset, frame.data.length);
     for (let i = 0; i < data.length; i += 32768)
         binary += String.fromCharCode.apply(null, data.subarray(i, i + 32768));
     return [frame.width, frame.height, btoa(binary)];
