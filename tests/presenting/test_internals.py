@@ -48,9 +48,9 @@ def test_pyproject_bounds_the_presenters_dependencies_as_tested(package, tested)
 
 
 def test_voila_still_builds_its_application_from_init_settings_and_tornado_settings_too_late():
-    """RoomVoila adds compress_response to what init_settings returns, because Voila.start
-    builds tornado's Application from it and applies tornado_settings after, where Tornado no
-    longer reads compress_response (it adds its gzip transform in Application.__init__)."""
+    """RoomVoila adds its transforms to what init_settings returns, because Voila.start builds
+    tornado's Application from it (whose constructor takes ``transforms``) and applies
+    tornado_settings after, where Tornado no longer reads them."""
     import tornado.web
     from voila.app import Voila
 
@@ -58,11 +58,12 @@ def test_voila_still_builds_its_application_from_init_settings_and_tornado_setti
     assert re.search(r"settings = self\.init_settings\(\)", start)
     assert re.search(r"tornado\.web\.Application\(\*\*settings\)", start)
     assert start.index("Application(**settings)") < start.index("self.tornado_settings")
-    assert "compress_response" in inspect.getsource(tornado.web.Application.__init__)
-    assert "GZipContentEncoding" in inspect.getsource(tornado.web.Application.__init__)
+    assert "transforms" in inspect.signature(tornado.web.Application.__init__).parameters
+    assert "self.transforms = transforms" in inspect.getsource(tornado.web.Application.__init__)
 
 
-def test_room_voila_settings_turn_compression_on():
+def test_room_voila_settings_turn_the_rooms_compression_on():
+    from presenter.compression import CachedGzip
     from voila.app import Voila
 
     assert issubclass(voila_internals.RoomVoila, Voila)
@@ -72,7 +73,7 @@ def test_room_voila_settings_turn_compression_on():
         made = voila_internals.RoomVoila.init_settings(object.__new__(voila_internals.RoomVoila))
     finally:
         Voila.init_settings = original
-    assert made == {"base_url": "/", "compress_response": True}
+    assert made == {"base_url": "/", "transforms": [CachedGzip]}
 
 
 def _private_uses(path: Path) -> set[str]:

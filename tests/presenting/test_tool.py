@@ -33,7 +33,7 @@ def test_present_tool_docstring_examples_hold(present):
     assert tried > 0 and failures == 0
 
 
-@pytest.mark.parametrize("name", ["addresses", "launch", "supervise"])
+@pytest.mark.parametrize("name", ["addresses", "compression", "launch", "supervise"])
 def test_presenter_modules_docstring_examples_hold(present, name):
     import importlib
 

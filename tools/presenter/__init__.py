@@ -9,6 +9,7 @@ one module per job, none of them tied to planar3r:
 - :mod:`.launch`: Voila's command line and the child process that runs Voila.
 - :mod:`.supervise`: the child process watched from outside: its log passed on, the banner once
   the server answers, signals passed on; kernels asked about over Jupyter Server's REST API.
-- :mod:`.voila_internals`: the one use of Voila's internals (gzip compression), with the
-  versions it was written for (checked by ``tests/presenting/test_internals.py``).
+- :mod:`.compression`: the room's gzip transform, each static file compressed once.
+- :mod:`.voila_internals`: the one use of Voila's internals (the application's transforms),
+  with the versions it was written for (checked by ``tests/presenting/test_internals.py``).
 """

@@ -6,8 +6,11 @@
 ``compress_response=True``; Voila 0.5 builds it, in ``Voila.start``, from the dict its
 ``init_settings`` returns and applies ``Voila.tornado_settings`` only to the application already
 built, where ``compress_response`` no longer has an effect. No public option reaches the
-constructor, so :class:`RoomVoila` adds the setting to what ``init_settings`` returns: a page's
-5.3 MB (nearly all of it Voila's and the widgets' JavaScript) travel as 1.7 MB.
+constructor, so :class:`RoomVoila` adds to what ``init_settings`` returns the application's
+``transforms`` (Tornado's public constructor argument, which ``compress_response`` only chooses a
+default for): :class:`presenter.compression.CachedGzip`, which compresses a static file once
+for the room instead of at every page. A page's 5.3 MB (nearly all of it Voila's and the
+widgets' JavaScript) travel as 1.7 MB.
 """
 
 from __future__ import annotations
@@ -43,9 +46,12 @@ class NotTrustedFilter(logging.Filter):
 
 
 class RoomVoila(Voila):
-    """Voila, its Tornado application built with ``compress_response``. (Its log, the logger
-    named after the class, which its contents manager logs through too, drops the "not trusted"
-    warnings: :class:`NotTrustedFilter`, added by :func:`presenter.launch.serve`.)"""
+    """Voila, its Tornado application built with the room's gzip transform
+    (:class:`presenter.compression.CachedGzip`). (Its log, the logger named after the class,
+    which its contents manager logs through too, drops the "not trusted" warnings:
+    :class:`NotTrustedFilter`, added by :func:`presenter.launch.serve`.)"""
 
     def init_settings(self):  # Voila.start builds its tornado Application from these
-        return {**super().init_settings(), "compress_response": True}
+        from .compression import CachedGzip
+
+        return {**super().init_settings(), "transforms": [CachedGzip]}
