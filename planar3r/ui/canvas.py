@@ -26,7 +26,7 @@ so any pyplot backend may be active). Four things of ipympl 0.10 are changed, an
   sent for :data:`RELEASE_AFTER_S` (a timer on the kernel's event loop): a kernel whose student
   is not moving a slider holds one picture, not two. While nothing asked for the renderer since
   the last frame, its pixels are still that frame, so the copy is taken again from them the
-  next time anything asks for the renderer to draw (about 3 to 7 ms, once per pause).
+  next time anything asks for the renderer to draw (2 to 3 ms at ``SCALE`` 1.5, once per pause).
 - **Real PNGs from the start** (``syncing_data_url = False``): until a browser view says
   "initialized", ipympl 0.10 sends raw RGBA pixels labelled as PNG and stores a base64 string
   without its ``data:`` prefix, which a page showed as a broken image.
@@ -74,8 +74,9 @@ RELEASE_AFTER_S = 1.0
 def frame_copy(pixels: np.ndarray) -> np.ndarray:
     """A copy of ``pixels`` in an anonymous memory mapping of its own, given back to the system
     as soon as the copy is dropped (a block of this size that ``malloc`` frees stays in its heap,
-    counted in the process's memory). Pages faulted in at once (``MAP_POPULATE``), as huge pages
-    where the system allows: about 3 ms for 6 MB here, against 7 ms page by page.
+    counted in the process's memory). Asked for as huge pages where the system allows them
+    (``MADV_HUGEPAGE``, before the copy touches them): 6 MB copied in 2 to 3 ms here, against
+    7 ms in pages of 4 kB and 4.5 ms faulted in at once (``MAP_POPULATE``).
 
     >>> frame = frame_copy(np.arange(6, dtype=np.uint32).reshape(2, 3))
     >>> frame.tolist(), frame.flags.writeable
@@ -83,8 +84,7 @@ def frame_copy(pixels: np.ndarray) -> np.ndarray:
     """
     if pixels.nbytes == 0:
         return pixels.copy()
-    flags = mmap.MAP_PRIVATE | mmap.MAP_ANONYMOUS | getattr(mmap, "MAP_POPULATE", 0)
-    block = mmap.mmap(-1, pixels.nbytes, flags=flags)
+    block = mmap.mmap(-1, pixels.nbytes, flags=mmap.MAP_PRIVATE | mmap.MAP_ANONYMOUS)
     try:
         block.madvise(mmap.MADV_HUGEPAGE)
     except (AttributeError, OSError):  # not Linux, or no transparent huge pages
