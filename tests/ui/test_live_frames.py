@@ -7,6 +7,7 @@ from __future__ import annotations
 import asyncio
 import base64
 import io
+import threading
 import time
 import zlib
 
@@ -271,7 +272,21 @@ def test_the_last_frames_copy_is_given_back_while_the_figure_rests_and_frames_st
         shown = composite(shown, frames[-1])
         check("a draw after a rest and a savefig at another size")
 
-    asyncio.run(scenario())
+    # on a thread of its own: an event loop of its own (another test may have left one marked
+    # running on this thread, where asyncio.run refuses to start)
+    failures: list[BaseException] = []
+
+    def kernel() -> None:
+        try:
+            asyncio.run(scenario())
+        except BaseException as error:  # noqa: BLE001 - raised again below, in the test
+            failures.append(error)
+
+    thread = threading.Thread(target=kernel)
+    thread.start()
+    thread.join()
+    if failures:
+        raise failures[0]
 
 
 def test_without_an_event_loop_the_last_frames_copy_is_kept(monkeypatch):
