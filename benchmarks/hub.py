@@ -15,8 +15,8 @@ everything on 127.0.0.1, stopped at the end.
   server (JupyterLab's server with Voila's extension), a notebook's kernel after the planar3r
   code (every code cell of notebook 04 run, as a student running it in JupyterLab does), and a
   Voila app's kernel (notebook 04 rendered under ``/user/NAME/voila/render/``, cells tagged
-  ``hide-in-app`` left out). A seat is the three together; measured on several students while
-  ten servers run.
+  ``hide-in-app`` left out). A seat is the three together, measured once they rested
+  (:data:`benchmarks.memory.RESTED_S`), on several students while ten servers run.
 - **The hub and the proxy**: their PSS with the most students' servers running.
 
 The sizing table in the README is worked out from these rows.
@@ -29,6 +29,7 @@ import re
 import sys
 from pathlib import Path
 
+from .memory import RESTED_S, settle
 from .timing import Row
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -177,6 +178,7 @@ def _seat_rows(hub, seats: int) -> list[Row]:
         app = [pid for kid, pid in kernels_of(hub, server).items() if kid not in before]
         if not app:
             raise RuntimeError("the Voila app's kernel is gone before it could be measured")
+        settle([server, kernels_of(hub, server)[kernel], app[0]], still_s=RESTED_S)  # at rest
         servers.append(pss_mb(server))
         notebook_kernels.append(pss_mb(kernels_of(hub, server)[kernel]))
         app_kernels.append(pss_mb(app[0]))
