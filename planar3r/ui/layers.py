@@ -25,8 +25,9 @@ above can draw into (:meth:`LayeredCanvas.reach`): an artist clipped to its axes
 draws within its clip box; an unclipped text or line is given room around where it is (a text
 the figure's width, a line its axes too); anything else, the whole figure. Outside that box the
 canvas keeps the picture below as it is. A change after which an animated artist would draw
-outside its layer's box is drawn in full instead (and the boxes made again): a cache of 4 to 6
-MB a layer at ``SCALE`` 1.5 shrinks by a quarter to two thirds.
+outside its layer's box is drawn in full instead (and the boxes made again). In the collection's
+explorers a layer's cache (4 to 6 MB for the whole figure at ``SCALE`` 1.5) covers 16 to 90 % of
+the figure.
 
 The canvas must keep a copy of its pixels (``copy_from_bbox``, ``restore_region``): Agg's does,
 and so do ipympl's and every interactive backend's.
