@@ -298,15 +298,13 @@ class LayeredCanvas:
         clip = _clip_box(artist)
         if clip is not None:
             return clip
-        if isinstance(artist, Text):
-            box = _text_extent(artist, renderer)
-            return Bbox([[self.fig.bbox.x0, box.y0 - TEXT_ROOM],
-                         [self.fig.bbox.x1, box.y1 + TEXT_ROOM]])
-        if isinstance(artist, Line2D):
-            box = artist.get_window_extent(renderer)
-            axes = artist.axes
-            return box if axes is None else Bbox.union([box, axes.bbox])
-        return Bbox(self.fig.bbox.get_points())
+        figure = Bbox(self.fig.bbox.get_points())
+        box = _drawn_box(artist, renderer, figure)  # where it draws now
+        if isinstance(artist, Text):  # its row, across the figure
+            return Bbox([[figure.x0, box.y0 - TEXT_ROOM], [figure.x1, box.y1 + TEXT_ROOM]])
+        if isinstance(artist, Line2D) and artist.axes is not None:  # its axes too
+            return Bbox.union([box, artist.axes.bbox])
+        return box
 
     def reach(self) -> dict[int, Bbox]:
         """For each layer, the pixel box its cached picture covers: all that the visible

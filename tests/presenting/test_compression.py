@@ -22,6 +22,7 @@ sys.path.insert(0, str(ROOT / "tools"))
 tornado_web = pytest.importorskip("tornado.web")
 
 from presenter import compression  # noqa: E402
+from support import pace  # noqa: E402
 from support.browser import free_port  # noqa: E402
 
 
@@ -59,14 +60,14 @@ def server(tmp_path_factory):
 
     thread = threading.Thread(target=run, daemon=True)
     thread.start()
-    assert ready.wait(30)
+    assert ready.wait(pace.seconds(30))
     yield port, script
     state["loop"].call_soon_threadsafe(state["stop"].set)
-    thread.join(30)
+    thread.join(pace.seconds(30))
 
 
 def fetch(port: int, path: str, method: str = "GET", **headers: str):
-    connection = http.client.HTTPConnection("127.0.0.1", port, timeout=30)
+    connection = http.client.HTTPConnection("127.0.0.1", port, timeout=pace.seconds(30))
     try:
         connection.request(method, path, headers={k.replace("_", "-"): v
                                                   for k, v in headers.items()})
