@@ -196,3 +196,74 @@ def test_the_zygote_ends_with_the_server_that_started_it(tmp_path):
         server.wait()
     assert gone(pid, time.monotonic() + pace.seconds(30), zombie_too=True), \
         "the zygote outlived its server"
+
+
+#: What a kernel's shell is hooked to once the notebooks' libraries are imported and a pyplot
+#: figure made: its comm targets and the functions it calls around every cell.
+HOOKS = textwrap.dedent("""
+    import importlib, json
+    for name in {preload!r}:
+        importlib.import_module(name)
+    import matplotlib.pyplot as plt
+    plt.close(plt.figure())
+    shell = get_ipython()
+    name = lambda f: f"{{f.__module__}}.{{f.__qualname__}}"
+    print(json.dumps({{"targets": sorted(shell.kernel.comm_manager.targets),
+                      **{{event: sorted(map(name, callbacks))
+                         for event, callbacks in shell.events.callbacks.items()}}}}))
+""").format(preload=zygote.PRELOAD)
+
+
+async def _widget_states(client) -> dict:
+    """Ask a kernel, as a page's widget manager does first, for every widget's state at once:
+    the ``jupyter.widget.control`` comm, ``request_states``; its answer's content data."""
+    import uuid
+
+    comm_id = uuid.uuid4().hex
+    for msg_type, content in (
+            ("comm_open", {"comm_id": comm_id, "target_name": "jupyter.widget.control",
+                           "data": {}}),
+            ("comm_msg", {"comm_id": comm_id, "data": {"method": "request_states"}})):
+        message = client.session.msg(msg_type, content, metadata={"version": "1.0.0"})
+        client.shell_channel.send(message)
+    deadline = time.monotonic() + pace.seconds(30)
+    while time.monotonic() < deadline:
+        message = await client.get_iopub_msg(timeout=pace.seconds(30))
+        if message["msg_type"] in ("comm_msg", "comm_close") \
+                and message["content"].get("comm_id") == comm_id:
+            return {"msg_type": message["msg_type"], **message["content"].get("data", {})}
+    raise AssertionError("no answer on the widgets' control comm")
+
+
+def test_a_forked_kernel_is_hooked_to_its_shell_as_a_kernel_started_anew(tmp_path):
+    # ipywidgets, ipympl and pyplot hook into the shell when they are imported in a kernel; the
+    # zygote imported them before there was one. The truth: a kernel started anew (Jupyter's
+    # own provisioner), the same code run in both.
+    from jupyter_client.manager import AsyncKernelManager
+
+    async def hooks(manager) -> tuple[dict, dict]:
+        await manager.start_kernel(cwd=str(tmp_path), env=dict(os.environ))
+        client = manager.client()
+        client.start_channels()
+        try:
+            await client.wait_for_ready(timeout=pace.seconds(60))
+            import json
+
+            seen = json.loads(await output_of(client, HOOKS))
+            code = "import ipywidgets; slider = ipywidgets.IntSlider(value=7)"
+            await output_of(client, code)
+            return seen, await _widget_states(client)
+        finally:
+            client.stop_channels()
+            await manager.shutdown_kernel(now=True)
+
+    forked, forked_states = run(hooks(forking.ForkingKernelManager(kernel_name="python3")))
+    started_anew, anew_states = run(hooks(AsyncKernelManager(kernel_name="python3")))
+    assert "jupyter.widget.control" in started_anew["targets"]  # the truth is as expected
+    assert forked == started_anew
+    # the page's first question answered at once, every widget's state in one message
+    for states in (forked_states, anew_states):
+        assert states["msg_type"] == "comm_msg" and states["method"] == "update_states"
+        values = [s["state"].get("value") for s in states["states"].values()
+                  if s["model_name"] == "IntSliderModel"]
+        assert values == [7]

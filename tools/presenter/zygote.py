@@ -27,9 +27,12 @@ How (the Jupyter side, :mod:`presenter.forking`, uses Jupyter Client's public AP
   and the fonts built once), freezes the heap, then forks a kernel for every request it reads
   (the command, the environment, the folder, one JSON line), answers with its pid, and reaps
   the kernels that exit. The kernel, in the child: its own process group, the
-  request's environment and folder, a new random seed, then ``ipykernel``'s own entry point
-  with the command's arguments. The zygote ends when the server does (``PR_SET_PDEATHSIG``)
-  or when its request pipe closes.
+  request's environment and folder, a new random seed, then ``ipykernel``'s kernel
+  application with the command's arguments; once its shell exists, and before it runs, the
+  kernel does what the preloaded modules do when imported in a kernel and could not in the
+  zygote, which had no shell (:func:`_join_the_shell`: the widgets' comm targets, above all).
+  The zygote ends when the server does (``PR_SET_PDEATHSIG``) or when its request pipe
+  closes.
 
 Every kernel gets the environment Jupyter gives it (``os.environ`` replaced in the child), so
 ``app_mode()``, ``PLANAR3R_SCALE`` and the rest read what a started kernel would. What cannot
@@ -282,6 +285,35 @@ def _show_command(argv: list[str]) -> None:
             memory.write(data.ljust(end - start, b"\0"))
 
 
+def _join_the_shell() -> None:
+    """In a forked kernel, once its shell exists: what the preloaded modules do when they are
+    imported in a kernel, which they could not do in the zygote (no shell yet, ``get_ipython()``
+    was None there), so that a forked kernel is the one a started kernel would be.
+
+    - ipywidgets registers its comm targets (``jupyter.widget`` and ``jupyter.widget.control``).
+      Without them a page's widget manager, refused the control comm, asks for every widget's
+      state one message at a time (for 04's app, about 300 answers instead of one);
+    - ipympl shows the pyplot figures a cell made once it has run (``post_execute``);
+    - pyplot joins the shell's display hook, as a started kernel's does at its first figure.
+    """
+    import ipywidgets
+    from IPython import get_ipython
+
+    shell = get_ipython()
+    if shell is None:
+        return
+    ipywidgets.register_comm_target()
+    if "ipympl.backend_nbagg" in sys.modules:
+        from ipympl.backend_nbagg import flush_figures
+
+        if flush_figures not in shell.events.callbacks["post_execute"]:
+            shell.events.register("post_execute", flush_figures)
+    if "matplotlib.pyplot" in sys.modules:
+        from matplotlib import pyplot
+
+        pyplot.install_repl_displayhook()
+
+
 def _kernel(request: dict[str, Any], fds: tuple[int, int]) -> None:
     """In the forked child: become the kernel the request asks for; never returns."""
     code = 1
@@ -311,7 +343,10 @@ def _kernel(request: dict[str, Any], fds: tuple[int, int]) -> None:
         # when its parent does; ipykernel read $JPY_PARENT_PID when the zygote imported it).
         arguments = [*request["argv"][3:], f"--IPKernelApp.parent_handle={os.getppid()}"]
         sys.argv = [request["argv"][0], *arguments]
-        kernelapp.launch_new_instance(argv=arguments)
+        app = kernelapp.IPKernelApp.instance()  # as kernelapp.launch_new_instance, with a
+        app.initialize(arguments)               # step between: the shell exists, not yet run
+        _join_the_shell()
+        app.start()
         code = 0
     except SystemExit as exit_:
         code = exit_.code if isinstance(exit_.code, int) else 1
