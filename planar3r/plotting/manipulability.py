@@ -126,8 +126,44 @@ def level_curves(x, y, Z, levels) -> tuple[list[np.ndarray], np.ndarray]:
         values.extend([float(level)] * len(curves))
     return segments, np.array(values)
 
+def level_paths(x, y, Z, levels) -> tuple[list[np.ndarray], np.ndarray]:
+    """The level curves of ``Z`` (as :func:`level_curves`), one polyline per level: its curves
+    one after the other, a row of NaN between two (where a drawn line is lifted).
+
+    What :func:`draw_level_curves` draws: one path per level, not per curve (for 03's 30 levels
+    on the exam's grid, 30 paths instead of about 150), which matplotlib makes and draws faster.
+    Levels without a curve are left out.
+
+    Returns
+    -------
+    paths : list of ndarray of shape (m, 2)
+    values : ndarray, shape (len(paths),)
+        The level of each path.
+
+    >>> x = np.arange(4.0)
+    >>> Z = np.abs(x[None, :] - 1.5) + np.abs(x[:, None] - 1.5)  # a pyramid upside down
+    >>> paths, values = level_paths(x, x, Z, [1.0, 9.0])
+    >>> values.tolist(), len(paths[0]), np.isnan(paths[0]).any()
+    ([1.0], 9, np.False_)
+    """
+    generator = contourpy.contour_generator(np.asarray(x, dtype=float),
+                                            np.asarray(y, dtype=float),
+                                            np.asarray(Z, dtype=float), name="serial",
+                                            line_type=contourpy.LineType.ChunkCombinedNan)
+    levels = np.asarray(levels, dtype=float)
+    # LineType.ChunkCombinedNan, one chunk: for each level, ([points or None],)
+    lines = cast("list[tuple[list[np.ndarray | None]]]", generator.multi_lines(levels))
+    paths: list[np.ndarray] = []
+    values: list[float] = []
+    for level, (chunks,) in zip(levels, lines, strict=True):
+        if chunks[0] is not None:
+            paths.append(chunks[0])
+            values.append(float(level))
+    return paths, np.array(values)
+
 def draw_level_curves(ax: Axes, x, y, Z, levels, **style: Any) -> LineCollection:
-    """Add the level curves of ``Z`` as one :class:`LineCollection` coloured by level.
+    """Add the level curves of ``Z`` as one :class:`LineCollection` coloured by level, a path
+    per level (:func:`level_paths`).
 
     ``style`` goes to the collection (``cmap``, ``norm``, ``linewidths``...). Unlike
     ``ax.contour`` the result can be updated in place by :func:`set_level_curves`, which a live
@@ -142,8 +178,8 @@ def draw_level_curves(ax: Axes, x, y, Z, levels, **style: Any) -> LineCollection
 
 def set_level_curves(lines: LineCollection, x, y, Z, levels) -> None:
     """Replace the curves of a :func:`draw_level_curves` collection by those of a new ``Z``."""
-    segments, values = level_curves(x, y, Z, levels)
-    lines.set_segments(segments)
+    paths, values = level_paths(x, y, Z, levels)
+    lines.set_segments(paths)
     lines.set_array(values)
 
 def surface_quads(x, y, Z) -> np.ndarray:

@@ -115,12 +115,15 @@ def test_length_sliders_recompute_the_maximum_surface_and_level_curves(explorer,
     assert np.allclose(verts[:, 2], exam_H(*lengths, np.radians(verts[:, 0]),
                                            np.radians(verts[:, 1])), atol=1e-12)
     assert explorer.ax_surface.get_zlim()[1] >= best.value
-    # The level curves: 30 levels strictly between 0 and 1 (H / H*), each curve on its level.
+    # The level curves: 30 levels strictly between 0 and 1 (H / H*), a path per level (its
+    # curves apart, a row of NaN between two), every point on its level.
     levels = np.unique(explorer.curves.get_array())
     assert len(levels) == 30 and levels.min() > 0 and levels.max() < 1
+    assert len(explorer.curves.get_paths()) == 30
     for path, level in zip(explorer.curves.get_paths()[::7], explorer.curves.get_array()[::7],
                            strict=False):
         v = np.radians(path.vertices)
+        v = v[~np.isnan(v).any(axis=1)]
         assert np.allclose(exam_H(*lengths, v[:, 0], v[:, 1]) / best.value, level, atol=2e-3)
     # The optimal arm, dashed, at q1 = 0 and the first maximiser.
     expected = joint_points(lengths, [0.0, *best.configurations[0]])
@@ -142,6 +145,7 @@ def test_the_surface_hidden_while_the_lengths_change_is_that_of_the_new_lengths_
     for path, level in zip(explorer.curves.get_paths()[::5], explorer.curves.get_array()[::5],
                            strict=False):
         v = np.radians(path.vertices)
+        v = v[~np.isnan(v).any(axis=1)]  # (between two curves of a level)
         assert np.allclose(exam_H(*lengths, v[:, 0], v[:, 1]) / h_star, level, atol=2e-3)
     # and what the canvas shows is what a full draw of the same state shows
     shown = pixels(explorer)
