@@ -22,11 +22,14 @@ True
 from __future__ import annotations
 
 import collections
+import concurrent.futures
 import functools
 import json
+import os
 import struct
 import types
 import zlib
+from collections.abc import Sequence
 from dataclasses import asdict, dataclass
 
 import numpy as np
@@ -46,6 +49,57 @@ ZERO_RUN = 32768
 _ZERO_BLOCK = 1 << 20
 #: Adler-32's modulus (RFC 1950).
 _ADLER = 65521
+#: A frame with at least this many bytes to compress is compressed in two halves at once, the
+#: first on a thread of its own (the deflate lets go of the GIL while it works): on a machine
+#: with a core to spare, a large frame's compression takes about half the time.
+PARALLEL_BYTES = 1 << 18
+
+_helper: concurrent.futures.ThreadPoolExecutor | None = None
+_helper_pid = 0
+
+
+def _helper_thread() -> concurrent.futures.ThreadPoolExecutor:
+    """The thread that compresses a large frame's first half, made at the first one (anew in a
+    forked child, which has none of its parent's threads)."""
+    global _helper, _helper_pid
+    if _helper is None or _helper_pid != os.getpid():
+        _helper = concurrent.futures.ThreadPoolExecutor(1, thread_name_prefix="planar3r-frames")
+        _helper_pid = os.getpid()
+    return _helper
+
+
+def _deflated(data, ranges: Sequence[tuple[int, int]], level: int = 1,
+              strategy: int = deflate.Z_FIXED) -> list[bytes]:
+    """Each byte range ``[begin, end)`` of ``data`` as raw deflate blocks ending in a full flush
+    (a point from which a stream goes on without reference to what came before, so that the
+    pieces can follow one another, or other such blocks, in one stream). With
+    :data:`PARALLEL_BYTES` or more in all, the ranges are cut at the half of their bytes (a range
+    across it in two, whose blocks follow one another) and the halves compressed at once.
+
+    >>> data = bytes(range(200)) * 5
+    >>> pieces = _deflated(data, [(0, 300), (500, 1000)])
+    >>> inflated = zlib.decompressobj(-15).decompress(b"".join(pieces))
+    >>> inflated == data[:300] + data[500:]
+    True
+    """
+    def run(part: Sequence[tuple[int, int]]) -> list[bytes]:
+        compressor = deflate.compressobj(level, deflate.DEFLATED, -15, 8, strategy)
+        return [compressor.compress(data[begin:end]) + compressor.flush(deflate.Z_FULL_FLUSH)
+                for begin, end in part]
+
+    sizes = [end - begin for begin, end in ranges]
+    if sum(sizes) < PARALLEL_BYTES:
+        return run(ranges)
+    ends = np.cumsum(sizes)
+    half = int(ends[-1]) // 2
+    k = int(np.searchsorted(ends, half, side="right"))  # the range that holds byte `half`
+    before = int(ends[k]) - sizes[k]
+    begin, end = ranges[k]
+    cut = begin + (half - before)
+    first = _helper_thread().submit(run, [*ranges[:k], (begin, cut)])
+    second = run([(cut, end), *ranges[k + 1:]])
+    pieces = first.result()
+    return [*pieces[:-1], pieces[-1] + second[0], *second[1:]]
 
 
 def _chunk(kind: bytes, data: bytes) -> bytes:
@@ -69,7 +123,8 @@ def _png(width: int, height: int, stream: bytes) -> bytes:
 def png_bytes(pixels: np.ndarray, level: int = 1) -> bytes:
     """RGBA pixels, shape (height, width, 4) of uint8, as a PNG file's bytes.
 
-    Every row is stored unfiltered and compressed at ``level`` (:data:`deflate`). Pillow (which
+    Every row is stored unfiltered and compressed at ``level`` (:data:`deflate`; a large picture
+    in two halves at once, :func:`_deflated`). Pillow (which
     ipympl uses) tries a filter per row, which costs three to four times the rest for a live
     frame and barely shrinks it: a figure is mostly flat colour.
 
@@ -83,7 +138,11 @@ def png_bytes(pixels: np.ndarray, level: int = 1) -> bytes:
     height, width, _ = pixels.shape
     rows = np.zeros((height, 1 + 4 * width), dtype=np.uint8)  # a 0 byte per row: no filter
     rows[:, 1:] = pixels.reshape(height, 4 * width)
-    return _png(width, height, deflate.compress(rows.tobytes(), level))
+    data = rows.reshape(-1).data
+    pieces = _deflated(data, [(0, len(data))], level, deflate.Z_DEFAULT_STRATEGY)
+    header = deflate.compress(b"", level)[:2]  # zlib's header for this level
+    return _png(width, height, b"".join([header, *pieces, _LAST_BLOCK,
+                                         struct.pack(">I", deflate.adler32(data))]))
 
 
 @functools.lru_cache(maxsize=256)
@@ -93,6 +152,10 @@ def _zero_block(n: int) -> bytes:
     one another in one zlib stream."""
     compressor = zlib.compressobj(1, zlib.DEFLATED, -15, 8, zlib.Z_FIXED)
     return compressor.compress(bytes(n)) + compressor.flush(zlib.Z_FULL_FLUSH)
+
+
+#: The last block of a deflate stream, empty (fixed Huffman codes: its end code alone).
+_LAST_BLOCK = zlib.compressobj(1, zlib.DEFLATED, -15, 8, zlib.Z_FIXED).flush()
 
 
 def _zeros(n: int) -> list[bytes]:
@@ -110,7 +173,8 @@ def diff_png(pixels: np.ndarray, changed: np.ndarray) -> bytes:
     The zlib stream is made of pieces: the runs of unchanged pixels of at least
     :data:`ZERO_RUN` bytes as deflate blocks of zeros kept from frame to frame, the rest
     compressed at level 1 (by zlib-ng when installed, else zlib: :data:`deflate`), each piece
-    ending in a full flush; the Adler-32 checksum is
+    ending in a full flush (a large frame's in two halves at once, :func:`_deflated`); the
+    Adler-32 checksum is
     carried over the zeros in closed form (a zero byte leaves its sum A as it is and adds A to
     its sum B).
 
@@ -147,22 +211,22 @@ def diff_png(pixels: np.ndarray, changed: np.ndarray) -> bytes:
     # runs closer than ZERO_RUN bytes are compressed together
     split = np.flatnonzero(starts[1:] - ends[:-1] >= ZERO_RUN) + 1
     begins, finishes = starts[np.r_[0, split]], ends[np.r_[split, len(starts)] - 1]
-    compressor = deflate.compressobj(1, deflate.DEFLATED, -15, 8, deflate.Z_FIXED)
-    pieces, position, a, b = [b"\x78\x01"], 0, 1, 0  # zlib header: deflate, fastest
     base = top * line
-    for begin, end in zip(begins.tolist(), finishes.tolist(), strict=True):
-        zeros = begin - position
+    ranges = list(zip((begins - base).tolist(), (finishes - base).tolist(), strict=True))
+    compressed = _deflated(data, ranges)
+    pieces, position, a, b = [b"\x78\x01"], 0, 1, 0  # zlib header: deflate, fastest
+    for (begin, end), deflated in zip(ranges, compressed, strict=True):
+        zeros = begin + base - position
         pieces += _zeros(zeros)
         b = (b + zeros * a) % _ADLER
-        piece = data[begin - base:end - base]
-        pieces.append(compressor.compress(piece) + compressor.flush(deflate.Z_FULL_FLUSH))
-        adler = deflate.adler32(piece, (b << 16) | a)
+        pieces.append(deflated)
+        adler = deflate.adler32(data[begin:end], (b << 16) | a)
         a, b = adler & 0xFFFF, adler >> 16
-        position = end
+        position = end + base
     zeros = height * line - position
     pieces += _zeros(zeros)
     b = (b + zeros * a) % _ADLER
-    pieces.append(compressor.flush())  # the last block, empty
+    pieces.append(_LAST_BLOCK)
     pieces.append(struct.pack(">I", (b << 16) | a))
     return _png(width, height, b"".join(pieces))
 

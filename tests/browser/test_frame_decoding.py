@@ -1,8 +1,8 @@
 """The live figure's frames as the page decodes them itself (``planar3r.ui.frames.FRAME_SCRIPT``:
 its own inflate, instead of loading each frame as an image): in Chromium, every frame the canvas
 encodes -- full frames, diff frames cut to their change, runs of unchanged pixels of every
-length, fixed, dynamic and stored blocks, from zlib-ng's deflate and the standard library's --
-decodes to exactly the pixels encoded, and a
+length, fixed, dynamic and stored blocks, from zlib-ng's deflate and the standard library's,
+in one piece or in halves compressed apart -- decodes to exactly the pixels encoded, and a
 PNG that is not one of them is left to the browser."""
 
 from __future__ import annotations
@@ -36,6 +36,8 @@ def frames(monkeypatch) -> list[tuple[bytes, np.ndarray]]:
     """(PNG, the RGBA pixels it must decode to) for frames of every kind."""
     monkeypatch.setattr(encoding, "ZERO_RUN", 256)
     monkeypatch.setattr(encoding, "_ZERO_BLOCK", 3000)
+    # the larger frames compressed in two halves at once, as a live figure's large frames are
+    monkeypatch.setattr(encoding, "PARALLEL_BYTES", 4000)
     rng = np.random.default_rng(31)
     out = []
     for k in range(24):

@@ -34,6 +34,33 @@ def test_png_bytes_round_trips_random_rgba_pixels():
     np.testing.assert_array_equal(decode(png_bytes(pixels)), pixels)
 
 
+def test_a_large_frame_compressed_in_two_halves_at_once_decodes_to_its_pixels():
+    # A frame of a figure at SCALE 1.5 (1200 x 900 px) whose change spans most of it, in runs
+    # apart: more than PARALLEL_BYTES to compress, so its first half goes to a second thread
+    # and a run is cut in two. The truth: Pillow's decoder, and zlib's check of the checksum.
+    rng = np.random.default_rng(7)
+    old = np.full((900, 1200), 0xFFFFFFFF, dtype=np.uint32)
+    changed = np.zeros(old.shape, dtype=bool)
+    changed[50:400, 100:1100] = rng.random((350, 1000)) < 0.3
+    changed[600:880, 20:700] = True
+    new = np.where(changed, rng.integers(0, 2**32, size=old.shape, dtype=np.uint32)
+                   | 0xFF000000, old)
+    changed = new != old
+    rows = np.flatnonzero(changed.any(axis=1))
+    assert 4 * changed[rows[0]:].size > 2 * encoding.PARALLEL_BYTES
+    png = encoding.diff_png(new, changed)
+    assert any(t.name.startswith("planar3r-frames") for t in threading.enumerate())
+    frame = decode(png)
+    height, width = frame.shape[:2]
+    at = png.index(b"IDAT")
+    stream = png[at + 4:at + 4 + int.from_bytes(png[at - 4:at], "big")]
+    assert len(zlib.decompress(stream)) == height * (1 + 4 * width)  # its checksum checked
+    expected = np.where(changed, new, 0)[:height, :width].view(np.uint8).reshape(height, width, 4)
+    np.testing.assert_array_equal(frame, expected)
+    full = new.view(np.uint8).reshape(900, 1200, 4)
+    np.testing.assert_array_equal(decode(png_bytes(full)), full)
+
+
 def test_canvas_frames_composited_as_the_browser_does_equal_the_rendered_figure():
     fig = live_figure(3, 2, dpi=50)
     ax = fig.add_subplot()
