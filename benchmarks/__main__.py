@@ -68,7 +68,17 @@ def main(argv: list[str] | None = None) -> int:
         rows += hub.rows(quick=args.quick)
     if "grading" in groups:
         rows += grading.rows(quick=args.quick)
-    print(markdown_table(rows, base.ms))
+    # the machine again, last: this machine's speed changes from hour to hour, and a baseline
+    # measured in a slow minute would make every row look fast. The rows are judged on the
+    # faster of the two (the smaller b): a budget is not met by a slow baseline.
+    again = baseline.measure(repeats=5 if args.quick else 9)
+    judged_ms = min(base.ms, again.ms)
+    rows.insert(1, Row("machine: baseline b again, measured last", list(again.alone), "ms",
+                       note=f"b as judged: the smaller of the two, {judged_ms:.1f} ms"
+                       + (f"; the machine's speed changed by {again.ms / base.ms:.2f}x "
+                          "during the run" if not 0.8 <= again.ms / base.ms <= 1.25 else ""),
+                       cpu=list(again.cpu)))
+    print(markdown_table(rows, judged_ms))
     about = {
         "sliders": "slider rows: the callback a slider change triggers, recomputation, Agg "
                    "render and ipympl's PNG encode + send included (see benchmarks/sliders.py)",
@@ -83,8 +93,9 @@ def main(argv: list[str] | None = None) -> int:
     }
     print(f"\nload average at the end: {machine.load_average()}; "
           f"benchmark wall time {time.perf_counter() - start:.0f} s. Every time column is "
-          "over a row's n samples, taken in this run; b is the baseline measured first "
-          f"({base.ms:.1f} ms), a budget is set on the reference machine (b = "
+          "over a row's n samples, taken in this run; b is the baseline, measured first "
+          f"({base.ms:.1f} ms) and last ({again.ms:.1f} ms), the smaller of the two "
+          f"({judged_ms:.1f} ms) taken, a budget is set on the reference machine (b = "
           f"{baseline.REFERENCE_MS} ms) and judged on the row's multiple of b"
           + "".join(f"; {text}" for group, text in about.items() if group in groups) + ".")
     return 0

@@ -30,17 +30,23 @@ def test_quick_benchmark_prints_a_markdown_row_for_every_measurement():
     for expected in ["double loop", "manipulability_grid`, 315", "manipulability_grid`, 1000",
                      "speed-up", "per grid point, 1000"]:
         assert expected in names
-    # the machine measured first: its factor in the header, the baseline the first row, and
-    # every timing row also as a multiple of it, on which the budgets are judged
+    # the machine measured first (its factor in the header, the baseline the first row) and
+    # again last (the second row); every timing row also as a multiple of the smaller of the
+    # two, on which the budgets are judged
     factor = re.search(r"^- machine factor: \*\*(\d+\.\d+)\*\* \(the baseline b, .*took "
                        r"b = (\d+\.\d) ms", out, re.M)
     assert factor, out
-    b = float(factor.group(2))
-    assert float(factor.group(1)) == pytest.approx(b / 74.2, abs=0.01)
+    first = float(factor.group(2))
+    assert float(factor.group(1)) == pytest.approx(first / 74.2, abs=0.01)
     header = rows[0].strip("| ").split(" | ")
     column = {name: k for k, name in enumerate(header)}
     table = [line.strip("| ").split(" | ") for line in rows[1:]]
     assert table[0][0].startswith("machine: baseline b")
+    assert table[1][0] == "machine: baseline b again, measured last"
+    last = float(table[1][column["median"]].removesuffix(" ms").replace(",", ""))
+    b = float(re.search(r"b as judged: the smaller of the two, (\d+\.\d) ms",
+                        table[1][column["includes / note"]]).group(1))
+    assert b == pytest.approx(min(first, last), rel=0.01)
     for cells in table:
         median, unit = cells[column["median"]].rsplit(" ", 1)
         multiple = cells[column["× baseline b (median; p90)"]]
