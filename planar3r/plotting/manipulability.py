@@ -94,6 +94,15 @@ def manipulability_levels(h_max: float, n: int = 30) -> np.ndarray:
     """
     return np.linspace(0.0, h_max, n + 2)[1:-1]
 
+def _level_lines(x, y, Z, levels: np.ndarray, line_type: contourpy.LineType) -> list:
+    """contourpy's lines of ``Z`` at every level at once (``multi_lines``), in ``line_type``'s
+    layout; the grid as in :func:`level_curves`."""
+    generator = contourpy.contour_generator(np.asarray(x, dtype=float),
+                                            np.asarray(y, dtype=float),
+                                            np.asarray(Z, dtype=float), name="serial",
+                                            line_type=line_type)
+    return list(generator.multi_lines(levels))
+
 def level_curves(x, y, Z, levels) -> tuple[list[np.ndarray], np.ndarray]:
     """The level curves of ``Z`` over the grid ``x`` (columns) by ``y`` (rows).
 
@@ -112,16 +121,12 @@ def level_curves(x, y, Z, levels) -> tuple[list[np.ndarray], np.ndarray]:
     values : ndarray, shape (len(segments),)
         The level of each curve.
     """
-    generator = contourpy.contour_generator(np.asarray(x, dtype=float),
-                                            np.asarray(y, dtype=float),
-                                            np.asarray(Z, dtype=float), name="serial",
-                                            line_type=contourpy.LineType.Separate)
     levels = np.asarray(levels, dtype=float)
+    lines = _level_lines(x, y, Z, levels, contourpy.LineType.Separate)
     segments: list[np.ndarray] = []
     values: list[float] = []
     # LineType.Separate: for each level, a list of (n, 2) arrays
-    lines = cast("list[list[np.ndarray]]", generator.multi_lines(levels))
-    for level, curves in zip(levels, lines, strict=True):
+    for level, curves in zip(levels, cast("list[list[np.ndarray]]", lines), strict=True):
         segments.extend(curves)
         values.extend([float(level)] * len(curves))
     return segments, np.array(values)
@@ -146,13 +151,10 @@ def level_paths(x, y, Z, levels) -> tuple[list[np.ndarray], np.ndarray]:
     >>> values.tolist(), len(paths[0]), np.isnan(paths[0]).any()
     ([1.0], 9, np.False_)
     """
-    generator = contourpy.contour_generator(np.asarray(x, dtype=float),
-                                            np.asarray(y, dtype=float),
-                                            np.asarray(Z, dtype=float), name="serial",
-                                            line_type=contourpy.LineType.ChunkCombinedNan)
     levels = np.asarray(levels, dtype=float)
     # LineType.ChunkCombinedNan, one chunk: for each level, ([points or None],)
-    lines = cast("list[tuple[list[np.ndarray | None]]]", generator.multi_lines(levels))
+    lines = cast("list[tuple[list[np.ndarray | None]]]",
+                 _level_lines(x, y, Z, levels, contourpy.LineType.ChunkCombinedNan))
     paths: list[np.ndarray] = []
     values: list[float] = []
     for level, (chunks,) in zip(levels, lines, strict=True):
