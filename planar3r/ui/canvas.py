@@ -1,7 +1,7 @@
 """The live figure's canvas: ipympl's canvas widget, with every override of its internals here.
 
 An explorer's figure is drawn by ipympl's canvas widget (created directly, not through pyplot,
-so any pyplot backend may be active). Four things of ipympl 0.10 are changed, and only here:
+so any pyplot backend may be active). Five things of ipympl 0.10 are changed, and only here:
 
 - **The frames.** :class:`LiveCanvas` re-implements matplotlib's
   ``FigureCanvasWebAggCore.get_diff_image`` on the private state that method keeps
@@ -36,6 +36,18 @@ so any pyplot backend may be active). Four things of ipympl 0.10 are changed, an
   figure. Its subclass here ends traitlets' chain of ``__init__`` calls before the toolbar's,
   which ipympl's ``Toolbar.__init__`` then calls itself, with the canvas.
 
+**The kernel's threads given the interpreter sooner** (:func:`hand_over_sooner`). A frame
+leaves the kernel on its IOPub thread, and a key press reaches it through its shell channel
+thread (ipykernel 7): each hop waits for the thread running the explorer to let go of the
+interpreter's lock, which by default it does only every 5 ms (``sys.getswitchinterval()``).
+Measured in a kernel kept busy after each message: a display message reached a client 13 ms
+after it was sent with the default, 2 to 3 ms with :data:`SWITCH_INTERVAL_S` (in the
+benchmark's key presses, one at a time, the kernel mostly rests once a frame is sent: there it
+was at most a millisecond a press, the input and transfer columns side by side). A live figure
+makes its kernel's interval that, at most, for as long as the kernel lives: while another
+thread waits, the one that holds the lock lets go of it ten times as often, a few microseconds
+each time; while none waits, nothing changes.
+
 A figure's size is checked before anything is drawn (:func:`check_figure_size`): positive
 inches and dots per inch, and at most :data:`MAX_PIXELS` pixels, refused before any memory is
 taken.
@@ -51,6 +63,7 @@ import asyncio
 import functools
 import mmap
 import struct
+import sys
 import time
 
 import numpy as np
@@ -488,6 +501,25 @@ def width_fraction(width: float, dpi: float) -> float:
     return min(1.0, MAX_WIDTH_PX / (width * dpi * display_scale()))
 
 
+#: The longest a thread holds the interpreter's lock while another waits for it, in a kernel
+#: with a live figure, s (Python's default: 0.005).
+SWITCH_INTERVAL_S = 0.0005
+
+
+def hand_over_sooner() -> None:
+    """Make this process's switch interval (``sys.setswitchinterval``) at most
+    :data:`SWITCH_INTERVAL_S`: the kernel's IOPub and shell channel threads, which carry a live
+    figure's frames and key presses, wait at most that long for the lock (see the module's
+    docstring). A smaller interval already set is kept.
+
+    >>> hand_over_sooner()
+    >>> sys.getswitchinterval() <= SWITCH_INTERVAL_S
+    True
+    """
+    if sys.getswitchinterval() > SWITCH_INTERVAL_S:
+        sys.setswitchinterval(SWITCH_INTERVAL_S)
+
+
 def live_figure(width: float = 8.0, height: float = 4.0, dpi: float = 80) -> Figure:
     """A matplotlib Figure on an ipympl canvas widget (``fig.canvas``), without pyplot.
 
@@ -501,6 +533,7 @@ def live_figure(width: float = 8.0, height: float = 4.0, dpi: float = 80) -> Fig
         everything larger) and the width kept within :data:`MAX_WIDTH_PX` (:func:`live_size`).
     """
     width, height, dpi = live_size(*check_figure_size(width, height, dpi))
+    hand_over_sooner()  # its frames and key presses cross the kernel's threads
     fig = Figure(figsize=(width, height), dpi=dpi, layout="constrained")
     canvas = canvas_class()(fig)
     # Real PNGs from the start (see the module's docstring): the view asks for a full picture

@@ -322,3 +322,22 @@ def test_without_an_event_loop_the_last_frames_copy_is_kept(monkeypatch):
     fig.add_subplot().plot([0, 1], [0, 1])
     fig.canvas.draw()
     assert fig.canvas.frame_copy_bytes == 150 * 100 * 4
+
+
+def test_a_live_figure_makes_its_kernels_threads_wait_less_for_the_interpreter():
+    """A frame leaves the kernel on its IOPub thread: a live figure lowers the switch interval
+    (the longest the explorer's thread keeps the interpreter's lock from it) from Python's
+    default to SWITCH_INTERVAL_S, and keeps an interval already smaller."""
+    import sys
+
+    default = sys.getswitchinterval()
+    try:
+        sys.setswitchinterval(0.005)  # Python's default
+        live_figure()
+        assert sys.getswitchinterval() == pytest.approx(live.SWITCH_INTERVAL_S, rel=1e-3)
+        assert live.SWITCH_INTERVAL_S <= 0.001  # at least five times sooner than the default
+        sys.setswitchinterval(live.SWITCH_INTERVAL_S / 4)
+        live_figure()
+        assert sys.getswitchinterval() == pytest.approx(live.SWITCH_INTERVAL_S / 4, rel=1e-3)
+    finally:
+        sys.setswitchinterval(default)
