@@ -3,7 +3,8 @@
 One module per topic -- :mod:`~planar3r.plotting.basics` (colours, the arm, circles, the velocity
 ellipse, square axes), :mod:`~planar3r.plotting.workspaces`,
 :mod:`~planar3r.plotting.manipulability` (its 3D surface a :mod:`~planar3r.plotting.surfaces`
-height field) and :mod:`~planar3r.plotting.trajectories` -- each in two
+height field, its level curves drawn simplified, :mod:`~planar3r.plotting.lines`) and
+:mod:`~planar3r.plotting.trajectories` -- each in two
 layers: small drawing functions that add artists to given axes and can later move them in place
 (used by the live explorers too), and ``plot_*`` functions that return a whole labelled
 :class:`~matplotlib.figure.Figure` (used by the notebooks' static figures, the command line and
@@ -38,6 +39,7 @@ from .basics import (
     snap_limit,
     square_axes,
 )
+from .lines import SimplifiedLines
 from .manipulability import (
     ELLIPSE_COLOR,
     MANIPULABILITY_CMAP,
@@ -99,7 +101,8 @@ from .workspaces import (
 __all__ = [
     "ARM_COLOR", "BOUND_STYLE", "DPI", "ELLIPSE_COLOR", "LINK_COLORS", "MANIPULABILITY_CMAP",
     "MAX_WIDTH", "OPTIMUM_COLORS", "RIM_COLORS", "ROUND_LIMITS", "SADDLE_STYLE", "SECONDARY_COLOR",
-    "WORKSPACE_COLOR", "HeightField", "area_unit", "base_tip_line", "circle_xy", "draw_arm",
+    "WORKSPACE_COLOR", "HeightField", "SimplifiedLines", "area_unit", "base_tip_line",
+    "circle_xy", "draw_arm",
     "draw_bounds", "draw_level_curves", "draw_links", "draw_profiles", "draw_region",
     "draw_surface", "ellipse_xy", "figure", "finish", "h_limit", "save_png",
     "joint_title", "legend_below", "level_curves", "level_paths", "manipulability_axes",

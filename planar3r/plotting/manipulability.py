@@ -38,6 +38,7 @@ from .basics import (
     legend_below,
     square_axes,
 )
+from .lines import SimplifiedLines
 from .surfaces import HeightField
 
 #: Colour map of H everywhere (surface, level curves, colour bars).
@@ -164,8 +165,9 @@ def level_paths(x, y, Z, levels) -> tuple[list[np.ndarray], np.ndarray]:
     return paths, np.array(values)
 
 def draw_level_curves(ax: Axes, x, y, Z, levels, **style: Any) -> LineCollection:
-    """Add the level curves of ``Z`` as one :class:`LineCollection` coloured by level, a path
-    per level (:func:`level_paths`).
+    """Add the level curves of ``Z`` as one collection of lines coloured by level, a path per
+    level (:func:`level_paths`), each path drawn simplified as a ``Line2D`` is
+    (:class:`planar3r.plotting.lines.SimplifiedLines`).
 
     ``style`` goes to the collection (``cmap``, ``norm``, ``linewidths``...). Unlike
     ``ax.contour`` the result can be updated in place by :func:`set_level_curves`, which a live
@@ -173,7 +175,7 @@ def draw_level_curves(ax: Axes, x, y, Z, levels, **style: Any) -> LineCollection
     """
     defaults: dict[str, Any] = {"cmap": MANIPULABILITY_CMAP, "linewidths": 0.8}
     style = defaults | style
-    lines = LineCollection([], **style)
+    lines = SimplifiedLines([], **style)
     set_level_curves(lines, x, y, Z, levels)
     ax.add_collection(lines, autolim=False)
     return lines
