@@ -427,6 +427,10 @@ def _row(label: str, mode: str, presses: list[Press], lost: int, sliders: list[s
         worst = by_slider[slowest]
         parts.append(f"slowest slider: {slowest} (median {np.median(worst):.0f} ms, p90 "
                      f"{np.percentile(worst, 90):.0f} ms)")
+        # the budget is on every slider's median too: the one nearest it, when not the same
+        highest = max(measured, key=lambda s: medians[s])
+        if highest != slowest:
+            parts.append(f"highest median: {highest} ({medians[highest]:.0f} ms)")
     unchanged = {s: sum(p.pixels is None for p in presses if p.slider == s) for s in sliders}
     if any(unchanged.values()):
         parts.append("same picture after " + ", ".join(
