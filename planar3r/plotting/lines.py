@@ -5,9 +5,10 @@ A ``LineCollection`` hands all its paths to the renderer in one call
 ``draw_path``, which first *simplifies* a long path (``rcParams["path.simplify"]``): vertices
 that stay within ``rcParams["path.simplify_threshold"]`` of a pixel (1/9 by default) of the
 line through their neighbours are left out, a change no one can see. The level curves of 03's
-live figure are 30 long paths of some 300 vertices each, one every step of the exam's grid (1.5
-to 2 px apart), most of them on nearly straight runs: drawn path by path, simplified, they take
-about a quarter less of Agg's time (10.3 against 7.8 ms at ``SCALE`` 1.5, 9.3 against 6.7 at 1).
+live figure are 30 long paths of about 1150 vertices each (150 to 1800), where the curves cross
+the lines of the exam's grid, about a pixel apart (a median of 0.8 px at ``SCALE`` 1, 1.0 at
+1.5): drawn path by path, simplified, they take about a quarter less of Agg's time (7.8 against
+10.3 ms at ``SCALE`` 1.5, 6.7 against 9.3 at 1).
 
 >>> import numpy as np
 >>> from matplotlib.figure import Figure

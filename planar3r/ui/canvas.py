@@ -45,8 +45,8 @@ after it was sent with the default, 2 to 3 ms with :data:`SWITCH_INTERVAL_S` (in
 benchmark's key presses, one at a time, the kernel mostly rests once a frame is sent: there it
 was at most a millisecond a press, the input and transfer columns side by side). A live figure
 makes its kernel's interval that, at most, for as long as the kernel lives: while another
-thread waits, the one that holds the lock lets go of it ten times as often, a few microseconds
-each time; while none waits, nothing changes.
+thread waits, the one that holds the lock lets go of it ten times as often (a thread switch
+each time); while none waits, nothing changes.
 
 A figure's size is checked before anything is drawn (:func:`check_figure_size`): positive
 inches and dots per inch, and at most :data:`MAX_PIXELS` pixels, refused before any memory is
