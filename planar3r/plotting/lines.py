@@ -35,13 +35,15 @@ class SimplifiedLines(LineCollection):
     """A ``LineCollection`` whose paths are each drawn by the renderer's ``draw_path``, with
     matplotlib's path simplification, as a ``Line2D``'s are: its colours (or colour map),
     widths, antialiasing, cap and join styles, clipping and snapping as the collection's.
-    What a path-by-path draw would not honour the same way -- dashes, offsets, hatches, path
-    effects, a sketch, links -- is drawn by ``LineCollection`` itself."""
+    What a path-by-path draw would not honour the same way -- dashes, offsets or per-path
+    transforms, hatches, path effects, a sketch, links -- is drawn by ``LineCollection`` itself."""
 
     def _drawn_as_a_collection(self) -> bool:
         styles = cast("list[tuple[float, Any]]", self.get_linestyle())  # (offset, dashes)
         return (any(dashes is not None for _, dashes in styles)
-                or len(np.asarray(self.get_offsets())) > 1 or self.get_hatch() is not None
+                or bool(np.any(np.asarray(self.get_offsets()) != 0))
+                or len(self.get_transforms()) > 0
+                or self.get_hatch() is not None
                 or bool(self.get_path_effects()) or self.get_sketch_params() is not None
                 or any(url is not None for url in self.get_urls()))
 
@@ -68,9 +70,7 @@ class SimplifiedLines(LineCollection):
             gc.set_joinstyle(self.get_joinstyle())
         if self.get_capstyle():
             gc.set_capstyle(self.get_capstyle())
-        for k, path in enumerate(self.get_paths()):
-            if len(colors) == 0:
-                break
+        for k, path in enumerate(self.get_paths() if len(colors) else []):
             gc.set_foreground(colors[k % len(colors)], isRGBA=True)
             gc.set_linewidth(float(widths[k % len(widths)]))
             gc.set_antialiased(bool(smooth[k % len(smooth)]))

@@ -1,7 +1,8 @@
 """``plotting.SimplifiedLines``: a LineCollection drawn path by path with matplotlib's path
 simplification, checked against matplotlib's own LineCollection drawing the same curves: the
 same picture to what simplification may change (a fraction of a pixel along a line), in the
-same colours; what a path-by-path draw would not honour (dashes) drawn by LineCollection."""
+same colours; what a path-by-path draw would not honour (dashes, offsets) drawn by
+LineCollection."""
 
 from __future__ import annotations
 
@@ -75,8 +76,11 @@ def test_each_path_is_drawn_by_draw_path_where_simplification_applies():
     assert all(path.should_simplify for path in drawn)  # long paths of lines only
 
 
-def test_dashed_lines_are_drawn_by_line_collection_itself():
-    style = {"colors": "k", "linewidths": 1.0, "linestyles": "dashed"}
+@pytest.mark.parametrize("style", [
+    {"colors": "k", "linewidths": 1.0, "linestyles": "dashed"},
+    {"colors": "k", "offsets": [(0.2, -0.1)]},  # shifted in data units
+])
+def test_what_a_path_by_path_draw_would_not_honour_is_drawn_by_line_collection_itself(style):
     mine, truth = _pixels(SimplifiedLines, **style), _pixels(LineCollection, **style)
     assert np.array_equal(mine, truth)
 

@@ -7,6 +7,7 @@ from __future__ import annotations
 import asyncio
 import base64
 import io
+import sys
 import threading
 import time
 import zlib
@@ -328,8 +329,6 @@ def test_a_live_figure_makes_its_kernels_threads_wait_less_for_the_interpreter()
     """A frame leaves the kernel on its IOPub thread: a live figure lowers the switch interval
     (the longest the explorer's thread keeps the interpreter's lock from it) from Python's
     default to SWITCH_INTERVAL_S, and keeps an interval already smaller."""
-    import sys
-
     default = sys.getswitchinterval()
     try:
         sys.setswitchinterval(0.005)  # Python's default
