@@ -10,6 +10,10 @@ pages, and its share of the pages it shares with other processes), from ``/proc/
 - **The floor**: a fresh kernel after importing the libraries a live figure needs
   (:data:`LIBRARIES`: numpy, matplotlib's figure and Agg, ipywidgets, ipympl), before any of
   planar3r: what no notebook of the collection can go below with these libraries.
+- **The libraries without a kernel**: a new Python process (this interpreter, ``-c``) that
+  imported :data:`LIBRARIES` and nothing else, no kernel, no IPython shell, no sockets
+  (:func:`plain_python`): what any process that draws the collection's figures costs on this
+  Python, compared with the notebook kernel's target.
 - **A Voila app's kernel**: ``make present NB=..`` (its defaults: SCALE 1.5, a pool of 10), once
   the pool's kernels ran the notebook (``present: ready``) and are idle (no CPU used for
   :data:`RESTED_S`: :func:`settle`), before a page took one: the mean PSS
@@ -24,6 +28,7 @@ on the MB as measured, not on a multiple of the baseline.
 from __future__ import annotations
 
 import os
+import subprocess
 import sys
 import tempfile
 import time
@@ -47,12 +52,14 @@ NOTEBOOK_TARGET_MB, APP_TARGET_MB = 60.0, 70.0
 RESTED_S = RELEASE_AFTER_S + 1.0
 
 
-def pss_mb(pid: int) -> float:
-    """The PSS of process ``pid``, MB (``/proc/<pid>/smaps_rollup``)."""
+def pss_mb(pid: int, field: str = "Pss") -> float:
+    """The PSS of process ``pid``, MB (``/proc/<pid>/smaps_rollup``); ``field="Pss_Anon"``: the
+    part of it in anonymous pages (the process's own heap and stacks, and the pages of files it
+    wrote to), which no other process shares unless forked from it."""
     for line in Path(f"/proc/{pid}/smaps_rollup").read_text().splitlines():
-        if line.startswith("Pss:"):
+        if line.startswith(f"{field}:"):
             return int(line.split()[1]) / 1024
-    raise OSError(f"no Pss in /proc/{pid}/smaps_rollup")
+    raise OSError(f"no {field} in /proc/{pid}/smaps_rollup")
 
 
 def _cells(entry) -> tuple[str, str]:
@@ -71,9 +78,34 @@ LIBRARIES = ("import numpy, matplotlib.figure, matplotlib.backends.backend_agg, 
              "ipympl.backend_nbagg")
 
 
-def notebook_kernel(entry, folder: Path, cells: tuple[str, ...] | None = None) -> list[float]:
-    """PSS (MB) of a fresh kernel: started, after the set-up cell, after the explorer's (or
-    after each of ``cells``)."""
+#: Prints the PSS of the process that runs it and the anonymous part of it, kB
+#: (Linux's ``/proc/self/smaps_rollup``).
+_PRINT_PSS = ("from pathlib import Path; print(*(line.split()[1] for line in "
+              "Path('/proc/self/smaps_rollup').read_text().splitlines() "
+              "if line.split(':')[0] in ('Pss', 'Pss_Anon')))")
+
+
+def plain_python(source: str) -> tuple[float, float]:
+    """The PSS (MB) of a new Python process, this interpreter's, once it ran ``source``, and the
+    part of it in anonymous pages (:func:`pss_mb`): no kernel, nothing else imported
+    (``python -c``; the environment a kernel gets).
+
+    >>> bare, numpy = plain_python("pass"), plain_python("import numpy")
+    >>> 5 < bare[0] < numpy[0] and 0 < numpy[1] < numpy[0]
+    True
+    """
+    env = {k: v for k, v in os.environ.items()
+           if k not in ("MPLBACKEND", "PLANAR3R_SCALE", "PLANAR3R_UNDER_TEST")}
+    result = subprocess.run([sys.executable, "-c", f"{source}\n{_PRINT_PSS}"], env=env,
+                            capture_output=True, text=True, check=True, timeout=300)
+    pss, anonymous = (int(kb) / 1024 for kb in result.stdout.split()[-2:])
+    return pss, anonymous
+
+
+def notebook_kernel(entry, folder: Path,
+                    cells: tuple[str, ...] | None = None) -> list[tuple[float, float]]:
+    """PSS (MB) of a fresh kernel and the anonymous part of it (:func:`pss_mb`): started, after
+    the set-up cell, after the explorer's (or after each of ``cells``)."""
     from jupyter_client import KernelManager
 
     env = {k: v for k, v in os.environ.items()
@@ -87,13 +119,13 @@ def notebook_kernel(entry, folder: Path, cells: tuple[str, ...] | None = None) -
         client.start_channels()
         client.wait_for_ready(timeout=300)
         pid = manager.provisioner.pid
-        sizes = [pss_mb(pid)]
+        sizes = [(pss_mb(pid), pss_mb(pid, "Pss_Anon"))]
         for source in cells or _cells(entry):
             reply = client.execute_interactive(source, timeout=600, output_hook=lambda m: None)
             if reply["content"]["status"] != "ok":
                 raise RuntimeError(f"notebook {entry.number}: a cell failed: {reply['content']}")
             settle([pid], still_s=RESTED_S)
-            sizes.append(pss_mb(pid))
+            sizes.append((pss_mb(pid), pss_mb(pid, "Pss_Anon")))
         return sizes
     finally:
         client.stop_channels()
@@ -179,16 +211,28 @@ def rows(quick: bool = False) -> list[Row]:
     with tempfile.TemporaryDirectory(prefix="p3r-mem-", dir="/tmp") as folder:
         base = Path(folder)
         started, floor = notebook_kernel(entries[0], base, (LIBRARIES,))
-        out.append(Row("memory: a kernel after importing the libraries alone", [floor], "MB",
+        verdict = "above" if floor[1] > NOTEBOOK_TARGET_MB else "within"
+        out.append(Row("memory: a kernel after importing the libraries alone", [floor[0]], "MB",
                        note=f"PSS; the floor under every notebook's kernel: `{LIBRARIES}` "
-                            f"in a kernel started anew ({started:.0f} MB before)"))
+                            f"in a kernel started anew ({started[0]:.0f} MB before); "
+                            f"{floor[1]:.0f} MB of it the kernel's own pages (anonymous: "
+                            "shared only with a process forked from it), alone "
+                            f"{verdict} a notebook kernel's target of "
+                            f"{NOTEBOOK_TARGET_MB:.0f} MB however many kernels share the "
+                            "files' pages"))
+        bare, alone = plain_python("pass"), plain_python(LIBRARIES)
+        out.append(Row("memory: the libraries alone in Python, no kernel", [alone[0]], "MB",
+                       note=f"PSS of `python -c` running the same imports and nothing else "
+                            f"(the interpreter alone {bare[0]:.0f} MB); {alone[1]:.0f} MB of it "
+                            "the process's own pages (anonymous)"))
         for entry in entries:
             label = f"{entry.number} `{entry.explorer.split(':')[1]}`"
             started, setup, explorer = notebook_kernel(entry, base)
-            out.append(Row(f"memory, {label}: a notebook's kernel after its set-up", [setup],
-                           "MB", note=f"PSS; the kernel alone {started:.0f} MB"))
+            out.append(Row(f"memory, {label}: a notebook's kernel after its set-up", [setup[0]],
+                           "MB", note=f"PSS; the kernel alone {started[0]:.0f} MB; "
+                                      f"{setup[1]:.0f} MB of it its own pages (anonymous)"))
             out.append(Row(f"memory, {label}: a notebook's kernel after its explorer",
-                           [explorer], "MB", Budget(NOTEBOOK_TARGET_MB),
+                           [explorer[0]], "MB", Budget(NOTEBOOK_TARGET_MB),
                            note="PSS, SCALE 1, answers shown (JupyterLab)"))
             pss, mean, zygote, n, ready = app_kernel(entry, base)
             out.append(Row(f"memory, {label}: a Voila app's kernel (`make present`)", [pss],
