@@ -107,11 +107,14 @@ class SingularityExplorer(Explorer):
         plotting.square_axes(ax, 1.0, "Arm and velocity ellipse")
 
         # Ten flat colour bands, drawn cell by cell: they read as level sets, and a flat-coloured
-        # figure is quicker to encode as PNG (the canvas sends one on every change).
+        # figure is quicker to encode as PNG (the canvas sends one on every change). Each cell
+        # to pixels first, then coloured (interpolation_stage "data"): for a nearest-cell map
+        # the same pixels as colouring first, which matplotlib's "auto" picks when a cell is
+        # under 3 px, in about 3 ms instead of 8 at SCALE 1.5 (a length step draws it anew).
         ax = self.ax_map
         self.image = ax.imshow(np.zeros((2, 2)), origin="lower", extent=(-180, 180, -180, 180),
                                cmap=colormaps["viridis"].resampled(10), interpolation="nearest",
-                               vmin=0.0, vmax=1.0)
+                               interpolation_stage="data", vmin=0.0, vmax=1.0)
         if self.narrow:  # beside the square map, as tall as it (the row is taller)
             colorbar = self.fig.colorbar(self.image, cax=ax.inset_axes((1.04, 0.0, 0.05, 1.0)),
                                          label="$H / H^*$")

@@ -14,6 +14,7 @@ import pytest
 from support.arms import exam_fk, exam_H, exam_jacobian
 
 from planar3r.core import formats
+from planar3r.ui.environment import SCALE_VARIABLE
 from planar3r.ui.explorers.singularities import ELLIPSE_SCALE, SingularityExplorer
 
 
@@ -147,6 +148,38 @@ def test_length_sliders_update_view_map_and_readout(explorer):
     expected = exam_H(*lengths, axis[None, :], axis[:, None])  # rows q3, columns q2
     np.testing.assert_allclose(image * H_star, expected, atol=1e-3)  # H* printed to 4 decimals
     assert 0.99 < image.max() <= 1.0 + 1e-12
+
+
+@pytest.mark.parametrize("scale", ["1", "1.5"])
+def test_the_map_is_the_picture_matplotlib_draws_colouring_each_cell_first(monkeypatch, scale):
+    """The map takes each cell to pixels, then colours them (a cheaper way); matplotlib's other
+    way, each cell coloured, then taken to pixels (what it picks for this map by itself), is
+    the truth: the same pixels, at a notebook's scale and make present's, for the exam's arm,
+    another, and a map of NaN (H below floats), drawn in the colour for no value."""
+    monkeypatch.setenv(SCALE_VARIABLE, scale)
+    explorer = SingularityExplorer(show_answers=True)
+    assert explorer.image.get_interpolation_stage() == "data"  # the explorer's way
+    renderer = explorer.fig.canvas.get_renderer()
+
+    def pictures():
+        out = []
+        for stage in ("rgba", "data"):  # matplotlib's choice here, then the explorer's
+            explorer.image.set_interpolation_stage(stage)
+            explorer.fig.canvas.draw()
+            out.append(np.asarray(explorer.image.make_image(renderer, unsampled=False)[0]))
+        return out
+
+    for lengths in [(1.0, 0.5, 0.25), (0.35, 1.7, 0.8)]:
+        explorer.set(l1=lengths[0], l2=lengths[1], l3=lengths[2])
+        by_colour, by_cell = pictures()
+        assert by_cell.shape[0] > 181 and by_cell.shape[1] > 181  # more pixels than cells
+        np.testing.assert_array_equal(by_cell, by_colour)
+        colours = np.unique(by_cell.reshape(-1, 4), axis=0)
+        assert 8 <= len(colours) <= 10  # the ten bands of H / H* (not every one is in view)
+    explorer.image.set_data(np.full((181, 181), np.nan))
+    by_colour, by_cell = pictures()
+    np.testing.assert_array_equal(by_cell, by_colour)
+    assert (by_cell[..., 3] == 0).all()  # no value: transparent
 
 
 @pytest.mark.parametrize("values", [
