@@ -54,8 +54,9 @@ RESTED_S = RELEASE_AFTER_S + 1.0
 
 def pss_mb(pid: int, field: str = "Pss") -> float:
     """The PSS of process ``pid``, MB (``/proc/<pid>/smaps_rollup``); ``field="Pss_Anon"``: the
-    part of it in anonymous pages (the process's own heap and stacks, and the pages of files it
-    wrote to), which no other process shares unless forked from it."""
+    part of it in anonymous pages (the process's own heap and stacks, and its copies of the
+    pages of files it maps and changed, such as a library's relocated data), which no other
+    process shares unless forked from it."""
     for line in Path(f"/proc/{pid}/smaps_rollup").read_text().splitlines():
         if line.startswith(f"{field}:"):
             return int(line.split()[1]) / 1024
