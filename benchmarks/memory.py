@@ -63,6 +63,18 @@ def pss_mb(pid: int, field: str = "Pss") -> float:
     raise OSError(f"no {field} in /proc/{pid}/smaps_rollup")
 
 
+def pss_and_own_mb(pid: int) -> tuple[float, float]:
+    """Process ``pid``'s PSS and the anonymous part of it (:func:`pss_mb`), MB."""
+    return pss_mb(pid), pss_mb(pid, "Pss_Anon")
+
+
+def _kernel_env() -> dict[str, str]:
+    """This process's environment as a kernel of JupyterLab's gets it: without the benchmark's
+    and the tests' own settings (the display scale, the Agg backend, the test marker)."""
+    return {k: v for k, v in os.environ.items()
+            if k not in ("MPLBACKEND", "PLANAR3R_SCALE", "PLANAR3R_UNDER_TEST")}
+
+
 def _cells(entry) -> tuple[str, str]:
     """A notebook's set-up cell and the app's cell that makes its explorer."""
     nb = nbformat.read(ROOT / "notebooks" / entry.filename, as_version=4)
@@ -95,9 +107,7 @@ def plain_python(source: str) -> tuple[float, float]:
     >>> 5 < bare[0] < numpy[0] and 0 < numpy[1] < numpy[0]
     True
     """
-    env = {k: v for k, v in os.environ.items()
-           if k not in ("MPLBACKEND", "PLANAR3R_SCALE", "PLANAR3R_UNDER_TEST")}
-    result = subprocess.run([sys.executable, "-c", f"{source}\n{_PRINT_PSS}"], env=env,
+    result = subprocess.run([sys.executable, "-c", f"{source}\n{_PRINT_PSS}"], env=_kernel_env(),
                             capture_output=True, text=True, check=True, timeout=300)
     pss, anonymous = (int(kb) / 1024 for kb in result.stdout.split()[-2:])
     return pss, anonymous
@@ -109,8 +119,7 @@ def notebook_kernel(entry, folder: Path,
     the set-up cell, after the explorer's (or after each of ``cells``)."""
     from jupyter_client import KernelManager
 
-    env = {k: v for k, v in os.environ.items()
-           if k not in ("MPLBACKEND", "PLANAR3R_SCALE", "PLANAR3R_UNDER_TEST")}
+    env = _kernel_env()
     name = f"kernel-{entry.number}{'-cells' if cells else ''}.json"
     manager = KernelManager(kernel_name="python3", transport="ipc",
                             connection_file=str(folder / name))
@@ -120,13 +129,13 @@ def notebook_kernel(entry, folder: Path,
         client.start_channels()
         client.wait_for_ready(timeout=300)
         pid = manager.provisioner.pid
-        sizes = [(pss_mb(pid), pss_mb(pid, "Pss_Anon"))]
+        sizes = [pss_and_own_mb(pid)]
         for source in cells or _cells(entry):
             reply = client.execute_interactive(source, timeout=600, output_hook=lambda m: None)
             if reply["content"]["status"] != "ok":
                 raise RuntimeError(f"notebook {entry.number}: a cell failed: {reply['content']}")
             settle([pid], still_s=RESTED_S)
-            sizes.append((pss_mb(pid), pss_mb(pid, "Pss_Anon")))
+            sizes.append(pss_and_own_mb(pid))
         return sizes
     finally:
         client.stop_channels()

@@ -176,7 +176,7 @@ def test_the_map_is_the_picture_matplotlib_draws_colouring_each_cell_first(monke
         np.testing.assert_array_equal(by_cell, by_colour)
         colours = np.unique(by_cell.reshape(-1, 4), axis=0)
         assert 8 <= len(colours) <= 10  # the ten bands of H / H* (not every one is in view)
-    explorer.image.set_data(np.full((181, 181), np.nan))
+    explorer.image.set_data(np.full(np.shape(explorer.image.get_array()), np.nan))
     by_colour, by_cell = pictures()
     np.testing.assert_array_equal(by_cell, by_colour)
     assert (by_cell[..., 3] == 0).all()  # no value: transparent
